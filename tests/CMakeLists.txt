@@ -1,0 +1,24 @@
+# GoogleTest suites, one executable per layer, every test registered with CTest.
+# Tests that take minutes carry the label `long` (still run by the README command).
+include(GoogleTest)
+
+function(lagr_add_test_suite name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*_test.cc
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*_helpers.cc)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name}_tests ${sources})
+  target_link_libraries(${name}_tests PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${name}_tests PRIVATE LAGR_SOURCE_DIR="${LAGR_SOURCE_DIR}"
+                             LAGR_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name}_tests WORKING_DIRECTORY ${LAGR_SOURCE_DIR}
+                       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+lagr_add_test_suite(interface interface)
+lagr_add_test_suite(sim sim opencv_core opencv_imgcodecs)
+lagr_add_test_suite(vehicle vehicle sim)
+lagr_add_test_suite(perception perception opencv_core opencv_imgproc opencv_imgcodecs)
+lagr_add_test_suite(planner planner)
+lagr_add_test_suite(tools sim vehicle perception planner nlohmann_json::nlohmann_json)

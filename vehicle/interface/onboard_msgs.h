@@ -1,0 +1,39 @@
+// Messages between the onboard modules: what perception/ tells the world model
+// in planner/. Plain data, like the robot interface (sensor_msgs.h), so both
+// modules depend only on vehicle/interface and a log can replay either side.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace lagr {
+
+// Where a piece of traversability evidence came from. The world model weighs
+// each source differently (planner/world_model.h documents the rule).
+enum class EvidenceSource : uint8_t {
+  kStereoGeometry = 0,  // obstacle detection from stereo range (§3.1 opening)
+  kLearnedNear = 1,     // the learner's model traversability, within stereo range (§3.1 step 5)
+  kLearnedFar = 2,      // classification beyond stereo range (§3.2), lower weight
+  kDrivenOver = 3,      // the vehicle's footprint passed here: strong evidence of traversable
+  kBumper = 4,          // the bumper triggered here: strong evidence of obstacle
+  kStall = 5,           // the vehicle stalled pushing here
+  kInfrared = 6,        // an IR non-contact bumper return
+};
+
+// Traversability of one ground-plane location. Stored everywhere in lagr as an
+// obstacle probability: 0 = surely traversable, 1 = surely obstacle.
+struct CellEvidence {
+  Eigen::Vector2d position_W_m = Eigen::Vector2d::Zero();
+  float obstacle_probability = 0.5f;
+  EvidenceSource source = EvidenceSource::kStereoGeometry;
+};
+
+// One frame's worth of changed cells (§3.1 step 5: only changed cells are sent).
+struct TraversabilityEvidence {
+  double t_s = 0.0;
+  std::vector<CellEvidence> cells;
+};
+
+}  // namespace lagr
