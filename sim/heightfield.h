@@ -36,7 +36,10 @@ class Heightfield {
   double HeightAt(double x_m, double y_m) const;
   // Upward unit normal at (x, y) from the bilinear surface.
   Eigen::Vector3d NormalAt(double x_m, double y_m) const;
-  // Ground material id at (x, y) (regions rasterized at vertex resolution).
+  // Angle between NormalAt(x, y) and vertical, in radians.
+  double SlopeRadAt(double x_m, double y_m) const;
+  // Ground material id at (x, y): that of the nearest vertex (regions are
+  // rasterized at the vertices: a vertex takes the last region containing it).
   uint16_t MaterialAt(double x_m, double y_m) const;
   const std::vector<uint16_t>& vertex_materials() const { return materials_; }
 
