@@ -1,0 +1,343 @@
+#include "sim/render_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <stdexcept>
+
+#include "sim/polygon.h"
+#include "sim/procedural_texture.h"
+
+namespace lagr::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+void PushVertex(std::vector<float>& v, const Eigen::Vector3f& p, const Eigen::Vector3f& n) {
+  v.insert(v.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
+}
+
+}  // namespace
+
+TerrainMesh BuildTerrainMesh(const Heightfield& hf, int chunk_cells, double skirt_m) {
+  if (chunk_cells < 1 || (chunk_cells & (chunk_cells - 1)) != 0) {
+    throw std::invalid_argument("terrain chunk_cells must be a power of two");
+  }
+  TerrainMesh mesh;
+  const int nx = hf.nx(), ny = hf.ny();
+  const uint32_t n = static_cast<uint32_t>(nx) * static_cast<uint32_t>(ny);
+  mesh.vertices.reserve(static_cast<size_t>(n) * 12);
+  const double res = hf.resolution_m();
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const double x = hf.min_m().x() + i * res, y = hf.min_m().y() + j * res;
+        const float z = hf.vertex_height_m(i, j) - (pass == 1 ? static_cast<float>(skirt_m) : 0.0f);
+        // Central differences on the vertex grid: the same normal at every LOD.
+        const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, nx - 1);
+        const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, ny - 1);
+        const double dzdx = (hf.vertex_height_m(i1, j) - hf.vertex_height_m(i0, j)) / (std::max(1, i1 - i0) * res);
+        const double dzdy = (hf.vertex_height_m(i, j1) - hf.vertex_height_m(i, j0)) / (std::max(1, j1 - j0) * res);
+        const Eigen::Vector3f normal = Eigen::Vector3d(-dzdx, -dzdy, 1.0).normalized().cast<float>();
+        PushVertex(mesh.vertices, Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), z), normal);
+      }
+    }
+  }
+  auto vid = [nx](int i, int j) { return static_cast<uint32_t>(j) * static_cast<uint32_t>(nx) + static_cast<uint32_t>(i); };
+  int lods = 1;
+  while (lods < TerrainMesh::kMaxLods && (1 << lods) <= chunk_cells) ++lods;
+  mesh.lod_count = lods;
+  for (int cj = 0; cj < ny - 1; cj += chunk_cells) {
+    for (int ci = 0; ci < nx - 1; ci += chunk_cells) {
+      TerrainMesh::Chunk chunk;
+      const int ie = std::min(ci + chunk_cells, nx - 1), je = std::min(cj + chunk_cells, ny - 1);
+      for (int j = cj; j <= je; ++j) {
+        for (int i = ci; i <= ie; ++i) {
+          const float* v = &mesh.vertices[vid(i, j) * 6];
+          chunk.box.extend(Eigen::Vector3f(v[0], v[1], v[2]));
+        }
+      }
+      chunk.box.extend(chunk.box.min() - Eigen::Vector3f(0, 0, static_cast<float>(skirt_m)));
+      for (int lod = 0; lod < lods; ++lod) {
+        const int s = 1 << lod;
+        chunk.first[lod] = static_cast<uint32_t>(mesh.indices.size());
+        // Grid lines at this stride, always including the chunk's last line.
+        std::vector<int> xs, ys;
+        for (int i = ci; i < ie; i += s) xs.push_back(i);
+        xs.push_back(ie);
+        for (int j = cj; j < je; j += s) ys.push_back(j);
+        ys.push_back(je);
+        for (size_t b = 0; b + 1 < ys.size(); ++b) {
+          for (size_t a = 0; a + 1 < xs.size(); ++a) {
+            const uint32_t v00 = vid(xs[a], ys[b]), v10 = vid(xs[a + 1], ys[b]);
+            const uint32_t v01 = vid(xs[a], ys[b + 1]), v11 = vid(xs[a + 1], ys[b + 1]);
+            mesh.indices.insert(mesh.indices.end(), {v00, v10, v11, v00, v11, v01});
+          }
+        }
+        // Skirts along the four borders (both windings: culling is off).
+        auto skirt = [&](uint32_t a, uint32_t b) { mesh.indices.insert(mesh.indices.end(), {a, b, b + n, a, b + n, a + n}); };
+        for (size_t a = 0; a + 1 < xs.size(); ++a) {
+          skirt(vid(xs[a], cj), vid(xs[a + 1], cj));
+          skirt(vid(xs[a], je), vid(xs[a + 1], je));
+        }
+        for (size_t b = 0; b + 1 < ys.size(); ++b) {
+          skirt(vid(ci, ys[b]), vid(ci, ys[b + 1]));
+          skirt(vid(ie, ys[b]), vid(ie, ys[b + 1]));
+        }
+        chunk.count[lod] = static_cast<uint32_t>(mesh.indices.size()) - chunk.first[lod];
+      }
+      mesh.chunks.push_back(chunk);
+    }
+  }
+  return mesh;
+}
+
+double BladeWidthM(const std::string& texture) {
+  if (texture == "brush") return 0.05;
+  if (texture == "canopy" || texture == "leaf_litter") return 0.04;
+  return 0.015;
+}
+
+VegetationScene BuildVegetation(const World& world, const Heightfield& hf, double tile_m, int64_t max_blades) {
+  VegetationScene scene;
+  double wanted = 0;
+  for (const VegetationPatch& p : world.vegetation) wanted += p.density_per_m2 * PolygonArea(p.polygon);
+  scene.thinning = wanted > static_cast<double>(max_blades) ? static_cast<double>(max_blades) / wanted : 1.0;
+  for (size_t pi = 0; pi < world.vegetation.size(); ++pi) {
+    const VegetationPatch& patch = world.vegetation[pi];
+    std::mt19937_64 rng(MixSeed(world.course.seed, 0x5EED0000 + pi));
+    const Box2 box = BoundingBox(patch.polygon);
+    if (box.empty()) continue;
+    const Eigen::Vector2d extent = box.max_m - box.min_m;
+    const double candidates = patch.density_per_m2 * scene.thinning * extent.x() * extent.y();
+    const int64_t count = static_cast<int64_t>(std::llround(candidates));
+    std::uniform_real_distribution<double> ux(box.min_m.x(), box.max_m.x()), uy(box.min_m.y(), box.max_m.y());
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double width = BladeWidthM(world.materials.at(patch.material_id).texture);
+    // Blades bucketed by tile (ordered map: deterministic iteration).
+    std::map<std::pair<int, int>, std::vector<BladeInstance>> tiles;
+    for (int64_t k = 0; k < count; ++k) {
+      const Eigen::Vector2d p(ux(rng), uy(rng));
+      // Draw every random number for every candidate, so placement does not
+      // depend on which candidates fall inside.
+      const double h = patch.blade_height_m * (0.65 + 0.5 * unit(rng));
+      const double yaw = 2 * kPi * unit(rng);
+      const double lean = 0.1 + 0.5 * unit(rng);
+      std::mt19937_64 jitter_rng(rng());
+      if (!PointInPolygon(patch.polygon, p)) continue;
+      const Eigen::Vector3f jitter = JitterMultiplier(patch.color_jitter, jitter_rng);
+      BladeInstance b{};
+      b.base[0] = static_cast<float>(p.x());
+      b.base[1] = static_cast<float>(p.y());
+      b.base[2] = static_cast<float>(hf.HeightAt(p.x(), p.y()));
+      b.base[3] = static_cast<float>(h);
+      b.shape[0] = static_cast<float>(yaw);
+      b.shape[1] = static_cast<float>(lean);
+      b.shape[2] = static_cast<float>(width * (0.7 + 0.6 * unit(jitter_rng)));
+      b.color[0] = jitter.x();
+      b.color[1] = jitter.y();
+      b.color[2] = jitter.z();
+      tiles[{static_cast<int>(std::floor(p.x() / tile_m)), static_cast<int>(std::floor(p.y() / tile_m))}].push_back(b);
+    }
+    for (auto& [key, blades] : tiles) {
+      std::shuffle(blades.begin(), blades.end(), rng);  // first N = uniform thinning
+      VegetationTile tile;
+      tile.patch = static_cast<int>(pi);
+      tile.first = static_cast<uint32_t>(scene.blades.size());
+      tile.count = static_cast<uint32_t>(blades.size());
+      for (const BladeInstance& b : blades) {
+        const float r = b.base[3] * 0.6f + 0.05f;  // lean reach plus half width
+        tile.box.extend(Eigen::Vector3f(b.base[0] - r, b.base[1] - r, b.base[2]));
+        tile.box.extend(Eigen::Vector3f(b.base[0] + r, b.base[1] + r, b.base[2] + b.base[3]));
+      }
+      scene.blades.insert(scene.blades.end(), blades.begin(), blades.end());
+      scene.tiles.push_back(tile);
+    }
+  }
+  return scene;
+}
+
+namespace {
+
+void AddCube(UnitMeshes& m) {
+  const int base = static_cast<int>(m.vertices.size() / 6);
+  const Eigen::Vector3f normals[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (int f = 0; f < 6; ++f) {
+    const Eigen::Vector3f n = normals[f];
+    Eigen::Vector3f u = std::abs(n.z()) > 0.5f ? Eigen::Vector3f(1, 0, 0) : Eigen::Vector3f(0, 0, 1);
+    const Eigen::Vector3f v = n.cross(u);
+    for (int c = 0; c < 4; ++c) {
+      const float su = (c == 1 || c == 2) ? 0.5f : -0.5f, sv = (c >= 2) ? 0.5f : -0.5f;
+      Eigen::Vector3f p = 0.5f * n + su * u + sv * v + Eigen::Vector3f(0, 0, 0.5f);
+      PushVertex(m.vertices, p, n);
+    }
+    const uint32_t o = static_cast<uint32_t>(f * 4);
+    m.indices.insert(m.indices.end(), {o, o + 1, o + 2, o, o + 2, o + 3});
+  }
+  (void)base;
+}
+
+void AddCylinder(UnitMeshes& m, int segments) {
+  for (int s = 0; s <= segments; ++s) {
+    const float a = static_cast<float>(2 * kPi * s / segments);
+    const Eigen::Vector3f n(std::cos(a), std::sin(a), 0);
+    PushVertex(m.vertices, Eigen::Vector3f(0.5f * n.x(), 0.5f * n.y(), 0), n);
+    PushVertex(m.vertices, Eigen::Vector3f(0.5f * n.x(), 0.5f * n.y(), 1), n);
+  }
+  for (uint32_t s = 0; s < static_cast<uint32_t>(segments); ++s) {
+    const uint32_t a = 2 * s, b = 2 * s + 1, c = 2 * s + 2, d = 2 * s + 3;
+    m.indices.insert(m.indices.end(), {a, c, d, a, d, b});
+  }
+  const uint32_t top = static_cast<uint32_t>(m.vertices.size() / 6);
+  PushVertex(m.vertices, Eigen::Vector3f(0, 0, 1), Eigen::Vector3f(0, 0, 1));
+  for (int s = 0; s <= segments; ++s) {
+    const float a = static_cast<float>(2 * kPi * s / segments);
+    PushVertex(m.vertices, Eigen::Vector3f(0.5f * std::cos(a), 0.5f * std::sin(a), 1), Eigen::Vector3f(0, 0, 1));
+  }
+  for (uint32_t s = 0; s < static_cast<uint32_t>(segments); ++s) m.indices.insert(m.indices.end(), {top, top + 1 + s, top + 2 + s});
+}
+
+// A unit sphere (centre (0, 0, 0.5), radius 0.5) from a subdivided octahedron;
+// `bumps` > 0 deforms the radius with seeded low-frequency noise (rocks).
+void AddSphere(UnitMeshes& m, int subdivisions, double bumps, uint64_t seed) {
+  std::vector<Eigen::Vector3f> verts = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  std::vector<std::array<uint32_t, 3>> tris = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                                               {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  for (int s = 0; s < subdivisions; ++s) {
+    std::map<std::pair<uint32_t, uint32_t>, uint32_t> mid;
+    auto midpoint = [&](uint32_t a, uint32_t b) {
+      auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      verts.push_back((verts[a] + verts[b]).normalized());
+      return mid[key] = static_cast<uint32_t>(verts.size() - 1);
+    };
+    std::vector<std::array<uint32_t, 3>> next;
+    for (const auto& t : tris) {
+      const uint32_t ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
+      next.push_back({t[0], ab, ca});
+      next.push_back({ab, t[1], bc});
+      next.push_back({ca, bc, t[2]});
+      next.push_back({ab, bc, ca});
+    }
+    tris = std::move(next);
+  }
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> u(-1, 1);
+  Eigen::Vector3f lobes[4];
+  float lobe_amp[4];
+  for (int k = 0; k < 4; ++k) {
+    lobes[k] = Eigen::Vector3f(u(rng), u(rng), u(rng)).normalized();
+    lobe_amp[k] = static_cast<float>(bumps) * u(rng);
+  }
+  std::vector<Eigen::Vector3f> pos(verts.size());
+  for (size_t i = 0; i < verts.size(); ++i) {
+    float r = 1.0f;
+    for (int k = 0; k < 4; ++k) r += lobe_amp[k] * std::pow(std::max(0.0f, verts[i].dot(lobes[k])), 2.0f);
+    pos[i] = verts[i] * r;
+  }
+  // Normalise to the unit box, then flat normals per face (rocks look faceted).
+  Eigen::AlignedBox3f box;
+  for (const auto& p : pos) box.extend(p);
+  for (auto& p : pos) {
+    p = (p - box.min()).cwiseQuotient(box.sizes()) - Eigen::Vector3f(0.5f, 0.5f, 0.0f);
+  }
+  const bool flat = bumps > 0;
+  const uint32_t first = static_cast<uint32_t>(m.vertices.size() / 6);
+  if (flat) {
+    for (const auto& t : tris) {
+      const Eigen::Vector3f n = (pos[t[1]] - pos[t[0]]).cross(pos[t[2]] - pos[t[0]]).normalized();
+      const uint32_t o = static_cast<uint32_t>(m.vertices.size() / 6) - first;
+      for (int k = 0; k < 3; ++k) PushVertex(m.vertices, pos[t[k]], n);
+      m.indices.insert(m.indices.end(), {o, o + 1, o + 2});
+    }
+  } else {
+    for (size_t i = 0; i < pos.size(); ++i) PushVertex(m.vertices, pos[i], verts[i]);
+    for (const auto& t : tris) m.indices.insert(m.indices.end(), {t[0], t[1], t[2]});
+  }
+}
+
+}  // namespace
+
+UnitMeshes BuildUnitMeshes(uint64_t seed) {
+  UnitMeshes m;
+  for (int k = 0; k < static_cast<int>(UnitMeshKind::kCount); ++k) {
+    UnitMeshes::Range& r = m.ranges[k];
+    r.first_index = static_cast<uint32_t>(m.indices.size());
+    r.base_vertex = static_cast<int32_t>(m.vertices.size() / 6);
+    switch (static_cast<UnitMeshKind>(k)) {
+      case UnitMeshKind::kCube: AddCube(m); break;
+      case UnitMeshKind::kCylinder: AddCylinder(m, 20); break;
+      case UnitMeshKind::kSphere: AddSphere(m, 3, 0.0, 0); break;
+      default: AddSphere(m, 2, 0.35, MixSeed(seed, 0xB0C0 + k)); break;
+    }
+    r.index_count = static_cast<uint32_t>(m.indices.size()) - r.first_index;
+  }
+  return m;
+}
+
+SolidScene BuildSolids(const World& world, const Heightfield& hf, int canopy_layer) {
+  std::vector<std::vector<SolidInstance>> by_mesh(static_cast<int>(UnitMeshKind::kCount));
+  for (size_t si = 0; si < world.solids.size(); ++si) {
+    const SolidObstacle& s = world.solids[si];
+    const Material& mat = world.materials.at(s.material_id);
+    std::mt19937_64 rng(MixSeed(world.course.seed, 0x50110000 + si));
+    const Eigen::Vector3f jitter = JitterMultiplier(mat.color_jitter, rng);
+    // Stand on the lowest ground under the footprint so nothing floats on slopes.
+    const double c = std::cos(s.yaw_rad), sn = std::sin(s.yaw_rad);
+    double base_z = hf.HeightAt(s.position_m.x(), s.position_m.y());
+    for (int k = 0; k < 4; ++k) {
+      const double dx = (k & 1 ? 0.5 : -0.5) * s.size_m.x(), dy = (k & 2 ? 0.5 : -0.5) * s.size_m.y();
+      base_z = std::min(base_z, hf.HeightAt(s.position_m.x() + c * dx - sn * dy, s.position_m.y() + sn * dx + c * dy));
+    }
+    auto make = [&](const Eigen::Vector3d& size, double z, int layer) {
+      SolidInstance in{};
+      in.center_yaw[0] = static_cast<float>(s.position_m.x());
+      in.center_yaw[1] = static_cast<float>(s.position_m.y());
+      in.center_yaw[2] = static_cast<float>(z);
+      in.center_yaw[3] = static_cast<float>(s.yaw_rad);
+      for (int k = 0; k < 3; ++k) in.size_layer[k] = static_cast<float>(size[k]);
+      in.size_layer[3] = static_cast<float>(layer);
+      for (int k = 0; k < 3; ++k) in.color[k] = jitter[k];
+      in.label[0] = s.material_id;
+      in.label[1] = static_cast<uint32_t>(TrueClass::kObstacle);
+      return in;
+    };
+    switch (s.kind) {
+      case SolidKind::kBox:
+      case SolidKind::kFence:
+      case SolidKind::kWall:
+      case SolidKind::kBale:
+        by_mesh[static_cast<int>(UnitMeshKind::kCube)].push_back(make(s.size_m, base_z - 0.05, s.material_id));
+        by_mesh[static_cast<int>(UnitMeshKind::kCube)].back().size_layer[2] += 0.05f;
+        break;
+      case SolidKind::kTree: {
+        by_mesh[static_cast<int>(UnitMeshKind::kCylinder)].push_back(
+            make(Eigen::Vector3d(s.size_m.x(), s.size_m.y(), s.size_m.z() + 0.05), base_z - 0.05, s.material_id));
+        if (s.canopy_radius_m > 0) {
+          const double r = s.canopy_radius_m;
+          by_mesh[static_cast<int>(UnitMeshKind::kSphere)].push_back(
+              make(Eigen::Vector3d(2 * r, 2 * r, 1.6 * r), base_z + s.size_m.z() - 0.6 * r, canopy_layer));
+        }
+        break;
+      }
+      case SolidKind::kRock: {
+        const int variant = static_cast<int>(si % 4);
+        by_mesh[static_cast<int>(UnitMeshKind::kRock0) + variant].push_back(
+            make(s.size_m, base_z - 0.15 * s.size_m.z(), s.material_id));
+        break;
+      }
+    }
+  }
+  SolidScene scene;
+  for (int k = 0; k < static_cast<int>(UnitMeshKind::kCount); ++k) {
+    if (by_mesh[k].empty()) continue;
+    scene.batches.push_back({static_cast<UnitMeshKind>(k), static_cast<uint32_t>(scene.instances.size()),
+                             static_cast<uint32_t>(by_mesh[k].size())});
+    scene.instances.insert(scene.instances.end(), by_mesh[k].begin(), by_mesh[k].end());
+  }
+  return scene;
+}
+
+}  // namespace lagr::sim

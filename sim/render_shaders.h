@@ -1,0 +1,25 @@
+// GLSL 3.30 core sources of the renderer's programs, and a small compile/link
+// helper. Every program writes colour to target 0 and (material id, TrueClass)
+// to integer target 1 in the same pass, so labels match colour per pixel.
+#pragma once
+
+#include <string>
+
+namespace lagr::sim {
+
+struct ShaderSource {
+  const char* name;
+  const char* vertex;
+  const char* fragment;
+};
+
+extern const ShaderSource kTerrainShader;
+extern const ShaderSource kBladeShader;
+extern const ShaderSource kSolidShader;
+extern const ShaderSource kSkyShader;
+
+// Compiles and links; throws std::runtime_error with the GL info log. Returns
+// the program name. Needs a current context.
+unsigned int CompileProgram(const ShaderSource& source);
+
+}  // namespace lagr::sim
