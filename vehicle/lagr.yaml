@@ -10,20 +10,30 @@
 
 body:
   mass_kg: 120.0
-  length_m: 1.2          # footprint, bumper to rear
+  length_m: 1.2          # footprint, bumper face to rear
   width_m: 0.7
-  height_m: 0.6          # chassis box height
+  height_m: 0.6          # top of the chassis box above ground
   ground_clearance_m: 0.15
   bumper_height_m: 0.25  # top of the front contact bumper above ground
+  bumper_depth_m: 0.05   # the bumper plate stands this far out of the chassis front
+  cg_height_m: 0.35      # centre of mass above ground
 
 drive:
   wheel_radius_m: 0.2
   track_width_m: 0.6     # between left and right wheel centres
-  wheelbase_m: 0.8       # between front and rear axles
+  wheelbase_m: 0.6       # between front and rear axles
+  wheels_per_side: 2     # ray-cast contact points per side
   max_speed_mps: 1.3
-  max_torque_nm: 40.0    # per side, at the wheels
+  max_torque_nm: 60.0    # per side, at the wheels
   motor_torque_constant_nm_per_a: 2.0
-  motor_speed_gain: 60.0 # N*m per (m/s) of wheel speed error, before the torque limit
+  no_load_current_a: 0.5
+  motor_speed_gain: 150.0  # N*m per (m/s) of wheel speed error, before the torque limit
+  drivetrain_inertia_kgm2: 0.4   # per side, reflected to the wheel axle
+  suspension_stiffness_npm: 12000.0  # per wheel
+  suspension_damping_nspm: 800.0     # per wheel
+  suspension_travel_m: 0.08
+  slip_velocity_mps: 0.05  # tyre friction saturates at this slip speed
+  lateral_friction_scale: 0.6  # lugged tyres scrub sideways more easily
 
 sensors: {}
 
