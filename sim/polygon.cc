@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace lagr::sim {
 namespace {
@@ -165,6 +166,27 @@ bool ConvexOverlapsBox(const Polygon& convex, const Box2& box) {
     if (pmax < bmin || bmax < pmin) return false;
   }
   return true;
+}
+
+Polygon SolidFootprint(const SolidObstacle& solid) {
+  if (solid.kind != SolidKind::kTree && solid.kind != SolidKind::kRock) {
+    return OrientedRectangle(solid.position_m, solid.yaw_rad, solid.size_m.x(), solid.size_m.y());
+  }
+  constexpr int kSides = 16;
+  // Circumscribed: the apothem equals the radius.
+  const double grow = 1.0 / std::cos(std::numbers::pi / kSides);
+  const double rx = 0.5 * solid.size_m.x() * grow;
+  const double ry = 0.5 * (solid.kind == SolidKind::kTree ? solid.size_m.x() : solid.size_m.y()) * grow;
+  const double c = std::cos(solid.yaw_rad);
+  const double s = std::sin(solid.yaw_rad);
+  Polygon p;
+  for (int k = 0; k < kSides; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / kSides;
+    const double lx = rx * std::cos(a);
+    const double ly = ry * std::sin(a);
+    p.vertices_m.emplace_back(solid.position_m.x() + c * lx - s * ly, solid.position_m.y() + s * lx + c * ly);
+  }
+  return p;
 }
 
 }  // namespace lagr::sim

@@ -64,4 +64,9 @@ Polygon OrientedRectangle(const Eigen::Vector2d& centre_m, double yaw_rad, doubl
 // axis test; touching counts). Used to rasterize thin solids conservatively.
 bool ConvexOverlapsBox(const Polygon& convex, const Box2& box);
 
+// The ground footprint of a solid as a convex polygon: the rectangle of a box,
+// fence, wall or bale; for a tree trunk and a rock, a 16-gon circumscribing
+// the circle or ellipse (so the footprint never undercuts the true shape).
+Polygon SolidFootprint(const SolidObstacle& solid);
+
 }  // namespace lagr::sim

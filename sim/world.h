@@ -110,6 +110,8 @@ struct SolidObstacle {
   double canopy_radius_m = 0.0;  // trees only
   std::string material;
   uint16_t material_id = 0;
+  std::string canopy_material;   // trees only (default "canopy")
+  uint16_t canopy_material_id = 0;
 };
 
 struct Course {

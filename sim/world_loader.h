@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "sim/world.h"
 
@@ -22,5 +23,21 @@ World LoadWorldFromString(const std::string& yaml_text, const std::string& file)
 // Resolves a world argument as the `lagr` program takes it: a path to a file, or
 // a bare name such as "barrier" meaning worlds/barrier.yaml in the repository.
 std::string ResolveWorldPath(const std::string& name_or_path);
+
+// The materials every world has without declaring them (dirt, road, mown_grass,
+// field_grass, leaf_litter, tall_grass, brush, bark, canopy, fence, rock, wall,
+// bale), in this order with ids 0, 1, ...; a world's `materials:` entries
+// override them by name or append new ones.
+const std::vector<Material>& BuiltinMaterials();
+
+// The texture generators a material may name (sim/procedural_texture.h).
+const std::vector<std::string>& WorldTextureNames();
+
+// Start and goal must keep this clearance from every solid footprint and every
+// impassable vegetation patch: the vehicle's half-width (0.35 m) plus 0.1 m.
+inline constexpr double kStartGoalClearance_m = 0.45;
+
+// The repository root: $LAGR_SOURCE_DIR if set, else the one compiled in.
+std::string RepositoryDir();
 
 }  // namespace lagr::sim

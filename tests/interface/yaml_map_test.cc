@@ -43,6 +43,17 @@ TEST(YamlMapTest, UnknownKeyNamesLineAndKey) {
             "test.yaml:3:3: sub.typo: unknown key");
 }
 
+TEST(YamlMapTest, RejectUnknownKeysReportsTheTypoBeforeAMissingKey) {
+  EXPECT_EQ(ErrorOf("a: 1\nsub:\n  strat: 2\n",
+                    [](YamlMap& m) {
+                      m.Get("a", 0.0);
+                      YamlMap sub = m.RequireMap("sub");
+                      sub.RejectUnknownKeys({"start", "goal"});
+                      sub.Require("start");
+                    }),
+            "test.yaml:3:3: sub.strat: unknown key (expected one of: start, goal)");
+}
+
 TEST(YamlMapTest, OutOfRangeNamesValueAndRange) {
   EXPECT_EQ(ErrorOf("fps: 0\n", [](YamlMap& m) { m.Get("fps", 5.0, Range::Positive()); }),
             "test.yaml:1:1: fps: 0 is out of range: must be greater than 0");

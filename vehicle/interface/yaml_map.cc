@@ -269,4 +269,15 @@ void YamlMap::Finish() const {
   }
 }
 
+void YamlMap::RejectUnknownKeys(const std::vector<std::string>& known) const {
+  const YAML::Node& c = node_;
+  for (auto it = c.begin(); it != c.end(); ++it) {
+    const std::string k = it->first.Scalar();
+    if (std::find(known.begin(), known.end(), k) == known.end()) {
+      throw ConfigError(fmt::format("{}: {}: unknown key (expected one of: {})", MarkString(file_, it->first.Mark()),
+                                    KeyName(k), fmt::join(known, ", ")));
+    }
+  }
+}
+
 }  // namespace lagr

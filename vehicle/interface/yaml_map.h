@@ -81,6 +81,10 @@ class YamlMap {
 
   // Throws if the mapping has keys that were never read.
   void Finish() const;
+  // Throws at the first key not in `known`, listing them: call it before
+  // reading, so that a misspelt required key is reported as the typo it is
+  // rather than as a missing key.
+  void RejectUnknownKeys(const std::vector<std::string>& known) const;
 
   // Throws ConfigError located at `key` (or at this mapping when key is absent).
   [[noreturn]] void Fail(const std::string& key, const std::string& what) const;
