@@ -1,0 +1,42 @@
+#include "perception/obstacle_detector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace lagr::perception {
+
+int ObstacleLabels::Count(PointLabel l) const {
+  return static_cast<int>(std::count(label.begin(), label.end(), l));
+}
+
+void ObstacleDetector::Detect(const RangeImage& range, ObstacleLabels* out) const {
+  const std::size_t n = static_cast<std::size_t>(range.width) * range.height;
+  if (range.points_V.size() != n || range.state.size() != n)
+    throw std::invalid_argument("ObstacleDetector::Detect: RangeImage buffers do not match width x height");
+  out->width = range.width;
+  out->height = range.height;
+  out->label.assign(n, PointLabel::kNone);
+  const float d = static_cast<float>(options_.max_step_m);
+  const float slope = static_cast<float>(options_.max_ground_slope);
+  for (int u = 0; u < range.width; ++u) {
+    // The ground seed: where the front wheels touch, from the estimated pose.
+    Eigen::Vector3f ref(static_cast<float>(options_.front_wheel_contact_x_m), 0.0f, 0.0f);
+    for (int v = range.height - 1; v >= 0; --v) {
+      const std::size_t i = range.index(u, v);
+      if (range.state[i] != RangeState::kNear) continue;
+      const Eigen::Vector3f& p = range.points_V[i];
+      const float dz = p.z() - ref.z();
+      const float run = std::hypot(p.x() - ref.x(), p.y() - ref.y());
+      const bool abrupt = std::fabs(dz) > slope * run;
+      if (std::fabs(dz) > d && abrupt) {
+        out->label[i] = PointLabel::kObstacle;
+      } else {
+        out->label[i] = PointLabel::kGround;
+        if (!abrupt) ref = p;
+      }
+    }
+  }
+}
+
+}  // namespace lagr::perception

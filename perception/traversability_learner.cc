@@ -1,0 +1,175 @@
+#include "perception/traversability_learner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace lagr::perception {
+
+TraversabilityLearner::TraversabilityLearner(const PerceptionOptions& options)
+    : options_([&] {
+        options.Validate();
+        return options;
+      }()),
+      detector_(options_),
+      classifier_(options_),
+      library_(options_),
+      grid_(options_.grid_cells, options_.cell_size_m) {}
+
+TraversabilityEvidence TraversabilityLearner::ProcessFrame(const VehicleState& state,
+                                                           std::span<const CameraView> views) {
+  stats_ = FrameStats{};
+  TraversabilityEvidence evidence;
+  evidence.t_s = state.pose.t_s;
+
+  // The map scrolls so the vehicle occupies the centre cell.
+  stats_.cells_forgotten = static_cast<int>(grid_.ScrollTo(state.pose.X_WV.translation().head<2>()));
+
+  features_.resize(views.size());
+  labels_.resize(views.size());
+  classifications_.resize(views.size());
+  for (std::size_t k = 0; k < views.size(); ++k) {
+    const CameraView& view = views[k];
+    if (!view.image || !view.range) throw std::invalid_argument("ProcessFrame: a view needs an image and a range");
+    if (view.image->width != view.range->width || view.image->height != view.range->height)
+      throw std::invalid_argument("ProcessFrame: image and range sizes differ");
+    features_[k].Compute(*view.image);
+    detector_.Detect(*view.range, &labels_[k]);
+    BinPoints(view, features_[k], labels_[k]);  // steps 1 and 2
+  }
+  BuildModels();              // step 3
+  ApplyExperience(state);     // step 4
+  if (!have_swept_ || state.pose.t_s - last_sweep_t_s_ >= options_.sweep_period_s) {
+    if (have_swept_) stats_.sweep_merges = library_.Sweep();  // step 6
+    have_swept_ = true;
+    last_sweep_t_s_ = state.pose.t_s;
+  }
+  EmitChangedCells(&evidence.cells);  // step 5
+
+  // §3.2: classify every pair's whole image with the models as they now are.
+  for (std::size_t k = 0; k < views.size(); ++k) {
+    const FlatGroundCamera camera{views[k].intrinsics, state.pose.X_WV, views[k].range->X_VC};
+    classifier_.Classify(features_[k], views[k].range, library_, camera, &classifications_[k]);
+    WindowClassifier::AppendFarEvidence(classifications_[k], &evidence.cells);
+  }
+  return evidence;
+}
+
+void TraversabilityLearner::BinPoints(const CameraView& view, const FeatureImage& features,
+                                      const ObstacleLabels& labels) {
+  const RangeImage& range = *view.range;
+  const std::size_t n = static_cast<std::size_t>(range.width) * range.height;
+  if (range.points_W.size() != n) throw std::invalid_argument("ProcessFrame: range points_W size mismatch");
+  const auto& f = features.features();
+  for (std::size_t i = 0; i < n; ++i) {
+    const PointLabel label = labels.label[i];
+    if (label == PointLabel::kNone || !f[i].valid()) continue;  // step 1
+    const Eigen::Vector3f& p = range.points_W[i];
+    const auto cell_index = grid_.Find(Eigen::Vector2d(p.x(), p.y()));
+    if (!cell_index) continue;  // projects outside the map
+    const std::size_t slot = grid_.StorageIndex(*cell_index);
+    LearnerCell& cell = grid_.slot(slot);
+    cell.acc.AddLabelled(f[i], label);  // step 2, whatever the point's height
+    if (label == PointLabel::kGround) ++cell.ground_total;
+    else ++cell.obstacle_total;
+    if (!cell.touched) {
+      cell.touched = true;
+      touched_.push_back(slot);
+    }
+    ++stats_.points_binned;
+  }
+}
+
+void TraversabilityLearner::BuildModels() {
+  for (const std::size_t slot : touched_) {
+    LearnerCell& cell = grid_.slot(slot);
+    cell.touched = false;
+    const AppearanceHistograms& a = cell.acc;
+    if (a.points < static_cast<uint32_t>(options_.min_cell_points)) continue;  // 510-point rule
+    const uint32_t major = std::max(a.ground, a.obstacle);
+    if (major < options_.min_label_fraction * (a.ground + a.obstacle)) continue;  // 95 % rule
+    ++stats_.candidates;
+    // The cell's traversability type: its experience if it has any, else its labels.
+    const double p = cell.experience != CellExperience::kNone ? cell.experience_probability
+                                                               : a.LabelObstacleProbability();
+    const auto match = library_.AddCandidate(a, library_.IsTraversable(p));
+    cell.model_id = match.model_id;  // link ...
+    cell.acc.Clear();                // ... and zero the local distributions
+  }
+  touched_.clear();
+}
+
+void TraversabilityLearner::ApplyExperience(const VehicleState& state) {
+  const Eigen::Isometry3d& X_WV = state.pose.X_WV;
+  const Eigen::Isometry3d X_VW = X_WV.inverse();
+  // Beyond the paper: slip and motor strain make driven cells less traversable.
+  const auto excess = [](double value, double lo, double hi) { return std::clamp((value - lo) / (hi - lo), 0.0, 1.0); };
+  const double current_a = 0.5 * (std::fabs(state.motor.left_current_a) + std::fabs(state.motor.right_current_a));
+  const double strain = std::max(excess(state.motor.slip, options_.slip_threshold, 1.0),
+                                 excess(current_a, options_.motor_current_threshold_a, options_.motor_current_full_a));
+  const float driven_p = static_cast<float>(options_.driven_obstacle_probability +
+                                            (options_.strain_max_obstacle_probability -
+                                             options_.driven_obstacle_probability) * strain);
+
+  // Cells whose centres lie under the footprint rectangle.
+  const double hl = 0.5 * options_.footprint_length_m, hw = 0.5 * options_.footprint_width_m;
+  const double reach = std::hypot(hl, hw);
+  const Eigen::Vector2d c = X_WV.translation().head<2>();
+  const CellIndex lo = grid_.IndexOf(c - Eigen::Vector2d(reach, reach));
+  const CellIndex hi = grid_.IndexOf(c + Eigen::Vector2d(reach, reach));
+  for (int iy = lo.iy; iy <= hi.iy; ++iy)
+    for (int ix = lo.ix; ix <= hi.ix; ++ix) {
+      const CellIndex idx{ix, iy};
+      if (!grid_.Contains(idx)) continue;
+      const Eigen::Vector2d centre = grid_.CenterOf(idx);
+      const Eigen::Vector3d p_V = X_VW * Eigen::Vector3d(centre.x(), centre.y(), X_WV.translation().z());
+      if (std::fabs(p_V.x()) > hl || std::fabs(p_V.y()) > hw) continue;
+      LearnerCell& cell = grid_.at(idx);
+      cell.experience = CellExperience::kDriven;
+      cell.experience_probability = driven_p;
+      library_.AddExperience(cell.model_id, options_.drive_over_model_points * (1.0 - strain),
+                             options_.drive_over_model_points * strain);
+    }
+
+  if (state.bumper.pressed) {
+    const Eigen::Vector3d bumper_W = X_WV * Eigen::Vector3d(hl + options_.bumper_ahead_m, 0.0, 0.0);
+    if (const auto idx = grid_.Find(bumper_W.head<2>())) {
+      LearnerCell& cell = grid_.at(*idx);
+      cell.experience = CellExperience::kBumped;
+      cell.experience_probability = static_cast<float>(options_.bumper_obstacle_probability);
+      // The model is told once per press, not once per frame the bumper stays in.
+      if (!bumper_was_pressed_) library_.AddExperience(cell.model_id, 0.0, options_.bumper_model_points);
+    }
+  }
+  bumper_was_pressed_ = state.bumper.pressed;
+}
+
+std::optional<TraversabilityLearner::CellValue> TraversabilityLearner::ValueOf(const LearnerCell& cell) const {
+  if (cell.experience == CellExperience::kBumped) return CellValue{cell.experience_probability, EvidenceSource::kBumper};
+  if (cell.experience == CellExperience::kDriven)
+    return CellValue{cell.experience_probability, EvidenceSource::kDrivenOver};
+  if (cell.model_id >= 0) {
+    if (const Model* m = library_.Find(cell.model_id))
+      return CellValue{static_cast<float>(m->ObstacleProbability()), EvidenceSource::kLearnedNear};
+  }
+  const uint32_t n = cell.ground_total + cell.obstacle_total;
+  if (n == 0) return std::nullopt;
+  return CellValue{static_cast<float>(static_cast<double>(cell.obstacle_total) / n), EvidenceSource::kStereoGeometry};
+}
+
+void TraversabilityLearner::EmitChangedCells(std::vector<CellEvidence>* out) {
+  for (std::size_t slot = 0; slot < grid_.size(); ++slot) {
+    LearnerCell& cell = grid_.slot(slot);
+    if (!cell.has_data()) continue;
+    const auto value = ValueOf(cell);
+    if (!value) continue;
+    const bool changed = cell.sent_probability < 0.0f || cell.sent_source != value->source ||
+                         std::fabs(value->obstacle_probability - cell.sent_probability) > options_.change_epsilon;
+    if (!changed) continue;
+    cell.sent_probability = value->obstacle_probability;
+    cell.sent_source = value->source;
+    out->push_back({grid_.CenterOf(grid_.IndexOfSlot(slot)), value->obstacle_probability, value->source});
+  }
+}
+
+}  // namespace lagr::perception
