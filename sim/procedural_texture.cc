@@ -75,7 +75,7 @@ Texel Dirt(const TileNoise& t, int x, int y, int) {
 
 Texel Road(const TileNoise& t, int x, int y, int) {
   Texel o;
-  o.gain = 0.9 + 0.12 * t.Fbm(x, y, 8, 4) + 0.3 * (t.White(x, y, 2) - 0.5);
+  o.gain = 0.9 + 0.12 * t.Fbm(x, y, 8, 4) + 0.15 * (t.White(x, y, 2) - 0.5);
   return o;
 }
 

@@ -39,7 +39,27 @@ sensors: {}
 
 pose_filter: {}
 
-cameras: {}
+cameras:
+  # Two rectified stereo pairs on the mast (docs/cameras.md). The LEFT pair is
+  # yawed to the RIGHT and the RIGHT pair to the LEFT; views overlap ahead.
+  width_px: 320
+  height_px: 240
+  rate_hz: 5.0           # of simulation time
+  hfov_deg: 65.0
+  baseline_m: 0.12
+  noise_sigma: 2.0       # Gaussian pixel noise, 8-bit grey levels
+  exposure_gain: 1.0
+  pairs:
+    - name: left         # looks right of the heading
+      position_m: [0.3, 0.1, 1.05]   # its left camera, vehicle frame, z above ground
+      yaw_deg: -20.0
+      pitch_deg: 22.0    # down: ground from about 1 m to the horizon in view
+      roll_deg: 0.0
+    - name: right        # looks left of the heading
+      position_m: [0.3, -0.1, 1.05]
+      yaw_deg: 20.0
+      pitch_deg: 22.0
+      roll_deg: 0.0
 
 perception:
   max_step_m: 0.15       # d in §3.1: the largest step the vehicle can negotiate

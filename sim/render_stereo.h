@@ -1,0 +1,39 @@
+// Rendering one stereo pair into the robot's StereoFrame: both eyes rendered
+// with the same level of detail (chosen from the pair's midpoint), then an
+// exposure gain and seeded Gaussian pixel noise applied to each image, as a
+// camera's sensor would. Optionally the left eye's rendered depth for
+// `stereo: ideal`, and the left eye's truth for evaluation.
+#pragma once
+
+#include <cstdint>
+
+#include <Eigen/Geometry>
+
+#include "sim/renderer.h"
+#include "vehicle/interface/sensor_msgs.h"
+
+namespace lagr::sim {
+
+struct CameraNoise {
+  double pixel_sigma = 0.0;    // Gaussian noise per channel, 8-bit grey levels
+  double exposure_gain = 1.0;  // multiplies every channel before noise
+};
+
+struct StereoRenderResult {
+  StereoFrame frame;
+  RenderedView left_truth;  // the left eye's clean render: rgb, depth, labels
+};
+
+// Renders pair `pair_index` of a vehicle at X_WV (true pose). `noise_seed`
+// seeds the pixel noise; pass a different one per frame (e.g. MixSeed(world
+// seed, frame number * 2 + pair)) so noise is independent over time yet the run
+// is reproducible. With `with_ideal_depth` the frame carries the left eye's
+// depth (StereoFrame::ideal_depth_m).
+StereoRenderResult RenderStereoFrame(Renderer& renderer, const Eigen::Isometry3d& X_WV, const StereoPairModel& model,
+                                     int pair_index, double t_s, const CameraNoise& noise, uint64_t noise_seed,
+                                     bool with_ideal_depth);
+
+// Applies gain and noise in place (exposed for tests).
+void ApplyCameraNoise(ImageRgb8& image, const CameraNoise& noise, uint64_t seed);
+
+}  // namespace lagr::sim

@@ -1,0 +1,257 @@
+#include "sim/renderer.h"
+
+#include <cmath>
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "sim/heightfield.h"
+#include "sim/render_scene.h"
+
+namespace lagr::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A flat 40 m x 40 m dirt world with, in front of a camera at the origin
+// looking east: a 1 m box at x = 10, an orange fence north-east, a passable
+// tall-grass patch and an impassable brush patch to the south.
+World TestWorld() {
+  World w;
+  w.name = "render_test";
+  auto add = [&](const std::string& name, const std::string& texture, Eigen::Vector3d rgb, TrueClass c) {
+    Material m;
+    m.name = name;
+    m.texture = texture;
+    m.color_rgb = rgb;
+    m.true_class = c;
+    m.id = static_cast<uint16_t>(w.materials.size());
+    w.materials.push_back(m);
+    return m.id;
+  };
+  const uint16_t dirt = add("dirt", "dirt", {0.45, 0.36, 0.26}, TrueClass::kGround);
+  const uint16_t wall = add("wall", "wall", {0.55, 0.5, 0.48}, TrueClass::kObstacle);
+  const uint16_t fence = add("fence", "fence", {0.95, 0.45, 0.08}, TrueClass::kObstacle);
+  const uint16_t grass = add("tall_grass", "tall_grass", {0.45, 0.52, 0.22}, TrueClass::kGround);
+  const uint16_t brush = add("brush", "brush", {0.2, 0.3, 0.1}, TrueClass::kObstacle);
+  w.terrain.min_m = {-20, -20};
+  w.terrain.max_m = {20, 20};
+  w.terrain.resolution_m = 0.2;
+  w.terrain.base_material = "dirt";
+  w.terrain.base_material_id = dirt;
+  SolidObstacle box;
+  box.name = "box";
+  box.kind = SolidKind::kBox;
+  box.position_m = {10, 0};
+  box.size_m = {1, 1, 1};
+  box.material = "wall";
+  box.material_id = wall;
+  w.solids.push_back(box);
+  SolidObstacle f;
+  f.name = "fence";
+  f.kind = SolidKind::kFence;
+  f.position_m = {0, 8};
+  f.yaw_rad = 0;
+  f.size_m = {6, 0.05, 1.0};
+  f.material = "fence";
+  f.material_id = fence;
+  w.solids.push_back(f);
+  auto patch = [&](const std::string& name, uint16_t mat, bool passable, double x0, double y0) {
+    VegetationPatch p;
+    p.name = name;
+    p.material = w.materials[mat].name;
+    p.material_id = mat;
+    p.passable = passable;
+    p.blade_height_m = 0.8;
+    p.density_per_m2 = 300;
+    p.polygon.vertices_m = {{x0, y0}, {x0 + 3, y0}, {x0 + 3, y0 + 3}, {x0, y0 + 3}};
+    w.vegetation.push_back(p);
+  };
+  patch("grass", grass, true, 3, -8);
+  patch("bushes", brush, false, 8, -8);
+  w.course.seed = 5;
+  return w;
+}
+
+PinholeIntrinsics Intrinsics(int width, int height, double hfov_deg = 65) {
+  PinholeIntrinsics K;
+  K.width = width;
+  K.height = height;
+  K.fx_px = K.fy_px = 0.5 * width / std::tan(0.5 * hfov_deg * kPi / 180);
+  K.cx_px = 0.5 * (width - 1);
+  K.cy_px = 0.5 * (height - 1);
+  return K;
+}
+
+// Camera at p looking along yaw (from east, CCW), pitched down by pitch.
+Eigen::Isometry3d Camera(const Eigen::Vector3d& p, double yaw_deg, double pitch_down_deg) {
+  const double yaw = yaw_deg * kPi / 180, pitch = pitch_down_deg * kPi / 180;
+  const Eigen::Vector3d z(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), -std::sin(pitch));
+  const Eigen::Vector3d x(std::sin(yaw), -std::cos(yaw), 0);
+  Eigen::Matrix3d R;
+  R.col(0) = x;
+  R.col(1) = z.cross(x);
+  R.col(2) = z;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = R;
+  X.translation() = p;
+  return X;
+}
+
+class RendererTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    unsetenv("DISPLAY");
+    world_ = new World(TestWorld());
+    heightfield_ = new Heightfield(Heightfield::Build(*world_));
+    renderer_ = new Renderer(*world_, *heightfield_);
+  }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    delete heightfield_;
+    delete world_;
+  }
+  static RenderedView View(double yaw_deg, double pitch_deg, int w = 320, int h = 240, double z = 0.5) {
+    return renderer_->Render(Camera({0, 0, z}, yaw_deg, pitch_deg), Intrinsics(w, h));
+  }
+  static World* world_;
+  static Heightfield* heightfield_;
+  static Renderer* renderer_;
+};
+World* RendererTest::world_ = nullptr;
+Heightfield* RendererTest::heightfield_ = nullptr;
+Renderer* RendererTest::renderer_ = nullptr;
+
+TEST_F(RendererTest, SamePoseGivesByteIdenticalImages) {
+  const RenderedView a = View(-20, 15);
+  const RenderedView b = View(-20, 15);
+  Renderer other(*world_, *heightfield_);
+  const RenderedView c = other.Render(Camera({0, 0, 0.5}, -20, 15), Intrinsics(320, 240));
+  EXPECT_EQ(a.rgb.data, b.rgb.data);
+  EXPECT_EQ(a.rgb.data, c.rgb.data);
+  EXPECT_EQ(a.labels.material_id, c.labels.material_id);
+  EXPECT_EQ(0, std::memcmp(a.depth_m.data.data(), c.depth_m.data.data(), a.depth_m.data.size() * sizeof(float)));
+}
+
+TEST_F(RendererTest, BoxDepthWithinOnePercent) {
+  // The box's front face is the plane x = 9.5, seen head-on: depth 9.5 m.
+  const RenderedView v = View(0, 0);
+  int box_pixels = 0;
+  double worst = 0;
+  for (size_t i = 0; i < v.labels.material_id.size(); ++i) {
+    if (v.labels.material_id[i] != world_->material("wall").id) continue;
+    ++box_pixels;
+    worst = std::max(worst, std::abs(v.depth_m.data[i] - 9.5) / 9.5);
+  }
+  EXPECT_GT(box_pixels, 500);
+  EXPECT_LT(worst, 0.01) << "worst relative depth error " << worst << " over " << box_pixels << " px";
+}
+
+TEST_F(RendererTest, BoxLabelsWhereItsFaceProjects) {
+  const PinholeIntrinsics K = Intrinsics(320, 240);
+  const RenderedView v = View(0, 0);
+  // Front face corners (x = 9.5, y = +-0.5, z in [0, 1]) in the camera at z = 0.5.
+  const double u_left = K.cx_px - K.fx_px * 0.5 / 9.5, u_right = K.cx_px + K.fx_px * 0.5 / 9.5;
+  const double v_top = K.cy_px - K.fy_px * 0.5 / 9.5, v_bottom = K.cy_px + K.fy_px * 0.5 / 9.5;
+  int inside = 0, obstacle_inside = 0, outside_box = 0;
+  for (int r = 0; r < K.height; ++r) {
+    for (int c = 0; c < K.width; ++c) {
+      const bool is_box = v.labels.material_id[v.labels.index(c, r)] == world_->material("wall").id;
+      if (c > u_left + 1 && c < u_right - 1 && r > v_top + 1 && r < v_bottom - 1) {
+        ++inside;
+        obstacle_inside += is_box && v.labels.true_class[v.labels.index(c, r)] == TrueClass::kObstacle;
+      } else if (c < u_left - 1 || c > u_right + 1 || r < v_top - 1 || r > v_bottom + 1) {
+        outside_box += is_box;
+      }
+    }
+  }
+  EXPECT_EQ(obstacle_inside, inside) << "face spans u " << u_left << ".." << u_right << " v " << v_top << ".." << v_bottom;
+  EXPECT_EQ(outside_box, 0);
+}
+
+TEST_F(RendererTest, SkyIsNoneAndInfinitelyFar) {
+  const RenderedView v = View(0, 0);
+  for (int c = 0; c < v.labels.width; ++c) {
+    const size_t i = v.labels.index(c, 5);
+    EXPECT_EQ(v.labels.true_class[i], TrueClass::kNone) << "column " << c;
+    EXPECT_EQ(v.labels.material_id[i], kSkyMaterialId) << "column " << c;
+    EXPECT_TRUE(std::isinf(v.depth_m.data[i])) << "column " << c << " depth " << v.depth_m.data[i];
+  }
+  // Below the horizon the flat ground is dirt, at depth h / tan(angle below the axis).
+  const PinholeIntrinsics K = Intrinsics(320, 240);
+  const int row = 200;
+  const double expected = 0.5 * K.fy_px / (row - K.cy_px);
+  const size_t i = v.labels.index(40, row);
+  EXPECT_EQ(v.labels.material_id[i], world_->material("dirt").id);
+  EXPECT_EQ(v.labels.true_class[i], TrueClass::kGround);
+  EXPECT_NEAR(v.depth_m.data[i], expected, 0.01 * expected);
+}
+
+TEST_F(RendererTest, FenceLooksOrange) {
+  // Look north at the fence 8 m away.
+  const RenderedView v = View(90, 0);
+  int fence = 0, orange = 0;
+  for (size_t i = 0; i < v.labels.material_id.size(); ++i) {
+    if (v.labels.material_id[i] != world_->material("fence").id) continue;
+    ++fence;
+    const double r = v.rgb.data[i * 3], g = v.rgb.data[i * 3 + 1], b = v.rgb.data[i * 3 + 2];
+    orange += r > 1.4 * g && g > 1.5 * b && r > 60;
+  }
+  EXPECT_GT(fence, 2000);
+  EXPECT_GT(orange, 0.9 * fence) << orange << " of " << fence << " fence pixels are orange";
+}
+
+TEST_F(RendererTest, PassableGrassIsGroundBrushIsObstacle) {
+  // Look south-east and down at both patches.
+  const RenderedView v = View(-50, 25, 320, 240, 1.2);
+  const uint16_t grass = world_->material("tall_grass").id, brush = world_->material("brush").id;
+  int grass_px = 0, grass_ground = 0, brush_px = 0, brush_obstacle = 0;
+  for (size_t i = 0; i < v.labels.material_id.size(); ++i) {
+    if (v.labels.material_id[i] == grass) {
+      ++grass_px;
+      grass_ground += v.labels.true_class[i] == TrueClass::kGround;
+    } else if (v.labels.material_id[i] == brush) {
+      ++brush_px;
+      brush_obstacle += v.labels.true_class[i] == TrueClass::kObstacle;
+    }
+  }
+  EXPECT_GT(grass_px, 1000);
+  EXPECT_GT(brush_px, 1000);
+  EXPECT_EQ(grass_ground, grass_px);
+  EXPECT_EQ(brush_obstacle, brush_px);
+}
+
+TEST_F(RendererTest, VegetationIsCulledOutsideTheView) {
+  View(-50, 25);
+  const int64_t toward = renderer_->last_stats().blades_drawn;
+  View(130, 25);  // looking away from both patches
+  EXPECT_GT(toward, 1000);
+  EXPECT_EQ(renderer_->last_stats().blades_drawn, 0);
+  EXPECT_NEAR(static_cast<double>(renderer_->blade_count()), 2 * 9 * 300, 0.1 * 2 * 9 * 300);
+}
+
+TEST_F(RendererTest, RendersAt640x480) {
+  const RenderedView v = View(0, 0, 640, 480);
+  ASSERT_EQ(v.rgb.width, 640);
+  ASSERT_EQ(v.rgb.height, 480);
+  EXPECT_EQ(v.rgb.data.size(), 640u * 480u * 3u);
+  int box = 0;
+  for (uint16_t id : v.labels.material_id) box += id == world_->material("wall").id;
+  // Four times the pixels of the 320x240 view of the same face.
+  const double side_px = 2 * Intrinsics(640, 480).fx_px * 0.5 / 9.5;
+  EXPECT_NEAR(box, side_px * side_px, 0.1 * side_px * side_px);
+}
+
+TEST(RendererOptionsTest, ValidateNamesFieldAndValue) {
+  RendererOptions o;
+  o.far_m = 0.01;
+  try {
+    o.Validate();
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("renderer.far_m (0.01)"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace lagr::sim
