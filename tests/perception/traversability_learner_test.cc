@@ -1,0 +1,252 @@
+#include "perception/traversability_learner.h"
+
+#include <algorithm>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tests/perception/learner_test_helpers.h"
+#include "vehicle/interface/config_error.h"
+
+namespace lagr::perception {
+namespace {
+
+using testing::CellFrame;
+using testing::StateAt;
+using testing::Step;
+
+// A cell well away from the vehicle's footprint and bumper.
+const Eigen::Vector2d kCell(6.0, 4.0);
+
+class TraversabilityLearnerTest : public ::testing::Test {
+ protected:
+  TraversabilityLearner learner_{PerceptionOptions{}};
+  const LearnerCell& CellAt(const Eigen::Vector2d& p) { return learner_.grid().at(*learner_.grid().Find(p)); }
+  static const CellEvidence* EvidenceAt(const TraversabilityEvidence& e, const Eigen::Vector2d& p) {
+    for (const CellEvidence& c : e.cells)
+      if ((c.position_W_m - p).norm() < 0.11) return &c;
+    return nullptr;
+  }
+};
+
+TEST_F(TraversabilityLearnerTest, A509PointCellIsNotACandidateAnd510Is) {
+  Step(learner_, CellFrame(kCell, 509, 0), StateAt(0.0));
+  EXPECT_EQ(learner_.library().models().size(), 0u);
+  EXPECT_EQ(CellAt(kCell).acc.points, 509u);
+  TraversabilityLearner other{PerceptionOptions{}};
+  Step(other, CellFrame(kCell, 510, 0), StateAt(0.0));
+  EXPECT_EQ(other.library().models().size(), 1u);
+  EXPECT_EQ(other.last_stats().candidates, 1);
+}
+
+TEST_F(TraversabilityLearnerTest, ACellNeeds95PercentOfOneLabel) {
+  Step(learner_, CellFrame(kCell, 940, 60), StateAt(0.0));  // 94 % ground
+  EXPECT_EQ(learner_.library().models().size(), 0u);
+  TraversabilityLearner other{PerceptionOptions{}};
+  Step(other, CellFrame(kCell, 960, 40), StateAt(0.0));  // 96 %
+  ASSERT_EQ(other.library().models().size(), 1u);
+  EXPECT_EQ(other.library().models()[0].appearance.obstacle, 40u);
+}
+
+TEST_F(TraversabilityLearnerTest, AMatchedCellLinksAndZeroesThenIsMatchedAfresh) {
+  Step(learner_, CellFrame(kCell, 600, 0, {70, 120, 50}, 1), StateAt(0.0));
+  const LearnerCell& cell = CellAt(kCell);
+  ASSERT_GE(cell.model_id, 0);
+  const int first = cell.model_id;
+  EXPECT_EQ(cell.acc.points, 0u) << "the cell kept its distributions after linking";
+  EXPECT_EQ(cell.ground_total, 600u);
+  // A few points do not re-match: the link stays.
+  Step(learner_, CellFrame(kCell, 100, 0, {200, 200, 200}, 2), StateAt(0.1));
+  EXPECT_EQ(CellAt(kCell).model_id, first);
+  EXPECT_EQ(CellAt(kCell).acc.points, 100u);
+  // When it again reaches the threshold with a new look it moves to a new model.
+  Step(learner_, CellFrame(kCell, 500, 0, {200, 200, 200}, 3), StateAt(0.2));
+  EXPECT_NE(CellAt(kCell).model_id, first);
+  EXPECT_EQ(learner_.library().prime_count(), 2);
+  EXPECT_EQ(CellAt(kCell).acc.points, 0u);
+}
+
+TEST_F(TraversabilityLearnerTest, OnlyChangedCellsAreOutput) {
+  const auto e1 = Step(learner_, CellFrame(kCell, 300, 0), StateAt(0.0));
+  const CellEvidence* c = EvidenceAt(e1, kCell);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->source, EvidenceSource::kStereoGeometry);
+  EXPECT_FLOAT_EQ(c->obstacle_probability, 0.0f);
+  // The same ground evidence again changes nothing about the cell.
+  const auto e2 = Step(learner_, CellFrame(kCell, 100, 0), StateAt(0.1));
+  EXPECT_EQ(EvidenceAt(e2, kCell), nullptr);
+  // Obstacle points move its ratio: it is sent again.
+  const auto e3 = Step(learner_, CellFrame(kCell, 0, 100), StateAt(0.2));
+  c = EvidenceAt(e3, kCell);
+  ASSERT_NE(c, nullptr);
+  EXPECT_NEAR(c->obstacle_probability, 0.2f, 1e-6);
+}
+
+TEST_F(TraversabilityLearnerTest, LinkedCellsReportTheirModelsTraversability) {
+  const auto e = Step(learner_, CellFrame(kCell, 600, 0), StateAt(0.0));
+  const CellEvidence* c = EvidenceAt(e, kCell);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->source, EvidenceSource::kLearnedNear);
+  EXPECT_FLOAT_EQ(c->obstacle_probability, 0.0f);
+}
+
+TEST_F(TraversabilityLearnerTest, DrivingOverCellsMakesThemAndTheirModelsMoreTraversable) {
+  // An "obstacle" model (tall-grass-like) learned at the cell ahead of the vehicle.
+  const Eigen::Vector2d ahead(3.0, 0.0);
+  Step(learner_, CellFrame(ahead, 0, 600), StateAt(0.0));
+  const int model = CellAt(ahead).model_id;
+  ASSERT_GE(model, 0);
+  EXPECT_DOUBLE_EQ(learner_.library().ObstacleProbability(model), 1.0);
+  // Now the vehicle stands on it.
+  const auto e = Step(learner_, CellFrame(kCell, 10, 0), StateAt(0.1, ahead));
+  const CellEvidence* c = EvidenceAt(e, ahead);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->source, EvidenceSource::kDrivenOver);
+  EXPECT_FLOAT_EQ(c->obstacle_probability, 0.0f);
+  const Model* m = learner_.library().Find(model);
+  EXPECT_DOUBLE_EQ(m->experience_ground, PerceptionOptions{}.drive_over_model_points);
+  EXPECT_LT(learner_.library().ObstacleProbability(model), 1.0);
+  // Footprint 1.2 x 0.7 m: 6 x 3 or so cell centres, all driven.
+  int driven = 0;
+  for (const CellEvidence& x : e.cells) driven += x.source == EvidenceSource::kDrivenOver;
+  EXPECT_GE(driven, 12);
+  EXPECT_LE(driven, 28);
+}
+
+TEST_F(TraversabilityLearnerTest, WheelSlipLowersTheTraversabilityOfDrivenCells) {
+  VehicleState s = StateAt(0.0);
+  s.motor.slip = 1.0;
+  const auto e = Step(learner_, CellFrame(kCell, 10, 0), s);
+  const CellEvidence* c = EvidenceAt(e, Eigen::Vector2d::Zero());
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->source, EvidenceSource::kDrivenOver);
+  EXPECT_NEAR(c->obstacle_probability, PerceptionOptions{}.strain_max_obstacle_probability, 1e-6);
+}
+
+TEST_F(TraversabilityLearnerTest, ABumperHitMakesTheBumperCellAndItsModelLessTraversable) {
+  const PerceptionOptions o;
+  const Eigen::Vector2d bumper(0.5 * o.footprint_length_m + o.bumper_ahead_m, 0.0);
+  Step(learner_, CellFrame(bumper, 600, 0), StateAt(0.0, {-10.0, 0.0}));  // learned from afar
+  ASSERT_GE(CellAt(bumper).model_id, 0);
+  const int model = CellAt(bumper).model_id;
+  EXPECT_DOUBLE_EQ(learner_.library().ObstacleProbability(model), 0.0);
+  VehicleState s = StateAt(0.1);
+  s.bumper.pressed = true;
+  const auto e = Step(learner_, CellFrame(kCell, 10, 0), s);
+  const CellEvidence* c = EvidenceAt(e, bumper);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->source, EvidenceSource::kBumper);
+  EXPECT_FLOAT_EQ(c->obstacle_probability, 1.0f);
+  EXPECT_DOUBLE_EQ(learner_.library().Find(model)->experience_obstacle, o.bumper_model_points);
+  EXPECT_GT(learner_.library().ObstacleProbability(model), 0.7);
+  // Held down, the model is not told again.
+  s.pose.t_s = 0.2;
+  Step(learner_, CellFrame(kCell, 10, 0), s);
+  EXPECT_DOUBLE_EQ(learner_.library().Find(model)->experience_obstacle, o.bumper_model_points);
+}
+
+TEST_F(TraversabilityLearnerTest, ScrollingForgetsCellsLeftBehind) {
+  Step(learner_, CellFrame({-15.0, 0.0}, 300, 0), StateAt(0.0));
+  EXPECT_EQ(CellAt({-15.0, 0.0}).ground_total, 300u);
+  Step(learner_, CellFrame(kCell, 10, 0), StateAt(0.1, {10.0, 0.0}));
+  EXPECT_FALSE(learner_.grid().Find({-15.0, 0.0}).has_value());
+  Step(learner_, CellFrame(kCell, 10, 0), StateAt(0.2, {0.0, 0.0}));
+  EXPECT_EQ(CellAt({-15.0, 0.0}).ground_total, 0u);
+}
+
+TEST_F(TraversabilityLearnerTest, ShadowModelPromotionRelabelsLinkedCells) {
+  // A ground model with two linked cells, then the same look as obstacle elsewhere.
+  const Eigen::Vector2d a(6.0, 4.0), b(6.0, 6.0), c(8.0, 4.0), d(8.0, 6.0);
+  Step(learner_, CellFrame(a, 600, 0, {70, 120, 50}, 1), StateAt(0.0));
+  const int prime = CellAt(a).model_id;
+  ASSERT_GE(prime, 0);
+  Step(learner_, CellFrame(c, 0, 520, {70, 120, 50}, 2), StateAt(0.1));
+  ASSERT_EQ(learner_.library().models().size(), 2u) << "expected a shadow";
+  EXPECT_TRUE(learner_.library().Find(CellAt(c).model_id)->shadow);
+  EXPECT_DOUBLE_EQ(learner_.library().ObstacleProbability(CellAt(a).model_id), 0.0);
+  const auto e = Step(learner_, CellFrame(d, 0, 520, {70, 120, 50}, 3), StateAt(0.2));  // 1040 > 600
+  EXPECT_EQ(learner_.library().prime_count(), 1);
+  EXPECT_DOUBLE_EQ(learner_.library().ObstacleProbability(CellAt(a).model_id), 1.0);
+  const CellEvidence* ea = EvidenceAt(e, a);
+  ASSERT_NE(ea, nullptr) << "cell a's value changed with the promotion and must be re-sent";
+  EXPECT_FLOAT_EQ(ea->obstacle_probability, 1.0f);
+  (void)b;
+}
+
+TEST_F(TraversabilityLearnerTest, SweepRunsOnSimulationTimeNotEveryFrame) {
+  Step(learner_, CellFrame(kCell, 10, 0), StateAt(0.0));
+  for (double t = 0.1; t < 1.95; t += 0.1) {
+    Step(learner_, CellFrame(kCell, 10, 0), StateAt(t));
+    EXPECT_EQ(learner_.last_stats().sweep_merges, 0);
+  }
+}
+
+TEST_F(TraversabilityLearnerTest, StateRoundTripsExactlyAndContinuesIdentically) {
+  Step(learner_, CellFrame(kCell, 600, 0, {70, 120, 50}, 1), StateAt(0.0));
+  Step(learner_, CellFrame({7.0, 3.0}, 0, 700, {150, 60, 40}, 2), StateAt(0.1));
+  Step(learner_, CellFrame({5.0, 3.0}, 200, 0, {150, 60, 40}, 3), StateAt(0.2, {0.3, 0.1}, 0.2));
+  const std::vector<uint8_t> bytes = learner_.SaveState();
+  TraversabilityLearner restored{PerceptionOptions{}};
+  restored.LoadState(bytes);
+  EXPECT_EQ(restored.SaveState(), bytes);
+  const auto next = CellFrame({5.0, 3.0}, 400, 0, {150, 60, 40}, 4);
+  const auto e1 = Step(learner_, next, StateAt(0.3));
+  const auto e2 = Step(restored, next, StateAt(0.3));
+  ASSERT_EQ(e1.cells.size(), e2.cells.size());
+  for (std::size_t i = 0; i < e1.cells.size(); ++i) {
+    EXPECT_EQ(e1.cells[i].position_W_m, e2.cells[i].position_W_m) << i;
+    EXPECT_EQ(e1.cells[i].obstacle_probability, e2.cells[i].obstacle_probability) << i;
+    EXPECT_EQ(e1.cells[i].source, e2.cells[i].source) << i;
+  }
+  EXPECT_EQ(learner_.SaveState(), restored.SaveState());
+}
+
+TEST_F(TraversabilityLearnerTest, TruncatedCorruptOrWrongVersionStateIsRejectedClearly) {
+  Step(learner_, CellFrame(kCell, 600, 0), StateAt(0.0));
+  const std::vector<uint8_t> bytes = learner_.SaveState();
+  TraversabilityLearner other{PerceptionOptions{}};
+  const auto load_error = [&](std::vector<uint8_t> b) -> std::string {
+    try {
+      other.LoadState(b);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  using ::testing::HasSubstr;
+  EXPECT_THAT(load_error({bytes.begin(), bytes.begin() + bytes.size() / 2}), HasSubstr("learner state: truncated"));
+  EXPECT_THAT(load_error({bytes.begin(), bytes.begin() + 5}), HasSubstr("truncated"));
+  auto flipped = bytes;
+  flipped[bytes.size() / 2] ^= 0x10;
+  EXPECT_THAT(load_error(flipped), HasSubstr("checksum"));
+  auto version = bytes;
+  version[8] = 99;
+  EXPECT_THAT(load_error(version), HasSubstr("version 99"));
+  auto magic = bytes;
+  magic[0] = 'X';
+  EXPECT_THAT(load_error(magic), HasSubstr("bad magic"));
+  // The failed loads left the learner as it was (empty).
+  EXPECT_EQ(other.library().models().size(), 0u);
+  PerceptionOptions small;
+  small.grid_cells = 101;
+  TraversabilityLearner different{small};
+  try {
+    different.LoadState(bytes);
+    ADD_FAILURE() << "a 201-cell state loaded into a 101-cell learner";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(std::string(e.what()), HasSubstr("201 x 201"));
+  }
+}
+
+TEST_F(TraversabilityLearnerTest, SameInputsGiveBitIdenticalState) {
+  TraversabilityLearner other{PerceptionOptions{}};
+  for (int k = 0; k < 3; ++k) {
+    const auto f = CellFrame({6.0 + k, 4.0}, 600, 0, {70 + 30 * k, 120, 50}, 10 + k);
+    Step(learner_, f, StateAt(0.1 * k));
+    Step(other, f, StateAt(0.1 * k));
+  }
+  EXPECT_EQ(learner_.SaveState(), other.SaveState());
+}
+
+}  // namespace
+}  // namespace lagr::perception
