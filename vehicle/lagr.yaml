@@ -61,5 +61,20 @@ cameras:
       pitch_deg: 22.0
       roll_deg: 0.0
 
-perception:
+perception:              # the learner of Shneier et al.; every key: docs/learner.md
   max_step_m: 0.15       # d in §3.1: the largest step the vehicle can negotiate
+  max_ground_slope: 0.5  # rise over run; steeper counts as "abrupt"
+  front_wheel_contact_x_m: 0.4  # drive.wheelbase_m / 2: the ground seed of each column
+  grid_cells: 201        # 201 x 201 cells of 0.2 m: 40 m, north/east aligned
+  cell_size_m: 0.2
+  min_cell_points: 510   # sample size for a model candidate (§3.1 step 3)
+  min_label_fraction: 0.95
+  merge_threshold: 0.10  # Dist(c, m) under which a cell merges into a model
+  model_limit: 40
+  model_freeze_points: 10000
+  sweep_period_s: 2.0    # all-pairs model sweep (§3.1 step 6)
+  weights: {rg: 1.0, gb: 1.0, intensity: 1.0, lbp: 1.0, contrast: 1.0}
+  footprint_length_m: 1.2  # body.length_m
+  footprint_width_m: 0.7   # body.width_m
+  window_px: 16          # §3.2 classification window
+  accept_threshold: 0.20 # Dist under which a window's best match is accepted
