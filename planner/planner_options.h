@@ -1,0 +1,148 @@
+// PlannerOptions: every setting of the planner layer, decoded from the
+// `planner:` section of a YAML file (defaults: planner/planner.yaml; every key,
+// unit, default and range: docs/planner.md). Plain structs with defaults, then
+// Validate() throwing ConfigError that names the field and the value.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "vehicle/interface/yaml_map.h"
+
+namespace lagr::planner {
+
+// How evidence is fused into the world model (planner/world_model.h).
+struct WorldModelOptions {
+  double resolution_m = 0.2;
+  double margin_m = 20.0;  // added around the course's start/goal box
+  // Weight of one observation by source; the fused obstacle probability is the
+  // weight-averaged probability of all observations of a cell.
+  double stereo_weight = 1.0;
+  double learned_near_weight = 0.5;
+  double learned_far_weight = 0.15;
+  double infrared_weight = 1.0;
+  double driven_weight = 4.0;
+  double bumper_weight = 40.0;
+  double stall_weight = 40.0;
+  // Accumulated weight is capped so old evidence fades and new evidence can
+  // overturn it; bumper and stall weights are close to the cap, so a single hit
+  // dominates a cell until the vehicle drives over it many times.
+  double max_weight = 50.0;
+  // A cell whose accumulated weight reaches this is fully confident.
+  double full_confidence_weight = 4.0;
+  double stereo_max_range_m = 8.0;  // stereo labels farther than this are ignored
+  // Forward IR sensors on the vehicle (x forward, y left).
+  double ir_forward_m = 0.6;
+  double ir_lateral_m = 0.25;
+
+  void Validate() const;
+};
+
+// How the world model becomes a cost map (planner/cost_map.h).
+struct CostMapOptions {
+  // Cost is added to 1 per metre driven: a path's cost = length + integral of cost.
+  double unknown_cost = 0.1;           // optimistic, so run 1 heads straight for the goal
+  double cost_per_probability = 6.0;   // cost per metre at obstacle probability 1 (below lethal)
+  double lethal_probability = 0.65;    // at or above: lethal, never planned through
+  double vehicle_length_m = 1.2;
+  double vehicle_width_m = 0.7;
+  // Lethal cells grow by this radius (the footprint centre is planned as a point).
+  // Default: half the vehicle width, so any opening wider than the vehicle stays open.
+  double lethal_inflation_m = 0.35;
+  // Beyond the lethal inflation a cost decays linearly from inflation_cost to 0
+  // at this radius (default: the footprint's circumscribed radius, 0.69 m).
+  double cost_inflation_m = 0.7;
+  double inflation_cost = 3.0;
+
+  void Validate() const;
+};
+
+// The OMPL planner and its post-processing (planner/ompl_planner.h).
+struct OmplPlannerOptions {
+  std::string planner = "bitstar";  // rrtstar | informed_rrtstar | bitstar | abitstar | grid
+  int budget_iterations = 5000;     // termination checks of the planner loop, never wall time
+  std::string heuristic = "coarse_grid";  // cost-to-go: coarse_grid | euclidean
+  double coarse_resolution_m = 1.0;       // cell of the coarse cost-to-go grid
+  int samples_per_batch = 100;            // BIT*/ABIT* batch size
+  // With coarse_grid: this share of samples comes from the corridor of points
+  // whose coarse cost through them is within (1 + corridor_slack) of the coarse optimum.
+  double corridor_fraction = 0.7;
+  double corridor_slack = 0.1;
+  double rewire_factor = 1.1;             // RRT*-family rewiring factor
+  bool refine = true;  // cost-aware shortcut + vertex relaxation after OMPL (only accepts lower cost)
+  int refine_rounds = 6;
+  double refine_max_segment_m = 1.0;  // segments are split to at most this before relaxing
+  int seed = 1;                       // overridden by the world's seed when a course runs
+
+  void Validate() const;
+};
+
+// When to plan (planner/replanner.h).
+struct ReplannerOptions {
+  double cycle_period_s = 0.2;   // re-validate the current path this often
+  double replan_period_s = 2.0;  // plan afresh this often even if nothing changed
+  double cost_increase_fraction = 0.05;  // remaining-path cost rise that triggers a replan now
+  double retry_period_s = 0.5;           // after a failed plan, try again this soon
+
+  void Validate() const;
+};
+
+// Pure pursuit for the skid-steer drive (planner/path_follower.h).
+struct PathFollowerOptions {
+  double lookahead_m = 1.2;
+  double max_speed_mps = 1.3;            // the LAGR vehicle's top speed
+  double track_width_m = 0.6;
+  double turn_in_place_rad = 0.9;        // heading error above which the vehicle turns on the spot
+  double turn_in_place_rate_radps = 1.2;
+  double max_yaw_rate_radps = 1.5;
+  double goal_slow_distance_m = 2.0;     // speed ramps down linearly within this of the goal
+  double min_speed_mps = 0.2;            // floor of the ramps, so the vehicle arrives
+  double slow_cost = 3.0;                // a cell cost at which speed is halved
+  double slow_window_m = 2.0;            // how far ahead along the path costs slow the vehicle
+
+  void Validate() const;
+};
+
+// Bumper, IR and stuck reflexes (planner/reflexes.h).
+struct ReflexOptions {
+  double backup_distance_m = 1.0;
+  double backup_speed_mps = 0.4;
+  double backup_timeout_s = 6.0;     // give up backing after this long (blocked behind too)
+  double hit_ahead_m = 0.7;          // the bumper sits this far ahead of the footprint centre
+  double hit_half_width_m = 0.3;     // cells this far either side of the hit point are marked
+  double ir_slow_m = 1.0;            // an IR range under this slows the vehicle
+  double ir_stop_m = 0.35;           // and under this stops it
+  double stuck_time_s = 4.0;         // no progress for this long while commanded = stuck
+  double stuck_progress_m = 0.25;
+  double stall_current_a = 18.0;     // motor current at which a stall counts at once
+
+  void Validate() const;
+};
+
+// The run (planner/navigator.h).
+struct NavigatorOptions {
+  double goal_tolerance_m = 1.0;
+  double time_limit_s = 600.0;
+  double driven_mark_every_m = 0.2;  // stamp the footprint as driven-over this often
+
+  void Validate() const;
+};
+
+struct PlannerOptions {
+  WorldModelOptions world_model;
+  CostMapOptions cost_map;
+  OmplPlannerOptions ompl;
+  ReplannerOptions replanner;
+  PathFollowerOptions follower;
+  ReflexOptions reflexes;
+  NavigatorOptions navigator;
+
+  // Decodes a `planner:` mapping (the mapping itself, not its parent); absent
+  // keys keep their defaults, unknown keys are errors. Calls Validate().
+  static PlannerOptions FromYaml(YamlMap& planner_section);
+  // Loads the `planner:` section of a YAML file (absent section = defaults).
+  static PlannerOptions LoadFile(const std::string& path);
+  void Validate() const;
+};
+
+}  // namespace lagr::planner

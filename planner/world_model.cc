@@ -1,0 +1,191 @@
+#include "planner/world_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "planner/byte_io.h"
+#include "vehicle/interface/config_error.h"
+
+namespace lagr::planner {
+
+WorldModel::WorldModel(const WorldModelOptions& options, const GridGeometry& geometry)
+    : options_(options),
+      geometry_(geometry),
+      weight_(geometry.cell_count(), 0.0f),
+      weighted_p_(geometry.cell_count(), 0.0f),
+      flags_(geometry.cell_count(), 0) {
+  options_.Validate();
+  if (geometry.width <= 0 || geometry.height <= 0 || !(geometry.resolution_m > 0.0))
+    throw std::invalid_argument("WorldModel: empty grid geometry");
+}
+
+float WorldModel::WeightOf(EvidenceSource source) const {
+  switch (source) {
+    case EvidenceSource::kStereoGeometry: return static_cast<float>(options_.stereo_weight);
+    case EvidenceSource::kLearnedNear: return static_cast<float>(options_.learned_near_weight);
+    case EvidenceSource::kLearnedFar: return static_cast<float>(options_.learned_far_weight);
+    case EvidenceSource::kDrivenOver: return static_cast<float>(options_.driven_weight);
+    case EvidenceSource::kBumper: return static_cast<float>(options_.bumper_weight);
+    case EvidenceSource::kStall: return static_cast<float>(options_.stall_weight);
+    case EvidenceSource::kInfrared: return static_cast<float>(options_.infrared_weight);
+  }
+  return 0.0f;
+}
+
+bool WorldModel::Observe(int64_t flat, float p, float w) {
+  p = std::clamp(p, 0.0f, 1.0f);
+  float& W = weight_[flat];
+  float& S = weighted_p_[flat];
+  const float cap = static_cast<float>(options_.max_weight);
+  const float before = W > 0.0f ? S / W : -1.0f;
+  if (W + w > cap) {
+    // Fade old evidence so the new observation keeps its share.
+    const float keep = std::max(0.0f, cap - w) / W;
+    W *= keep;
+    S *= keep;
+  }
+  W += w;
+  S += w * p;
+  const float after = S / W;
+  // Saturated cells seeing the same value again are not changes.
+  if (before >= 0.0f && std::abs(after - before) < 1e-6f && W >= cap - 1e-3f) return false;
+  ++revision_;
+  return true;
+}
+
+bool WorldModel::AddObservation(const Eigen::Vector2d& p_W_m, float obstacle_probability,
+                                EvidenceSource source) {
+  const auto c = geometry_.CellOf(p_W_m);
+  if (!c) return false;
+  const int64_t flat = geometry_.Flat(c->ix, c->iy);
+  if (source == EvidenceSource::kDrivenOver) flags_[flat] |= kDrivenFlag;
+  if (source == EvidenceSource::kBumper || source == EvidenceSource::kStall) flags_[flat] |= kHitFlag;
+  return Observe(flat, obstacle_probability, WeightOf(source));
+}
+
+int WorldModel::AddEvidence(const TraversabilityEvidence& evidence,
+                            const std::optional<Eigen::Vector2d>& vehicle_W_m) {
+  int changed = 0;
+  const double max_range2 = options_.stereo_max_range_m * options_.stereo_max_range_m;
+  for (const CellEvidence& e : evidence.cells) {
+    if (e.source == EvidenceSource::kStereoGeometry && vehicle_W_m &&
+        (e.position_W_m - *vehicle_W_m).squaredNorm() > max_range2)
+      continue;
+    if (!std::isfinite(e.obstacle_probability) || !e.position_W_m.allFinite()) continue;
+    changed += AddObservation(e.position_W_m, e.obstacle_probability, e.source) ? 1 : 0;
+  }
+  return changed;
+}
+
+int WorldModel::MarkDrivenOver(const Eigen::Vector2d& center_W_m, double yaw_rad, double length_m,
+                               double width_m) {
+  const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+  const double hl = 0.5 * length_m, hw = 0.5 * width_m;
+  const double ex = std::abs(c) * hl + std::abs(s) * hw, ey = std::abs(s) * hl + std::abs(c) * hw;
+  const double res = geometry_.resolution_m;
+  const int x0 = static_cast<int>(std::floor((center_W_m.x() - ex - geometry_.origin_W_m.x()) / res));
+  const int x1 = static_cast<int>(std::floor((center_W_m.x() + ex - geometry_.origin_W_m.x()) / res));
+  const int y0 = static_cast<int>(std::floor((center_W_m.y() - ey - geometry_.origin_W_m.y()) / res));
+  const int y1 = static_cast<int>(std::floor((center_W_m.y() + ey - geometry_.origin_W_m.y()) / res));
+  int touched = 0;
+  const float w = WeightOf(EvidenceSource::kDrivenOver);
+  for (int iy = std::max(0, y0); iy <= std::min(geometry_.height - 1, y1); ++iy) {
+    for (int ix = std::max(0, x0); ix <= std::min(geometry_.width - 1, x1); ++ix) {
+      const Eigen::Vector2d d = geometry_.CenterOf(ix, iy) - center_W_m;
+      const double along = c * d.x() + s * d.y(), across = -s * d.x() + c * d.y();
+      if (std::abs(along) > hl || std::abs(across) > hw) continue;
+      const int64_t flat = geometry_.Flat(ix, iy);
+      flags_[flat] |= kDrivenFlag;
+      Observe(flat, 0.0f, w);
+      ++touched;
+    }
+  }
+  return touched;
+}
+
+bool WorldModel::MarkHit(const Eigen::Vector2d& p_W_m, EvidenceSource source) {
+  return AddObservation(p_W_m, 1.0f, source);
+}
+
+int WorldModel::AddInfraredRay(const Eigen::Vector2d& sensor_W_m, double yaw_rad, double range_m,
+                               double max_range_m) {
+  const Eigen::Vector2d dir(std::cos(yaw_rad), std::sin(yaw_rad));
+  const double free_to = std::min(range_m, max_range_m);
+  const double step = 0.5 * geometry_.resolution_m;
+  const float w = WeightOf(EvidenceSource::kInfrared);
+  int changed = 0;
+  std::optional<CellIndex> hit_cell;
+  const bool hit = range_m < max_range_m;
+  if (hit) hit_cell = geometry_.CellOf(sensor_W_m + range_m * dir);
+  std::optional<CellIndex> last;
+  for (double d = 0.0; d < free_to; d += step) {
+    const auto c = geometry_.CellOf(sensor_W_m + d * dir);
+    if (!c || (last && *c == *last) || (hit_cell && *c == *hit_cell)) continue;
+    last = c;
+    changed += Observe(geometry_.Flat(c->ix, c->iy), 0.0f, w) ? 1 : 0;
+  }
+  if (hit_cell) changed += Observe(geometry_.Flat(hit_cell->ix, hit_cell->iy), 1.0f, w) ? 1 : 0;
+  return changed;
+}
+
+std::optional<float> WorldModel::ObstacleProbability(int ix, int iy) const {
+  const int64_t f = geometry_.Flat(ix, iy);
+  if (weight_[f] <= 0.0f) return std::nullopt;
+  return weighted_p_[f] / weight_[f];
+}
+
+float WorldModel::Confidence(int ix, int iy) const {
+  return std::min(1.0f, weight_[geometry_.Flat(ix, iy)] / static_cast<float>(options_.full_confidence_weight));
+}
+
+std::string WorldModel::Serialize() const {
+  ByteAppender out;
+  out.Put<double>(geometry_.origin_W_m.x());
+  out.Put<double>(geometry_.origin_W_m.y());
+  out.Put<double>(geometry_.resolution_m);
+  out.Put<int32_t>(geometry_.width);
+  out.Put<int32_t>(geometry_.height);
+  out.Put<uint64_t>(revision_);
+  out.PutArray(weight_);
+  out.PutArray(weighted_p_);
+  out.PutArray(flags_);
+  return std::move(out.bytes());
+}
+
+WorldModel WorldModel::Deserialize(const WorldModelOptions& options, std::string_view bytes,
+                                   const std::string& source_name) {
+  try {
+    ByteCursor in(bytes);
+    GridGeometry g;
+    g.origin_W_m.x() = in.Get<double>();
+    g.origin_W_m.y() = in.Get<double>();
+    g.resolution_m = in.Get<double>();
+    g.width = in.Get<int32_t>();
+    g.height = in.Get<int32_t>();
+    if (g.width <= 0 || g.height <= 0 || !(g.resolution_m > 0.0) || g.cell_count() > (int64_t{1} << 30))
+      throw ConfigError(fmt::format("{}: world_model: bad grid {} x {} at {} m", source_name, g.width,
+                                    g.height, g.resolution_m));
+    WorldModel wm(options, g);
+    wm.revision_ = in.Get<uint64_t>();
+    wm.weight_ = in.GetArray<float>();
+    wm.weighted_p_ = in.GetArray<float>();
+    wm.flags_ = in.GetArray<uint8_t>();
+    const auto n = static_cast<size_t>(g.cell_count());
+    if (wm.weight_.size() != n || wm.weighted_p_.size() != n || wm.flags_.size() != n)
+      throw ConfigError(fmt::format("{}: world_model: cell arrays do not match the {} x {} grid",
+                                    source_name, g.width, g.height));
+    if (in.remaining() != 0)
+      throw ConfigError(fmt::format("{}: world_model: {} unexpected trailing bytes", source_name, in.remaining()));
+    return wm;
+  } catch (const std::out_of_range&) {
+    throw ConfigError(fmt::format("{}: world_model: truncated section", source_name));
+  }
+}
+
+bool WorldModel::SameContents(const WorldModel& o) const {
+  return geometry_ == o.geometry_ && weight_ == o.weight_ && weighted_p_ == o.weighted_p_ && flags_ == o.flags_;
+}
+
+}  // namespace lagr::planner

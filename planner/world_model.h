@@ -1,0 +1,92 @@
+// WorldModel: the global traversability map of one course, fixed to the world
+// (east-north cells, 0.2 m by default), kept across runs. This is the World
+// Model (WM) map of the paper's 4D/RCS architecture (Shneier et al., §1 and
+// §3.1 step 5): the learner sends it only changed cells' traversability, the WM
+// stores it in its own map and the planner plans over it. It is separate from
+// the learner's 40 m scrolling occupancy grid, which forgets what scrolls off.
+//
+// Fusion rule. Every observation of a cell carries an obstacle probability p
+// (0 traversable .. 1 obstacle) and a weight w set by its source:
+//   stereo geometry 1.0, learned near 0.5, learned far (beyond stereo) 0.15,
+//   IR 1.0, driven over (p = 0) 4.0, bumper hit and stall (p = 1) 40 each.
+// The cell keeps W = sum of weights and S = sum of w*p; its obstacle
+// probability is S / W. W is capped at max_weight (50): when a new observation
+// would exceed the cap, the old sums are scaled down first, so old evidence
+// fades and a persistent new source can overturn it. A single bumper hit thus
+// outweighs any number of far classifications (0.15 * n with the cap), and
+// takes about ten drives over the same cell to undo. Confidence = min(1, W /
+// full_confidence_weight). A cell never observed is unknown (W = 0); the cost
+// map gives it an optimistic cost so the first run heads for the goal.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "planner/grid_geometry.h"
+#include "planner/planner_options.h"
+#include "vehicle/interface/onboard_msgs.h"
+
+namespace lagr::planner {
+
+class WorldModel {
+ public:
+  // Flags recording what the vehicle itself found (for images and reports).
+  static constexpr uint8_t kDrivenFlag = 1;
+  static constexpr uint8_t kHitFlag = 2;
+
+  WorldModel(const WorldModelOptions& options, const GridGeometry& geometry);
+
+  // Fuses one frame of evidence. `vehicle_W_m` (the vehicle's position when the
+  // evidence was made) lets stereo labels beyond stereo_max_range_m be dropped.
+  // Cells outside the grid are ignored. Returns the number of cells changed.
+  int AddEvidence(const TraversabilityEvidence& evidence,
+                  const std::optional<Eigen::Vector2d>& vehicle_W_m = std::nullopt);
+  // One observation of one point with the weight of its source.
+  bool AddObservation(const Eigen::Vector2d& p_W_m, float obstacle_probability, EvidenceSource source);
+
+  // Marks every cell under the footprint (length x width, centred on the
+  // vehicle origin, yawed) as driven over. Returns the cells touched.
+  int MarkDrivenOver(const Eigen::Vector2d& center_W_m, double yaw_rad, double length_m, double width_m);
+  // A bumper hit or a stall at a point: strong obstacle evidence there.
+  bool MarkHit(const Eigen::Vector2d& p_W_m, EvidenceSource source);
+  // An IR return: the ray from the sensor is clear up to range, and an obstacle
+  // at range when it is under max_range. Returns the cells changed.
+  int AddInfraredRay(const Eigen::Vector2d& sensor_W_m, double yaw_rad, double range_m, double max_range_m);
+
+  // Fused obstacle probability; nullopt for a cell never observed.
+  std::optional<float> ObstacleProbability(int ix, int iy) const;
+  float Confidence(int ix, int iy) const;
+  uint8_t Flags(int ix, int iy) const { return flags_[geometry_.Flat(ix, iy)]; }
+  float Weight(int ix, int iy) const { return weight_[geometry_.Flat(ix, iy)]; }
+
+  const GridGeometry& geometry() const { return geometry_; }
+  const WorldModelOptions& options() const { return options_; }
+  // Incremented on every change; the replanner compares it to know when to rebuild.
+  uint64_t revision() const { return revision_; }
+
+  // Exact binary form (for the memory file): geometry and every cell's sums and flags.
+  std::string Serialize() const;
+  // Throws ConfigError naming `source_name` when the bytes are not a world model.
+  static WorldModel Deserialize(const WorldModelOptions& options, std::string_view bytes,
+                                const std::string& source_name);
+  bool SameContents(const WorldModel& other) const;
+
+ private:
+  bool Observe(int64_t flat, float p, float w);
+  float WeightOf(EvidenceSource source) const;
+
+  const WorldModelOptions options_;
+  GridGeometry geometry_;
+  std::vector<float> weight_;       // W per cell
+  std::vector<float> weighted_p_;   // S per cell
+  std::vector<uint8_t> flags_;
+  uint64_t revision_ = 0;
+};
+
+}  // namespace lagr::planner
