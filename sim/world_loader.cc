@@ -7,6 +7,7 @@
 // reference for every key; keep the two in step.
 #include "sim/world_loader.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -73,6 +74,10 @@ class Decoder {
     w.name = root.GetString("name", fs::path(file_).stem().string());
     if (w.name.empty()) root.Fail("name", "must not be empty");
     w.description = root.GetString("description", "");
+    // A folded YAML scalar (`>`) ends in a newline; summaries print it on one line.
+    while (!w.description.empty() && std::isspace(static_cast<unsigned char>(w.description.back()))) {
+      w.description.pop_back();
+    }
     w.materials = BuiltinMaterials();
     for (YamlMap& m : root.GetMapList("materials")) DecodeMaterial(m, w);
     world_ = &w;
