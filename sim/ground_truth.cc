@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <queue>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -122,6 +124,77 @@ std::optional<uint16_t> TrueMap::MaterialIdAt(double x_m, double y_m) const {
 
 int64_t TrueMap::CountObstacleCells() const {
   return std::count(classes_.begin(), classes_.end(), TrueClass::kObstacle);
+}
+
+std::optional<double> TrueShortestPathLength(const TrueMap& map, const Eigen::Vector2d& start_m,
+                                             const Eigen::Vector2d& goal_m, double clearance_m,
+                                             const std::vector<Polygon>& blocked) {
+  const auto start = map.CellAt(start_m.x(), start_m.y());
+  const auto goal = map.CellAt(goal_m.x(), goal_m.y());
+  if (!start || !goal) return std::nullopt;
+  const int w = map.width();
+  const int h = map.height();
+  const double cell = map.cell_m();
+  std::vector<uint8_t> free(static_cast<size_t>(w) * h, 1);
+  // Inflate every obstacle cell by a disc of radius clearance_m (centre to centre).
+  const int r = static_cast<int>(std::floor(clearance_m / cell));
+  std::vector<Eigen::Vector2i> disc;
+  for (int dj = -r; dj <= r; ++dj)
+    for (int di = -r; di <= r; ++di)
+      if (std::hypot(di, dj) * cell <= clearance_m) disc.emplace_back(di, dj);
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      if (map.cell_class(i, j) != TrueClass::kObstacle) continue;
+      for (const Eigen::Vector2i& d : disc) {
+        const int a = i + d.x(), b = j + d.y();
+        if (a >= 0 && b >= 0 && a < w && b < h) free[static_cast<size_t>(b) * w + a] = 0;
+      }
+    }
+  }
+  for (const Polygon& poly : blocked) {
+    const Box2 box = BoundingBox(poly);
+    for (int j = 0; j < h; ++j) {
+      for (int i = 0; i < w; ++i) {
+        const Eigen::Vector2d c = map.CellCentre(i, j);
+        if (box.Contains(c) && PointInPolygon(poly, c)) free[static_cast<size_t>(j) * w + i] = 0;
+      }
+    }
+  }
+  auto index = [w](int i, int j) { return static_cast<size_t>(j) * w + i; };
+  if (!free[index(start->x(), start->y())] || !free[index(goal->x(), goal->y())]) return std::nullopt;
+  std::vector<double> dist(free.size(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  const size_t s = index(start->x(), start->y());
+  const size_t g = index(goal->x(), goal->y());
+  dist[s] = 0.0;
+  open.push({0.0, s});
+  const double diag = std::sqrt(2.0) * cell;
+  while (!open.empty()) {
+    const auto [d, k] = open.top();
+    open.pop();
+    if (d > dist[k]) continue;
+    if (k == g) return d;
+    const int i = static_cast<int>(k % w);
+    const int j = static_cast<int>(k / w);
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        if (di == 0 && dj == 0) continue;
+        const int a = i + di, b = j + dj;
+        if (a < 0 || b < 0 || a >= w || b >= h) continue;
+        const size_t n = index(a, b);
+        if (!free[n]) continue;
+        // No corner cutting: a diagonal step needs both side cells free.
+        if (di != 0 && dj != 0 && (!free[index(i + di, j)] || !free[index(i, j + dj)])) continue;
+        const double nd = d + ((di != 0 && dj != 0) ? diag : cell);
+        if (nd < dist[n]) {
+          dist[n] = nd;
+          open.push({nd, n});
+        }
+      }
+    }
+  }
+  return std::nullopt;
 }
 
 std::vector<uint8_t> EncodeTrueMapPng(const TrueMap& map, const World& world) {

@@ -78,6 +78,17 @@ class TrueMap {
   std::vector<TrueCause> causes_;
 };
 
+// The length of the shortest 8-connected path of cell centres from `start_m`
+// to `goal_m` through cells that keep `clearance_m` from every OBSTACLE cell
+// (obstacles inflated by a disc: with the vehicle's half-width this is a
+// configuration-space search for a round robot) and that lie outside every
+// polygon in `blocked` (to ask "how long is the way if that side is closed?").
+// Dijkstra; nullopt if the goal cannot be reached. For evaluation and for
+// checking that course geometry produces its intended behaviour.
+std::optional<double> TrueShortestPathLength(const TrueMap& map, const Eigen::Vector2d& start_m,
+                                             const Eigen::Vector2d& goal_m, double clearance_m,
+                                             const std::vector<Polygon>& blocked = {});
+
 // The map as an RGB PNG, north up, one pixel per cell: GROUND cells in a light
 // tint of their material's colour, OBSTACLE cells in a dark shade of it.
 std::vector<uint8_t> EncodeTrueMapPng(const TrueMap& map, const World& world);

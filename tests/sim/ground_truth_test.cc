@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "sim/polygon.h"
 #include "sim/world_loader.h"
 
 namespace lagr::sim {
@@ -113,6 +114,136 @@ TEST_F(GroundTruthTest, PngIsNorthUpObstaclesDark) {
   EXPECT_LT(pixel_at(5, 4), 60.0) << "brush dark";
   EXPECT_GT(pixel_at(-10, 0), 150.0) << "dirt light";
   EXPECT_LT(pixel_at(0, 0), 90.0) << "fence dark";
+}
+
+TEST_F(GroundTruthTest, ShortestPathGoesRoundTheFenceAndRespectsClearance) {
+  // From west of the fence to east of it: round an end, longer than straight.
+  const auto around = TrueShortestPathLength(map_, {-2, 0}, {2, 0}, 0.35);
+  ASSERT_TRUE(around.has_value());
+  EXPECT_GT(*around, 2.0 * std::hypot(2.0, 5.0)) << "must go round an end of the 10 m fence";
+  EXPECT_LT(*around, 2.0 * std::hypot(2.0, 5.6) + 1.5);
+  // Blocking the south end leaves only the north one.
+  Polygon south_gap;
+  south_gap.vertices_m = {{-1, -10}, {1, -10}, {1, -5}, {-1, -5}};
+  const auto north_only = TrueShortestPathLength(map_, {-2, -3}, {2, -3}, 0.35, {south_gap});
+  ASSERT_TRUE(north_only.has_value());
+  EXPECT_GT(*north_only, 2.0 * std::hypot(2.0, 8.0));
+  // A goal inside the thicket is unreachable.
+  EXPECT_FALSE(TrueShortestPathLength(map_, {-10, 0}, {5, 4}, 0.35).has_value());
+}
+
+// ---- the course suite: does each world's geometry produce its intended behaviour?
+// Path lengths are for a disc of radius 0.75 m: every opening the robot is meant
+// to use must be at least 1.5 m wide.
+
+constexpr double kPassClearance_m = 0.75;
+
+struct Course {
+  World world;
+  Heightfield heightfield;
+  TrueMap map;
+  explicit Course(const std::string& name)
+      : world(LoadWorld(ResolveWorldPath(name))), heightfield(Heightfield::Build(world)),
+        map(TrueMap::Build(world, heightfield)) {}
+  double straight_m() const { return (world.course.goal_m - world.course.start_m).norm(); }
+  std::optional<double> Path(const std::vector<Polygon>& blocked = {}) const {
+    return TrueShortestPathLength(map, world.course.start_m, world.course.goal_m, kPassClearance_m, blocked);
+  }
+  std::optional<double> PathFrom(const Eigen::Vector2d& from, const std::vector<Polygon>& blocked = {}) const {
+    return TrueShortestPathLength(map, from, world.course.goal_m, kPassClearance_m, blocked);
+  }
+};
+
+Polygon Rect(double x0, double y0, double x1, double y1) {
+  Polygon p;
+  p.vertices_m = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+  return p;
+}
+
+TEST(CourseSuiteTest, BarrierRoadIsEasyAndTheBushSideIsLongAndWinding) {
+  const Course c("barrier");
+  const auto best = c.Path();
+  ASSERT_TRUE(best.has_value());
+  EXPECT_LT(*best, 1.4 * c.straight_m()) << "the road side leads easily to the goal";
+  // Close the road side (everything south of the fence and bushes): the only way is the corridor.
+  const auto bush_side = c.Path({Rect(-42, -26, 50, -4.5), Rect(-42, -26, -27, -3)});
+  ASSERT_TRUE(bush_side.has_value()) << "the corridor through the bushes must be passable";
+  EXPECT_GT(*bush_side, 2.0 * *best) << "bush side " << *bush_side << " m vs road " << *best << " m";
+  EXPECT_LT(*bush_side, 3.0 * *best);
+  // Close the corridor's entrance: the road side alone gives the best path.
+  const auto road_only = c.Path({Rect(-12, -0.5, -4, 3.5)});
+  ASSERT_TRUE(road_only.has_value());
+  EXPECT_NEAR(*road_only, *best, 0.5);
+  // The fence is continuous and joins the bushes: from the bush front (north of
+  // the fence) the road side is reached only round the fence's west end.
+  const auto from_bush_front = TrueShortestPathLength(c.map, {-14, -1}, {-14, -6}, 0.35);
+  ASSERT_TRUE(from_bush_front.has_value());
+  EXPECT_GT(*from_bush_front, 20.0) << "a gap between fence and bushes, or in the fence";
+}
+
+TEST(CourseSuiteTest, LaneChannelsBothPassAndTheNorthBranchDeadEnds) {
+  const Course c("lane");
+  const auto best = c.Path();
+  ASSERT_TRUE(best.has_value());
+  EXPECT_GT(*best, 95.0);
+  EXPECT_LT(*best, 115.0);
+  // Each channel of the split alone is passable at the same cost.
+  const auto north_channel = c.Path({Rect(7, -4.5, 21, -1.5)});
+  const auto south_channel = c.Path({Rect(7, 1.5, 21, 4.5)});
+  ASSERT_TRUE(north_channel && south_channel);
+  EXPECT_NEAR(*north_channel, *best, 1.5);
+  EXPECT_NEAR(*south_channel, *best, 1.5);
+  // From the end of the north branch the way to the goal is back down the branch.
+  const auto from_branch_end = c.PathFrom({35, 24.5});
+  ASSERT_TRUE(from_branch_end.has_value());
+  // Back down 22 m of branch, then the lane route from the crossing on (best less its first 37 m).
+  EXPECT_GT(*from_branch_end, 22.0 + (*best - 37.0));
+  EXPECT_GT(*from_branch_end, 1.8 * (c.world.course.goal_m - Eigen::Vector2d(35, 24.5)).norm());
+  // The straight line from the crossing to the goal is blocked by vegetation.
+  EXPECT_EQ(c.map.TrueClassAt(45, 10), TrueClass::kObstacle);
+  // Where the lane meets the field, the tall grass on the left is not traversable.
+  EXPECT_EQ(c.map.TrueClassAt(61, 7), TrueClass::kObstacle);
+}
+
+TEST(CourseSuiteTest, CulDeSacPocketIsClosedAndTheWayRoundIsShort) {
+  const Course c("cul-de-sac");
+  const auto best = c.Path();
+  ASSERT_TRUE(best.has_value());
+  EXPECT_LT(*best, 1.25 * c.straight_m());
+  // From deep in the pocket the way to the goal leads back out of the mouth.
+  const auto from_inside = c.PathFrom({10, 0});
+  ASSERT_TRUE(from_inside.has_value());
+  EXPECT_GT(*from_inside, 2.0 * (c.world.course.goal_m - Eigen::Vector2d(10, 0)).norm() + 20.0);
+  // The pocket's mouth is wide open (7 m) toward the start.
+  EXPECT_TRUE(TrueShortestPathLength(c.map, c.world.course.start_m, {10, 0}, kPassClearance_m).has_value());
+}
+
+TEST(CourseSuiteTest, TallGrassShortcutIsPassableAndTheWayRoundIsLong) {
+  const Course c("tall-grass");
+  const auto best = c.Path();
+  ASSERT_TRUE(best.has_value());
+  EXPECT_LT(*best, 1.1 * c.straight_m()) << "the shortcut through the grass";
+  // Treated as an obstacle (as stereo sees it), the grass forces the long way round.
+  const auto round = c.Path({Rect(-3, -8, 3, 8)});
+  ASSERT_TRUE(round.has_value());
+  EXPECT_GT(*round, 2.0 * *best) << "way round " << *round << " m vs shortcut " << *best << " m";
+}
+
+TEST(CourseSuiteTest, QuickIsAbout25MetresWithOneBarrier) {
+  const Course c("quick");
+  EXPECT_NEAR(c.straight_m(), 25.0, 1e-9);
+  const auto best = c.Path();
+  ASSERT_TRUE(best.has_value());
+  EXPECT_GT(*best, c.straight_m() + 1.0) << "the barrier is in the way";
+  EXPECT_LT(*best, 1.25 * c.straight_m());
+}
+
+TEST(CourseSuiteTest, FieldCourseIsReachableRoundItsBarrier) {
+  const Course c("field");
+  const auto best = c.Path();
+  ASSERT_TRUE(best.has_value());
+  EXPECT_GT(*best, c.straight_m() + 0.5);
+  EXPECT_LT(*best, 1.2 * c.straight_m());
 }
 
 TEST(TrueMapOptionsTest, RejectsNonPositiveCell) {
