@@ -13,6 +13,7 @@ ScriptedDriveResult RunScriptedDrive(SimulatedRobot& robot, const WheelCommandSc
   Eigen::Vector3d last = robot.true_pose().translation();
   double sum_sq = 0.0;
   bool bumper_was = false;
+  double bumper_released_s = -1e9;  // a hit counts after 0.25 s released (switch bounce)
   for (int64_t i = 0; i < steps; ++i) {
     const WheelCommand cmd = script.CommandAt(robot.time_s());
     const RobotStepResult step = robot.Step(cmd);
@@ -29,7 +30,8 @@ ScriptedDriveResult RunScriptedDrive(SimulatedRobot& robot, const WheelCommandSc
     if (step.encoders) filter.AddEncoders(*step.encoders);
     if (step.gps) filter.AddGps(*step.gps);
     if (step.bumper) {
-      if (step.bumper->pressed && !bumper_was) ++r.bumper_hits;
+      if (step.bumper->pressed && !bumper_was && step.t_s - bumper_released_s >= 0.25) ++r.bumper_hits;
+      if (!step.bumper->pressed && bumper_was) bumper_released_s = step.t_s;
       bumper_was = step.bumper->pressed;
     }
     if (!step.has_reading()) continue;

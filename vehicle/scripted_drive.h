@@ -26,7 +26,7 @@ struct ScriptedDriveResult {
   double final_position_error_m = 0.0;
   double max_position_error_m = 0.0;
   double rms_position_error_m = 0.0;  // over the logged rows
-  int bumper_hits = 0;            // rising edges of the bumper reading
+  int bumper_hits = 0;            // presses after >= 0.25 s released (debounced)
 };
 
 // Runs the whole script from the robot's current state (normally just built or

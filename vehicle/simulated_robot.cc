@@ -89,7 +89,8 @@ RobotStepResult SimulatedRobot::Step(const WheelCommand& command) {
                                      vehicle_->side(SkidSteerVehicle::kRight).angle_rad);
   }
   if (ir_clock_->Due(k)) out.ir = ir_->Sample(t, vehicle_->X_WV(), *physics_);
-  if (bumper_clock_->Due(k)) out.bumper = bumper_->Sample(t, *vehicle_);
+  bumper_->Observe(*vehicle_);
+  if (bumper_clock_->Due(k)) out.bumper = bumper_->Sample(t);
   if (motor_clock_->Due(k)) out.motors = motors_->Sample(t, *vehicle_);
   return out;
 }

@@ -63,6 +63,14 @@ void AddRamp(sim::World& world, double x0, double slope_deg) {
 }
 
 VehicleConfig DefaultVehicleConfig() { return VehicleConfig::LoadFile(LAGR_SOURCE_DIR "/vehicle/lagr.yaml"); }
+SensorConfig DefaultSensorConfig() { return SensorConfig::LoadFile(LAGR_SOURCE_DIR "/vehicle/lagr.yaml"); }
+PoseFilterOptions DefaultPoseFilterOptions() {
+  return PoseFilterOptions::LoadFile(LAGR_SOURCE_DIR "/vehicle/lagr.yaml");
+}
+
+WheelCommandScript Script(const std::string& csv_rows) {
+  return WheelCommandScript::Parse("t_s,left_mps,right_mps\n" + csv_rows, "test.csv");
+}
 
 VehicleRig::VehicleRig(sim::World world, const VehicleConfig& config, double start_x_m, double start_yaw_rad)
     : world_(std::move(world)), heightfield_(sim::Heightfield::Build(world_)) {

@@ -8,8 +8,12 @@
 #include "sim/heightfield.h"
 #include "sim/physics_world.h"
 #include "sim/world.h"
+#include "vehicle/pose_filter.h"
+#include "vehicle/sensor_config.h"
+#include "vehicle/simulated_robot.h"
 #include "vehicle/skid_steer_vehicle.h"
 #include "vehicle/vehicle_config.h"
+#include "vehicle/wheel_command_script.h"
 
 namespace lagr::vehicle::testing {
 
@@ -24,8 +28,20 @@ void AddVegetation(sim::World& world, double x0, double x1, bool passable, doubl
 // Adds a ramp rising along +x from x0, `slope_deg`, 12 m long, 6 m wide, with a plateau.
 void AddRamp(sim::World& world, double x0, double slope_deg);
 
-// The vehicle config of vehicle/lagr.yaml.
+// The configs of vehicle/lagr.yaml.
 VehicleConfig DefaultVehicleConfig();
+SensorConfig DefaultSensorConfig();
+PoseFilterOptions DefaultPoseFilterOptions();
+
+// A script from rows of (t_s, left, right) given in code.
+WheelCommandScript Script(const std::string& csv_rows);
+
+// A world and its heightfield kept together for a SimulatedRobot.
+struct RobotWorld {
+  explicit RobotWorld(sim::World w) : world(std::move(w)), heightfield(sim::Heightfield::Build(world)) {}
+  sim::World world;
+  sim::Heightfield heightfield;
+};
 
 // Physics + vehicle over one world, stepped at the physics step.
 class VehicleRig {
