@@ -35,9 +35,48 @@ drive:
   slip_velocity_mps: 0.05  # tyre friction saturates at this slip speed
   lateral_friction_scale: 0.6  # lugged tyres scrub sideways more easily
 
-sensors: {}
+sensors:                 # each sampled on the simulation clock at rate_hz
+  gps:
+    rate_hz: 5.0
+    white_sigma_m: 0.3     # per axis, independent each fix
+    bias_sigma_m: 0.25     # per axis, wandering bias (first-order Gauss-Markov)
+    bias_tau_s: 100.0
+    dropout_rate_per_s: 0.0  # 0: no dropouts
+    dropout_mean_s: 2.0
+  imu:
+    rate_hz: 120.0
+    accel_sigma_mps2: 0.05
+    accel_bias_sigma_mps2: 0.02
+    gyro_sigma_radps: 0.005
+    gyro_bias_sigma_radps: 0.0005
+    tilt_correction_tau_s: 2.0
+  encoders:
+    rate_hz: 60.0
+    ticks_per_rev: 1024
+  ir:
+    rate_hz: 20.0
+    max_range_m: 1.0
+    sigma_m: 0.02
+    mount_height_m: 0.3
+    lateral_offset_m: 0.2
+    outward_angle_deg: 10.0
+  bumper:
+    rate_hz: 60.0
+  motors:
+    rate_hz: 60.0
+    current_sigma_a: 0.1
+    slip_min_speed_mps: 0.05
 
-pose_filter: {}
+pose_filter:             # EKF over (east, north, yaw, speed, yaw rate)
+  accel_sigma_mps2: 0.5
+  yaw_accel_sigma_radps2: 1.0
+  position_sigma_mps: 0.05
+  yaw_sigma_radps: 0.01
+  encoder_speed_sigma_mps: 0.05
+  gyro_rate_sigma_radps: 0.01
+  gps_sigma_floor_m: 0.1
+  initial_position_sigma_m: 0.5
+  initial_yaw_sigma_deg: 2.0
 
 cameras:
   # Two rectified stereo pairs on the mast (docs/cameras.md). The LEFT pair is
