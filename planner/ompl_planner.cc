@@ -53,6 +53,7 @@ struct PlanContext {
   std::optional<CoarseCostToGo> coarse_from;  // cost-to-come from the start
   double corridor_limit = 0.0;  // coarse cost through a point that is still "in the corridor"
   double corridor_fraction = 0.0;
+  double goal_bias = 0.0;  // RRT*-family: share of samples that are the goal itself
   std::mt19937_64 rng;
   Eigen::Vector2d lo, hi;
 
@@ -61,6 +62,7 @@ struct PlanContext {
   }
   Eigen::Vector2d UniformPoint() {
     std::uniform_real_distribution<double> ux(lo.x(), hi.x()), uy(lo.y(), hi.y());
+    if (goal_bias > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng) < goal_bias) return goal;
     const double x = ux(rng);
     return {x, uy(rng)};
   }
@@ -279,14 +281,15 @@ PlanResult OmplPlanner::Plan(const CostMap& map, const Eigen::Vector2d& start, c
   if (options_.planner == "rrtstar" || options_.planner == "informed_rrtstar") {
     std::shared_ptr<og::RRTstar> rrt = options_.planner == "rrtstar" ? std::make_shared<og::RRTstar>(si)
                                                                      : std::make_shared<og::InformedRRTstar>(si);
-    rrt->setGoalBias(0.0);  // its only draw from OMPL's global RNG
+    rrt->setGoalBias(0.0);  // its only draw from OMPL's global RNG; our sampler biases instead
+    ctx.goal_bias = 0.05;
     rrt->setRewireFactor(options_.rewire_factor);
     rrt->setRange(5.0);
     planner = rrt;
   } else {
     std::shared_ptr<og::BITstar> bit = options_.planner == "bitstar" ? std::make_shared<og::BITstar>(si)
                                                                      : std::make_shared<og::ABITstar>(si);
-    if (options_.planner == "bitstar") bit->setName("kBITstar");  // OMPL reserves "BITstar" for r-disc
+    bit->setName(options_.planner == "bitstar" ? "kBITstar" : "kABITstar");  // OMPL reserves the plain names for r-disc
     bit->setSamplesPerBatch(static_cast<unsigned int>(options_.samples_per_batch));
     bit->setRewireFactor(options_.rewire_factor);
     bit->setUseKNearest(true);

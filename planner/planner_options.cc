@@ -39,6 +39,8 @@ void WorldModelOptions::Validate() const {
     throw ConfigError(fmt::format(
         "planner.world_model.max_weight ({}) must be at least the largest source weight ({})",
         max_weight, strongest));
+  RequireIn("world_model.hit_floor_probability", hit_floor_probability, 0.0, 1.0);
+  RequireIn("world_model.hit_clear_probability", hit_clear_probability, 0.0, 1.0);
   RequirePositive("world_model.full_confidence_weight", full_confidence_weight);
   RequirePositive("world_model.stereo_max_range_m", stereo_max_range_m);
 }
@@ -151,6 +153,8 @@ PlannerOptions PlannerOptions::FromYaml(YamlMap& m) {
     x.bumper_weight = w->Get("bumper_weight", x.bumper_weight, pos);
     x.stall_weight = w->Get("stall_weight", x.stall_weight, pos);
     x.max_weight = w->Get("max_weight", x.max_weight, pos);
+    x.hit_floor_probability = w->Get("hit_floor_probability", x.hit_floor_probability, Range::Closed(0.0, 1.0));
+    x.hit_clear_probability = w->Get("hit_clear_probability", x.hit_clear_probability, Range::Closed(0.0, 1.0));
     x.full_confidence_weight = w->Get("full_confidence_weight", x.full_confidence_weight, pos);
     x.stereo_max_range_m = w->Get("stereo_max_range_m", x.stereo_max_range_m, pos);
     x.ir_forward_m = w->Get("ir_forward_m", x.ir_forward_m);

@@ -28,6 +28,10 @@ struct WorldModelOptions {
   // overturn it; bumper and stall weights are close to the cap, so a single hit
   // dominates a cell until the vehicle drives over it many times.
   double max_weight = 50.0;
+  // A hit cell reads at least hit_floor_probability until driving over it has
+  // brought its fused probability under hit_clear_probability.
+  double hit_floor_probability = 0.9;
+  double hit_clear_probability = 0.3;
   // A cell whose accumulated weight reaches this is fully confident.
   double full_confidence_weight = 4.0;
   double stereo_max_range_m = 8.0;  // stereo labels farther than this are ignored

@@ -21,6 +21,12 @@ WorldModel::WorldModel(const WorldModelOptions& options, const GridGeometry& geo
     throw std::invalid_argument("WorldModel: empty grid geometry");
 }
 
+WorldModel WorldModel::ForCourse(const WorldModelOptions& options, const Eigen::Vector2d& start_W_m,
+                                 const Eigen::Vector2d& goal_W_m) {
+  return WorldModel(options, GridGeometry::Covering(start_W_m.cwiseMin(goal_W_m), start_W_m.cwiseMax(goal_W_m),
+                                                    options.margin_m, options.resolution_m));
+}
+
 float WorldModel::WeightOf(EvidenceSource source) const {
   switch (source) {
     case EvidenceSource::kStereoGeometry: return static_cast<float>(options_.stereo_weight);
@@ -99,6 +105,10 @@ int WorldModel::MarkDrivenOver(const Eigen::Vector2d& center_W_m, double yaw_rad
       const int64_t flat = geometry_.Flat(ix, iy);
       flags_[flat] |= kDrivenFlag;
       Observe(flat, 0.0f, w);
+      // Driving over a hit cell is the one thing that can clear the hit,
+      // once the driven evidence has outweighed it.
+      if ((flags_[flat] & kHitFlag) && weighted_p_[flat] < options_.hit_clear_probability * weight_[flat])
+        flags_[flat] &= static_cast<uint8_t>(~kHitFlag);
       ++touched;
     }
   }
@@ -133,7 +143,8 @@ int WorldModel::AddInfraredRay(const Eigen::Vector2d& sensor_W_m, double yaw_rad
 std::optional<float> WorldModel::ObstacleProbability(int ix, int iy) const {
   const int64_t f = geometry_.Flat(ix, iy);
   if (weight_[f] <= 0.0f) return std::nullopt;
-  return weighted_p_[f] / weight_[f];
+  const float p = weighted_p_[f] / weight_[f];
+  return (flags_[f] & kHitFlag) ? std::max(p, static_cast<float>(options_.hit_floor_probability)) : p;
 }
 
 float WorldModel::Confidence(int ix, int iy) const {

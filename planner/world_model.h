@@ -14,7 +14,11 @@
 // would exceed the cap, the old sums are scaled down first, so old evidence
 // fades and a persistent new source can overturn it. A single bumper hit thus
 // outweighs any number of far classifications (0.15 * n with the cap), and
-// takes about ten drives over the same cell to undo. Confidence = min(1, W /
+// takes about ten drives over the same cell to undo. Besides, a cell hit by
+// the bumper or a stall keeps at least hit_floor_probability (0.9, lethal)
+// until the vehicle has driven over it so often that its fused probability
+// falls under hit_clear_probability (0.3, about 12 drives): no amount of
+// sensing from afar undoes a hit, only the vehicle's own experience. Confidence = min(1, W /
 // full_confidence_weight). A cell never observed is unknown (W = 0); the cost
 // map gives it an optimistic cost so the first run heads for the goal.
 #pragma once
@@ -41,6 +45,9 @@ class WorldModel {
   static constexpr uint8_t kHitFlag = 2;
 
   WorldModel(const WorldModelOptions& options, const GridGeometry& geometry);
+  // The grid of a course: the start/goal box plus options.margin_m on every side.
+  static WorldModel ForCourse(const WorldModelOptions& options, const Eigen::Vector2d& start_W_m,
+                              const Eigen::Vector2d& goal_W_m);
 
   // Fuses one frame of evidence. `vehicle_W_m` (the vehicle's position when the
   // evidence was made) lets stereo labels beyond stereo_max_range_m be dropped.

@@ -1,0 +1,111 @@
+#include "planner/navigator.h"
+
+#include <cmath>
+
+namespace lagr::planner {
+
+const char* ToString(NavigatorStatus s) {
+  switch (s) {
+    case NavigatorStatus::kDriving: return "driving";
+    case NavigatorStatus::kBackingUp: return "backing_up";
+    case NavigatorStatus::kNoPath: return "no_path";
+    case NavigatorStatus::kReachedGoal: return "reached_goal";
+    case NavigatorStatus::kTimedOut: return "timed_out";
+  }
+  return "?";
+}
+
+PlannerOptions Navigator::WithSeed(PlannerOptions options, uint64_t seed) {
+  options.ompl.seed = static_cast<int>(seed % 2000000000ull);
+  options.Validate();
+  return options;
+}
+
+Navigator::Navigator(const PlannerOptions& options, WorldModel* world_model, const Eigen::Vector2d& goal_W_m,
+                     uint64_t seed, double start_t_s)
+    : options_(WithSeed(options, seed)),
+      world_model_(world_model),
+      goal_W_m_(goal_W_m),
+      start_t_s_(start_t_s),
+      replanner_(options_.replanner, options_.ompl),
+      follower_(options_.follower),
+      reflexes_(options_.reflexes, options_.follower.max_speed_mps) {
+  if (world_model_ == nullptr) throw std::invalid_argument("Navigator: null world model");
+}
+
+NavigatorOutput Navigator::Step(const NavigatorInput& in) {
+  NavigatorOutput out;
+  const double t = in.pose.t_s;
+  out.command.t_s = t;
+  const Eigen::Vector2d p = in.pose.X_WV.translation().head<2>();
+  const double yaw = in.pose.yaw_rad;
+  if (status_ == NavigatorStatus::kReachedGoal || status_ == NavigatorStatus::kTimedOut) {
+    out.status = status_;
+    return out;
+  }
+  if ((p - goal_W_m_).norm() <= options_.navigator.goal_tolerance_m) {
+    status_ = out.status = NavigatorStatus::kReachedGoal;
+    return out;
+  }
+  if (t - start_t_s_ >= options_.navigator.time_limit_s) {
+    status_ = out.status = NavigatorStatus::kTimedOut;
+    return out;
+  }
+
+  // 2. Evidence into the world model.
+  for (const auto& e : in.evidence) world_model_->AddEvidence(e, p);
+  if (driven_.points_W_m.empty() ||
+      (p - driven_.points_W_m.back()).norm() >= options_.navigator.driven_mark_every_m) {
+    driven_.points_W_m.push_back(p);
+    world_model_->MarkDrivenOver(p, yaw, options_.cost_map.vehicle_length_m, options_.cost_map.vehicle_width_m);
+  }
+  if (in.ir.max_range_m > 0.0) {
+    const Eigen::Vector2d fwd(std::cos(yaw), std::sin(yaw)), left(-fwd.y(), fwd.x());
+    const auto& wm = options_.world_model;
+    world_model_->AddInfraredRay(p + wm.ir_forward_m * fwd + wm.ir_lateral_m * left, yaw, in.ir.left_range_m,
+                                 in.ir.max_range_m);
+    world_model_->AddInfraredRay(p + wm.ir_forward_m * fwd - wm.ir_lateral_m * left, yaw, in.ir.right_range_m,
+                                 in.ir.max_range_m);
+  }
+
+  // 3. Reflexes.
+  ReflexOutput reflex = reflexes_.Update(in.pose, in.bumper, in.ir, in.motor, driving_forward_);
+  out.reflex_event = reflex.event;
+  if (reflex.event != ReflexEvent::kNone) {
+    ++hit_count_;
+    for (const CellEvidence& c : reflex.hit_cells) world_model_->MarkHit(c.position_W_m, c.source);
+    out.learner_feedback = reflex.hit_cells;
+  }
+  if (reflex.backup_finished) force_replan_ = true;
+
+  // 4. Cost map and replanning.
+  const bool map_due = t >= next_cost_map_t_s_ || force_replan_;
+  if (!cost_map_ || (map_due && world_model_->revision() != cost_map_revision_)) {
+    cost_map_ = std::make_unique<CostMap>(CostMap::FromWorldModel(*world_model_, options_.cost_map));
+    cost_map_revision_ = world_model_->revision();
+    next_cost_map_t_s_ = t + options_.replanner.cycle_period_s;
+  }
+  if (!reflex.backing_up) {
+    out.replan = replanner_.Update(t, *cost_map_, p, goal_W_m_, force_replan_);
+    force_replan_ = false;
+  }
+
+  // 5. Drive.
+  if (reflex.override_command) {
+    out.command = *reflex.override_command;
+    out.status = NavigatorStatus::kBackingUp;
+    driving_forward_ = false;
+  } else if (!replanner_.has_path()) {
+    out.status = NavigatorStatus::kNoPath;
+    driving_forward_ = false;
+  } else {
+    const FollowerOutput f = follower_.Update(in.pose, replanner_.path(), cost_map_.get(), reflex.speed_limit_mps);
+    out.command = f.command;
+    out.status = NavigatorStatus::kDriving;
+    driving_forward_ = !f.turning_in_place;
+  }
+  status_ = out.status;
+  return out;
+}
+
+}  // namespace lagr::planner

@@ -1,0 +1,64 @@
+// Reflexes: what the vehicle does before any plan can react.
+//   - Bumper pressed (or a stall: motor current at stall_current_a, or no
+//     progress of stuck_progress_m for stuck_time_s while the follower drives
+//     forward): stop, back up backup_distance_m straight at backup_speed_mps
+//     (or until backup_timeout_s), and report the hit. The hit marks the cells
+//     across the bumper, hit_ahead_m ahead of the footprint centre, as not
+//     traversable: the navigator puts them in the world model and hands them
+//     to the learner, which lowers the traversability of that cell and its
+//     model (Shneier et al. §3.1 step 4). When the backup ends the navigator
+//     replans.
+//   - IR: the nearer forward IR range under ir_slow_m scales the forward speed
+//     limit down linearly, to zero at ir_stop_m (turning in place stays
+//     allowed). A vehicle held there by the IR counts as stuck after
+//     stuck_time_s and backs up like after a hit.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planner/planner_options.h"
+#include "vehicle/interface/command_msgs.h"
+#include "vehicle/interface/onboard_msgs.h"
+#include "vehicle/interface/sensor_msgs.h"
+
+namespace lagr::planner {
+
+enum class ReflexEvent { kNone, kBumper, kStall, kStuck };
+
+struct ReflexOutput {
+  bool backing_up = false;
+  std::optional<WheelCommand> override_command;  // set while the reflex drives
+  double speed_limit_mps = 1.3;                   // forward speed cap (IR)
+  ReflexEvent event = ReflexEvent::kNone;         // a new hit this step
+  std::vector<CellEvidence> hit_cells;            // obstacle evidence of that hit
+  bool backup_finished = false;                   // the backup ended this step: replan
+};
+
+class Reflexes {
+ public:
+  explicit Reflexes(const ReflexOptions& options, double max_speed_mps = 1.3);
+
+  // `driving_forward`: the follower wants forward progress now (not turning
+  // in place, not at the goal); only then does missing progress mean stuck.
+  ReflexOutput Update(const PoseEstimate& pose, const BumperState& bumper, const IrRanges& ir,
+                      const MotorState& motor, bool driving_forward);
+
+  bool backing_up() const { return backing_up_; }
+  const ReflexOptions& options() const { return options_; }
+
+ private:
+  void StartBackup(const PoseEstimate& pose, ReflexEvent event, ReflexOutput& out);
+
+  const ReflexOptions options_;
+  const double max_speed_mps_;
+  bool backing_up_ = false;
+  Eigen::Vector2d backup_start_W_m_ = Eigen::Vector2d::Zero();
+  double backup_start_t_s_ = 0.0;
+  std::optional<Eigen::Vector2d> anchor_W_m_;  // where progress was last measured from
+  double anchor_t_s_ = 0.0;
+};
+
+}  // namespace lagr::planner

@@ -1,0 +1,60 @@
+#include "planner/cost_map.h"
+
+#include <gtest/gtest.h>
+
+#include "planner/path.h"
+#include "tests/planner/planner_test_helpers.h"
+
+namespace lagr::planner {
+namespace {
+
+using testing::kLethal;
+using testing::NoInflation;
+using testing::RawMap;
+
+TEST(CostMapTest, SegmentCostIsLengthPlusIntegralOfCellCost) {
+  // 10 m x 2 m, cost 2 per metre in x in [4, 6].
+  const CostMap m = RawMap(10, 2).Box(4, 0, 6, 2, 2.0f).Build(NoInflation());
+  const auto c = m.SegmentCost({0.5, 1.0}, {9.5, 1.0});
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NEAR(*c, 9.0 + 2.0 * 2.0, 1e-9);
+  // A diagonal crossing the costly band: length in the band is 2 / cos(45 deg).
+  const auto d = m.SegmentCost({3.0, 0.1}, {7.0, 1.9});
+  ASSERT_TRUE(d.has_value());
+  const double band = 2.0 * std::hypot(4.0, 1.8) / 4.0;
+  EXPECT_NEAR(*d, std::hypot(4.0, 1.8) + 2.0 * band, 1e-9);
+}
+
+TEST(CostMapTest, SegmentThroughOneLethalCellIsInvalidAtAnyLength) {
+  RawMap raw(20, 4);
+  raw.cost[raw.geometry.Flat(50, 10)] = kLethal;  // one 0.2 m cell at (10.0..10.2, 2.0..2.2)
+  const CostMap m = raw.Build(NoInflation());
+  EXPECT_FALSE(m.SegmentCost({0.1, 2.1}, {19.9, 2.1}).has_value());
+  // Clipping the cell's corner by 1 cm is still a collision.
+  EXPECT_FALSE(m.SegmentCost({9.0, 1.19}, {11.0, 3.19}).has_value()) << "corner clip missed";
+  EXPECT_TRUE(m.SegmentCost({0.1, 1.9}, {19.9, 1.9}).has_value());
+}
+
+TEST(CostMapTest, InflationByHalfWidthKeepsAnOpeningWiderThanTheVehicle) {
+  // A wall at x in [5, 5.4] with a 1.0 m gap in y in [2, 3] (0.7 m vehicle).
+  RawMap raw(10, 5);
+  raw.Box(5.0, 0.0, 5.4, 1.99, kLethal).Box(5.0, 3.01, 5.4, 5.0, kLethal);
+  const CostMap m = raw.Build(CostMapOptions{});
+  EXPECT_TRUE(m.SegmentCost({1.0, 2.5}, {9.0, 2.5}).has_value()) << "the gap closed under inflation";
+  EXPECT_TRUE(m.IsLethalAt({5.2, 2.1})) << "cells beside the wall must be inflated";
+  EXPECT_GT(m.CostAt({5.2, 2.3}), 0.0) << "the gap's edges should cost more than its centre";
+  EXPECT_LT(m.CostAt({5.2, 2.5}), m.CostAt({5.2, 2.3}));
+}
+
+TEST(CostMapTest, FineSamplingAgreesWithTheExactWalk) {
+  const CostMap m = RawMap(10, 10).Box(2, 2, 5, 5, 1.5f).Box(6, 0, 7, 3, 3.0f).Build(NoInflation());
+  const Path p{{{0.3, 0.3}, {4.0, 6.0}, {9.7, 1.0}}};
+  const auto exact = ExactPathCost(m, p);
+  ASSERT_TRUE(exact.has_value());
+  const auto sampled = SamplePathCost(m, p, 0.005);
+  EXPECT_NEAR(sampled.cost, *exact, 0.01 * *exact) << "exact " << *exact << " sampled " << sampled.cost;
+  EXPECT_EQ(sampled.lethal_samples, 0);
+}
+
+}  // namespace
+}  // namespace lagr::planner

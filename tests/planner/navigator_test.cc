@@ -1,0 +1,105 @@
+#include "planner/navigator.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/planner/planner_test_helpers.h"
+
+namespace lagr::planner {
+namespace {
+
+using testing::Unicycle;
+
+// A closed loop: the navigator drives a kinematic unicycle at 20 Hz in a world
+// with one true wall (an axis-aligned box) that the vehicle only knows about
+// if told. The front bumper (0.6 m ahead of the centre) presses on contact and
+// the wall blocks the motion that would push into it.
+class NavigatorLoop : public ::testing::Test {
+ protected:
+  struct Box { double x0, y0, x1, y1; };
+  NavigatorLoop() : wm_(WorldModel::ForCourse(WorldModelOptions{}, {3, 10}, {25, 10})) {
+    car_.x = 3.0;
+    car_.y = 10.0;
+  }
+  bool InWall(const Eigen::Vector2d& p) const {
+    return p.x() >= wall_.x0 && p.x() <= wall_.x1 && p.y() >= wall_.y0 && p.y() <= wall_.y1;
+  }
+  Eigen::Vector2d Bumper(const Unicycle& c) const {
+    return c.position() + 0.6 * Eigen::Vector2d(std::cos(c.yaw), std::sin(c.yaw));
+  }
+  // Tells the world model about the wall as the learner would (every 0.2 m);
+  // "near" evidence, because stereo labels beyond 8 m are dropped.
+  TraversabilityEvidence WallEvidence() const {
+    TraversabilityEvidence e;
+    for (double x = wall_.x0; x <= wall_.x1 + 1e-9; x += 0.2)
+      for (double y = wall_.y0; y <= wall_.y1 + 1e-9; y += 0.2)
+        e.cells.push_back({{x, y}, 1.0f, EvidenceSource::kLearnedNear});
+    return e;
+  }
+  NavigatorOutput Step(Navigator& nav, std::vector<TraversabilityEvidence> evidence = {}) {
+    NavigatorInput in;
+    in.pose = car_.Pose();
+    in.bumper = {car_.t, pressed_};
+    in.ir = {car_.t, 2.0, 2.0, 2.0};
+    in.motor = {car_.t, 2.0, 2.0, 0.0};
+    in.evidence = std::move(evidence);
+    NavigatorOutput out = nav.Step(in);
+    Unicycle next = car_;
+    next.Step(out.command, 0.05);
+    pressed_ = InWall(Bumper(next));
+    if (pressed_) {  // blocked: the wall stops the vehicle where it was
+      car_.t = next.t;
+      car_.v = 0.0;
+    } else {
+      car_ = next;
+    }
+    return out;
+  }
+  WorldModel wm_;
+  Unicycle car_;
+  Box wall_{12.0, 4.0, 12.4, 16.0};
+  bool pressed_ = false;
+};
+
+TEST_F(NavigatorLoop, ReachesTheGoalAroundAKnownWall) {
+  Navigator nav(PlannerOptions{}, &wm_, {25, 10}, 42, 0.0);
+  NavigatorOutput out = Step(nav, {WallEvidence()});
+  int hits = 0;
+  while (out.status != NavigatorStatus::kReachedGoal && out.status != NavigatorStatus::kTimedOut && car_.t < 120) {
+    out = Step(nav);
+    hits += out.reflex_event != ReflexEvent::kNone;
+  }
+  EXPECT_EQ(out.status, NavigatorStatus::kReachedGoal) << ToString(out.status) << " at " << car_.x << ", " << car_.y;
+  EXPECT_EQ(hits, 0) << "a known wall should never be hit";
+  EXPECT_LT(car_.t, 40.0) << "about 27 m around the wall at up to 1.3 m/s";
+  EXPECT_GT(nav.driven_path().Length(), 24.0);
+}
+
+TEST_F(NavigatorLoop, BumperHitBacksUpAboutAMetreAndTheNextPlanAvoidsTheHitCell) {
+  Navigator nav(PlannerOptions{}, &wm_, {25, 10}, 42, 0.0);
+  NavigatorOutput out;
+  while (out.reflex_event != ReflexEvent::kBumper && car_.t < 30) out = Step(nav);
+  ASSERT_EQ(out.reflex_event, ReflexEvent::kBumper) << "the unknown wall was never hit; at " << car_.x;
+  ASSERT_FALSE(out.learner_feedback.empty()) << "the learner must be told about the hit";
+  const Eigen::Vector2d hit_at = car_.position();
+  const Eigen::Vector2d hit_cell = out.learner_feedback[out.learner_feedback.size() / 2].position_W_m;
+  EXPECT_NEAR(hit_cell.x(), 12.0, 0.25) << "the marked cell is at the bumper, on the wall's face";
+  double farthest = 0.0;
+  while (car_.t < 60) {
+    out = Step(nav);
+    farthest = std::max(farthest, (car_.position() - hit_at).norm());
+    if (out.status != NavigatorStatus::kBackingUp) break;
+  }
+  EXPECT_NEAR(farthest, 1.0, 0.1) << "backed up " << farthest << " m";
+  EXPECT_LT(car_.x, hit_at.x()) << "backing goes away from the wall";
+  ASSERT_TRUE(out.replan.planned) << "the backup must end in a replan";
+  ASSERT_NE(nav.cost_map(), nullptr);
+  EXPECT_TRUE(nav.cost_map()->IsLethalAt(hit_cell));
+  const Path& plan = nav.planned_path();
+  ASSERT_FALSE(plan.empty());
+  EXPECT_TRUE(ExactPathCost(*nav.cost_map(), plan.Suffix(0.5)).has_value());
+  const double s = plan.ClosestArcLength(hit_cell);
+  EXPECT_GT((plan.PointAt(s) - hit_cell).norm(), 0.35) << "the new plan passes over the hit cell";
+}
+
+}  // namespace
+}  // namespace lagr::planner

@@ -1,0 +1,68 @@
+#include "planner/path_follower.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/planner/planner_test_helpers.h"
+
+namespace lagr::planner {
+namespace {
+
+using testing::Unicycle;
+
+// Drives the unicycle along `path` at 20 Hz until within 0.3 m of its end or t_max.
+struct Drive {
+  Unicycle car;
+  double max_speed = 0.0;
+  bool turned_in_place = false;
+  double max_abs_wheel = 0.0;
+  void Run(const Path& path, double t_max, const CostMap* map = nullptr) {
+    PathFollower f{PathFollowerOptions{}};
+    while (car.t < t_max && (car.position() - path.points_W_m.back()).norm() > 0.3) {
+      const FollowerOutput o = f.Update(car.Pose(), path, map, 1.3);
+      turned_in_place |= o.turning_in_place;
+      max_abs_wheel = std::max({max_abs_wheel, std::abs(o.command.left_mps), std::abs(o.command.right_mps)});
+      car.Step(o.command, 0.05);
+      max_speed = std::max(max_speed, car.v);
+    }
+  }
+};
+
+TEST(PathFollowerTest, ReachesTheGoalOfAnLShapedPath) {
+  Drive d;
+  const Path path{{{0, 0}, {10, 0}, {10, 8}}};
+  d.Run(path, 60.0);
+  EXPECT_LT((d.car.position() - Eigen::Vector2d(10, 8)).norm(), 0.31) << "stopped at " << d.car.x << ", " << d.car.y;
+  EXPECT_LT(d.car.t, 25.0) << "18 m at up to 1.3 m/s";
+  EXPECT_LE(d.max_abs_wheel, 1.3 + 1e-12);
+  EXPECT_GT(d.max_speed, 1.2);
+}
+
+TEST(PathFollowerTest, TurnsInPlaceWhenTheGoalIsBehind) {
+  PathFollower f{PathFollowerOptions{}};
+  Unicycle car;
+  car.yaw = 0.0;
+  const Path behind{{{0, 0}, {-8, 0.5}}};
+  const FollowerOutput o = f.Update(car.Pose(), behind, nullptr, 1.3);
+  EXPECT_TRUE(o.turning_in_place);
+  EXPECT_NEAR(o.command.left_mps, -o.command.right_mps, 1e-12) << "wheels opposite: no forward speed";
+  EXPECT_GT(o.command.right_mps, 0.0) << "the path is to the left-behind: turn counter-clockwise";
+  Drive d;
+  d.Run(behind, 30.0);
+  EXPECT_TRUE(d.turned_in_place);
+  EXPECT_LT((d.car.position() - Eigen::Vector2d(-8, 0.5)).norm(), 0.31);
+}
+
+TEST(PathFollowerTest, SlowsInCostlyCells) {
+  const CostMap m = testing::RawMap(20, 4).Box(0, 0, 20, 4, 3.0f).Build(testing::NoInflation());
+  PathFollower f{PathFollowerOptions{}};
+  Unicycle car;
+  car.y = 2.0;
+  const Path path{{{0, 2}, {19, 2}}};
+  const double free_v = f.Update(car.Pose(), path, nullptr, 1.3).speed_mps;
+  const double rough_v = f.Update(car.Pose(), path, &m, 1.3).speed_mps;
+  EXPECT_NEAR(free_v, 1.3, 1e-9);
+  EXPECT_NEAR(rough_v, 0.65, 1e-9) << "cost 3 = slow_cost halves the speed";
+}
+
+}  // namespace
+}  // namespace lagr::planner

@@ -1,0 +1,75 @@
+#include "planner/planner_options.h"
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "vehicle/interface/config_error.h"
+
+namespace lagr::planner {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string ErrorOf(const std::string& yaml) {
+  try {
+    YamlMap root = YamlMap::LoadString(yaml, "p.yaml");
+    YamlMap p = root.RequireMap("planner");
+    PlannerOptions::FromYaml(p);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PlannerOptionsTest, PlannerYamlHoldsExactlyTheDefaults) {
+  const PlannerOptions o = PlannerOptions::LoadFile(std::string(LAGR_SOURCE_DIR) + "/planner/planner.yaml");
+  const PlannerOptions d;
+  EXPECT_EQ(o.ompl.planner, d.ompl.planner);
+  EXPECT_EQ(o.ompl.budget_iterations, d.ompl.budget_iterations);
+  EXPECT_EQ(o.ompl.heuristic, d.ompl.heuristic);
+  EXPECT_DOUBLE_EQ(o.ompl.corridor_fraction, d.ompl.corridor_fraction);
+  EXPECT_DOUBLE_EQ(o.world_model.bumper_weight, d.world_model.bumper_weight);
+  EXPECT_DOUBLE_EQ(o.world_model.max_weight, d.world_model.max_weight);
+  EXPECT_DOUBLE_EQ(o.cost_map.lethal_inflation_m, d.cost_map.lethal_inflation_m);
+  EXPECT_DOUBLE_EQ(o.cost_map.unknown_cost, d.cost_map.unknown_cost);
+  EXPECT_DOUBLE_EQ(o.replanner.cycle_period_s, d.replanner.cycle_period_s);
+  EXPECT_DOUBLE_EQ(o.follower.max_speed_mps, d.follower.max_speed_mps);
+  EXPECT_DOUBLE_EQ(o.reflexes.backup_distance_m, d.reflexes.backup_distance_m);
+  EXPECT_DOUBLE_EQ(o.reflexes.stuck_time_s, d.reflexes.stuck_time_s);
+  EXPECT_DOUBLE_EQ(o.navigator.goal_tolerance_m, d.navigator.goal_tolerance_m);
+}
+
+TEST(PlannerOptionsTest, EveryYamlExampleInTheDocsLoads) {
+  std::ifstream in(std::string(LAGR_SOURCE_DIR) + "/docs/planner.md");
+  ASSERT_TRUE(in.good());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string doc = ss.str();
+  const std::regex block("```yaml\\n([\\s\\S]*?)```");
+  int examples = 0;
+  for (auto it = std::sregex_iterator(doc.begin(), doc.end(), block); it != std::sregex_iterator(); ++it) {
+    ++examples;
+    YamlMap root = YamlMap::LoadString((*it)[1].str(), "docs/planner.md example " + std::to_string(examples));
+    YamlMap p = root.RequireMap("planner");
+    EXPECT_NO_THROW(PlannerOptions::FromYaml(p)) << (*it)[1].str();
+  }
+  EXPECT_GE(examples, 2);
+}
+
+TEST(PlannerOptionsTest, BadValuesNameFileLineAndKey) {
+  EXPECT_EQ(ErrorOf("planner:\n  ompl:\n    planner: prm\n"),
+            "p.yaml:3:5: planner.ompl.planner: 'prm' is not one of: rrtstar, informed_rrtstar, bitstar, abitstar, grid");
+  EXPECT_THAT(ErrorOf("planner:\n  follower:\n    max_speed_mps: 2.0\n"),
+              HasSubstr("p.yaml:3:5: planner.follower.max_speed_mps: 2 is out of range"));
+  EXPECT_THAT(ErrorOf("planner:\n  reflexes:\n    backup_distanc_m: 1\n"),
+              HasSubstr("p.yaml:3:5: planner.reflexes.backup_distanc_m: unknown key"));
+  EXPECT_THAT(ErrorOf("planner:\n  reflexes:\n    ir_slow_m: 0.2\n    ir_stop_m: 0.5\n"),
+              HasSubstr("p.yaml:2:3: planner.reflexes.ir_stop_m (0.5) must not exceed ir_slow_m (0.2)"));
+}
+
+}  // namespace
+}  // namespace lagr::planner

@@ -1,0 +1,57 @@
+#include "planner/reflexes.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/planner/planner_test_helpers.h"
+
+namespace lagr::planner {
+namespace {
+
+class ReflexesTest : public ::testing::Test {
+ protected:
+  ReflexOutput Update(double t, double x, bool pressed, double ir_m, double current_a, bool forward) {
+    car_.t = t;
+    car_.x = x;
+    return reflexes_.Update(car_.Pose(), {t, pressed}, {t, ir_m, 2.0, 2.0}, {t, current_a, current_a, 0.0}, forward);
+  }
+  testing::Unicycle car_;
+  Reflexes reflexes_{ReflexOptions{}};
+};
+
+TEST_F(ReflexesTest, IrSlowsThenStops) {
+  EXPECT_DOUBLE_EQ(Update(0.0, 0.0, false, 2.0, 1.0, true).speed_limit_mps, 1.3);
+  EXPECT_NEAR(Update(0.1, 0.0, false, 0.675, 1.0, true).speed_limit_mps, 0.65, 1e-9);
+  EXPECT_DOUBLE_EQ(Update(0.2, 0.0, false, 0.3, 1.0, true).speed_limit_mps, 0.0);
+}
+
+TEST_F(ReflexesTest, BumperStopsThenBacksUpOneMetreThenAsksForAReplan) {
+  const ReflexOutput hit = Update(0.0, 5.0, true, 2.0, 1.0, true);
+  EXPECT_EQ(hit.event, ReflexEvent::kBumper);
+  ASSERT_TRUE(hit.override_command.has_value());
+  EXPECT_EQ(hit.override_command->left_mps, 0.0);
+  ASSERT_EQ(hit.hit_cells.size(), 7u);
+  EXPECT_NEAR(hit.hit_cells[3].position_W_m.x(), 5.7, 1e-9);
+  EXPECT_EQ(hit.hit_cells[3].source, EvidenceSource::kBumper);
+  const ReflexOutput back = Update(0.1, 4.7, false, 2.0, 1.0, true);
+  ASSERT_TRUE(back.override_command.has_value());
+  EXPECT_LT(back.override_command->left_mps, 0.0);
+  EXPECT_FALSE(back.backup_finished);
+  const ReflexOutput done = Update(2.6, 4.0, false, 2.0, 1.0, true);
+  EXPECT_TRUE(done.backup_finished);
+  EXPECT_FALSE(done.override_command.has_value());
+}
+
+TEST_F(ReflexesTest, NoProgressForStuckTimeIsHandledLikeAHit) {
+  ReflexOutput o;
+  for (int k = 0; k <= 41 && o.event == ReflexEvent::kNone; ++k) o = Update(0.1 * k, 1.0 + 0.001 * k, false, 2.0, 5.0, true);
+  EXPECT_EQ(o.event, ReflexEvent::kStuck);
+  EXPECT_NEAR(car_.t, 4.0, 0.11);
+  EXPECT_EQ(o.hit_cells.front().source, EvidenceSource::kStall);
+}
+
+TEST_F(ReflexesTest, StallCurrentCountsAtOnce) {
+  EXPECT_EQ(Update(0.0, 0.0, false, 2.0, 25.0, true).event, ReflexEvent::kStall);
+}
+
+}  // namespace
+}  // namespace lagr::planner

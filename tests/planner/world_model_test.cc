@@ -1,0 +1,76 @@
+#include "planner/world_model.h"
+
+#include <gtest/gtest.h>
+
+#include "planner/cost_map.h"
+
+namespace lagr::planner {
+namespace {
+
+class WorldModelTest : public ::testing::Test {
+ protected:
+  WorldModelTest() : wm_(WorldModelOptions{}, GridGeometry::Covering({0, 0}, {10, 10}, 0.0, 0.2)) {}
+  float P(double x, double y) const {
+    const auto c = wm_.geometry().CellOf({x, y});
+    return wm_.ObstacleProbability(c->ix, c->iy).value_or(-1.0f);
+  }
+  void Observe(double x, double y, float p, EvidenceSource s, int times = 1) {
+    for (int i = 0; i < times; ++i) wm_.AddObservation({x, y}, p, s);
+  }
+  WorldModel wm_;
+};
+
+TEST_F(WorldModelTest, UnknownUntilObserved) {
+  EXPECT_EQ(P(5.1, 5.1), -1.0f);
+  Observe(5.1, 5.1, 0.2f, EvidenceSource::kStereoGeometry);
+  EXPECT_FLOAT_EQ(P(5.1, 5.1), 0.2f);
+}
+
+TEST_F(WorldModelTest, WeightsBySourceStereoOutweighsFarClassification) {
+  Observe(1.1, 1.1, 0.0f, EvidenceSource::kStereoGeometry);
+  Observe(1.1, 1.1, 1.0f, EvidenceSource::kLearnedFar);
+  EXPECT_NEAR(P(1.1, 1.1), 0.15f / 1.15f, 1e-6);
+}
+
+TEST_F(WorldModelTest, BumperHitDominatesAndDrivingOverSlowlyUndoesIt) {
+  Observe(2.1, 2.1, 0.0f, EvidenceSource::kStereoGeometry, 10);
+  wm_.MarkHit({2.1, 2.1}, EvidenceSource::kBumper);
+  EXPECT_GT(P(2.1, 2.1), 0.75f) << "one hit must make the cell lethal-grade";
+  Observe(2.1, 2.1, 0.0f, EvidenceSource::kLearnedFar, 100);
+  EXPECT_GE(P(2.1, 2.1), 0.9f) << "far classifications alone must not undo a hit";
+  const auto c = wm_.geometry().CellOf({2.1, 2.1});
+  EXPECT_EQ(wm_.Flags(c->ix, c->iy), WorldModel::kHitFlag);
+  for (int i = 0; i < 3; ++i) wm_.MarkDrivenOver({2.1, 2.1}, 0.0, 1.2, 0.7);
+  EXPECT_GE(P(2.1, 2.1), 0.9f) << "a few drives do not clear a hit";
+  for (int i = 0; i < 20; ++i) wm_.MarkDrivenOver({2.1, 2.1}, 0.0, 1.2, 0.7);
+  EXPECT_LT(P(2.1, 2.1), 0.3f) << "repeatedly driving over it is stronger evidence";
+  EXPECT_EQ(wm_.Flags(c->ix, c->iy), WorldModel::kDrivenFlag) << "the hit is cleared by driving over it";
+}
+
+TEST_F(WorldModelTest, FootprintMarksCellsUnderTheRotatedVehicle) {
+  const int n = wm_.MarkDrivenOver({5.0, 5.0}, M_PI / 2, 1.2, 0.7);
+  EXPECT_NEAR(n, (1.2 / 0.2) * (0.7 / 0.2), 8) << "cells under a 1.2 x 0.7 m footprint";
+  EXPECT_FLOAT_EQ(P(5.1, 5.5), 0.0f) << "north of the centre along the heading";
+  EXPECT_EQ(P(5.5, 5.1), -1.0f) << "0.5 m east is outside the 0.35 m half width";
+}
+
+TEST_F(WorldModelTest, StereoBeyondRangeIsIgnoredAndIrMarksItsReturn) {
+  TraversabilityEvidence e;
+  e.cells = {{{9.5, 9.5}, 1.0f, EvidenceSource::kStereoGeometry}, {{1.5, 1.5}, 1.0f, EvidenceSource::kStereoGeometry}};
+  EXPECT_EQ(wm_.AddEvidence(e, Eigen::Vector2d(0.5, 0.5)), 1) << "the cell 12.7 m away is beyond stereo range";
+  wm_.AddInfraredRay({3.0, 3.1}, 0.0, 1.0, 2.0);
+  EXPECT_FLOAT_EQ(P(4.0, 3.1), 1.0f);
+  EXPECT_FLOAT_EQ(P(3.5, 3.1), 0.0f);
+}
+
+TEST_F(WorldModelTest, CostMapUsesLethalThresholdAndOptimisticUnknown) {
+  Observe(5.1, 5.1, 0.9f, EvidenceSource::kStereoGeometry);
+  Observe(3.1, 3.1, 0.5f, EvidenceSource::kStereoGeometry);
+  const CostMap m = CostMap::FromWorldModel(wm_, CostMapOptions{});
+  EXPECT_TRUE(m.IsLethalAt({5.1, 5.1}));
+  EXPECT_NEAR(m.CostAt({3.1, 3.1}), 6.0 * 0.5, 1e-6);
+  EXPECT_NEAR(m.CostAt({8.1, 1.1}), 0.1, 1e-6) << "unknown cells get the optimistic cost";
+}
+
+}  // namespace
+}  // namespace lagr::planner
