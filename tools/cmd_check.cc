@@ -85,6 +85,15 @@ int RunCheck(const std::string& world_arg, const std::string& true_map_png) {
   const double total = static_cast<double>(truth.width()) * truth.height();
   fmt::print("true map: {} x {} cells at {:g} m, {:.1f} % obstacle\n", truth.width(), truth.height(), truth.cell_m(),
              100.0 * static_cast<double>(truth.CountObstacleCells()) / total);
+  // The shortest way for a disc of 0.45 m radius (the vehicle's half-width
+  // plus 0.1 m) on the true map: what the oracle could drive at best.
+  if (const auto best = sim::TrueShortestPathLength(truth, c.start_m, c.goal_m, sim::kStartGoalClearance_m)) {
+    fmt::print("  shortest true path (clearance {:g} m): {:.1f} m ({:.2f} x straight line)\n", sim::kStartGoalClearance_m,
+               *best, *best / (c.goal_m - c.start_m).norm());
+  } else {
+    fmt::print("  WARNING: the goal cannot be reached on the true map with {:g} m clearance\n",
+               sim::kStartGoalClearance_m);
+  }
   if (!true_map_png.empty()) {
     sim::WriteTrueMapPng(truth, w, true_map_png);
     fmt::print("wrote {}\n", true_map_png);

@@ -5,9 +5,9 @@
 #   Left (north) of and across the straight line: a block of bushes (brush,
 #   x -12..28, y -4..36, reaching the north edge), crossed by one long winding
 #   corridor (3 m wide, four lanes of 33 m joined at alternate ends), about
-#   188 m from start to goal that way.
+#   175 m from start to goal that way (shortest true path).
 #   Right (south): a dirt road from near the start (south-west) along y = -12
-#   to the goal, about 86 m that way.
+#   to the goal, about 78 m that way.
 #   The barrier: an orange fence, 0.7 m high (low enough to see the road over
 #   it), from inside the bushes' south-west corner back to (-26, -6.5) near the
 #   start. North of it is the bush side, south of it the road side; once past
@@ -15,9 +15,9 @@
 name: barrier
 description: >
   After the paper's Test 7: the straight line leads into bushes on the left whose
-  only way through is a long winding corridor (about 188 m); a low orange fence
+  only way through is a long winding corridor (about 175 m); a low orange fence
   separates that side from a road on the right that leads easily to the goal
-  (about 86 m).
+  (about 78 m).
 terrain:
   min: [-42, -26]
   max: [50, 36]
