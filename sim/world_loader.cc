@@ -65,7 +65,7 @@ std::string FormatPoint(const Eigen::Vector2d& p) { return fmt::format("({:g}, {
 
 class Decoder {
  public:
-  Decoder(std::string file) : file_(std::move(file)) {}
+  explicit Decoder(std::string file) : file_(std::move(file)) {}
 
   World Decode(YamlMap& root) {
     root.RejectUnknownKeys({"name", "description", "materials", "terrain", "vegetation", "obstacles", "course"});
