@@ -6,8 +6,9 @@
 # start field.
 name: tall-grass
 description: >
-  A shortcut through passable tall grass that stereo sees as an obstacle; the way
-  round the brush on either side of it is more than twice as long.
+  A shortcut through passable tall grass that stereo sees as an obstacle; the
+  brush walls either side of it reach the north edge and far south, so the way
+  round them (south) is more than twice as long.
 terrain:
   min: [-32, -44]
   max: [32, 32]
