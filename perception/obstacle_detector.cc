@@ -10,7 +10,7 @@ int ObstacleLabels::Count(PointLabel l) const {
   return static_cast<int>(std::count(label.begin(), label.end(), l));
 }
 
-void ObstacleDetector::Detect(const RangeImage& range, ObstacleLabels* out) const {
+void ObstacleDetector::Detect(const RangeImage& range, ObstacleLabels* out) {
   const std::size_t n = static_cast<std::size_t>(range.width) * range.height;
   if (range.points_V.size() != n || range.state.size() != n)
     throw std::invalid_argument("ObstacleDetector::Detect: RangeImage buffers do not match width x height");
@@ -19,16 +19,21 @@ void ObstacleDetector::Detect(const RangeImage& range, ObstacleLabels* out) cons
   out->label.assign(n, PointLabel::kNone);
   const float d = static_cast<float>(options_.max_step_m);
   const float slope = static_cast<float>(options_.max_ground_slope);
-  for (int u = 0; u < range.width; ++u) {
-    // The ground seed: where the front wheels touch, from the estimated pose.
-    Eigen::Vector3f ref(static_cast<float>(options_.front_wheel_contact_x_m), 0.0f, 0.0f);
-    for (int v = range.height - 1; v >= 0; --v) {
+  // Every column at once, row by row from the bottom: the same column scans,
+  // in memory order. refs[u] is column u's ground reference, seeded where the
+  // front wheels touch the ground (from the estimated pose).
+  refs_.assign(range.width, Eigen::Vector3f(static_cast<float>(options_.front_wheel_contact_x_m), 0.0f, 0.0f));
+  const float slope2 = slope * slope;
+  for (int v = range.height - 1; v >= 0; --v) {
+    for (int u = 0; u < range.width; ++u) {
       const std::size_t i = range.index(u, v);
       if (range.state[i] != RangeState::kNear) continue;
       const Eigen::Vector3f& p = range.points_V[i];
+      Eigen::Vector3f& ref = refs_[u];
       const float dz = p.z() - ref.z();
-      const float run = std::hypot(p.x() - ref.x(), p.y() - ref.y());
-      const bool abrupt = std::fabs(dz) > slope * run;
+      // |dz| > slope * run, compared squared (no square root per pixel).
+      const float dx = p.x() - ref.x(), dy = p.y() - ref.y();
+      const bool abrupt = dz * dz > slope2 * (dx * dx + dy * dy);
       if (std::fabs(dz) > d && abrupt) {
         out->label[i] = PointLabel::kObstacle;
       } else {

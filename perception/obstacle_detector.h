@@ -18,6 +18,8 @@
 
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "perception/appearance_histograms.h"
 #include "perception/perception_options.h"
 #include "perception/range_image.h"
@@ -38,10 +40,11 @@ class ObstacleDetector {
   explicit ObstacleDetector(const PerceptionOptions& options) : options_(options) {}
 
   // Labels every pixel of `range`; reuses `out`'s buffer.
-  void Detect(const RangeImage& range, ObstacleLabels* out) const;
+  void Detect(const RangeImage& range, ObstacleLabels* out);
 
  private:
   const PerceptionOptions options_;
+  std::vector<Eigen::Vector3f> refs_;  // per-column ground reference (scratch)
 };
 
 }  // namespace lagr::perception

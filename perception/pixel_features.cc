@@ -29,25 +29,35 @@ uint8_t RatioToByte(uint8_t a, uint8_t b) {
   return static_cast<uint8_t>(std::clamp(std::floor(v), 0.0, 255.0));
 }
 
-LbpResult ComputeLbp(const std::array<uint8_t, 9>& w) {
-  // Neighbour order and weights of Fig. 3c: row by row, skipping the centre.
-  static constexpr std::array<int, 8> kIndex = {0, 1, 2, 3, 5, 6, 7, 8};
-  const int c = w[4];
-  int code = 0, above_sum = 0, above_n = 0, below_sum = 0, below_n = 0;
+namespace {
+
+// The LBP code of the centre c given its neighbours in Fig. 3c order, and the
+// raw contrast (mean above minus mean not above; an empty side takes c).
+// Branch-free: this runs once per pixel.
+inline int Lbp(const std::array<int, 8>& nb, int c, float* contrast) {
+  static constexpr std::array<float, 9> kInv = {0.0f, 1.0f, 1.0f / 2, 1.0f / 3, 1.0f / 4,
+                                                1.0f / 5, 1.0f / 6, 1.0f / 7, 1.0f / 8};
+  int code = 0, above_sum = 0, above_n = 0, total = 0;
   for (int k = 0; k < 8; ++k) {
-    const int v = w[kIndex[k]];
-    if (v > c) {
-      code |= 1 << k;
-      above_sum += v;
-      ++above_n;
-    } else {
-      below_sum += v;
-      ++below_n;
-    }
+    const int gt = nb[k] > c;
+    code |= gt << k;
+    above_sum += gt * nb[k];
+    above_n += gt;
+    total += nb[k];
   }
-  const double above = above_n ? static_cast<double>(above_sum) / above_n : c;
-  const double below = below_n ? static_cast<double>(below_sum) / below_n : c;
-  return {code, above - below};
+  const int below_n = 8 - above_n;
+  const float above = above_n ? static_cast<float>(above_sum) * kInv[above_n] : static_cast<float>(c);
+  const float below = below_n ? static_cast<float>(total - above_sum) * kInv[below_n] : static_cast<float>(c);
+  *contrast = above - below;
+  return code;
+}
+
+}  // namespace
+
+LbpResult ComputeLbp(const std::array<uint8_t, 9>& w) {
+  float contrast = 0.0f;
+  const int code = Lbp({w[0], w[1], w[2], w[3], w[5], w[6], w[7], w[8]}, w[4], &contrast);
+  return {code, contrast};
 }
 
 void FeatureImage::Compute(const ImageRgb8& image) {
@@ -57,7 +67,16 @@ void FeatureImage::Compute(const ImageRgb8& image) {
   height_ = image.height;
   const std::size_t n = static_cast<std::size_t>(width_) * height_;
   intensity_.resize(n);
-  features_.assign(n, PixelFeature{});
+  // Only the border stays invalid; every interior pixel is overwritten below.
+  features_.resize(n);
+  for (int u = 0; u < width_; ++u) {
+    features_[u] = PixelFeature{};
+    features_[n - 1 - u] = PixelFeature{};
+  }
+  for (int v = 0; v < height_; ++v) {
+    features_[static_cast<std::size_t>(v) * width_] = PixelFeature{};
+    features_[static_cast<std::size_t>(v) * width_ + width_ - 1] = PixelFeature{};
+  }
   const uint8_t* px = image.data.data();
   for (std::size_t i = 0; i < n; ++i) intensity_[i] = Intensity(px[3 * i], px[3 * i + 1], px[3 * i + 2]);
 
@@ -70,14 +89,15 @@ void FeatureImage::Compute(const ImageRgb8& image) {
     for (int u = 1; u + 1 < w; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * w + u;
       const uint8_t r = px[3 * i], g = px[3 * i + 1], b = px[3 * i + 2];
-      const LbpResult t = ComputeLbp({up[u - 1], up[u], up[u + 1], mid[u - 1], mid[u], mid[u + 1],
-                                      down[u - 1], down[u], down[u + 1]});
+      float contrast;
+      const int lbp = Lbp({up[u - 1], up[u], up[u + 1], mid[u - 1], mid[u + 1], down[u - 1], down[u], down[u + 1]},
+                          mid[u], &contrast);
       PixelFeature& f = features_[i];
       f.bin[kRg] = ratio[r * 256 + g];
       f.bin[kGb] = ratio[g * 256 + b];
       f.bin[kIntensity] = ByteToBin(mid[u]);
-      f.bin[kLbp] = ByteToBin(t.lbp);
-      f.contrast = static_cast<float>(t.contrast / 255.0);
+      f.bin[kLbp] = ByteToBin(lbp);
+      f.contrast = contrast * (1.0f / 255.0f);
     }
   }
 }

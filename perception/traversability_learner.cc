@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace lagr::perception {
@@ -61,13 +62,21 @@ void TraversabilityLearner::BinPoints(const CameraView& view, const FeatureImage
   const std::size_t n = static_cast<std::size_t>(range.width) * range.height;
   if (range.points_W.size() != n) throw std::invalid_argument("ProcessFrame: range points_W size mismatch");
   const auto& f = features.features();
+  constexpr std::size_t kOff = static_cast<std::size_t>(-1);
+  CellIndex last_index{std::numeric_limits<int>::min(), 0};
+  std::size_t last_slot = kOff;
   for (std::size_t i = 0; i < n; ++i) {
     const PointLabel label = labels.label[i];
     if (label == PointLabel::kNone || !f[i].valid()) continue;  // step 1
     const Eigen::Vector3f& p = range.points_W[i];
-    const auto cell_index = grid_.Find(Eigen::Vector2d(p.x(), p.y()));
-    if (!cell_index) continue;  // projects outside the map
-    const std::size_t slot = grid_.StorageIndex(*cell_index);
+    // Neighbouring pixels mostly fall in the same cell: reuse its lookup.
+    const CellIndex index = grid_.IndexOf(Eigen::Vector2d(p.x(), p.y()));
+    if (!(index == last_index)) {
+      last_index = index;
+      last_slot = grid_.Contains(index) ? grid_.StorageIndex(index) : kOff;
+    }
+    if (last_slot == kOff) continue;  // projects outside the map
+    const std::size_t slot = last_slot;
     LearnerCell& cell = grid_.slot(slot);
     cell.acc.AddLabelled(f[i], label);  // step 2, whatever the point's height
     if (label == PointLabel::kGround) ++cell.ground_total;
