@@ -26,25 +26,19 @@ TerrainMesh BuildTerrainMesh(const Heightfield& hf, int chunk_cells, double skir
   }
   TerrainMesh mesh;
   const int nx = hf.nx(), ny = hf.ny();
-  const uint32_t n = static_cast<uint32_t>(nx) * static_cast<uint32_t>(ny);
-  mesh.vertices.reserve(static_cast<size_t>(n) * 12);
   const double res = hf.resolution_m();
-  for (int pass = 0; pass < 2; ++pass) {
-    for (int j = 0; j < ny; ++j) {
-      for (int i = 0; i < nx; ++i) {
-        const double x = hf.min_m().x() + i * res, y = hf.min_m().y() + j * res;
-        const float z = hf.vertex_height_m(i, j) - (pass == 1 ? static_cast<float>(skirt_m) : 0.0f);
-        // Central differences on the vertex grid: the same normal at every LOD.
-        const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, nx - 1);
-        const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, ny - 1);
-        const double dzdx = (hf.vertex_height_m(i1, j) - hf.vertex_height_m(i0, j)) / (std::max(1, i1 - i0) * res);
-        const double dzdy = (hf.vertex_height_m(i, j1) - hf.vertex_height_m(i, j0)) / (std::max(1, j1 - j0) * res);
-        const Eigen::Vector3f normal = Eigen::Vector3d(-dzdx, -dzdy, 1.0).normalized().cast<float>();
-        PushVertex(mesh.vertices, Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), z), normal);
-      }
-    }
-  }
-  auto vid = [nx](int i, int j) { return static_cast<uint32_t>(j) * static_cast<uint32_t>(nx) + static_cast<uint32_t>(i); };
+  auto position = [&](int i, int j) {
+    return Eigen::Vector3f(static_cast<float>(hf.min_m().x() + i * res), static_cast<float>(hf.min_m().y() + j * res),
+                           hf.vertex_height_m(i, j));
+  };
+  // Central differences on the vertex grid: the same normal at every level.
+  auto normal = [&](int i, int j) {
+    const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, nx - 1);
+    const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, ny - 1);
+    const double dzdx = (hf.vertex_height_m(i1, j) - hf.vertex_height_m(i0, j)) / (std::max(1, i1 - i0) * res);
+    const double dzdy = (hf.vertex_height_m(i, j1) - hf.vertex_height_m(i, j0)) / (std::max(1, j1 - j0) * res);
+    return Eigen::Vector3d(-dzdx, -dzdy, 1.0).normalized().cast<float>();
+  };
   int lods = 1;
   while (lods < TerrainMesh::kMaxLods && (1 << lods) <= chunk_cells) ++lods;
   mesh.lod_count = lods;
@@ -53,37 +47,46 @@ TerrainMesh BuildTerrainMesh(const Heightfield& hf, int chunk_cells, double skir
       TerrainMesh::Chunk chunk;
       const int ie = std::min(ci + chunk_cells, nx - 1), je = std::min(cj + chunk_cells, ny - 1);
       for (int j = cj; j <= je; ++j) {
-        for (int i = ci; i <= ie; ++i) {
-          const float* v = &mesh.vertices[vid(i, j) * 6];
-          chunk.box.extend(Eigen::Vector3f(v[0], v[1], v[2]));
-        }
+        for (int i = ci; i <= ie; ++i) chunk.box.extend(position(i, j));
       }
       chunk.box.extend(chunk.box.min() - Eigen::Vector3f(0, 0, static_cast<float>(skirt_m)));
       for (int lod = 0; lod < lods; ++lod) {
         const int s = 1 << lod;
-        chunk.first[lod] = static_cast<uint32_t>(mesh.indices.size());
         // Grid lines at this stride, always including the chunk's last line.
         std::vector<int> xs, ys;
         for (int i = ci; i < ie; i += s) xs.push_back(i);
         xs.push_back(ie);
         for (int j = cj; j < je; j += s) ys.push_back(j);
         ys.push_back(je);
-        for (size_t b = 0; b + 1 < ys.size(); ++b) {
-          for (size_t a = 0; a + 1 < xs.size(); ++a) {
-            const uint32_t v00 = vid(xs[a], ys[b]), v10 = vid(xs[a + 1], ys[b]);
-            const uint32_t v01 = vid(xs[a], ys[b + 1]), v11 = vid(xs[a + 1], ys[b + 1]);
+        const uint32_t cols = static_cast<uint32_t>(xs.size()), rows = static_cast<uint32_t>(ys.size());
+        chunk.base_vertex[lod] = static_cast<int32_t>(mesh.vertices.size() / 6);
+        chunk.first[lod] = static_cast<uint32_t>(mesh.indices.size());
+        for (int j : ys) {
+          for (int i : xs) PushVertex(mesh.vertices, position(i, j), normal(i, j));
+        }
+        auto grid = [cols](uint32_t a, uint32_t b) { return b * cols + a; };
+        for (uint32_t b = 0; b + 1 < rows; ++b) {
+          for (uint32_t a = 0; a + 1 < cols; ++a) {
+            const uint32_t v00 = grid(a, b), v10 = grid(a + 1, b), v01 = grid(a, b + 1), v11 = grid(a + 1, b + 1);
             mesh.indices.insert(mesh.indices.end(), {v00, v10, v11, v00, v11, v01});
           }
         }
-        // Skirts along the four borders (both windings: culling is off).
-        auto skirt = [&](uint32_t a, uint32_t b) { mesh.indices.insert(mesh.indices.end(), {a, b, b + n, a, b + n, a + n}); };
-        for (size_t a = 0; a + 1 < xs.size(); ++a) {
-          skirt(vid(xs[a], cj), vid(xs[a + 1], cj));
-          skirt(vid(xs[a], je), vid(xs[a + 1], je));
+        // Skirts: each border vertex gets a copy skirt_m lower; a quad hangs
+        // between consecutive border vertices (culling is off, so one winding).
+        std::vector<uint32_t> border;
+        for (uint32_t a = 0; a < cols; ++a) border.push_back(grid(a, 0));
+        for (uint32_t b = 1; b < rows; ++b) border.push_back(grid(cols - 1, b));
+        for (int a = static_cast<int>(cols) - 2; a >= 0; --a) border.push_back(grid(static_cast<uint32_t>(a), rows - 1));
+        for (int b = static_cast<int>(rows) - 2; b >= 0; --b) border.push_back(grid(0, static_cast<uint32_t>(b)));
+        const uint32_t low0 = static_cast<uint32_t>(mesh.vertices.size() / 6) - static_cast<uint32_t>(chunk.base_vertex[lod]);
+        for (uint32_t k = 0; k < border.size(); ++k) {
+          const float* v = &mesh.vertices[(static_cast<size_t>(chunk.base_vertex[lod]) + border[k]) * 6];
+          const Eigen::Vector3f p(v[0], v[1], v[2] - static_cast<float>(skirt_m)), n(v[3], v[4], v[5]);
+          PushVertex(mesh.vertices, p, n);
         }
-        for (size_t b = 0; b + 1 < ys.size(); ++b) {
-          skirt(vid(ci, ys[b]), vid(ci, ys[b + 1]));
-          skirt(vid(ie, ys[b]), vid(ie, ys[b + 1]));
+        for (uint32_t k = 0; k + 1 < border.size(); ++k) {
+          const uint32_t a = border[k], b = border[k + 1], la = low0 + k, lb = low0 + k + 1;
+          mesh.indices.insert(mesh.indices.end(), {a, b, lb, a, lb, la});
         }
         chunk.count[lod] = static_cast<uint32_t>(mesh.indices.size()) - chunk.first[lod];
       }

@@ -33,12 +33,17 @@ inline constexpr uint16_t kSkyMaterialId = 0xFFFF;
 
 struct TerrainMesh {
   static constexpr int kMaxLods = 6;  // strides 1, 2, 4, 8, 16, 32
-  std::vector<float> vertices;        // (x, y, z, nx, ny, nz); the second half are skirt copies
+  // (x, y, z, nx, ny, nz). Each chunk's level of detail has its own block of
+  // vertices (its grid, then skirt copies of its border) and indices local to
+  // that block: a draw then makes the GL shade only the vertices it uses
+  // (indexed draws process the whole index range).
+  std::vector<float> vertices;
   std::vector<uint32_t> indices;
   struct Chunk {
     Eigen::AlignedBox3f box;
     std::array<uint32_t, kMaxLods> first{};  // offset into indices
     std::array<uint32_t, kMaxLods> count{};
+    std::array<int32_t, kMaxLods> base_vertex{};
   };
   std::vector<Chunk> chunks;
   int lod_count = 1;

@@ -19,6 +19,18 @@ void ApplyCameraNoise(ImageRgb8& image, const CameraNoise& noise, uint64_t seed)
   }
 }
 
+Eigen::Isometry3d StandingPose(const Heightfield& heightfield, double x_m, double y_m, double yaw_rad) {
+  const Eigen::Vector3d n = heightfield.NormalAt(x_m, y_m);
+  const Eigen::Vector3d heading(std::cos(yaw_rad), std::sin(yaw_rad), 0.0);
+  const Eigen::Vector3d x = (heading - heading.dot(n) * n).normalized();
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear().col(0) = x;
+  X.linear().col(1) = n.cross(x);
+  X.linear().col(2) = n;
+  X.translation() = Eigen::Vector3d(x_m, y_m, heightfield.HeightAt(x_m, y_m));
+  return X;
+}
+
 StereoRenderResult RenderStereoFrame(Renderer& renderer, const Eigen::Isometry3d& X_WV, const StereoPairModel& model,
                                      int pair_index, double t_s, const CameraNoise& noise, uint64_t noise_seed,
                                      bool with_ideal_depth) {
@@ -28,13 +40,13 @@ StereoRenderResult RenderStereoFrame(Renderer& renderer, const Eigen::Isometry3d
   const Eigen::Vector3d midpoint = 0.5 * (X_WL.translation() + X_WR.translation());
   StereoRenderResult out;
   out.left_truth = renderer.Render(X_WL, model.intrinsics, midpoint);
-  RenderedView right = renderer.Render(X_WR, model.intrinsics, midpoint);
+  out.right_truth = renderer.Render(X_WR, model.intrinsics, midpoint);
   StereoFrame& f = out.frame;
   f.t_s = t_s;
   f.pair_index = pair_index;
   f.model = model;
   f.left = out.left_truth.rgb;
-  f.right = std::move(right.rgb);
+  f.right = out.right_truth.rgb;
   // Two independent noise streams from one seed.
   std::seed_seq seq{static_cast<uint32_t>(noise_seed), static_cast<uint32_t>(noise_seed >> 32)};
   std::mt19937_64 split(seq);

@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include "sim/heightfield.h"
 #include "sim/renderer.h"
 #include "vehicle/interface/sensor_msgs.h"
 
@@ -21,7 +22,8 @@ struct CameraNoise {
 
 struct StereoRenderResult {
   StereoFrame frame;
-  RenderedView left_truth;  // the left eye's clean render: rgb, depth, labels
+  RenderedView left_truth;   // the left eye's clean render: rgb, depth, labels
+  RenderedView right_truth;  // the right eye's
 };
 
 // Renders pair `pair_index` of a vehicle at X_WV (true pose). `noise_seed`
@@ -32,6 +34,11 @@ struct StereoRenderResult {
 StereoRenderResult RenderStereoFrame(Renderer& renderer, const Eigen::Isometry3d& X_WV, const StereoPairModel& model,
                                      int pair_index, double t_s, const CameraNoise& noise, uint64_t noise_seed,
                                      bool with_ideal_depth);
+
+// The pose X_WV of a vehicle standing at (x, y) with heading yaw (from east,
+// CCW): origin on the heightfield, z along the terrain normal there. For
+// `lagr render` and tests; a running course takes the physics' true pose.
+Eigen::Isometry3d StandingPose(const Heightfield& heightfield, double x_m, double y_m, double yaw_rad);
 
 // Applies gain and noise in place (exposed for tests).
 void ApplyCameraNoise(ImageRgb8& image, const CameraNoise& noise, uint64_t seed);

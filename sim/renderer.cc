@@ -414,7 +414,8 @@ RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrin
     const double edge_m = d * options_.terrain_lod_pixel_edge / K.fx_px;
     int lod = 0;
     while (lod + 1 < g.terrain.lod_count && (1 << (lod + 1)) * g.grid_res <= edge_m) ++lod;
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(c.count[lod]), GL_UNSIGNED_INT, Offset(c.first[lod] * sizeof(uint32_t)));
+    glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(c.count[lod]), GL_UNSIGNED_INT,
+                             Offset(c.first[lod] * sizeof(uint32_t)), c.base_vertex[lod]);
     ++stats_.terrain_chunks_drawn;
   }
 
