@@ -25,19 +25,19 @@ struct BodyConfig {
 struct DriveConfig {
   double wheel_radius_m = 0.2;
   double track_width_m = 0.6;       // between left and right wheel centres
-  double wheelbase_m = 0.8;         // between front and rear axles
+  double wheelbase_m = 0.6;         // between front and rear axles
   int wheels_per_side = 2;          // contact points per side, spread over the wheelbase
   double max_speed_mps = 1.3;       // wheel-speed commands are clamped to this
-  double max_torque_nm = 40.0;      // per side, at the wheels
+  double max_torque_nm = 60.0;      // per side, at the wheels
   double motor_torque_constant_nm_per_a = 2.0;
   double no_load_current_a = 0.5;   // per side, while the wheels turn
-  double motor_speed_gain = 60.0;   // N*m per (m/s) of wheel-speed error, before the limit
+  double motor_speed_gain = 150.0;   // N*m per (m/s) of wheel-speed error, before the limit
   double drivetrain_inertia_kgm2 = 0.4;  // per side, reflected to the wheel axle
   double suspension_stiffness_npm = 12000.0;  // per wheel
   double suspension_damping_nspm = 800.0;     // per wheel
   double suspension_travel_m = 0.08;          // up and down from rest
   double slip_velocity_mps = 0.05;  // tyre friction reaches its limit at this slip speed
-  double lateral_friction_scale = 1.0;  // lateral / longitudinal friction of the tyres
+  double lateral_friction_scale = 0.6;  // lateral / longitudinal friction of the tyres
 };
 
 struct VehicleConfig {

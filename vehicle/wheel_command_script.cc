@@ -51,7 +51,8 @@ WheelCommandScript WheelCommandScript::Parse(const std::string& text, const std:
       const size_t comma = line.find(',', start);
       const std::string raw = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
       size_t lead = 0;
-      fields.emplace_back(Trim(raw, &lead), static_cast<int>(start + lead) + 1);
+      std::string trimmed = Trim(raw, &lead);  // sets lead: must run before the column is computed
+      fields.emplace_back(std::move(trimmed), static_cast<int>(start + lead) + 1);
       if (comma == std::string::npos) break;
       start = comma + 1;
     }
