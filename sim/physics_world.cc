@@ -232,6 +232,7 @@ PhysicsWorld::PhysicsWorld(const World& world, const Heightfield& heightfield, P
         prism->addPoint(btVector3(static_cast<btScalar>(p.x()), static_cast<btScalar>(p.y()),
                                   static_cast<btScalar>(high)), false);
       }
+      prism->setMargin(0.005f);  // the default 4 cm would grow the patch outward
       prism->recalcLocalAabb();
       compound->addChildShape(btTransform::getIdentity(), prism);
     }
