@@ -74,6 +74,27 @@ TEST_F(NavigatorLoop, ReachesTheGoalAroundAKnownWall) {
   EXPECT_GT(nav.driven_path().Length(), 24.0);
 }
 
+TEST_F(NavigatorLoop, SameSeedDrivesTheSameRunAndTheTimeLimitEndsIt) {
+  auto run = [this](double limit_s) {
+    WorldModel wm = WorldModel::ForCourse(WorldModelOptions{}, {3, 10}, {25, 10});
+    car_ = Unicycle{};
+    car_.x = 3.0;
+    car_.y = 10.0;
+    pressed_ = false;
+    PlannerOptions o;
+    o.navigator.time_limit_s = limit_s;
+    Navigator nav(o, &wm, {25, 10}, 7, 0.0);
+    NavigatorOutput out = Step(nav, {WallEvidence()});
+    while (out.status != NavigatorStatus::kTimedOut && out.status != NavigatorStatus::kReachedGoal) out = Step(nav);
+    return std::make_pair(nav.driven_path(), out.status);
+  };
+  const auto a = run(8.0), b = run(8.0);
+  EXPECT_EQ(a.second, NavigatorStatus::kTimedOut);
+  EXPECT_NEAR(car_.t - 0.05, 8.0, 0.051) << "the run ends on the first step at or past 8 s (the plant steps once more)";
+  EXPECT_EQ(a.first, b.first) << "same world and seed must drive bit-identically";
+  EXPECT_GT(a.first.Length(), 7.0);
+}
+
 TEST_F(NavigatorLoop, BumperHitBacksUpAboutAMetreAndTheNextPlanAvoidsTheHitCell) {
   Navigator nav(PlannerOptions{}, &wm_, {25, 10}, 42, 0.0);
   NavigatorOutput out;
