@@ -17,6 +17,7 @@ void ObstacleDetector::Detect(const RangeImage& range, ObstacleLabels* out) {
   out->width = range.width;
   out->height = range.height;
   out->label.assign(n, PointLabel::kNone);
+  steep_.assign(n, kUnlabelled);
   const float d = static_cast<float>(options_.max_step_m);
   const float slope = static_cast<float>(options_.max_ground_slope);
   // Every column at once, row by row from the bottom: the same column scans,
@@ -36,9 +37,30 @@ void ObstacleDetector::Detect(const RangeImage& range, ObstacleLabels* out) {
       const bool abrupt = dz * dz > slope2 * (dx * dx + dy * dy);
       if (std::fabs(dz) > d && abrupt) {
         out->label[i] = PointLabel::kObstacle;
+        steep_[i] = kSteepObstacle;
       } else {
         out->label[i] = PointLabel::kGround;
-        if (!abrupt) ref = p;
+        if (!abrupt) ref = p, steep_[i] = kGentle;
+        else steep_[i] = kSteepGround;
+      }
+    }
+  }
+  // The foot of an obstacle: steep GROUND pixels (within d of the reference,
+  // but not reachable along a drivable slope) that lead, without gentle ground
+  // between, up to OBSTACLE pixels belong to the same surface patch. Walking
+  // each column top-down (the scan reversed), they become OBSTACLE. A step
+  // lower than d never reaches an OBSTACLE pixel and stays GROUND.
+  in_obstacle_.assign(range.width, 0);
+  for (int v = 0; v < range.height; ++v) {
+    for (int u = 0; u < range.width; ++u) {
+      const std::size_t i = range.index(u, v);
+      switch (steep_[i]) {
+        case kSteepObstacle: in_obstacle_[u] = 1; break;
+        case kGentle: in_obstacle_[u] = 0; break;
+        case kSteepGround:
+          if (in_obstacle_[u]) out->label[i] = PointLabel::kObstacle;
+          break;
+        default: break;
       }
     }
   }

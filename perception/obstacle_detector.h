@@ -13,6 +13,10 @@
 //             reachable along a drivable slope (|dz| <= max_ground_slope * run),
 //             so the foot of a wall or the lip of a low step cannot drag the
 //             reference up it, while gentle hills are followed.
+// A second pass relabels the foot of each obstacle: steep GROUND pixels that
+// lead, with no drivable ground between, up to OBSTACLE pixels are part of the
+// same rising surface patch and become OBSTACLE (so a barrier's cells are not
+// diluted by its lowest d metres); a low step stays GROUND.
 // Pixels with no range (kNone) and far pixels (kFar) get no label.
 #pragma once
 
@@ -44,7 +48,11 @@ class ObstacleDetector {
 
  private:
   const PerceptionOptions options_;
-  std::vector<Eigen::Vector3f> refs_;  // per-column ground reference (scratch)
+  // Scratch, reused across frames.
+  enum : uint8_t { kUnlabelled = 0, kGentle = 1, kSteepGround = 2, kSteepObstacle = 3 };
+  std::vector<Eigen::Vector3f> refs_;  // per-column ground reference
+  std::vector<uint8_t> steep_;         // per pixel, how it was labelled
+  std::vector<uint8_t> in_obstacle_;   // per column, during the second pass
 };
 
 }  // namespace lagr::perception

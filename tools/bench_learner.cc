@@ -4,11 +4,16 @@
 // realistic: a textured ground plane and a textured box 4 m ahead, ray-cast
 // with ideal range (near to 8 m, far to 40 m), seen from a camera 1 m up,
 // pitched 20 degrees down, as the vehicle drives forward 0.1 m a frame.
+// frame_ms_median is the frame's CPU time on its one thread
+// (CLOCK_THREAD_CPUTIME_ID), so other processes sharing the machine inflate it
+// less than the wall clock; frame_wall_ms_median is reported beside it.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
+
+#include <time.h>
 
 #include "perception/traversability_learner.h"
 #include "tools/bench_registry.h"
@@ -83,6 +88,12 @@ BenchFrame MakeFrame(int k, const PinholeIntrinsics& K, std::mt19937_64& rng) {
   return f;
 }
 
+double ThreadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
 nlohmann::json RunLearnerBench(const BenchOptions& options) {
   const int repetitions = options.repetitions > 0 ? options.repetitions : (options.quick ? 20 : 300);
   const PinholeIntrinsics K{320, 240, 250.0, 250.0, 160.0, 120.0};
@@ -91,17 +102,20 @@ nlohmann::json RunLearnerBench(const BenchOptions& options) {
   for (int k = 0; k < 20; ++k) frames.push_back(MakeFrame(k, K, rng));
 
   perception::TraversabilityLearner learner{perception::PerceptionOptions{}};
-  std::vector<double> ms;
+  std::vector<double> ms, wall_ms;
   std::vector<double> cells;
   for (int rep = 0; rep < repetitions + 5; ++rep) {
     BenchFrame& f = frames[rep % frames.size()];
     f.state.pose.t_s = 0.1 * rep;  // simulation time keeps running
     const perception::CameraView view{&f.image, &f.range, K};
+    const double cpu_start = ThreadCpuMs();
     const auto start = std::chrono::steady_clock::now();
     const TraversabilityEvidence e = learner.ProcessFrame(f.state, std::span<const perception::CameraView>(&view, 1));
     const auto stop = std::chrono::steady_clock::now();
+    const double cpu_ms = ThreadCpuMs() - cpu_start;
     if (rep < 5) continue;  // warm-up: first models, caches
-    ms.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
+    ms.push_back(cpu_ms);
+    wall_ms.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
     cells.push_back(static_cast<double>(e.cells.size()));
   }
   std::vector<double> sorted = ms;
@@ -110,6 +124,8 @@ nlohmann::json RunLearnerBench(const BenchOptions& options) {
   for (const auto& w : learner.last_classifications()[0].windows) classified += w.cls != perception::WindowClass::kUnknown;
   return {{"frame_ms_median", Median(ms)},
           {"frame_ms_p90", sorted[static_cast<std::size_t>(0.9 * (sorted.size() - 1))]},
+          {"frame_wall_ms_median", Median(wall_ms)},
+          {"clock", "thread CPU time (frame_ms_*), steady clock (frame_wall_ms_median)"},
           {"frames", ms.size()},
           {"image", "320x240"},
           {"evidence_cells_median", Median(cells)},

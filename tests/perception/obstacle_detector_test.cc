@@ -47,8 +47,8 @@ TEST_F(ObstacleDetectorTest, ABoxTallerThanTheMaxStepIsObstacle) {
   scene.boxes.push_back({{4.0, -1.0, 0.0}, {5.0, 1.0, 0.8}});
   const Tally box = Detect(scene, 1);
   ASSERT_GT(box.ground + box.obstacle, 1000);
-  // Only the strip of the face within d of the ground may pass as ground.
-  EXPECT_GT(box.obstacle, 0.75 * (box.ground + box.obstacle)) << box.obstacle << " of " << box.ground + box.obstacle;
+  // The whole face is obstacle, its foot included (the second pass).
+  EXPECT_GT(box.obstacle, 0.97 * (box.ground + box.obstacle)) << box.obstacle << " of " << box.ground + box.obstacle;
   const Tally ground = Detect(scene, 0);
   EXPECT_EQ(ground.obstacle, 0) << "ground behind or beside the box labelled obstacle";
 }

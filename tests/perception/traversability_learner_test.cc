@@ -250,3 +250,53 @@ TEST_F(TraversabilityLearnerTest, SameInputsGiveBitIdenticalState) {
 
 }  // namespace
 }  // namespace lagr::perception
+
+namespace lagr::perception {
+namespace {
+
+// End to end on a synthetic scene (no renderer): grass-like ground, a barrier
+// of the same red texture near (within stereo) and far (beyond stereo).
+TEST(TraversabilityLearnerSceneTest, LearnsGroundAndBarrierAndClassifiesTheFarBarrierAsObstacle) {
+  testing::Scene scene;
+  scene.near_range_m = 8.0;
+  scene.boxes.push_back({{4.0, -3.0, 0.0}, {4.5, -0.5, 1.0}, {150, 60, 40}});   // near barrier, right
+  scene.boxes.push_back({{14.0, 0.5, 0.0}, {14.5, 6.0, 3.0}, {150, 60, 40}});   // far barrier, left
+  TraversabilityLearner learner{PerceptionOptions{}};
+  TraversabilityEvidence e;
+  for (int k = 0; k < 3; ++k) {
+    scene.seed = 100 + k;
+    e = Step(learner, testing::RenderScene(scene), StateAt(0.1 * k));
+  }
+  const ModelLibrary& lib = learner.library();
+  int ground_models = 0, obstacle_models = 0;
+  for (const Model& m : lib.models())
+    if (!m.shadow) (lib.IsTraversable(m.ObstacleProbability()) ? ground_models : obstacle_models)++;
+  EXPECT_GE(ground_models, 1);
+  EXPECT_GE(obstacle_models, 1);
+
+  // Beyond-stereo windows on the far barrier are OBSTACLE, and reach the world
+  // at the barrier's foot as kLearnedFar.
+  const auto frame = testing::RenderScene(scene);
+  const WindowClassification& w = learner.last_classifications().at(0);
+  int far_barrier = 0, far_barrier_obstacle = 0;
+  for (const WindowResult& x : w.windows) {
+    bool all_far_barrier = true;
+    for (int v = x.v0; v < x.v0 + 16 && all_far_barrier; ++v)
+      for (int u = x.u0; u < x.u0 + 16; ++u)
+        if (frame.what[frame.range.index(u, v)] != 2) all_far_barrier = false;
+    if (!all_far_barrier) continue;
+    ++far_barrier;
+    EXPECT_TRUE(x.beyond_stereo);
+    far_barrier_obstacle += x.cls == WindowClass::kObstacle;
+  }
+  ASSERT_GT(far_barrier, 5);
+  EXPECT_GE(far_barrier_obstacle, 0.9 * far_barrier) << far_barrier_obstacle << " of " << far_barrier;
+  int far_obstacles_at_foot = 0;
+  for (const CellEvidence& c : e.cells)
+    if (c.source == EvidenceSource::kLearnedFar && c.obstacle_probability > 0.5f)
+      far_obstacles_at_foot += std::fabs(c.position_W_m.x() - 14.0) < 0.6;
+  EXPECT_GE(far_obstacles_at_foot, 3);
+}
+
+}  // namespace
+}  // namespace lagr::perception
