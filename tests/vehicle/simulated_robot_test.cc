@@ -85,11 +85,12 @@ TEST(SimulatedRobotTest, BarrierPressesBumperAndStallsTheMotors) {
   testing::AddBarrier(w, 2.0);
   RobotWorld rw(w);
   SimulatedRobot robot(rw.world, rw.heightfield, testing::DefaultVehicleConfig(), testing::DefaultSensorConfig(), 1);
-  double first_press_t = -1, ir_min = 1e9, current_min = 1e9;
+  double first_contact_t = -1, first_press_t = -1, ir_min = 1e9, current_min = 1e9;
   int64_t ticks_start = 0, ticks_end = 0;
   while (robot.time_s() < 6.0) {
     const RobotStepResult r = robot.Step({robot.time_s(), 1.0, 1.0});
     ASSERT_TRUE(r.ok) << r.error;
+    if (first_contact_t < 0 && robot.vehicle().ComputeObstacleContact()) first_contact_t = r.t_s;
     if (r.bumper && r.bumper->pressed && first_press_t < 0) first_press_t = r.t_s;
     if (r.ir) ir_min = std::min(ir_min, r.ir->left_range_m);
     if (r.motors && robot.time_s() > 4.0) current_min = std::min(current_min, r.motors->left_current_a);
@@ -97,7 +98,10 @@ TEST(SimulatedRobotTest, BarrierPressesBumperAndStallsTheMotors) {
     if (r.encoders) ticks_end = r.encoders->left_ticks;
   }
   const double x_front = robot.true_pose().translation().x() + 0.5 * robot.vehicle_config().body.length_m;
-  EXPECT_GT(first_press_t, 0.0) << "the bumper never pressed";
+  ASSERT_GT(first_contact_t, 0.0) << "never touched the barrier";
+  EXPECT_GT(first_press_t, 0.0) << "the bumper reading never pressed";
+  EXPECT_LT(first_press_t - first_contact_t, 0.1) << "contact at " << first_contact_t << " s, reading at "
+                                                  << first_press_t << " s";
   EXPECT_LT(x_front, 2.0) << "passed into the barrier";
   EXPECT_LT(ir_min, 0.1) << "IR never saw the barrier closer than " << ir_min << " m";
   // On dirt the tyres hold more than the motors push: the motors stall at
