@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/vehicle/vehicle_test_helpers.h"
+#include "sim/world_loader.h"
 #include "vehicle/scripted_drive.h"
 
 namespace lagr::vehicle {
@@ -226,6 +227,30 @@ TEST(SimulatedRobotTest, ResetStartsAFreshIdenticalRun) {
   EXPECT_TRUE(first.matrix() == second.matrix()) << "physics of run 2 differs from run 1:\n"
                                                   << first.matrix() << "\nvs\n"
                                                   << second.matrix();
+}
+
+}  // namespace
+}  // namespace lagr::vehicle
+
+namespace lagr::vehicle {
+namespace {
+
+// The README's first command: assets/commands/field_drive.csv on worlds/field.yaml
+// goes round the barrier, through the tall grass, and ends at the goal.
+TEST(SimulatedRobotTest, FieldDriveReachesTheGoalRoundTheBarrier) {
+  const sim::World world = sim::LoadWorld(LAGR_SOURCE_DIR "/worlds/field.yaml");
+  const sim::Heightfield heightfield = sim::Heightfield::Build(world);
+  SimulatedRobot robot(world, heightfield, testing::DefaultVehicleConfig(), testing::DefaultSensorConfig(),
+                       world.course.seed);
+  const auto script = WheelCommandScript::LoadFile(LAGR_SOURCE_DIR "/assets/commands/field_drive.csv");
+  const ScriptedDriveResult r = RunScriptedDrive(robot, script, testing::DefaultPoseFilterOptions());
+  ASSERT_TRUE(r.ok) << r.error;
+  const Eigen::Vector2d end = r.final_true_X_WV.translation().head<2>();
+  EXPECT_LT((end - world.course.goal_m).norm(), world.course.goal_tolerance_m)
+      << "ended at " << end.transpose() << ", goal " << world.course.goal_m.transpose();
+  EXPECT_EQ(r.bumper_hits, 0);
+  EXPECT_GT(r.distance_m, 55.0);
+  EXPECT_LT(r.max_position_error_m, 1.0);
 }
 
 }  // namespace
