@@ -102,6 +102,7 @@ TEST(VehicleConfigTest, TheDocsCommandCsvExampleParses) {
 struct BadCase {
   const char* yaml;
   const char* message;  // expected substring, with file:line:col
+  friend void PrintTo(const BadCase& c, std::ostream* os) { *os << "expects '" << c.message << "'"; }
 };
 
 class BadVehicleYamlTest : public ::testing::TestWithParam<BadCase> {};

@@ -31,6 +31,7 @@ TEST(WheelCommandScriptTest, TheShippedFieldDriveParses) {
 struct BadCsv {
   const char* text;
   const char* message;
+  friend void PrintTo(const BadCsv& c, std::ostream* os) { *os << "expects '" << c.message << "'"; }
 };
 class BadCommandCsvTest : public ::testing::TestWithParam<BadCsv> {};
 
