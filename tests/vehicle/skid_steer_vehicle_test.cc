@@ -69,11 +69,14 @@ TEST(SkidSteerVehicleTest, BarrierTriggersBumperAndBlocks) {
   EXPECT_LT(std::abs(rig.vehicle().forward_speed_mps()), 0.05) << "still moving against the barrier";
 }
 
-// Mean forward speed over x in [x0, x1], driving at 1 m/s from x = -6.
-double MeanSpeedThrough(const sim::World& world, double x0, double x1, double* x_reached) {
+// Mean forward speed over x in [x0, x1], driving at 1 m/s from x = -6;
+// counts the steps on which the bumper was pressed.
+double MeanSpeedThrough(const sim::World& world, double x0, double x1, double* x_reached, int* bumper_steps) {
   VehicleRig rig(world, testing::DefaultVehicleConfig(), -6.0);
   double t_in = -1, t_out = -1, max_x = -1e9;
+  *bumper_steps = 0;
   rig.Drive(1.0, 1.0, 25.0, [&](const VehicleRig& r) {
+    *bumper_steps += r.vehicle().ComputeBumperContact() ? 1 : 0;
     const double x = r.vehicle().X_WV().translation().x();
     max_x = std::max(max_x, x);
     if (t_in < 0 && x >= x0) t_in = r.time_s();
@@ -89,9 +92,11 @@ TEST(SkidSteerVehicleTest, PassableGrassSlowsButLetsThrough) {
   sim::World grass = testing::FlatWorld();
   testing::AddVegetation(grass, 0.0, 6.0, /*passable=*/true);
   double reached_dirt = 0, reached_grass = 0;
-  const double v_dirt = MeanSpeedThrough(dirt, 1.0, 5.0, &reached_dirt);
-  const double v_grass = MeanSpeedThrough(grass, 1.0, 5.0, &reached_grass);
+  int bumper_dirt = 0, bumper_grass = 0;
+  const double v_dirt = MeanSpeedThrough(dirt, 1.0, 5.0, &reached_dirt, &bumper_dirt);
+  const double v_grass = MeanSpeedThrough(grass, 1.0, 5.0, &reached_grass, &bumper_grass);
   EXPECT_GT(reached_grass, 8.0) << "stuck in passable grass";
+  EXPECT_EQ(bumper_grass, 0) << "passable grass must never press the bumper";
   EXPECT_GT(v_grass, 0.3) << "dirt " << v_dirt << " m/s";
   EXPECT_LT(v_grass, 0.9 * v_dirt) << "grass " << v_grass << " m/s vs dirt " << v_dirt << " m/s";
 }
@@ -100,17 +105,25 @@ TEST(SkidSteerVehicleTest, ImpassableBrushStopsIt) {
   sim::World world = testing::FlatWorld();
   testing::AddVegetation(world, 0.0, 4.0, /*passable=*/false);
   double reached = 0;
-  MeanSpeedThrough(world, 0.5, 4.0, &reached);
+  int bumper_steps = 0;
+  MeanSpeedThrough(world, 0.5, 4.0, &reached, &bumper_steps);
   EXPECT_LT(reached, 0.0 - 0.6 + 0.05) << "footprint centre got to x = " << reached << " (brush edge at 0)";
+  EXPECT_GT(bumper_steps, 1000) << "brush presses the bumper while the vehicle pushes it";
 }
 
-// Highest point the V origin reaches driving up a ramp at full speed.
+// Highest point the V origin reaches driving up a ramp at full speed. Terrain
+// must never press the bumper, even where the bumper meets the slope.
 double HeightReachedOnRamp(double slope_deg) {
   sim::World world = testing::FlatWorld();
   testing::AddRamp(world, 0.0, slope_deg);
   VehicleRig rig(world, testing::DefaultVehicleConfig(), -4.0);
   double max_z = 0.0;
-  rig.Drive(1.3, 1.3, 25.0, [&](const VehicleRig& r) { max_z = std::max(max_z, r.vehicle().X_WV().translation().z()); });
+  int bumper_steps = 0;
+  rig.Drive(1.3, 1.3, 25.0, [&](const VehicleRig& r) {
+    max_z = std::max(max_z, r.vehicle().X_WV().translation().z());
+    bumper_steps += r.vehicle().ComputeBumperContact() ? 1 : 0;
+  });
+  EXPECT_EQ(bumper_steps, 0) << "terrain pressed the bumper on the " << slope_deg << " deg ramp";
   return max_z;
 }
 
