@@ -43,8 +43,10 @@ std::optional<double> Replanner::RemainderCost(const CostMap& map, const Path& p
   // Skip a lethal lead-in (the vehicle may stand in an inflated cell).
   const double total = rest.Length();
   double s = 0.0;
-  while (s < total && map.IsLethalAt(rest.PointAt(s))) s += 0.05;
-  if (s >= total) return std::nullopt;
+  while (map.IsLethalAt(rest.PointAt(s))) {
+    s += 0.05;
+    if (s > total) return std::nullopt;
+  }
   if (s > 0.0) rest = rest.Suffix(s);
   return ExactPathCost(map, rest);
 }
