@@ -158,6 +158,12 @@ void TraversabilityLearner::LoadState(std::span<const uint8_t> bytes) {
     if (!r.at_end()) fail(fmt::format("{} unread bytes in the payload", r.remaining()));
     grid_ = std::move(grid);
     library_.swap(library);
+    active_slots_.clear();
+    for (std::size_t s = 0; s < grid_.size(); ++s) {
+      LearnerCell& c = grid_.slot(s);
+      c.listed = c.has_data();
+      if (c.listed) active_slots_.push_back(static_cast<uint32_t>(s));
+    }
     have_swept_ = have_swept;
     last_sweep_t_s_ = last_sweep;
     bumper_was_pressed_ = bumper;

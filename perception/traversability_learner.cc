@@ -41,7 +41,10 @@ TraversabilityEvidence TraversabilityLearner::ProcessFrame(const VehicleState& s
   BuildModels();              // step 3
   ApplyExperience(state);     // step 4
   if (!have_swept_ || state.pose.t_s - last_sweep_t_s_ >= options_.sweep_period_s) {
-    if (have_swept_) stats_.sweep_merges = library_.Sweep();  // step 6
+    if (have_swept_) {  // step 6 (the first frame only starts the clock)
+      stats_.swept = true;
+      stats_.sweep_merges = library_.Sweep();
+    }
     have_swept_ = true;
     last_sweep_t_s_ = state.pose.t_s;
   }
@@ -84,6 +87,7 @@ void TraversabilityLearner::BinPoints(const CameraView& view, const FeatureImage
     if (!cell.touched) {
       cell.touched = true;
       touched_.push_back(slot);
+      List(slot, cell);
     }
     ++stats_.points_binned;
   }
@@ -134,6 +138,7 @@ void TraversabilityLearner::ApplyExperience(const VehicleState& state) {
       const Eigen::Vector3d p_V = X_VW * Eigen::Vector3d(centre.x(), centre.y(), X_WV.translation().z());
       if (std::fabs(p_V.x()) > hl || std::fabs(p_V.y()) > hw) continue;
       LearnerCell& cell = grid_.at(idx);
+      List(grid_.StorageIndex(idx), cell);
       cell.experience = CellExperience::kDriven;
       cell.experience_probability = driven_p;
       library_.AddExperience(cell.model_id, options_.drive_over_model_points * (1.0 - strain),
@@ -144,6 +149,7 @@ void TraversabilityLearner::ApplyExperience(const VehicleState& state) {
     const Eigen::Vector3d bumper_W = X_WV * Eigen::Vector3d(hl + options_.bumper_ahead_m, 0.0, 0.0);
     if (const auto idx = grid_.Find(bumper_W.head<2>())) {
       LearnerCell& cell = grid_.at(*idx);
+      List(grid_.StorageIndex(*idx), cell);
       cell.experience = CellExperience::kBumped;
       cell.experience_probability = static_cast<float>(options_.bumper_obstacle_probability);
       // The model is told once per press, not once per frame the bumper stays in.
@@ -167,9 +173,13 @@ std::optional<TraversabilityLearner::CellValue> TraversabilityLearner::ValueOf(c
 }
 
 void TraversabilityLearner::EmitChangedCells(std::vector<CellEvidence>* out) {
-  for (std::size_t slot = 0; slot < grid_.size(); ++slot) {
+  std::sort(active_slots_.begin(), active_slots_.end());
+  active_slots_.erase(std::unique(active_slots_.begin(), active_slots_.end()), active_slots_.end());
+  std::size_t kept = 0;
+  for (const uint32_t slot : active_slots_) {
     LearnerCell& cell = grid_.slot(slot);
-    if (!cell.has_data()) continue;
+    if (!cell.has_data()) continue;  // cleared by scrolling: drop it
+    active_slots_[kept++] = slot;
     const auto value = ValueOf(cell);
     if (!value) continue;
     const bool changed = cell.sent_probability < 0.0f || cell.sent_source != value->source ||
@@ -179,6 +189,7 @@ void TraversabilityLearner::EmitChangedCells(std::vector<CellEvidence>* out) {
     cell.sent_source = value->source;
     out->push_back({grid_.CenterOf(grid_.IndexOfSlot(slot)), value->obstacle_probability, value->source});
   }
+  active_slots_.resize(kept);
 }
 
 }  // namespace lagr::perception

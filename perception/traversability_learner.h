@@ -60,6 +60,7 @@ struct LearnerCell {
   float sent_probability = -1.0f;  // last value output; < 0 = never
   EvidenceSource sent_source = EvidenceSource::kStereoGeometry;
   bool touched = false;          // received points this frame
+  bool listed = false;           // in the learner's list of cells with data
 
   bool has_data() const {
     return ground_total + obstacle_total > 0 || model_id >= 0 || experience != CellExperience::kNone;
@@ -103,6 +104,7 @@ class TraversabilityLearner {
   struct FrameStats {
     int points_binned = 0;
     int candidates = 0;
+    bool swept = false;  // the step-6 sweep ran this frame
     int sweep_merges = 0;
     int cells_forgotten = 0;
   };
@@ -138,6 +140,13 @@ class TraversabilityLearner {
   std::vector<ObstacleLabels> labels_;
   std::vector<WindowClassification> classifications_;
   std::vector<std::size_t> touched_;
+  // Slots of cells with data, so step 5 need not scan the whole grid. A cell
+  // cleared by scrolling drops out at the next step 5 (sorted and deduplicated
+  // there, so the output is in slot order whatever the history).
+  std::vector<uint32_t> active_slots_;
+  void List(std::size_t slot, LearnerCell& cell) {
+    if (!cell.listed) cell.listed = true, active_slots_.push_back(static_cast<uint32_t>(slot));
+  }
   FrameStats stats_;
 };
 

@@ -173,12 +173,16 @@ TEST_F(TraversabilityLearnerTest, ShadowModelPromotionRelabelsLinkedCells) {
   (void)b;
 }
 
-TEST_F(TraversabilityLearnerTest, SweepRunsOnSimulationTimeNotEveryFrame) {
+TEST_F(TraversabilityLearnerTest, SweepRunsEverySweepPeriodOfSimulationTime) {
   Step(learner_, CellFrame(kCell, 10, 0), StateAt(0.0));
-  for (double t = 0.1; t < 1.95; t += 0.1) {
-    Step(learner_, CellFrame(kCell, 10, 0), StateAt(t));
-    EXPECT_EQ(learner_.last_stats().sweep_merges, 0);
+  std::vector<double> sweeps_at;
+  for (int k = 1; k <= 45; ++k) {
+    Step(learner_, CellFrame(kCell, 10, 0), StateAt(0.1 * k));
+    if (learner_.last_stats().swept) sweeps_at.push_back(0.1 * k);
   }
+  ASSERT_EQ(sweeps_at.size(), 2u);
+  EXPECT_NEAR(sweeps_at[0], 2.0, 1e-9);
+  EXPECT_NEAR(sweeps_at[1], 4.0, 1e-9);
 }
 
 TEST_F(TraversabilityLearnerTest, StateRoundTripsExactlyAndContinuesIdentically) {
