@@ -1,0 +1,315 @@
+#include "tools/course_runner.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include "planner/cost_map.h"
+#include "planner/cost_map_image.h"
+#include "sim/ground_truth.h"
+#include "sim/heightfield.h"
+#include "sim/procedural_texture.h"
+#include "sim/render_stereo.h"
+#include "sim/renderer.h"
+#include "sim/world_loader.h"
+#include "tools/command_registry.h"
+#include "tools/course_images.h"
+#include "tools/course_report.h"
+#include "tools/robot_log.h"
+#include "vehicle/camera_rig_config.h"
+#include "vehicle/interface/atomic_file.h"
+#include "vehicle/interface/config_error.h"
+#include "vehicle/sensor_config.h"
+#include "vehicle/simulated_robot.h"
+#include "vehicle/vehicle_config.h"
+
+namespace lagr::tools {
+namespace {
+
+using Clock = std::chrono::steady_clock;  // wall time: only for wall_s and the real-time factor
+
+int StepsPer(double period_s, double step_s) {
+  return std::max(1, static_cast<int>(std::lround(period_s / step_s)));
+}
+
+// Gives the oracle's world model the true map: every cell observed as it
+// truly is, with the weight of driven-over (ground) or bumper (obstacle) evidence.
+void FillWorldModelFromTruth(planner::WorldModel& wm, const sim::TrueMap& truth) {
+  const planner::GridGeometry& g = wm.geometry();
+  for (int iy = 0; iy < g.height; ++iy) {
+    for (int ix = 0; ix < g.width; ++ix) {
+      const Eigen::Vector2d c = g.CenterOf(ix, iy);
+      const bool obstacle = truth.TrueClassAt(c.x(), c.y()) == sim::TrueClass::kObstacle;
+      wm.AddObservation(c, obstacle ? 1.0f : 0.0f,
+                        obstacle ? EvidenceSource::kBumper : EvidenceSource::kDrivenOver);
+    }
+  }
+}
+
+std::vector<uint8_t> ReadBytes(const std::string& path) {
+  const std::string s = ReadFileToString(path);
+  return {s.begin(), s.end()};
+}
+
+struct Recorder {
+  std::unique_ptr<RobotLogWriter> writer;
+  int run = 1;
+  void Write(const LogPayload& p) {
+    if (writer) writer->Write(run, p);
+  }
+};
+
+}  // namespace
+
+void CourseRunOptions::Validate() const {
+  if (runs < 1 || runs > 100) throw ConfigError(fmt::format("--runs ({}) must be in [1, 100]", runs));
+  for (int r : no_stereo_runs) {
+    if (r < 1 || r > runs) throw ConfigError(fmt::format("--no-stereo: run {} is not in 1..{}", r, runs));
+  }
+  if (!(control_period_s > 0.0)) throw ConfigError(fmt::format("control period ({}) must be positive", control_period_s));
+  if (stereo_mode && *stereo_mode != "sgbm" && *stereo_mode != "ideal") {
+    throw ConfigError(fmt::format("--stereo '{}' is not one of sgbm, ideal", *stereo_mode));
+  }
+}
+
+CourseRunOutput RunCourse(const CourseRunOptions& options) {
+  options.Validate();
+  const std::string world_path = sim::ResolveWorldPath(options.world);
+  sim::World world = sim::LoadWorld(world_path);
+  if (options.seed) world.course.seed = *options.seed;
+  const uint64_t seed = world.course.seed;
+  const std::string vehicle_yaml =
+      options.vehicle_yaml.empty() ? SourceDir() + "/vehicle/lagr.yaml" : options.vehicle_yaml;
+  const std::string planner_yaml =
+      options.planner_yaml.empty() ? SourceDir() + "/planner/planner.yaml" : options.planner_yaml;
+  const std::string out_dir =
+      options.out_dir.empty() ? fmt::format("out/{}-{}", world.name, ToString(options.mode)) : options.out_dir;
+  std::filesystem::create_directories(out_dir);
+
+  const sim::Heightfield heightfield = sim::Heightfield::Build(world);
+  const sim::TrueMap truth = sim::TrueMap::Build(world, heightfield);
+  const vehicle::VehicleConfig vehicle_config = vehicle::VehicleConfig::LoadFile(vehicle_yaml);
+  const vehicle::SensorConfig sensor_config = vehicle::SensorConfig::LoadFile(vehicle_yaml);
+  const vehicle::CameraRigConfig rig = vehicle::CameraRigConfig::LoadFile(vehicle_yaml);
+  OnboardConfig onboard_config = OnboardConfig::Load(vehicle_yaml, planner_yaml);
+  if (options.stereo_mode) {
+    onboard_config.stereo.mode =
+        *options.stereo_mode == "ideal" ? perception::StereoMode::kIdeal : perception::StereoMode::kSgbm;
+  }
+  const bool ideal_depth = onboard_config.stereo.mode == perception::StereoMode::kIdeal;
+
+  vehicle::SimulatedRobot robot(world, heightfield, vehicle_config, sensor_config, seed);
+  CourseTask task;
+  task.X_WV_start = robot.CourseStartPose();
+  task.goal_W_m = world.course.goal_m;
+  task.goal_tolerance_m = world.course.goal_tolerance_m;
+  task.time_limit_s = world.course.time_limit_s;
+  task.seed = seed;
+  task.area_min_W_m = world.terrain.min_m;
+  task.area_max_W_m = world.terrain.max_m;
+  OnboardStack stack(onboard_config, task, options.mode);
+  if (!options.memory_path.empty() && std::filesystem::exists(options.memory_path)) {
+    stack.LoadMemory(planner::LoadMemoryFile(options.memory_path, onboard_config.planner.world_model));
+  }
+  if (options.mode == OnboardMode::kOracle) FillWorldModelFromTruth(stack.world_model(), truth);
+
+  // The oracle needs no cameras: it plans on the true map.
+  std::unique_ptr<sim::Renderer> renderer;
+  if (options.mode != OnboardMode::kOracle) renderer = std::make_unique<sim::Renderer>(world, heightfield);
+  const sim::CameraNoise noise{rig.noise_sigma, rig.exposure_gain};
+  const std::array<StereoPairModel, 2> pair_models = {rig.PairModel(0), rig.PairModel(1)};
+
+  Recorder recorder;
+  if (options.record) {
+    recorder.writer = std::make_unique<RobotLogWriter>(out_dir + "/robot_log.db");
+    recorder.writer->SetMetadata("world", world.name);
+    recorder.writer->SetMetadata("world_path", world_path);
+    recorder.writer->SetMetadata("seed", std::to_string(seed));
+    recorder.writer->SetMetadata("mode", ToString(options.mode));
+    recorder.writer->SetMetadata("vehicle_yaml", ReadFileToString(vehicle_yaml));
+    recorder.writer->SetMetadata("planner_yaml", ReadFileToString(planner_yaml));
+    recorder.writer->SetMetadata("stereo_mode", ideal_depth ? "ideal" : "sgbm");
+    std::string no_stereo;
+    for (int r : options.no_stereo_runs) no_stereo += (no_stereo.empty() ? "" : ",") + std::to_string(r);
+    recorder.writer->SetMetadata("no_stereo_runs", no_stereo);
+  }
+
+  CourseRunOutput output;
+  output.out_dir = out_dir;
+  CourseResults& results = output.results;
+  results.world = world.name;
+  results.world_path = world_path;
+  results.mode = ToString(options.mode);
+  results.seed = seed;
+  results.no_stereo_runs = options.no_stereo_runs;
+  results.straight_line_m = (world.course.goal_m - world.course.start_m).norm();
+
+  CourseReportInputs report;
+  const bool tty = isatty(fileno(stderr)) != 0;
+  const int camera_steps = StepsPer(rig.period_s(), robot.step_s());
+  const int control_steps = StepsPer(options.control_period_s, robot.step_s());
+  const int progress_steps = StepsPer(options.progress_period_s, robot.step_s());
+  int frame_index = 0;
+
+  for (int run = 1; run <= options.runs; ++run) {
+    if (run > 1) robot.Reset(task.X_WV_start);
+    recorder.run = run;
+    const bool stereo_on = std::find(options.no_stereo_runs.begin(), options.no_stereo_runs.end(), run) ==
+                           options.no_stereo_runs.end();
+    const double t0_s = robot.time_s();
+    stack.BeginRun(run, t0_s, stereo_on);
+    RunResult rr;
+    rr.run = run;
+    const auto wall_start = Clock::now();
+    WheelCommand command{t0_s, 0.0, 0.0};
+    bool bumper_was_pressed = false;
+    Eigen::Vector2d last_xy = robot.true_pose().translation().head<2>();
+    rr.driven_path_W_m.push_back(last_xy);
+    const int64_t max_steps = static_cast<int64_t>(std::ceil(task.time_limit_s / robot.step_s()));
+    const int view_every = std::max<int>(1, static_cast<int>(task.time_limit_s / rig.period_s()) /
+                                                std::max(1, options.operator_views_per_run + 1));
+    int views_kept = 0;
+    int run_frames = 0;
+    for (int64_t step = 1; step <= max_steps; ++step) {
+      const vehicle::RobotStepResult s = robot.Step(command);
+      if (!s.ok) throw std::runtime_error(fmt::format("run {}: {}", run, s.error));
+      const double t_s = s.t_s;
+      if (s.imu) { stack.OnImu(*s.imu); recorder.Write(*s.imu); }
+      if (s.encoders) { stack.OnEncoders(*s.encoders); recorder.Write(*s.encoders); }
+      if (s.gps) { stack.OnGps(*s.gps); recorder.Write(*s.gps); }
+      if (s.ir) { stack.OnIr(*s.ir); recorder.Write(*s.ir); }
+      if (s.bumper) {
+        stack.OnBumper(*s.bumper);
+        recorder.Write(*s.bumper);
+        if (s.bumper->pressed && !bumper_was_pressed) ++rr.bumper_hits;
+        bumper_was_pressed = s.bumper->pressed;
+      }
+      if (s.motors) { stack.OnMotor(*s.motors); recorder.Write(*s.motors); }
+
+      if (renderer && step % camera_steps == 0) {
+        const Eigen::Isometry3d X_WV = robot.true_pose();
+        std::vector<StereoFrame> frames;
+        for (int p = 0; p < 2; ++p) {
+          const uint64_t noise_seed = sim::MixSeed(seed, (static_cast<uint64_t>(run) << 40) + frame_index * 2 + p);
+          frames.push_back(
+              sim::RenderStereoFrame(*renderer, X_WV, pair_models[p], p, t_s, noise, noise_seed, ideal_depth).frame);
+        }
+        ++frame_index;
+        for (const auto& f : frames) recorder.Write(f);
+        stack.OnStereoFrames(frames);
+        ++run_frames;
+        if (run_frames % view_every == 0 && views_kept < options.operator_views_per_run &&
+            options.mode == OnboardMode::kLearn) {
+          report.operator_views.push_back(
+              {fmt::format("run {}, t = {:.1f} s", run, t_s - t0_s),
+               "left pair (looks right) | right pair (looks left); below: green = learned GROUND, red = OBSTACLE, "
+               "paler beyond stereo range",
+               OperatorViewPng({frames[0].left, frames[1].left}, stack.learner().last_classifications())});
+          ++views_kept;
+        }
+      }
+
+      const Eigen::Vector2d xy = robot.true_pose().translation().head<2>();
+      rr.path_length_m += (xy - last_xy).norm();
+      last_xy = xy;
+      if (truth.TrueClassAt(xy.x(), xy.y()) == sim::TrueClass::kObstacle) rr.time_in_untraversable_s += robot.step_s();
+      if (step % 24 == 0) rr.driven_path_W_m.push_back(xy);
+
+      const double to_goal_m = (xy - task.goal_W_m).norm();
+      if (to_goal_m <= task.goal_tolerance_m) {  // the referee: the true position is at the goal
+        rr.reached_goal = true;
+        rr.time_s = t_s - t0_s;
+        break;
+      }
+      if (step % control_steps == 0) {
+        const planner::NavigatorOutput out = stack.StepNavigator(t_s);
+        command = out.command;
+        command.t_s = t_s;
+        recorder.Write(command);
+        recorder.Write(stack.pose_estimate());
+        if (std::getenv("LAGR_DEBUG") && step % 240 == 0) {
+          const auto est = stack.pose_estimate();
+          fmt::print(stderr, "t={:.1f} true=({:.2f},{:.2f},{:.2f}) est=({:.2f},{:.2f},{:.2f}) cmd=({:.2f},{:.2f}) status={} path={}\n",
+                     t_s, xy.x(), xy.y(), std::atan2(robot.true_pose().linear()(1, 0), robot.true_pose().linear()(0, 0)),
+                     est.X_WV.translation().x(), est.X_WV.translation().y(), est.yaw_rad, command.left_mps,
+                     command.right_mps, planner::ToString(out.status), stack.navigator()->planned_path().points_W_m.size());
+        }
+        if (out.status == planner::NavigatorStatus::kReachedGoal || out.status == planner::NavigatorStatus::kTimedOut) {
+          rr.time_s = t_s - t0_s;  // the robot stopped, believing it arrived (or gave up): the run ends
+          break;
+        }
+        if (out.reflex_event == planner::ReflexEvent::kStuck || out.reflex_event == planner::ReflexEvent::kStall) {
+          ++rr.stalls;
+        }
+      }
+      if (options.progress && step % progress_steps == 0) {
+        const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
+        fmt::print(stderr, "{}run {}/{}  t = {:6.1f} s  to goal {:5.1f} m  bumper hits {}  {:5.1f}x real time{}",
+                   tty ? "\r" : "", run, options.runs, t_s - t0_s, to_goal_m, rr.bumper_hits,
+                   (t_s - t0_s) / std::max(wall, 1e-9), tty ? "   " : "\n");
+        std::fflush(stderr);
+      }
+      rr.time_s = t_s - t0_s;
+    }
+    rr.driven_path_W_m.push_back(last_xy);
+    stack.EndRun();
+    rr.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+    rr.realtime_factor = rr.time_s / std::max(rr.wall_s, 1e-9);
+    if (const planner::Navigator* nav = stack.navigator()) {
+      rr.plans = nav->replanner().plan_count();
+      rr.plan_failures = nav->replanner().failure_count();
+    }
+    rr.models = stack.learner().library().prime_count();
+    if (options.progress) {
+      fmt::print(stderr, "{}run {}/{}: {} in {:.1f} s, path {:.1f} m, bumper hits {}, {:.1f}x real time\n",
+                 tty ? "\r" : "", run, options.runs, rr.reached_goal ? "reached the goal" : "did NOT reach the goal",
+                 rr.time_s, rr.path_length_m, rr.bumper_hits, rr.realtime_factor);
+    }
+    results.runs.push_back(rr);
+    if (!options.memory_path.empty()) planner::SaveMemoryFile(options.memory_path, stack.SaveMemory());
+  }
+  if (recorder.writer) recorder.writer->Close();
+  WriteCourseResults(results, out_dir);
+
+  if (options.write_report) {
+    report.results = results;
+    std::vector<std::vector<Eigen::Vector2d>> paths;
+    for (const auto& r : results.runs) paths.push_back(r.driven_path_W_m);
+    report.maps.push_back({"True map", "driven paths: run 1 blue, run 2 magenta, run 3 yellow; start white, goal gold",
+                           DrawPathsOnTrueMap(truth, world, paths, 2)});
+    const planner::CostMap cost_map =
+        planner::CostMap::FromWorldModel(stack.world_model(), onboard_config.planner.cost_map);
+    const std::string cost_png = out_dir + "/world_model.png";
+    planner::Path last_driven;
+    if (!stack.driven_paths().empty()) last_driven = stack.driven_paths().back();
+    const planner::Path* planned = stack.navigator() ? &stack.navigator()->planned_path() : nullptr;
+    planner::WriteCostMapPng(cost_png, cost_map, planned, &last_driven);
+    report.maps.push_back({"Learned world model", "cost after the last run; magenta: last plan, cyan: last driven path",
+                           ReadBytes(cost_png)});
+    for (const perception::Model& m : stack.learner().library().models()) {
+      ReportModel rm;
+      rm.id = m.id;
+      rm.label_type = m.appearance.obstacle > m.appearance.ground ? "OBSTACLE" : "GROUND";
+      rm.obstacle_probability = m.ObstacleProbability();
+      rm.points = static_cast<int64_t>(m.associated_points);
+      rm.shadow = m.shadow;
+      const auto& h = m.normalized.h;
+      rm.rg_hist.assign(h[perception::kRg].begin(), h[perception::kRg].end());
+      rm.gb_hist.assign(h[perception::kGb].begin(), h[perception::kGb].end());
+      rm.intensity_hist.assign(h[perception::kIntensity].begin(), h[perception::kIntensity].end());
+      rm.lbp_hist.assign(h[perception::kLbp].begin(), h[perception::kLbp].end());
+      rm.contrast = m.normalized.contrast;
+      report.models.push_back(rm);
+    }
+    WriteFileAtomically(out_dir + "/report.html", std::string_view(RenderCourseReportHtml(report)));
+  }
+  return output;
+}
+
+}  // namespace lagr::tools

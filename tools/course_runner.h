@@ -1,0 +1,56 @@
+// CourseRunner: `lagr course`. Runs a course several times (three by default)
+// from the same start, headless, on the simulation clock: Bullet physics and
+// the non-camera sensors every physics step, the four cameras rendered at the
+// camera rate, stereo and the learner on each camera tick, the navigator at
+// the control rate. What the robot learned (the learner's models, the world
+// model, the driven paths) carries from run to run, so the per-run times show
+// the learning. A referee ends a run when the true position is within the
+// goal tolerance, or at the time limit.
+//
+// Ground truth is used only here, by the referee and for the metrics (time in
+// truly untraversable cells) and, in oracle mode, to give the world model the
+// true map. Everything the robot receives passes through OnboardStack.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tools/course_results.h"
+#include "tools/onboard_stack.h"
+
+namespace lagr::tools {
+
+struct CourseRunOptions {
+  std::string world = "barrier";       // a path, or a name in worlds/
+  int runs = 3;
+  std::string out_dir;                 // default: out/<world name>-<mode>
+  std::optional<uint64_t> seed;        // default: the world's course.seed
+  OnboardMode mode = OnboardMode::kLearn;
+  std::string memory_path;             // load it if it exists, save after every run
+  std::vector<int> no_stereo_runs;     // runs that navigate on learned models and memory alone
+  bool record = false;                 // write DIR/robot_log.db
+  std::string vehicle_yaml;            // default: vehicle/lagr.yaml
+  std::string planner_yaml;            // default: planner/planner.yaml
+  std::optional<std::string> stereo_mode;  // "sgbm" or "ideal": overrides the vehicle file
+  double control_period_s = 0.05;      // navigator rate
+  double progress_period_s = 10.0;     // a progress line every this many simulated seconds
+  bool progress = true;
+  bool write_report = true;
+  int operator_views_per_run = 2;      // frames of each run kept for the report
+
+  void Validate() const;  // throws ConfigError naming the option
+};
+
+struct CourseRunOutput {
+  CourseResults results;
+  std::string out_dir;
+};
+
+// Runs the course and writes DIR/results.json, results.csv, report.html (and
+// the log with `record`). Throws ConfigError for bad input files, and
+// std::runtime_error when the physics diverges.
+CourseRunOutput RunCourse(const CourseRunOptions& options);
+
+}  // namespace lagr::tools
