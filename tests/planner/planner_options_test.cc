@@ -1,7 +1,6 @@
 #include "planner/planner_options.h"
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include <gmock/gmock.h>
@@ -49,13 +48,19 @@ TEST(PlannerOptionsTest, EveryYamlExampleInTheDocsLoads) {
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string doc = ss.str();
-  const std::regex block("```yaml\\n([\\s\\S]*?)```");
+  // Every ```yaml fenced block (plain string search: std::regex trips GCC 12's
+  // -Wmaybe-uninitialized under the sanitizers).
   int examples = 0;
-  for (auto it = std::sregex_iterator(doc.begin(), doc.end(), block); it != std::sregex_iterator(); ++it) {
+  const std::string open = "```yaml\n", close = "```";
+  for (size_t at = doc.find(open); at != std::string::npos; at = doc.find(open, at)) {
+    const size_t body = at + open.size(), end = doc.find(close, body);
+    ASSERT_NE(end, std::string::npos) << "unterminated yaml block";
+    const std::string yaml = doc.substr(body, end - body);
     ++examples;
-    YamlMap root = YamlMap::LoadString((*it)[1].str(), "docs/planner.md example " + std::to_string(examples));
+    YamlMap root = YamlMap::LoadString(yaml, "docs/planner.md example " + std::to_string(examples));
     YamlMap p = root.RequireMap("planner");
-    EXPECT_NO_THROW(PlannerOptions::FromYaml(p)) << (*it)[1].str();
+    EXPECT_NO_THROW(PlannerOptions::FromYaml(p)) << yaml;
+    at = end + close.size();
   }
   EXPECT_GE(examples, 2);
 }
