@@ -37,6 +37,7 @@ nlohmann::json ToJson(const CourseResults& r) {
           {"seed", r.seed},
           {"no_stereo_runs", r.no_stereo_runs},
           {"straight_line_m", r.straight_line_m},
+          {"output_digest", r.output_digest},
           {"runs", runs},
           {"ratio_run2_run1", ratio(2)},
           {"ratio_run3_run1", ratio(3)}};

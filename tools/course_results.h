@@ -36,6 +36,7 @@ struct CourseResults {
   std::vector<int> no_stereo_runs;
   std::vector<RunResult> runs;
   double straight_line_m = 0.0;     // start to goal
+  std::string output_digest;        // hex FNV-1a of the onboard output (OnboardStack::output_digest)
 
   // run k time / run 1 time, when both runs exist; nullopt otherwise.
   std::optional<double> RatioToRun1(int run) const;

@@ -138,6 +138,10 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
     std::string no_stereo;
     for (int r : options.no_stereo_runs) no_stereo += (no_stereo.empty() ? "" : ",") + std::to_string(r);
     recorder.writer->SetMetadata("no_stereo_runs", no_stereo);
+    std::string start;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) start += fmt::format("{}{:a}", start.empty() ? "" : ",", task.X_WV_start.matrix()(r, c));
+    recorder.writer->SetMetadata("start_pose", start);
   }
 
   CourseRunOutput output;
@@ -164,6 +168,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
                            options.no_stereo_runs.end();
     const double t0_s = robot.time_s();
     stack.BeginRun(run, t0_s, stereo_on);
+    if (recorder.writer) recorder.writer->SetMetadata(fmt::format("run_{}_start_t_s", run), fmt::format("{:a}", t0_s));
     RunResult rr;
     rr.run = run;
     const auto wall_start = Clock::now();
@@ -274,7 +279,12 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
     results.runs.push_back(rr);
     if (!options.memory_path.empty()) planner::SaveMemoryFile(options.memory_path, stack.SaveMemory());
   }
-  if (recorder.writer) recorder.writer->Close();
+  results.output_digest = fmt::format("{:016x}", stack.output_digest());
+  if (recorder.writer) {
+    recorder.writer->SetMetadata("runs", std::to_string(options.runs));
+    recorder.writer->SetMetadata("learner_output_digest", results.output_digest);
+    recorder.writer->Close();
+  }
   WriteCourseResults(results, out_dir);
 
   if (options.write_report) {

@@ -111,6 +111,14 @@ void OnboardStack::BeginRun(int run, double t_s, bool stereo_enabled) {
   motor_ = MotorState{};
 }
 
+void OnboardStack::Digest(const void* data, std::size_t size) {
+  const auto* p = static_cast<const uint8_t*>(data);
+  for (std::size_t i = 0; i < size; ++i) {
+    digest_ ^= p[i];
+    digest_ *= 0x100000001b3ULL;
+  }
+}
+
 void OnboardStack::OnGps(const GpsFix& fix) { filter_->AddGps(fix); }
 void OnboardStack::OnImu(const ImuSample& imu) { filter_->AddImu(imu); }
 void OnboardStack::OnEncoders(const WheelEncoders& encoders) { filter_->AddEncoders(encoders); }
@@ -132,14 +140,23 @@ void OnboardStack::OnStereoFrames(std::span<const StereoFrame> frames) {
     std::vector<const perception::RangeImage*> views;
     for (const auto& r : ranges_) views.push_back(&r);
     pending_.push_back(geometry_mapper_->ProcessFrame(t_s, views));
-    return;
+  } else {
+    std::vector<perception::CameraView> views;
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      views.push_back({&frames[k].left, &ranges_[k], frames[k].model.intrinsics});
+    }
+    perception::VehicleState state{pose, bumper_, motor_};
+    pending_.push_back(learner_->ProcessFrame(state, views));
+    for (const auto& wc : learner_->last_classifications()) {
+      for (const auto& w : wc.windows) Digest(w.cls);
+    }
   }
-  std::vector<perception::CameraView> views;
-  for (std::size_t k = 0; k < frames.size(); ++k) {
-    views.push_back({&frames[k].left, &ranges_[k], frames[k].model.intrinsics});
+  for (const CellEvidence& c : pending_.back().cells) {
+    Digest(c.position_W_m.x());
+    Digest(c.position_W_m.y());
+    Digest(c.obstacle_probability);
+    Digest(c.source);
   }
-  perception::VehicleState state{pose, bumper_, motor_};
-  pending_.push_back(learner_->ProcessFrame(state, views));
 }
 
 planner::NavigatorOutput OnboardStack::StepNavigator(double t_s) {
@@ -151,7 +168,10 @@ planner::NavigatorOutput OnboardStack::StepNavigator(double t_s) {
   in.motor = motor_;
   in.evidence = std::move(pending_);
   pending_.clear();
-  return navigator_->Step(in);
+  planner::NavigatorOutput out = navigator_->Step(in);
+  Digest(out.command.left_mps);
+  Digest(out.command.right_mps);
+  return out;
 }
 
 void OnboardStack::EndRun() {

@@ -99,6 +99,10 @@ class OnboardStack {
   const std::vector<perception::RangeImage>& last_ranges() const { return ranges_; }
   const std::vector<planner::Path>& driven_paths() const { return driven_paths_; }
   int frames_processed() const { return frames_processed_; }
+  // FNV-1a digest of everything the stack produced so far: each frame's
+  // evidence cells and window classes, each navigator command. Equal digests
+  // mean a replay reproduced the live run's learner output exactly.
+  uint64_t output_digest() const { return digest_; }
 
   // The memory of the course (world model, driven paths, learner state).
   planner::CourseMemory SaveMemory() const;
@@ -125,6 +129,10 @@ class OnboardStack {
   bool stereo_enabled_ = true;
   int run_ = 0;
   int frames_processed_ = 0;
+  uint64_t digest_ = 0xcbf29ce484222325ULL;
+  void Digest(const void* data, std::size_t size);
+  template <typename T>
+  void Digest(const T& value) { Digest(&value, sizeof(T)); }
   IrRanges ir_;
   BumperState bumper_;
   MotorState motor_;

@@ -313,7 +313,7 @@ RobotLogReader::RobotLogReader(const std::string& path) : path_(path) {
   const int rc = sqlite3_prepare_v2(
       db_,
       "SELECT m.run, t.name, t.type, m.data FROM messages m JOIN topics t ON t.id = m.topic_id "
-      "ORDER BY m.run, m.timestamp, m.id",
+      "ORDER BY m.id",
       -1, &select_, nullptr);
   if (rc != SQLITE_OK) {
     std::string msg = sqlite3_errmsg(db_);

@@ -62,7 +62,8 @@ class RobotLogWriter {
   int64_t message_count_ = 0;
 };
 
-// Reads a log in (run, time, insertion) order. A file that is not a lagr log,
+// Reads a log in insertion order: the order the onboard software received the
+// messages in (time stamps never decrease along it within a run). A file that is not a lagr log,
 // has another format version, or holds a corrupt message throws ConfigError
 // naming the file.
 class RobotLogReader {
