@@ -22,7 +22,10 @@
 // (seed, plan_index) for every plan, so a plan depends only on the map, the
 // query, the seed and the index. OMPL's global RNG seed (which only acts before
 // the first planner exists) is set once per process from the same seed by
-// SeedOmplOnce; RRT*'s goal bias, its only use of that RNG, is set to 0.
+// SeedOmplOnce; RRT*'s own goal bias, its only use of that RNG, is set to 0
+// and our sampler returns the goal for 5 % of RRT*'s samples instead.
+// Default (measured best, docs/planner.md): BIT* with the coarse-grid
+// heuristic, 70 % corridor samples, 5000 iterations, then RefinePath.
 #pragma once
 
 #include <cstdint>
