@@ -141,7 +141,9 @@ Texel Fence(const TileNoise& t, int x, int y, int n) {
 
 Texel Rock(const TileNoise& t, int x, int y, int) {
   Texel o;
-  o.gain = 0.7 + 0.6 * t.Fbm(x, y, 4, 7, 0.6) + 0.2 * (t.White(x, y, 18) - 0.5);
+  // Grainy, with dark pits: rock has more fine texture than road of the same grey.
+  o.gain = 0.7 + 0.6 * t.Fbm(x, y, 4, 7, 0.6) + 0.45 * (t.White(x, y, 18) - 0.5);
+  if (t.At(x, y, 64, 23) < 0.2) o.gain *= 0.6;
   return o;
 }
 

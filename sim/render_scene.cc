@@ -27,12 +27,12 @@ TerrainMesh BuildTerrainMesh(const Heightfield& hf, int chunk_cells, double skir
   TerrainMesh mesh;
   const int nx = hf.nx(), ny = hf.ny();
   const double res = hf.resolution_m();
-  auto position = [&](int i, int j) {
+  auto position = [&](int i, int j) -> Eigen::Vector3f {
     return Eigen::Vector3f(static_cast<float>(hf.min_m().x() + i * res), static_cast<float>(hf.min_m().y() + j * res),
                            hf.vertex_height_m(i, j));
   };
   // Central differences on the vertex grid: the same normal at every level.
-  auto normal = [&](int i, int j) {
+  auto normal = [&](int i, int j) -> Eigen::Vector3f {
     const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, nx - 1);
     const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, ny - 1);
     const double dzdx = (hf.vertex_height_m(i1, j) - hf.vertex_height_m(i0, j)) / (std::max(1, i1 - i0) * res);

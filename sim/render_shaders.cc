@@ -25,36 +25,40 @@ const ShaderSource kTerrainShader = {
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 uniform mat4 u_view_proj;
+uniform sampler2D u_jitter_field;
+uniform float u_jitter_scale;
 out vec3 v_pos;
 out vec3 v_normal;
+out vec3 v_jitter;
 void main() {
   v_pos = a_pos;
   v_normal = a_normal;
+  // The colour variation is metres-long: sampled per vertex, not per pixel.
+  v_jitter = textureLod(u_jitter_field, a_pos.xy * u_jitter_scale, 0.0).rgb * 2.0 - 1.0;
   gl_Position = u_view_proj * vec4(a_pos, 1.0);
 }
 )",
     "#version 330 core\n" LAGR_LIGHTING R"(
 in vec3 v_pos;
 in vec3 v_normal;
-uniform usampler2D u_ground_ids;   // material id per heightfield vertex
+in vec3 v_jitter;
+uniform usampler2D u_ground_ids;   // per heightfield vertex: material id, true class, jitter x 1000
 uniform vec2 u_grid_min;
 uniform float u_grid_res;
 uniform sampler2DArray u_textures;
-uniform sampler2D u_material_table; // (colour jitter, true class, 0, 0) per material
-uniform sampler2D u_jitter_field;
 uniform float u_tex_scale;
-uniform float u_jitter_scale;
 void main() {
   ivec2 size = textureSize(u_ground_ids, 0);
   // Nearest vertex, exactly as Heightfield::MaterialAt.
   ivec2 ij = clamp(ivec2(floor((v_pos.xy - u_grid_min) / u_grid_res + 0.5)), ivec2(0), size - 1);
-  uint id = texelFetch(u_ground_ids, ij, 0).r;
-  vec4 mat = texelFetch(u_material_table, ivec2(int(id), 0), 0);
+  uvec4 ground = texelFetch(u_ground_ids, ij, 0);
+  uint id = ground.r;
+  float jitter = float(ground.b) * 0.001;
   vec3 albedo = texture(u_textures, vec3(v_pos.xy * u_tex_scale, float(id))).rgb;
-  vec3 j = texture(u_jitter_field, v_pos.xy * u_jitter_scale).rgb * 2.0 - 1.0;
-  albedo *= max(vec3(0.1), 1.0 + mat.x * (1.5 * j.r + 0.6 * (j - j.r)));
+  vec3 j = v_jitter;
+  albedo *= max(vec3(0.1), 1.0 + jitter * (1.5 * j.r + 0.6 * (j - j.r)));
   o_color = vec4(Shade(albedo, v_normal), 1.0);
-  o_label = uvec2(id, uint(mat.y + 0.5));
+  o_label = ground.rg;
 }
 )"};
 
@@ -71,10 +75,12 @@ out vec2 v_uv;
 out float v_t;
 out vec3 v_normal;
 void main() {
-  // A tapered, bent strip of 7 vertices made from gl_VertexID: 3 levels and a tip.
+  // A tapered, bent strip of 5 vertices (3 triangles) made from gl_VertexID:
+  // two levels and a tip. Triangle setup dominates llvmpipe's cost for thin
+  // blades, so they are kept few.
   int id = gl_VertexID;
-  float t = id >= 6 ? 1.0 : float(id / 2) / 3.0;
-  float side = id >= 6 ? 0.0 : ((id % 2) == 0 ? -1.0 : 1.0);
+  float t = id >= 4 ? 1.0 : float(id / 2) * 0.5;
+  float side = id >= 4 ? 0.0 : ((id % 2) == 0 ? -1.0 : 1.0);
   float h = i_base.w;
   float lean = i_shape.y;
   vec2 dir = vec2(cos(i_shape.x), sin(i_shape.x));

@@ -112,7 +112,7 @@ struct Renderer::Gpu {
   GLuint solid_vao = 0, solid_vbo = 0, solid_ibo = 0, solid_instances = 0;
   GLuint sky_vao = 0;
   // Textures.
-  GLuint texture_array = 0, ground_ids = 0, material_table = 0, jitter_field = 0;
+  GLuint texture_array = 0, ground_ids = 0, jitter_field = 0;
   // Framebuffer, resized on demand.
   GLuint fbo = 0, color_rb = 0, label_rb = 0, depth_rb = 0;
   int fb_width = 0, fb_height = 0;
@@ -130,6 +130,7 @@ struct Renderer::Gpu {
   std::vector<uint8_t> rgba, depth_scratch;
   std::vector<uint16_t> label_scratch;
   std::vector<float> depth_buffer;
+  std::vector<std::pair<double, size_t>> draw_order;
 
   void EnsureFramebuffer(int w, int h) {
     if (w == fb_width && h == fb_height) return;
@@ -189,20 +190,24 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
     glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, m, ts, ts, 1, GL_RGB, GL_UNSIGNED_BYTE, tex.data.data());
   }
   glGenerateMipmap(GL_TEXTURE_2D_ARRAY);
-  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  // Bilinear within the nearest mip level: half the texel reads of trilinear.
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_REPEAT);
 
-  std::vector<float> table(static_cast<size_t>(std::max(1, n_materials)) * 4, 0.0f);
-  for (int m = 0; m < n_materials; ++m) {
-    table[m * 4 + 0] = static_cast<float>(world.materials[m].color_jitter);
-    table[m * 4 + 1] = static_cast<float>(world.materials[m].true_class);
+  // Per heightfield vertex: (material id, true class, colour jitter x 1000, 0),
+  // one integer fetch per terrain fragment.
+  std::vector<uint16_t> ground(static_cast<size_t>(hf.nx()) * hf.ny() * 4, 0);
+  for (size_t i = 0; i < hf.vertex_materials().size(); ++i) {
+    const Material& m = world.materials.at(hf.vertex_materials()[i]);
+    ground[i * 4 + 0] = m.id;
+    ground[i * 4 + 1] = static_cast<uint16_t>(m.true_class);
+    ground[i * 4 + 2] = static_cast<uint16_t>(std::lround(std::clamp(m.color_jitter, 0.0, 1.0) * 1000));
   }
-  g.material_table = MakeTexture2D(GL_RGBA32F, std::max(1, n_materials), 1, GL_RGBA, GL_FLOAT, table.data(), GL_NEAREST, GL_CLAMP_TO_EDGE);
   const ImageRgb8 jitter = GenerateJitterField(MixSeed(world.course.seed, 0x717), 64);
   g.jitter_field = MakeTexture2D(GL_RGB8, 64, 64, GL_RGB, GL_UNSIGNED_BYTE, jitter.data.data(), GL_LINEAR, GL_REPEAT);
-  g.ground_ids = MakeTexture2D(GL_R16UI, hf.nx(), hf.ny(), GL_RED_INTEGER, GL_UNSIGNED_SHORT, hf.vertex_materials().data(),
+  g.ground_ids = MakeTexture2D(GL_RGBA16UI, hf.nx(), hf.ny(), GL_RGBA_INTEGER, GL_UNSIGNED_SHORT, ground.data(),
                                GL_NEAREST, GL_CLAMP_TO_EDGE);
   g.grid_min = hf.min_m().cast<float>();
   g.grid_res = static_cast<float>(hf.resolution_m());
@@ -287,7 +292,6 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   };
   common(g.terrain_program);
   glUniform1i(glGetUniformLocation(g.terrain_program, "u_ground_ids"), 1);
-  glUniform1i(glGetUniformLocation(g.terrain_program, "u_material_table"), 2);
   glUniform1i(glGetUniformLocation(g.terrain_program, "u_jitter_field"), 3);
   glUniform2fv(glGetUniformLocation(g.terrain_program, "u_grid_min"), 1, g.grid_min.data());
   glUniform1f(glGetUniformLocation(g.terrain_program, "u_grid_res"), g.grid_res);
@@ -314,8 +318,8 @@ Renderer::~Renderer() {
   glDeleteVertexArrays(4, vaos);
   GLuint buffers[] = {g.terrain_vbo, g.terrain_ibo, g.blade_vbo, g.solid_vbo, g.solid_ibo, g.solid_instances};
   glDeleteBuffers(6, buffers);
-  GLuint textures[] = {g.texture_array, g.ground_ids, g.material_table, g.jitter_field};
-  glDeleteTextures(4, textures);
+  GLuint textures[] = {g.texture_array, g.ground_ids, g.jitter_field};
+  glDeleteTextures(3, textures);
   GLuint rbs[] = {g.color_rb, g.label_rb, g.depth_rb};
   if (g.fbo != 0) {
     glDeleteRenderbuffers(3, rbs);
@@ -363,8 +367,6 @@ RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrin
   glBindTexture(GL_TEXTURE_2D_ARRAY, g.texture_array);
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D, g.ground_ids);
-  glActiveTexture(GL_TEXTURE2);
-  glBindTexture(GL_TEXTURE_2D, g.material_table);
   glActiveTexture(GL_TEXTURE3);
   glBindTexture(GL_TEXTURE_2D, g.jitter_field);
 
@@ -398,7 +400,7 @@ RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrin
       glUniform1f(loc_width, static_cast<float>(std::pow(fraction, -0.75)));
       glUniform1f(loc_layer, static_cast<float>(g.patch_layer[t.patch]));
       glUniform2ui(loc_label, g.patch_material[t.patch], g.patch_class[t.patch]);
-      glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 7, count, t.first);
+      glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 5, count, t.first);
       ++stats_.vegetation_tiles_drawn;
       stats_.blades_drawn += count;
     }
@@ -408,9 +410,15 @@ RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrin
   glUseProgram(g.terrain_program);
   glUniformMatrix4fv(glGetUniformLocation(g.terrain_program, "u_view_proj"), 1, GL_FALSE, view_proj.data());
   glBindVertexArray(g.terrain_vao);
-  for (const TerrainMesh::Chunk& c : g.terrain.chunks) {
-    if (!BoxVisible(planes, c.box)) continue;
-    const double d = HorizontalDistance(c.box, eye);
+  // Near to far, so early depth rejection spares shading what is hidden.
+  g.draw_order.clear();
+  for (size_t k = 0; k < g.terrain.chunks.size(); ++k) {
+    const TerrainMesh::Chunk& c = g.terrain.chunks[k];
+    if (BoxVisible(planes, c.box)) g.draw_order.emplace_back(HorizontalDistance(c.box, eye), k);
+  }
+  std::sort(g.draw_order.begin(), g.draw_order.end());
+  for (const auto& [d, k] : g.draw_order) {
+    const TerrainMesh::Chunk& c = g.terrain.chunks[k];
     const double edge_m = d * options_.terrain_lod_pixel_edge / K.fx_px;
     int lod = 0;
     while (lod + 1 < g.terrain.lod_count && (1 << (lod + 1)) * g.grid_res <= edge_m) ++lod;

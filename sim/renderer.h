@@ -43,7 +43,7 @@ struct RendererOptions {
   double ground_jitter_wavelength_m = 6.0;  // scale of ground colour variation
   double ambient = 0.4;                 // ambient share of the light, 0..1
   int terrain_chunk_cells = 32;         // terrain chunk side in grid cells (power of two)
-  double terrain_lod_pixel_edge = 4.0;  // target on-screen triangle edge (px at fx 250)
+  double terrain_lod_pixel_edge = 16.0; // coarsest on-screen triangle edge a chunk may have (px)
   double vegetation_tile_m = 4.0;       // blade tile side
   double grass_full_detail_m = 8.0;     // tiles nearer than this draw every blade
   double grass_min_fraction = 0.03;     // the thinnest a distant tile gets

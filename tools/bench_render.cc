@@ -7,9 +7,12 @@
 //  - sgbm_ms_median: StereoSGBM (3-way) on one pair's grey images, as
 //    perception/stereo_range.cc runs it (left padding included);
 //    stereo_range_ms_median: the whole StereoRange::ComputeRange.
+//  - frame_cpu_ms_mean, sgbm_cpu_ms_median: the same in process CPU time (all
+//    threads), which a loaded machine inflates far less than wall time.
 //  - setup_ms and first_frame_ms: building the renderer (texture generation,
 //    uploads, shader compiles) and the first frame, reported separately.
 #include <chrono>
+#include <ctime>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -33,6 +36,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+// Process CPU time over all threads (llvmpipe's and OpenCV's workers included):
+// on a loaded machine wall time inflates, CPU time much less.
+double CpuMsSince(std::clock_t c0) { return 1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC; }
 
 nlohmann::json RunRenderBench(const BenchOptions& options) {
   sim::ApplyLlvmpipeMallocFix();
@@ -65,14 +71,17 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
 
   for (int i = 0; i < warmup; ++i) renderer.Render(camera_pose(i / 4, i % 4), K);
   std::vector<double> frame_ms;
-  int64_t blades = 0;
+  int64_t blades = 0, chunks = 0;
+  std::clock_t c0 = std::clock();
   for (int i = 0; i < frames; ++i) {
     const Eigen::Isometry3d X_WC = camera_pose(i / 4, i % 4);
     t0 = Clock::now();
     const sim::RenderedView v = renderer.Render(X_WC, K);
     frame_ms.push_back(MsSince(t0));
     blades += renderer.last_stats().blades_drawn;
+    chunks += renderer.last_stats().terrain_chunks_drawn;
   }
+  const double frame_cpu_ms_mean = CpuMsSince(c0) / frames;
 
   // Stereo on real rendered pairs.
   perception::StereoRange stereo;
@@ -80,7 +89,7 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
   const int bs = stereo.options().block_size;
   cv::Ptr<cv::StereoSGBM> sgbm = cv::StereoSGBM::create(0, nd, bs, 8 * bs * bs, 32 * bs * bs, 1, 63, 10, 100, 2,
                                                         cv::StereoSGBM::MODE_SGBM_3WAY);
-  std::vector<double> sgbm_ms, range_ms;
+  std::vector<double> sgbm_ms, range_ms, sgbm_cpu_ms;
   const int pairs = options.quick ? 4 : 40;
   for (int i = 0; i < pairs; ++i) {
     const int pair = i % 2;
@@ -94,8 +103,10 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
     cv::copyMakeBorder(rr, rp, 0, 0, nd, 0, cv::BORDER_REPLICATE);
     for (int rep = 0; rep < 3; ++rep) {
       t0 = Clock::now();
+      c0 = std::clock();
       sgbm->compute(lp, rp, disparity);
-      if (i > 0) sgbm_ms.push_back(MsSince(t0));  // the first pair warms OpenCV's thread pool
+      if (i > 0) sgbm_ms.push_back(MsSince(t0));
+      if (i > 0) sgbm_cpu_ms.push_back(CpuMsSince(c0));  // the first pair warms OpenCV's thread pool
       t0 = Clock::now();
       stereo.ComputeRange(r.frame, X_WV);
       if (i > 0) range_ms.push_back(MsSince(t0));
@@ -113,11 +124,14 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
           {"first_frame_ms", first_frame_ms},
           {"warmup_frames", warmup},
           {"frames", frames},
+          {"terrain_chunks_drawn_mean", static_cast<double>(chunks) / frames},
           {"frame_ms_median", Median(frame_ms)},
+          {"frame_cpu_ms_mean", frame_cpu_ms_mean},
           {"four_camera_tick_ms_median", 4 * Median(frame_ms)},
           {"num_disparities", nd},
           {"opencv_threads", cv::getNumThreads()},
           {"sgbm_ms_median", Median(sgbm_ms)},
+          {"sgbm_cpu_ms_median", Median(sgbm_cpu_ms)},
           {"stereo_range_ms_median", Median(range_ms)}};
 }
 

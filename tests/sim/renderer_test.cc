@@ -1,12 +1,17 @@
 #include "sim/renderer.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
+
+#include <fmt/format.h>
 
 #include <gtest/gtest.h>
 
 #include "sim/heightfield.h"
 #include "sim/render_scene.h"
+#include "sim/world_loader.h"
 
 namespace lagr::sim {
 namespace {
@@ -250,6 +255,92 @@ TEST(RendererOptionsTest, ValidateNamesFieldAndValue) {
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("renderer.far_m (0.01)"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace lagr::sim
+
+namespace lagr::sim {
+namespace {
+
+// Appearance statistics of each built-in material as the learner sees them
+// (Shneier et al. §3.1: colour ratios, intensity, fine texture), measured on
+// rendered patches seen from 1.5 m straight down. docs/cameras.md's table is
+// this test's output.
+struct Appearance {
+  std::string name;
+  TrueClass true_class = TrueClass::kGround;
+  double r_over_g = 0, g_over_b = 0, intensity = 0, fine_texture = 0;
+};
+
+std::vector<Appearance> MeasureBuiltinAppearance() {
+  const std::vector<std::string> names = {"dirt",  "road", "mown_grass", "field_grass", "leaf_litter", "tall_grass", "brush",
+                                          "bark",  "canopy", "fence",    "rock",        "wall",        "bale"};
+  std::string regions;
+  for (size_t k = 0; k < names.size(); ++k) {
+    const double x0 = -39 + 6.0 * k;
+    regions += fmt::format("    - {{material: {}, polygon: [[{}, -3], [{}, -3], [{}, 3], [{}, 3]]}}\n", names[k], x0, x0 + 6, x0 + 6, x0);
+  }
+  const World world = LoadWorldFromString("name: appearance\nterrain:\n  min: [-40, -5]\n  max: [40, 5]\n  resolution_m: 0.2\n"
+                                          "  base_material: dirt\n  regions:\n" + regions +
+                                          "course: {start: [-38, -4], goal: [38, -4], seed: 9}\n",
+                                          "appearance.yaml");
+  const Heightfield hf = Heightfield::Build(world);
+  Renderer renderer(world, hf);
+  std::vector<Appearance> out;
+  for (size_t k = 0; k < names.size(); ++k) {
+    const double x = -36 + 6.0 * k;
+    const RenderedView v = renderer.Render(Camera({x, 0, 1.5}, 0, 90), Intrinsics(320, 240));
+    Appearance a;
+    a.name = names[k];
+    a.true_class = world.material(names[k]).true_class;
+    double r = 0, g = 0, b = 0, fine = 0;
+    const int n = v.rgb.width * v.rgb.height;
+    auto I = [&](int u, int row) {
+      const uint8_t* p = &v.rgb.data[(static_cast<size_t>(row) * v.rgb.width + u) * 3];
+      return (p[0] + p[1] + p[2]) / 3.0;
+    };
+    for (int i = 0; i < n; ++i) {
+      r += v.rgb.data[i * 3];
+      g += v.rgb.data[i * 3 + 1];
+      b += v.rgb.data[i * 3 + 2];
+    }
+    for (int row = 0; row < v.rgb.height; ++row) {
+      for (int u = 0; u + 1 < v.rgb.width; ++u) fine += std::abs(I(u + 1, row) - I(u, row));
+    }
+    a.r_over_g = r / g;
+    a.g_over_b = g / b;
+    a.intensity = (r + g + b) / (3.0 * 255.0 * n);
+    a.fine_texture = fine / (255.0 * v.rgb.height * (v.rgb.width - 1));
+    out.push_back(a);
+  }
+  return out;
+}
+
+bool Distinguishable(const Appearance& a, const Appearance& b) {
+  return std::abs(a.r_over_g - b.r_over_g) > 0.08 || std::abs(a.g_over_b - b.g_over_b) > 0.15 ||
+         std::abs(a.intensity - b.intensity) > 0.05 ||
+         std::max(a.fine_texture, b.fine_texture) > 1.3 * std::min(a.fine_texture, b.fine_texture);
+}
+
+TEST(MaterialAppearanceTest, GroundAndObstacleMaterialsDifferInTheLearnersStatistics) {
+  const std::vector<Appearance> table = MeasureBuiltinAppearance();
+  std::printf("| material | truth | R/G | G/B | intensity | fine texture |\n|---|---|---|---|---|---|\n");
+  for (const Appearance& a : table) {
+    std::printf("| %s | %s | %.2f | %.2f | %.3f | %.4f |\n", a.name.c_str(),
+                a.true_class == TrueClass::kGround ? "GROUND" : "OBSTACLE", a.r_over_g, a.g_over_b, a.intensity, a.fine_texture);
+  }
+  // Lit by the sun: flat dirt at its albedo times (ambient + (1 - ambient) sin(elevation)).
+  const double dirt_albedo = (0.46 + 0.37 + 0.26) / 3, light = 0.4 + 0.6 * std::sin(Course().sun_elevation_rad);
+  EXPECT_NEAR(table[0].intensity, dirt_albedo * light, 0.1 * dirt_albedo * light);
+  for (const Appearance& a : table) {
+    for (const Appearance& b : table) {
+      if (a.true_class != TrueClass::kGround || b.true_class != TrueClass::kObstacle) continue;
+      EXPECT_TRUE(Distinguishable(a, b)) << a.name << " vs " << b.name << ": R/G " << a.r_over_g << " / " << b.r_over_g
+                                         << ", G/B " << a.g_over_b << " / " << b.g_over_b << ", I " << a.intensity << " / "
+                                         << b.intensity << ", fine " << a.fine_texture << " / " << b.fine_texture;
+    }
   }
 }
 
