@@ -242,6 +242,25 @@ TEST_F(TraversabilityLearnerTest, TruncatedCorruptOrWrongVersionStateIsRejectedC
   }
 }
 
+TEST_F(TraversabilityLearnerTest, EveryTruncationOfAStateIsAConfigErrorNeverACrash) {
+  Step(learner_, CellFrame(kCell, 600, 0), StateAt(0.0));
+  Step(learner_, CellFrame({7.0, 4.0}, 0, 600, {150, 60, 40}, 2), StateAt(0.1));
+  const std::vector<uint8_t> bytes = learner_.SaveState();
+  TraversabilityLearner other{PerceptionOptions{}};
+  int rejected = 0;
+  for (std::size_t n = 0; n < bytes.size(); n += 7) {
+    try {
+      other.LoadState(std::span<const uint8_t>(bytes.data(), n));
+    } catch (const ConfigError&) {
+      ++rejected;
+    }
+  }
+  EXPECT_EQ(rejected, static_cast<int>((bytes.size() + 6) / 7));
+  EXPECT_EQ(other.library().models().size(), 0u);
+  other.LoadState(bytes);
+  EXPECT_EQ(other.library().models().size(), learner_.library().models().size());
+}
+
 TEST_F(TraversabilityLearnerTest, SameInputsGiveBitIdenticalState) {
   TraversabilityLearner other{PerceptionOptions{}};
   for (int k = 0; k < 3; ++k) {
