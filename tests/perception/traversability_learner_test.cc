@@ -123,6 +123,29 @@ TEST_F(TraversabilityLearnerTest, WheelSlipLowersTheTraversabilityOfDrivenCells)
   EXPECT_NEAR(c->obstacle_probability, PerceptionOptions{}.strain_max_obstacle_probability, 1e-6);
 }
 
+TEST_F(TraversabilityLearnerTest, HighMotorCurrentLowersTheTraversabilityOfDrivenCellsProportionally) {
+  const PerceptionOptions o;
+  VehicleState s = StateAt(0.0);
+  // Halfway between the effortless and the full-penalty current.
+  s.motor.left_current_a = s.motor.right_current_a = 0.5 * (o.motor_current_threshold_a + o.motor_current_full_a);
+  const auto e = Step(learner_, CellFrame(kCell, 10, 0), s);
+  const CellEvidence* c = EvidenceAt(e, Eigen::Vector2d::Zero());
+  ASSERT_NE(c, nullptr);
+  EXPECT_NEAR(c->obstacle_probability, 0.5 * o.strain_max_obstacle_probability, 1e-6);
+}
+
+TEST_F(TraversabilityLearnerTest, BothStereoPairsFeedTheSameGridInOneFrame) {
+  const auto left = CellFrame(kCell, 300, 0, {70, 120, 50}, 1);
+  const auto right = CellFrame(kCell, 300, 0, {70, 120, 50}, 2);
+  const CameraView views[] = {{&left.image, &left.range, left.intrinsics},
+                              {&right.image, &right.range, right.intrinsics}};
+  learner_.ProcessFrame(StateAt(0.0), views);
+  EXPECT_EQ(learner_.last_stats().points_binned, 600);
+  EXPECT_EQ(learner_.library().models().size(), 1u) << "600 points from two pairs make one candidate";
+  EXPECT_EQ(learner_.last_labels().size(), 2u);
+  EXPECT_EQ(learner_.last_classifications().size(), 2u);
+}
+
 TEST_F(TraversabilityLearnerTest, ABumperHitMakesTheBumperCellAndItsModelLessTraversable) {
   const PerceptionOptions o;
   const Eigen::Vector2d bumper(0.5 * o.footprint_length_m + o.bumper_ahead_m, 0.0);
