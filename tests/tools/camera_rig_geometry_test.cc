@@ -6,11 +6,13 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "perception/stereo_options.h"
 #include "sim/heightfield.h"
 #include "sim/render_stereo.h"
 #include "sim/renderer.h"
 #include "sim/world_loader.h"
 #include "vehicle/camera_rig_config.h"
+#include "vehicle/interface/atomic_file.h"
 #include "vehicle/interface/config_error.h"
 #include "vehicle/interface/yaml_map.h"
 
@@ -156,6 +158,33 @@ TEST(CameraRigConfigTest, BadValueNamesFileLineAndKey) {
   EXPECT_THROW(vehicle::CameraRigConfig::FromYaml(one_pair), ConfigError);
   YamlMap typo = YamlMap::LoadString("cameras:\n  hfov: 60\n", "rig.yaml");
   EXPECT_THROW(vehicle::CameraRigConfig::FromYaml(typo), ConfigError);
+}
+
+// Every YAML example in docs/cameras.md loads, and the cameras example is the default rig.
+TEST(CameraRigConfigTest, DocsExamplesLoad) {
+  const std::string md = ReadFileToString(std::string(LAGR_SOURCE_DIR) + "/docs/cameras.md");
+  int examples = 0;
+  for (size_t pos = md.find("```yaml\n"); pos != std::string::npos; pos = md.find("```yaml\n", pos)) {
+    pos += 8;
+    const std::string text = md.substr(pos, md.find("```", pos) - pos);
+    YamlMap root = YamlMap::LoadString(text, "docs/cameras.md");
+    if (root.Has("cameras")) {
+      const vehicle::CameraRigConfig rig = vehicle::CameraRigConfig::FromYaml(root);
+      const vehicle::CameraRigConfig defaults;
+      EXPECT_EQ(rig.width_px, defaults.width_px);
+      EXPECT_DOUBLE_EQ(rig.hfov_deg, defaults.hfov_deg);
+      for (int i = 0; i < 2; ++i) EXPECT_TRUE(rig.X_VC(i).isApprox(defaults.X_VC(i))) << "pair " << i;
+    }
+    if (root.Has("perception")) {
+      YamlMap perception = root.RequireMap("perception");
+      const perception::StereoOptions o = perception::StereoOptions::FromYaml(perception);
+      perception.Finish();
+      EXPECT_DOUBLE_EQ(o.reliable_range_m, 6.5);
+    }
+    root.Finish();
+    ++examples;
+  }
+  EXPECT_EQ(examples, 2);
 }
 
 }  // namespace
