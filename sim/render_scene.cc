@@ -280,7 +280,8 @@ UnitMeshes BuildUnitMeshes(uint64_t seed) {
   return m;
 }
 
-SolidScene BuildSolids(const World& world, const Heightfield& hf, int canopy_layer) {
+SolidScene BuildSolids(const World& world, const Heightfield& hf, int canopy_layer,
+                       std::optional<uint16_t> canopy_material_id) {
   std::vector<std::vector<SolidInstance>> by_mesh(static_cast<int>(UnitMeshKind::kCount));
   for (size_t si = 0; si < world.solids.size(); ++si) {
     const SolidObstacle& s = world.solids[si];
@@ -322,6 +323,7 @@ SolidScene BuildSolids(const World& world, const Heightfield& hf, int canopy_lay
           const double r = s.canopy_radius_m;
           by_mesh[static_cast<int>(UnitMeshKind::kSphere)].push_back(
               make(Eigen::Vector3d(2 * r, 2 * r, 1.6 * r), base_z + s.size_m.z() - 0.6 * r, canopy_layer));
+          by_mesh[static_cast<int>(UnitMeshKind::kSphere)].back().label[0] = canopy_material_id.value_or(s.material_id);
         }
         break;
       }

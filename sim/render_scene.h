@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -110,7 +111,10 @@ struct SolidScene {
   std::vector<SolidBatch> batches;
 };
 
-// `canopy_layer` is the texture layer used for tree canopies.
-SolidScene BuildSolids(const World& world, const Heightfield& heightfield, int canopy_layer);
+// `canopy_layer` is the texture layer of tree canopies; canopy pixels are
+// labelled `canopy_material_id` (the world's "canopy" material when it has
+// one, else the tree's own material).
+SolidScene BuildSolids(const World& world, const Heightfield& heightfield, int canopy_layer,
+                       std::optional<uint16_t> canopy_material_id = std::nullopt);
 
 }  // namespace lagr::sim

@@ -172,7 +172,12 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
 
   // Textures: one layer per material, then the canopy layer.
   const int n_materials = static_cast<int>(world.materials.size());
-  const int canopy_layer = n_materials;
+  // Canopies look and label as the world's "canopy" material when it has one.
+  std::optional<uint16_t> canopy_material;
+  for (const Material& m : world.materials) {
+    if (m.name == "canopy") canopy_material = m.id;
+  }
+  const int canopy_layer = canopy_material ? *canopy_material : n_materials;
   const int layers = n_materials + 1;
   const int ts = options_.texture_size_px;
   glGenTextures(1, &g.texture_array);
@@ -251,7 +256,7 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
 
   // Solids.
   g.unit_meshes = BuildUnitMeshes(world.course.seed);
-  g.solids = BuildSolids(world, hf, canopy_layer);
+  g.solids = BuildSolids(world, hf, canopy_layer, canopy_material);
   glGenVertexArrays(1, &g.solid_vao);
   glBindVertexArray(g.solid_vao);
   glGenBuffers(1, &g.solid_vbo);

@@ -247,6 +247,26 @@ TEST_F(RendererTest, RendersAt640x480) {
   EXPECT_NEAR(box, side_px * side_px, 0.1 * side_px * side_px);
 }
 
+TEST_F(RendererTest, TerrainMeshIsTheHeightfield) {
+  // Full detail: every heightfield vertex, at its exact height.
+  const TerrainMesh mesh = BuildTerrainMesh(*heightfield_, 32, 0.3);
+  ASSERT_FALSE(mesh.chunks.empty());
+  int checked = 0;
+  for (const TerrainMesh::Chunk& c : mesh.chunks) {
+    const float* v = &mesh.vertices[static_cast<size_t>(c.base_vertex[0]) * 6];
+    const double res = heightfield_->resolution_m();
+    const long cols = std::lround((c.box.max().x() - c.box.min().x()) / res) + 1;
+    const long rows = std::lround((c.box.max().y() - c.box.min().y()) / res) + 1;
+    for (long k = 0; k < cols * rows; ++k, v += 6) {
+      const int i = static_cast<int>(std::lround((v[0] - heightfield_->min_m().x()) / heightfield_->resolution_m()));
+      const int j = static_cast<int>(std::lround((v[1] - heightfield_->min_m().y()) / heightfield_->resolution_m()));
+      ASSERT_EQ(v[2], heightfield_->vertex_height_m(i, j)) << "vertex " << i << ", " << j;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, heightfield_->nx() * heightfield_->ny());
+}
+
 TEST(RendererOptionsTest, ValidateNamesFieldAndValue) {
   RendererOptions o;
   o.far_m = 0.01;
