@@ -1,5 +1,7 @@
 #include "perception/perception_options.h"
 
+#include "perception/stereo_options.h"
+
 #include <fmt/format.h>
 
 #include "vehicle/interface/config_error.h"
@@ -113,6 +115,9 @@ PerceptionOptions DecodePerceptionOptions(YamlMap& m) {
   o.beyond_stereo_near_fraction =
       m.Get("beyond_stereo_near_fraction", o.beyond_stereo_near_fraction, unit);
   o.max_projection_range_m = m.Get("max_projection_range_m", o.max_projection_range_m, pos);
+  // `stereo` and `stereo_options` share this section; they are decoded (and
+  // checked) by perception/stereo_options.h.
+  StereoOptions::FromYaml(m);
   m.Finish();
   try {
     o.Validate();

@@ -8,6 +8,7 @@ planner:
     stereo_weight: 1.0
     learned_near_weight: 0.5
     learned_far_weight: 0.15
+    learned_far_max_probability: 0.6
     infrared_weight: 1.0
     driven_weight: 4.0
     bumper_weight: 40.0
@@ -68,6 +69,8 @@ planner:
     stuck_time_s: 4.0
     stuck_progress_m: 0.25
     stall_current_a: 18.0
+    stall_speed_mps: 0.1
+    stall_time_s: 0.5
   navigator:
     goal_tolerance_m: 1.0
     time_limit_s: 600.0

@@ -119,6 +119,8 @@ void ReflexOptions::Validate() const {
   RequirePositive("reflexes.stuck_time_s", stuck_time_s);
   RequirePositive("reflexes.stuck_progress_m", stuck_progress_m);
   RequirePositive("reflexes.stall_current_a", stall_current_a);
+  RequirePositive("reflexes.stall_speed_mps", stall_speed_mps);
+  RequirePositive("reflexes.stall_time_s", stall_time_s);
 }
 
 void NavigatorOptions::Validate() const {
@@ -148,6 +150,8 @@ PlannerOptions PlannerOptions::FromYaml(YamlMap& m) {
     x.stereo_weight = w->Get("stereo_weight", x.stereo_weight, pos);
     x.learned_near_weight = w->Get("learned_near_weight", x.learned_near_weight, pos);
     x.learned_far_weight = w->Get("learned_far_weight", x.learned_far_weight, pos);
+    x.learned_far_max_probability =
+        w->Get("learned_far_max_probability", x.learned_far_max_probability, Range::Closed(0.0, 1.0));
     x.infrared_weight = w->Get("infrared_weight", x.infrared_weight, pos);
     x.driven_weight = w->Get("driven_weight", x.driven_weight, pos);
     x.bumper_weight = w->Get("bumper_weight", x.bumper_weight, pos);
@@ -223,6 +227,8 @@ PlannerOptions PlannerOptions::FromYaml(YamlMap& m) {
     x.stuck_time_s = r->Get("stuck_time_s", x.stuck_time_s, pos);
     x.stuck_progress_m = r->Get("stuck_progress_m", x.stuck_progress_m, pos);
     x.stall_current_a = r->Get("stall_current_a", x.stall_current_a, pos);
+    x.stall_speed_mps = r->Get("stall_speed_mps", x.stall_speed_mps, pos);
+    x.stall_time_s = r->Get("stall_time_s", x.stall_time_s, pos);
     r->Finish();
   }
   if (auto n = m.GetMap("navigator")) {

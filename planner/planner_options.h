@@ -20,6 +20,9 @@ struct WorldModelOptions {
   double stereo_weight = 1.0;
   double learned_near_weight = 0.5;
   double learned_far_weight = 0.15;
+  // Far evidence alone never makes a cell more likely an obstacle than this
+  // (below cost_map.lethal_probability: far classification raises cost, never blocks).
+  double learned_far_max_probability = 0.6;
   double infrared_weight = 1.0;
   double driven_weight = 4.0;
   double bumper_weight = 40.0;
@@ -118,7 +121,12 @@ struct ReflexOptions {
   double ir_stop_m = 0.35;           // and under this stops it
   double stuck_time_s = 4.0;         // no progress for this long while commanded = stuck
   double stuck_progress_m = 0.25;
-  double stall_current_a = 18.0;     // motor current at which a stall counts at once
+  // A stall: motor current at least stall_current_a while the vehicle, meant to
+  // drive forward, moves slower than stall_speed_mps, for stall_time_s. (Current
+  // alone is not enough: accelerating and pushing through tall grass draw it too.)
+  double stall_current_a = 18.0;
+  double stall_speed_mps = 0.1;
+  double stall_time_s = 0.5;
 
   void Validate() const;
 };

@@ -48,7 +48,15 @@ ReflexOutput Reflexes::Update(const PoseEstimate& pose, const BumperState& bumpe
     StartBackup(pose, ReflexEvent::kBumper, out);
     return out;
   }
-  if (driving_forward && std::max(motor.left_current_a, motor.right_current_a) >= options_.stall_current_a) {
+  const bool straining = driving_forward &&
+                         std::max(motor.left_current_a, motor.right_current_a) >= options_.stall_current_a &&
+                         std::abs(pose.speed_mps) < options_.stall_speed_mps;
+  if (!straining) {
+    stall_since_t_s_.reset();
+  } else if (!stall_since_t_s_) {
+    stall_since_t_s_ = pose.t_s;
+  } else if (pose.t_s - *stall_since_t_s_ >= options_.stall_time_s) {
+    stall_since_t_s_.reset();
     StartBackup(pose, ReflexEvent::kStall, out);
     return out;
   }

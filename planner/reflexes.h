@@ -58,6 +58,7 @@ class Reflexes {
   Eigen::Vector2d backup_start_W_m_ = Eigen::Vector2d::Zero();
   double backup_start_t_s_ = 0.0;
   std::optional<Eigen::Vector2d> anchor_W_m_;  // where progress was last measured from
+  std::optional<double> stall_since_t_s_;      // high current at low speed since then
   double anchor_t_s_ = 0.0;
 };
 

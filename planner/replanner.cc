@@ -7,8 +7,8 @@
 namespace lagr::planner {
 namespace {
 
-// The nearest free cell centre within 2 m (breadth-first), for a vehicle whose
-// centre sits in an inflated cell (after a bumper hit, or grazing a wall).
+// The nearest free cell centre within 2 m, for a vehicle whose centre sits in
+// an inflated cell (after a bumper hit, or grazing a wall), or for a goal.
 std::optional<Eigen::Vector2d> NearestFree(const CostMap& map, const Eigen::Vector2d& p) {
   const GridGeometry& g = map.geometry();
   const auto c = g.CellOf(p);
@@ -59,7 +59,15 @@ PlanResult Replanner::PlanFrom(const CostMap& map, const Eigen::Vector2d& positi
     r.message = "no free cell within 2 m of the vehicle";
     return r;
   }
-  PlanResult r = planner_.Plan(map, *from, goal, plan_index_++);
+  // A goal under a (possibly false) obstacle is approached at the nearest free
+  // cell: closer up, stereo tells whether the goal itself is clear.
+  const auto to = NearestFree(map, goal);
+  if (!to) {
+    PlanResult r;
+    r.message = "no free cell within 2 m of the goal";
+    return r;
+  }
+  PlanResult r = planner_.Plan(map, *from, *to, plan_index_++);
   if (r.solved && (*from - position).norm() > 1e-9)
     r.path.points_W_m.insert(r.path.points_W_m.begin(), position);  // the escape leg
   return r;

@@ -15,6 +15,8 @@ WorldModel::WorldModel(const WorldModelOptions& options, const GridGeometry& geo
       geometry_(geometry),
       weight_(geometry.cell_count(), 0.0f),
       weighted_p_(geometry.cell_count(), 0.0f),
+      far_weight_(geometry.cell_count(), 0.0f),
+      far_weighted_p_(geometry.cell_count(), 0.0f),
       flags_(geometry.cell_count(), 0) {
   options_.Validate();
   if (geometry.width <= 0 || geometry.height <= 0 || !(geometry.resolution_m > 0.0))
@@ -38,6 +40,25 @@ float WorldModel::WeightOf(EvidenceSource source) const {
     case EvidenceSource::kInfrared: return static_cast<float>(options_.infrared_weight);
   }
   return 0.0f;
+}
+
+bool WorldModel::ObserveFar(int64_t flat, float p, float w) {
+  p = std::clamp(p, 0.0f, 1.0f);
+  float& W = far_weight_[flat];
+  float& S = far_weighted_p_[flat];
+  const float cap = static_cast<float>(options_.max_weight);
+  if (W + w > cap) {
+    const float keep = std::max(0.0f, cap - w) / W;
+    W *= keep;
+    S *= keep;
+  }
+  const float before = W > 0.0f ? S / W : -1.0f;
+  W += w;
+  S += w * p;
+  // Far evidence matters only where nothing nearer has spoken.
+  if (weight_[flat] > 0.0f || std::abs(S / W - before) < 1e-6f) return false;
+  ++revision_;
+  return true;
 }
 
 bool WorldModel::Observe(int64_t flat, float p, float w) {
@@ -68,6 +89,7 @@ bool WorldModel::AddObservation(const Eigen::Vector2d& p_W_m, float obstacle_pro
   const int64_t flat = geometry_.Flat(c->ix, c->iy);
   if (source == EvidenceSource::kDrivenOver) flags_[flat] |= kDrivenFlag;
   if (source == EvidenceSource::kBumper || source == EvidenceSource::kStall) flags_[flat] |= kHitFlag;
+  if (source == EvidenceSource::kLearnedFar) return ObserveFar(flat, obstacle_probability, WeightOf(source));
   return Observe(flat, obstacle_probability, WeightOf(source));
 }
 
@@ -142,7 +164,10 @@ int WorldModel::AddInfraredRay(const Eigen::Vector2d& sensor_W_m, double yaw_rad
 
 std::optional<float> WorldModel::ObstacleProbability(int ix, int iy) const {
   const int64_t f = geometry_.Flat(ix, iy);
-  if (weight_[f] <= 0.0f) return std::nullopt;
+  if (weight_[f] <= 0.0f) {
+    if (far_weight_[f] <= 0.0f) return std::nullopt;
+    return std::min(far_weighted_p_[f] / far_weight_[f], static_cast<float>(options_.learned_far_max_probability));
+  }
   const float p = weighted_p_[f] / weight_[f];
   return (flags_[f] & kHitFlag) ? std::max(p, static_cast<float>(options_.hit_floor_probability)) : p;
 }
@@ -161,6 +186,8 @@ std::string WorldModel::Serialize() const {
   out.Put<uint64_t>(revision_);
   out.PutArray(weight_);
   out.PutArray(weighted_p_);
+  out.PutArray(far_weight_);
+  out.PutArray(far_weighted_p_);
   out.PutArray(flags_);
   return std::move(out.bytes());
 }
@@ -182,9 +209,12 @@ WorldModel WorldModel::Deserialize(const WorldModelOptions& options, std::string
     wm.revision_ = in.Get<uint64_t>();
     wm.weight_ = in.GetArray<float>();
     wm.weighted_p_ = in.GetArray<float>();
+    wm.far_weight_ = in.GetArray<float>();
+    wm.far_weighted_p_ = in.GetArray<float>();
     wm.flags_ = in.GetArray<uint8_t>();
     const auto n = static_cast<size_t>(g.cell_count());
-    if (wm.weight_.size() != n || wm.weighted_p_.size() != n || wm.flags_.size() != n)
+    if (wm.weight_.size() != n || wm.weighted_p_.size() != n || wm.far_weight_.size() != n ||
+        wm.far_weighted_p_.size() != n || wm.flags_.size() != n)
       throw ConfigError(fmt::format("{}: world_model: cell arrays do not match the {} x {} grid",
                                     source_name, g.width, g.height));
     if (in.remaining() != 0)
@@ -196,7 +226,8 @@ WorldModel WorldModel::Deserialize(const WorldModelOptions& options, std::string
 }
 
 bool WorldModel::SameContents(const WorldModel& o) const {
-  return geometry_ == o.geometry_ && weight_ == o.weight_ && weighted_p_ == o.weighted_p_ && flags_ == o.flags_;
+  return geometry_ == o.geometry_ && weight_ == o.weight_ && weighted_p_ == o.weighted_p_ &&
+         far_weight_ == o.far_weight_ && far_weighted_p_ == o.far_weighted_p_ && flags_ == o.flags_;
 }
 
 }  // namespace lagr::planner

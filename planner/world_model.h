@@ -21,6 +21,14 @@
 // sensing from afar undoes a hit, only the vehicle's own experience. Confidence = min(1, W /
 // full_confidence_weight). A cell never observed is unknown (W = 0); the cost
 // map gives it an optimistic cost so the first run heads for the goal.
+//
+// Long-range layer. Classification beyond stereo range (§3.2, kLearnedFar) is
+// kept apart, in its own W_far / S_far with the same rule. It speaks only for
+// cells that nothing nearer has observed, and then at most
+// learned_far_max_probability (0.6, under the cost map's lethal 0.65): it
+// raises the cost of far ground so plans lean away from what looks like an
+// obstacle, but it never blocks a route — only evidence from within stereo
+// range, the bumper or a stall can, once the vehicle gets there.
 #pragma once
 
 #include <cstdint>
@@ -86,12 +94,15 @@ class WorldModel {
 
  private:
   bool Observe(int64_t flat, float p, float w);
+  bool ObserveFar(int64_t flat, float p, float w);
   float WeightOf(EvidenceSource source) const;
 
   const WorldModelOptions options_;
   GridGeometry geometry_;
   std::vector<float> weight_;       // W per cell
   std::vector<float> weighted_p_;   // S per cell
+  std::vector<float> far_weight_;      // W_far per cell (kLearnedFar only)
+  std::vector<float> far_weighted_p_;  // S_far per cell
   std::vector<uint8_t> flags_;
   uint64_t revision_ = 0;
 };

@@ -101,9 +101,10 @@ cameras:
       roll_deg: 0.0
 
 perception:              # the learner of Shneier et al.; every key: docs/learner.md
+  stereo: sgbm           # sgbm (real stereo) or ideal (range from rendered depth): docs/cameras.md
   max_step_m: 0.15       # d in §3.1: the largest step the vehicle can negotiate
   max_ground_slope: 0.5  # rise over run; steeper counts as "abrupt"
-  front_wheel_contact_x_m: 0.4  # drive.wheelbase_m / 2: the ground seed of each column
+  front_wheel_contact_x_m: 0.3  # drive.wheelbase_m / 2: the ground seed of each column
   grid_cells: 201        # 201 x 201 cells of 0.2 m: 40 m, north/east aligned
   cell_size_m: 0.2
   min_cell_points: 510   # sample size for a model candidate (§3.1 step 3)

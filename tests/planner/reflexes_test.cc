@@ -49,8 +49,21 @@ TEST_F(ReflexesTest, NoProgressForStuckTimeIsHandledLikeAHit) {
   EXPECT_EQ(o.hit_cells.front().source, EvidenceSource::kStall);
 }
 
-TEST_F(ReflexesTest, StallCurrentCountsAtOnce) {
-  EXPECT_EQ(Update(0.0, 0.0, false, 2.0, 25.0, true).event, ReflexEvent::kStall);
+TEST_F(ReflexesTest, HighCurrentAtRestForStallTimeIsAStall) {
+  EXPECT_EQ(Update(0.0, 0.0, false, 2.0, 25.0, true).event, ReflexEvent::kNone);
+  EXPECT_EQ(Update(0.4, 0.0, false, 2.0, 25.0, true).event, ReflexEvent::kNone);
+  const ReflexOutput o = Update(0.5, 0.0, false, 2.0, 25.0, true);
+  EXPECT_EQ(o.event, ReflexEvent::kStall);
+  ASSERT_FALSE(o.hit_cells.empty());
+  EXPECT_EQ(o.hit_cells.front().source, EvidenceSource::kStall);
+}
+
+TEST_F(ReflexesTest, HighCurrentWhileMovingIsNoStall) {
+  // Accelerating, or pushing through tall grass, draws high current too.
+  car_.v = 0.8;
+  for (int k = 0; k <= 20; ++k) {
+    EXPECT_EQ(Update(0.1 * k, 0.08 * k, false, 2.0, 25.0, true).event, ReflexEvent::kNone) << "at t = " << 0.1 * k;
+  }
 }
 
 }  // namespace

@@ -26,10 +26,26 @@ TEST_F(WorldModelTest, UnknownUntilObserved) {
   EXPECT_FLOAT_EQ(P(5.1, 5.1), 0.2f);
 }
 
-TEST_F(WorldModelTest, WeightsBySourceStereoOutweighsFarClassification) {
+TEST_F(WorldModelTest, WeightsBySourceNearSourcesAverage) {
   Observe(1.1, 1.1, 0.0f, EvidenceSource::kStereoGeometry);
-  Observe(1.1, 1.1, 1.0f, EvidenceSource::kLearnedFar);
-  EXPECT_NEAR(P(1.1, 1.1), 0.15f / 1.15f, 1e-6);
+  Observe(1.1, 1.1, 1.0f, EvidenceSource::kLearnedNear);
+  EXPECT_NEAR(P(1.1, 1.1), 0.5f / 1.5f, 1e-6);
+}
+
+TEST_F(WorldModelTest, StereoOverridesFarClassification) {
+  Observe(1.1, 1.1, 0.0f, EvidenceSource::kStereoGeometry);
+  Observe(1.1, 1.1, 1.0f, EvidenceSource::kLearnedFar, 20);
+  EXPECT_NEAR(P(1.1, 1.1), 0.0f, 1e-6) << "far classification spoke for a cell stereo has seen";
+}
+
+TEST_F(WorldModelTest, FarClassificationAloneRaisesCostButNeverBlocks) {
+  Observe(3.1, 3.1, 1.0f, EvidenceSource::kLearnedFar, 50);
+  EXPECT_NEAR(P(3.1, 3.1), 0.6f, 1e-6);
+  const CostMap m = CostMap::FromWorldModel(wm_, CostMapOptions{});
+  const auto c = wm_.geometry().CellOf({3.1, 3.1});
+  EXPECT_FALSE(m.IsLethal(c->ix, c->iy));
+  Observe(3.1, 3.1, 0.0f, EvidenceSource::kLearnedFar, 150);
+  EXPECT_LT(P(3.1, 3.1), 0.35f) << "far evidence fades like near evidence";
 }
 
 TEST_F(WorldModelTest, BumperHitDominatesAndDrivingOverSlowlyUndoesIt) {
