@@ -2,7 +2,13 @@
 # Tests that take minutes carry the label `long` (still run by the README command).
 include(GoogleTest)
 
+# lagr_add_test_suite(NAME [WHOLE] libs... [LABELS l1 l2]): tests/NAME/*_test.cc as one
+# executable. Each gtest case is its own CTest test, except with WHOLE: then the
+# executable is one CTest test, so a suite-wide fixture (a whole course run that
+# several cases inspect) runs once.
 function(lagr_add_test_suite name)
+  cmake_parse_arguments(PARSE_ARGV 1 SUITE "WHOLE" "" "LABELS")
+  set(ARGN ${SUITE_UNPARSED_ARGUMENTS})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*_test.cc
                                       ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*_helpers.cc)
   if(NOT sources)
@@ -12,8 +18,13 @@ function(lagr_add_test_suite name)
   target_link_libraries(${name}_tests PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name}_tests PRIVATE LAGR_SOURCE_DIR="${LAGR_SOURCE_DIR}"
                              LAGR_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(${name}_tests WORKING_DIRECTORY ${LAGR_SOURCE_DIR}
-                       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  if(SUITE_WHOLE)
+    add_test(NAME ${name} COMMAND ${name}_tests WORKING_DIRECTORY ${LAGR_SOURCE_DIR})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 1800 LABELS "${name};${SUITE_LABELS}")
+  else()
+    gtest_discover_tests(${name}_tests WORKING_DIRECTORY ${LAGR_SOURCE_DIR}
+                         DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS "${name};${SUITE_LABELS}")
+  endif()
 endfunction()
 
 lagr_add_test_suite(interface interface)
@@ -22,3 +33,5 @@ lagr_add_test_suite(vehicle vehicle sim)
 lagr_add_test_suite(perception perception opencv_core opencv_imgproc opencv_imgcodecs)
 lagr_add_test_suite(planner planner opencv_core opencv_imgcodecs)
 lagr_add_test_suite(tools tooling)
+# Whole courses through the whole stack: minutes, not seconds.
+lagr_add_test_suite(course WHOLE tooling LABELS long)

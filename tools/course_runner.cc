@@ -98,6 +98,10 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   const vehicle::SensorConfig sensor_config = vehicle::SensorConfig::LoadFile(vehicle_yaml);
   const vehicle::CameraRigConfig rig = vehicle::CameraRigConfig::LoadFile(vehicle_yaml);
   OnboardConfig onboard_config = OnboardConfig::Load(vehicle_yaml, planner_yaml);
+  if (options.adjust_perception) {
+    options.adjust_perception(onboard_config.perception);
+    onboard_config.perception.Validate();
+  }
   if (options.stereo_mode) {
     onboard_config.stereo.mode =
         *options.stereo_mode == "ideal" ? perception::StereoMode::kIdeal : perception::StereoMode::kSgbm;
@@ -200,14 +204,18 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
       if (renderer && step % camera_steps == 0) {
         const Eigen::Isometry3d X_WV = robot.true_pose();
         std::vector<StereoFrame> frames;
+        std::vector<sim::RenderedView> left_truth;
         for (int p = 0; p < 2; ++p) {
           const uint64_t noise_seed = sim::MixSeed(seed, (static_cast<uint64_t>(run) << 40) + frame_index * 2 + p);
-          frames.push_back(
-              sim::RenderStereoFrame(*renderer, X_WV, pair_models[p], p, t_s, noise, noise_seed, ideal_depth).frame);
+          sim::StereoRenderResult rendered =
+              sim::RenderStereoFrame(*renderer, X_WV, pair_models[p], p, t_s, noise, noise_seed, ideal_depth);
+          frames.push_back(std::move(rendered.frame));
+          if (options.on_camera_tick) left_truth.push_back(std::move(rendered.left_truth));
         }
         ++frame_index;
         for (const auto& f : frames) recorder.Write(f);
         stack.OnStereoFrames(frames);
+        if (options.on_camera_tick) options.on_camera_tick({run, t_s, &frames, &left_truth, &stack});
         ++run_frames;
         if (run_frames % view_every == 0 && views_kept < options.operator_views_per_run &&
             options.mode == OnboardMode::kLearn) {

@@ -17,10 +17,22 @@
 #include <string>
 #include <vector>
 
+#include "sim/renderer.h"
 #include "tools/course_results.h"
 #include "tools/onboard_stack.h"
 
 namespace lagr::tools {
+
+// What the runner sees at each camera tick, for evaluation hooks (lagr eval):
+// the frames the robot received, the left eyes' true labels, and the onboard
+// stack right after it processed the frames.
+struct CameraTickObservation {
+  int run = 1;
+  double t_s = 0.0;
+  const std::vector<StereoFrame>* frames = nullptr;
+  const std::vector<sim::RenderedView>* left_truth = nullptr;  // per pair: rgb, depth, labels
+  const OnboardStack* stack = nullptr;
+};
 
 struct CourseRunOptions {
   std::string world = "barrier";       // a path, or a name in worlds/
@@ -39,6 +51,10 @@ struct CourseRunOptions {
   bool progress = true;
   bool write_report = true;
   int operator_views_per_run = 2;      // frames of each run kept for the report
+  // Called after every camera tick (evaluation); may be empty.
+  std::function<void(const CameraTickObservation&)> on_camera_tick;
+  // The learner's options, replacing the vehicle file's (ablations); may be empty.
+  std::function<void(perception::PerceptionOptions&)> adjust_perception;
 
   void Validate() const;  // throws ConfigError naming the option
 };

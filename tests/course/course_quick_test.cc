@@ -1,0 +1,161 @@
+// Automated course tests on worlds/quick.yaml (issue 6): the full system —
+// Bullet, OSMesa, real stereo, the learner, OMPL — three runs in learn mode,
+// recorded; then determinism, replay and the report checked on that one run.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tools/course_runner.h"
+#include "tools/replay.h"
+#include "vehicle/interface/atomic_file.h"
+
+namespace lagr::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Results without the wall-clock fields, for comparing two runs.
+nlohmann::json WithoutWallTime(nlohmann::json j) {
+  for (auto& run : j["runs"]) {
+    run.erase("wall_s");
+    run.erase("realtime_factor");
+  }
+  return j;
+}
+
+class QuickCourseTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::string(::testing::TempDir() + "/quick_course");
+    fs::remove_all(*dir_);
+    CourseRunOptions o;
+    o.world = "quick";
+    o.runs = 3;
+    o.out_dir = *dir_;
+    o.record = true;
+    o.progress = false;
+    o.memory_path = *dir_ + "/memory.lagrmem";
+    output_ = new CourseRunOutput(RunCourse(o));
+  }
+  static void TearDownTestSuite() {
+    delete output_;
+    delete dir_;
+  }
+  static nlohmann::json ResultsJson() { return nlohmann::json::parse(ReadFileToString(*dir_ + "/results.json")); }
+
+  static std::string* dir_;
+  static CourseRunOutput* output_;
+};
+std::string* QuickCourseTest::dir_ = nullptr;
+CourseRunOutput* QuickCourseTest::output_ = nullptr;
+
+TEST_F(QuickCourseTest, AllThreeRunsReachTheGoal) {
+  ASSERT_EQ(output_->results.runs.size(), 3u);
+  for (const RunResult& r : output_->results.runs) {
+    EXPECT_TRUE(r.reached_goal) << "run " << r.run << " did not reach the goal: time " << r.time_s << " s, path "
+                                << r.path_length_m << " m, bumper hits " << r.bumper_hits;
+    EXPECT_GT(r.path_length_m, 0.9 * output_->results.straight_line_m) << "run " << r.run;
+    EXPECT_LT(r.time_s, 300.0) << "run " << r.run;
+  }
+}
+
+TEST_F(QuickCourseTest, ResultsJsonIsCompleteAndValid) {
+  const nlohmann::json j = ResultsJson();
+  for (const char* key : {"world", "mode", "seed", "runs", "ratio_run2_run1", "ratio_run3_run1"}) {
+    ASSERT_TRUE(j.contains(key)) << key << " missing from " << j.dump(1);
+  }
+  EXPECT_EQ(j["world"], "quick");
+  EXPECT_EQ(j["mode"], "learn");
+  ASSERT_EQ(j["runs"].size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    const auto& run = j["runs"][k];
+    EXPECT_EQ(run["run"], k + 1);
+    for (const char* key : {"reached_goal", "time_s", "path_length_m", "bumper_hits", "wall_s", "stalls",
+                            "time_in_untraversable_s", "realtime_factor"}) {
+      EXPECT_TRUE(run.contains(key)) << "runs[" << k << "]." << key << " missing";
+    }
+    EXPECT_GT(run["time_s"].get<double>(), 0.0);
+    EXPECT_GT(run["wall_s"].get<double>(), 0.0);
+  }
+  const double t1 = j["runs"][0]["time_s"], t2 = j["runs"][1]["time_s"], t3 = j["runs"][2]["time_s"];
+  EXPECT_NEAR(j["ratio_run2_run1"].get<double>(), t2 / t1, 1e-9);
+  EXPECT_NEAR(j["ratio_run3_run1"].get<double>(), t3 / t1, 1e-9);
+  const std::string csv = ReadFileToString(*dir_ + "/results.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;
+}
+
+TEST_F(QuickCourseTest, SameSeedTwiceGivesIdenticalResults) {
+  CourseRunOptions o;
+  o.world = "quick";
+  o.runs = 3;
+  o.out_dir = ::testing::TempDir() + "/quick_course_again";
+  o.progress = false;
+  o.write_report = false;
+  fs::remove_all(o.out_dir);
+  RunCourse(o);
+  const nlohmann::json a = WithoutWallTime(ResultsJson());
+  const nlohmann::json b =
+      WithoutWallTime(nlohmann::json::parse(ReadFileToString(o.out_dir + "/results.json")));
+  EXPECT_EQ(a, b) << "first:\n" << a.dump(1) << "\nsecond:\n" << b.dump(1);
+}
+
+TEST_F(QuickCourseTest, ReplayReproducesTheLiveLearnerOutputExactly) {
+  ReplayOptions o;
+  o.log_path = *dir_ + "/robot_log.db";
+  o.out_dir = *dir_ + "/replay";
+  const ReplayReport r = ReplayLog(o);
+  EXPECT_EQ(r.runs, 3);
+  EXPECT_GT(r.frames, 100);
+  EXPECT_GT(r.commands_compared, 500);
+  EXPECT_EQ(r.command_mismatches, 0);
+  EXPECT_EQ(r.pose_mismatches, 0);
+  EXPECT_EQ(r.digest, r.live_digest);
+  EXPECT_EQ(r.live_digest, output_->results.output_digest);
+  // The learner's models and the world model, byte for byte.
+  EXPECT_TRUE(ReadFileToString(*dir_ + "/replay/memory.lagrmem") == ReadFileToString(*dir_ + "/memory.lagrmem"))
+      << "the replayed memory differs from the live run's";
+}
+
+TEST_F(QuickCourseTest, ReportLoadsInHeadlessChromiumWithImagesAndNoErrors) {
+  const char* chromium = "/usr/bin/chromium";
+  if (!fs::exists(chromium)) GTEST_FAIL() << chromium << " is missing: tools/setup.sh installs it";
+  // A copy of the report with a probe appended: it records every error event
+  // (resource failures included, in the capture phase) and, after load, the
+  // images that failed to decode; --dump-dom then prints the verdict.
+  std::string html = ReadFileToString(*dir_ + "/report.html");
+  const std::string probe = R"(<script>
+var errs=[];window.addEventListener('error',function(e){errs.push(String(e.message||e.target.src||'error'))},true);
+var oe=console.error;console.error=function(){errs.push('console.error:'+Array.from(arguments).join(' '));oe.apply(console,arguments)};
+window.addEventListener('load',function(){var imgs=document.images,bad=0;
+for(var i=0;i<imgs.length;i++){if(!(imgs[i].complete&&imgs[i].naturalWidth>0))bad++;}
+var p=document.createElement('pre');p.id='probe';
+p.textContent='PROBE images='+imgs.length+' broken='+bad+' svgs='+document.querySelectorAll('svg').length+' errors='+errs.length+' '+errs.join('|');
+document.body.appendChild(p);});
+</script>)";
+  html.insert(html.rfind("</body>"), probe);
+  const std::string probed = *dir_ + "/report_probe.html";
+  WriteFileAtomically(probed, std::string_view(html));
+  const std::string dom = *dir_ + "/report_dom.txt";
+  const std::string cmd = std::string(chromium) +
+                          " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+                          " --disable-background-networking --disable-component-update --disable-sync"
+                          " --user-data-dir=" + *dir_ + "/chromium-profile --virtual-time-budget=5000"
+                          " --dump-dom file://" + probed + " > " + dom + " 2> " + *dir_ + "/chromium.log";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const std::string out = ReadFileToString(dom);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(PROBE images=(\d+) broken=(\d+) svgs=(\d+) errors=(\d+).*)")))
+      << "the probe did not run; DOM starts: " << out.substr(0, 300);
+  EXPECT_GE(std::stoi(m[1]), 3) << "expected the two maps and operator views: " << m[0];
+  EXPECT_EQ(std::stoi(m[2]), 0) << m[0];
+  EXPECT_GE(std::stoi(m[3]), 1) << "no run-time chart: " << m[0];
+  EXPECT_EQ(std::stoi(m[4]), 0) << m[0];
+}
+
+}  // namespace
+}  // namespace lagr::tools
