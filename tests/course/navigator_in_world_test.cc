@@ -8,6 +8,7 @@
 // bumper, backs up, marks the hit cells and plans around them to the goal
 // 20 m away. One drive in the fixture; the cases inspect it. No rendering.
 #include <cmath>
+#include <iostream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -194,6 +195,16 @@ TEST_F(NavigatorInWorldTest, ReachesTheGoal20mAwayAroundTheBarrierInTime) {
   EXPECT_TRUE(o.reached_goal) << o.Summary();
   EXPECT_LE((o.final_xy_W_m - o.goal_W_m).norm(), o.goal_tolerance_m) << o.Summary();
   EXPECT_LT(o.time_s, o.time_limit_s) << o.Summary();
+  std::cout << "navigator in world: " << o.Summary() << "\n";
+}
+
+TEST_F(NavigatorInWorldTest, SameWorldAndSeedDriveBitIdentically) {
+  const DriveOutcome again = DriveLowBarrier();
+  const DriveOutcome& o = Drive();
+  EXPECT_EQ(again.final_xy_W_m.x(), o.final_xy_W_m.x()) << again.Summary() << " vs " << o.Summary();
+  EXPECT_EQ(again.final_xy_W_m.y(), o.final_xy_W_m.y()) << again.Summary() << " vs " << o.Summary();
+  EXPECT_EQ(again.time_s, o.time_s);
+  EXPECT_EQ(again.bumper_hits, o.bumper_hits);
 }
 
 TEST_F(NavigatorInWorldTest, TheBumperFindsTheBarrierAtIt) {
@@ -211,6 +222,7 @@ TEST_F(NavigatorInWorldTest, BacksUpAboutOneMetreAfterTheFirstHit) {
   if (!hit) return;
   ASSERT_TRUE(hit->backup_end_xy_W_m.has_value()) << "the backup never ended: " << Drive().Summary();
   const double backed_m = (*hit->backup_end_xy_W_m - hit->true_xy_W_m).norm();
+  std::cout << "first hit: backed up " << backed_m << " m\n";
   EXPECT_GE(backed_m, 0.6) << "backed up " << backed_m << " m; " << Drive().Summary();
   EXPECT_LE(backed_m, 1.6) << "backed up " << backed_m << " m; " << Drive().Summary();
   // Backwards: away from the kerb, to the west.

@@ -136,9 +136,8 @@ TEST(DriveCommandTest, AMalformedCommandFileExitsTwoNamingFileAndLine) {
       WriteText(dir + "/bad_commands.csv", "t_s,left_mps,right_mps\n0.0,0.5,0.5\n1.0,fast,0.5\n");
   const ProgramRun r = RunLagr("drive worlds/flat.yaml --commands '" + csv + "' --out '" + dir + "'", dir);
   EXPECT_EQ(r.exit_status, 2) << "stdout:\n" << r.out << "stderr:\n" << r.err;
-  EXPECT_THAT(r.err, HasSubstr("bad_commands.csv:3:")) << "the message should name the file and line 3";
-  EXPECT_THAT(r.err, HasSubstr("left_mps"));
-  EXPECT_THAT(r.err, HasSubstr("fast"));
+  // Line 3, column 5 ("1.0,fast,0.5"), the column's name and the bad value.
+  EXPECT_THAT(r.err, HasSubstr("bad_commands.csv:3:5: left_mps: 'fast'"));
   EXPECT_FALSE(fs::exists(dir + "/trajectory.csv")) << "nothing should be written on bad input";
 }
 
