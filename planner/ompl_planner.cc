@@ -60,8 +60,9 @@ struct PlanContext {
   double CostToGo(const Eigen::Vector2d& p) const {
     return coarse ? coarse->Estimate(p) : (p - goal).norm();
   }
-  Eigen::Vector2d UniformPoint() {
-    std::uniform_real_distribution<double> ux(lo.x(), hi.x()), uy(lo.y(), hi.y());
+  Eigen::Vector2d UniformPoint() { return UniformPointIn(lo, hi); }
+  Eigen::Vector2d UniformPointIn(const Eigen::Vector2d& box_lo, const Eigen::Vector2d& box_hi) {
+    std::uniform_real_distribution<double> ux(box_lo.x(), box_hi.x()), uy(box_lo.y(), box_hi.y());
     if (goal_bias > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng) < goal_bias) return goal;
     const double x = ux(rng);
     return {x, uy(rng)};
@@ -131,8 +132,21 @@ class SeededInformedSampler : public ob::InformedSampler {
     // from the whole informed set, which keeps BIT*'s asymptotic guarantee.
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     const bool corridor = ctx_->coarse_from && u01(ctx_->rng) < ctx_->corridor_fraction;
+    // Every path cheaper than max_cost is shorter than it (cost >= length), so
+    // the informed set lies in the ellipse |p - start| + |p - goal| < max_cost
+    // and in its bounding box: drawing there keeps the samples uniform over the
+    // set, and a small set near the goal is not hunted for over the whole map
+    // (which stalled BIT* when start and goal were close).
+    Eigen::Vector2d box_lo = ctx_->lo, box_hi = ctx_->hi;
+    if (bounded) {
+      const Eigen::Vector2d centre = 0.5 * (ctx_->start + ctx_->goal);
+      const Eigen::Vector2d half = Eigen::Vector2d::Constant(0.5 * max_cost.value());
+      box_lo = box_lo.cwiseMax(centre - half);
+      box_hi = box_hi.cwiseMin(centre + half);
+      if (!(box_lo.array() < box_hi.array()).all()) return false;
+    }
     for (unsigned int tries = 0; tries < numIters_; ++tries) {
-      const Eigen::Vector2d p = ctx_->UniformPoint();
+      const Eigen::Vector2d p = ctx_->UniformPointIn(box_lo, box_hi);
       auto* v = s->as<ob::RealVectorStateSpace::StateType>();
       v->values[0] = p.x();
       v->values[1] = p.y();
