@@ -1,5 +1,5 @@
 // `lagr eval WORLD --out DIR [--points-per-frame N|all] [--features all|no-texture|no-color|only-color|ablation]
-//             [--seed N]`
+//             [--seed N] [--vehicle FILE]`
 // Evaluation against true labels (§5): the course driven once by the learner
 // from an empty start, N random scorable pixels of every left image compared
 // with the truth (tools/evaluation.h). Writes DIR/eval.json and DIR/eval.md
@@ -62,6 +62,7 @@ CommandRun SetUpEval(CLI::App& app) {
     std::string points = "3";
     std::string features = "all";
     uint64_t seed = 1;
+    std::string vehicle;
     bool quiet = false;
   };
   auto args = std::make_shared<Args>();
@@ -71,6 +72,7 @@ CommandRun SetUpEval(CLI::App& app) {
   app.add_option("--features", args->features, "all, no-texture, no-color, only-color, or ablation (all four: Table 7)")
       ->check(CLI::IsMember({"all", "no-texture", "no-color", "only-color", "ablation"}));
   app.add_option("--seed", args->seed, "Seed of the pixel sampling (default 1)");
+  app.add_option("--vehicle", args->vehicle, "Vehicle file (default vehicle/lagr.yaml): the learner's perception: keys");
   app.add_flag("--quiet", args->quiet, "No progress lines");
   return [args]() {
     EvaluationOptions scoring;
@@ -106,6 +108,7 @@ CommandRun SetUpEval(CLI::App& app) {
       o.out_dir = ablation ? args->out + "/" + ToString(f) : args->out;
       fs::create_directories(o.out_dir);
       o.features = f;
+      o.vehicle_yaml = args->vehicle;
       o.scoring = scoring;
       o.progress = !args->quiet;
       const CourseEvaluation e = EvaluateCourse(o);

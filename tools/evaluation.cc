@@ -181,6 +181,7 @@ CourseEvaluation EvaluateCourse(const CourseEvaluationOptions& options) {
   run.runs = 1;
   run.out_dir = options.out_dir;
   run.seed = options.course_seed;
+  run.vehicle_yaml = options.vehicle_yaml;
   run.mode = OnboardMode::kLearn;  // the learner from an empty start: no memory file
   run.progress = options.progress;
   run.write_report = false;

@@ -130,6 +130,7 @@ struct CourseEvaluationOptions {
   FeatureSetting features = FeatureSetting::kAll;
   EvaluationOptions scoring;
   std::optional<uint64_t> course_seed;  // default: the world's course.seed
+  std::string vehicle_yaml;             // default: vehicle/lagr.yaml (its perception: keys)
   bool progress = false;
 };
 
