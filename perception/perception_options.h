@@ -61,7 +61,7 @@ struct PerceptionOptions {
 
   // --- Classification (§3.2).
   int window_px = 16;                     // square window side
-  double accept_threshold = 0.20;         // Dist under which a window's best match is accepted
+  double accept_threshold = 0.35;         // Dist under which a window's best match is accepted (measured: docs/evaluation.md)
   double beyond_stereo_near_fraction = 0.5;  // a window with fewer near-range pixels is beyond stereo
   double max_projection_range_m = 60.0;   // flat-ground points farther than this are dropped
 

@@ -117,4 +117,4 @@ perception:              # the learner of Shneier et al.; every key: docs/learne
   footprint_length_m: 1.2  # body.length_m
   footprint_width_m: 0.7   # body.width_m
   window_px: 16          # §3.2 classification window
-  accept_threshold: 0.20 # Dist under which a window's best match is accepted
+  accept_threshold: 0.35 # Dist under which a window's best match is accepted (docs/evaluation.md)
