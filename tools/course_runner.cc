@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 
@@ -246,13 +245,6 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
         command.t_s = t_s;
         recorder.Write(command);
         recorder.Write(stack.pose_estimate());
-        if (std::getenv("LAGR_DEBUG") && step % 240 == 0) {
-          const auto est = stack.pose_estimate();
-          fmt::print(stderr, "t={:.1f} true=({:.2f},{:.2f},{:.2f}) est=({:.2f},{:.2f},{:.2f}) cmd=({:.2f},{:.2f}) status={} path={}\n",
-                     t_s, xy.x(), xy.y(), std::atan2(robot.true_pose().linear()(1, 0), robot.true_pose().linear()(0, 0)),
-                     est.X_WV.translation().x(), est.X_WV.translation().y(), est.yaw_rad, command.left_mps,
-                     command.right_mps, planner::ToString(out.status), stack.navigator()->planned_path().points_W_m.size());
-        }
         if (out.status == planner::NavigatorStatus::kReachedGoal || out.status == planner::NavigatorStatus::kTimedOut) {
           rr.time_s = t_s - t0_s;  // the robot stopped, believing it arrived (or gave up): the run ends
           break;
