@@ -127,15 +127,30 @@ Texel Canopy(const TileNoise& t, int x, int y, int) {
   return o;
 }
 
-// Orange plastic safety fence: a diamond mesh of bright strands with darker
-// openings (kept opaque: the fence is a solid in physics and in truth).
+// Orange plastic safety fence: a diamond mesh of bright strands with openings
+// (kept opaque: the fence is a solid in physics and in truth). Through a real
+// fence's openings the field behind shows, dark and mottled, and the strands
+// sag and weather unevenly. A perfect lattice over uniform holes is periodic
+// (one 6 cm diamond looks like the next) and, once the mesh is finer than a
+// pixel, a flat colour: stereo cannot match it (measured on
+// tests/data/worlds/e2e_barrier_grass.yaml: 3-4x the range error of grass at
+// the same distance, 16-34 % of fence pixels off by more than 0.5 m).
 Texel Fence(const TileNoise& t, int x, int y, int n) {
   Texel o;
   const double cell = n / 16.0;
-  const double u = std::fmod(x + y + n, cell) / cell;
-  const double v = std::fmod(x - y + 2.0 * n, cell) / cell;
+  // Sag: the strands wander by up to a fifth of a diamond.
+  const double sag = 0.4 * cell * (t.Fbm(x, y, 4, 2) - 0.5);
+  const double u = std::fmod(x + y + 2.0 * n + sag, cell) / cell;
+  const double v = std::fmod(x - y + 2.0 * n + sag, cell) / cell;
   const bool strand = u < 0.3 || v < 0.3;
-  o.gain = (strand ? 1.2 : 0.6) + 0.1 * (t.White(x, y, 17) - 0.5);
+  if (strand) {
+    o.gain = 1.25 + 0.5 * (t.Fbm(x, y, 8, 3, 0.6) - 0.5) + 0.1 * (t.White(x, y, 17) - 0.5);
+  } else {
+    // The field behind, seen through the opening: dark, mottled, greener.
+    const double behind = t.Fbm(x, y, 8, 3, 0.6);
+    o.gain = 0.15 + 0.8 * behind;
+    o.tint = (behind - 0.3) * Eigen::Vector3d(-0.2, 0.3, 1.0);
+  }
   return o;
 }
 

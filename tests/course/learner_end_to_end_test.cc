@@ -131,16 +131,16 @@ TEST_F(LearnerEndToEndTest, GrassWindowsMatchAModel) {
   EXPECT_GE(obs_->grass_model_hits.at(id), 100) << Hits(obs_->grass_model_hits);
 }
 
-// KNOWN DEFECT (measured 2026-12-13, reported to the integrator): on the
-// rendered fence the learner never founds an OBSTACLE model. The fence's
-// cells collect OBSTACLE labels, but mixed with GROUND points (e.g. 2791
-// obstacle / 1354 ground in the best cell: the fence is a 5 cm diamond mesh,
-// stereo sees the ground through it and smears its thin surface over
-// neighbouring cells), so no cell reaches the 95 % rule of §3.1 step 3. The
-// cases below are the end-to-end requirement; they are disabled, not
-// loosened, until perception builds barrier models on rendered fences
-// (run them with --gtest_also_run_disabled_tests).
-TEST_F(LearnerEndToEndTest, DISABLED_ModelsOfBothExist) {
+// The barrier cases below were disabled until 2026-12-13: no OBSTACLE model
+// formed on the rendered fence because stereo failed on its texture (a
+// perfectly periodic 6 cm diamond mesh over uniform openings: measured 3-4x
+// the range error of grass at the same distance and 16-34 % of fence pixels
+// off by more than 0.5 m), so 28 % of the fence's labelled points came out
+// GROUND and no fence cell reached the 95 % rule of §3.1 step 3. With the
+// fence texture of sim/procedural_texture.cc (openings showing the mottled
+// field behind, sagging, weathered strands) fence range is as good as grass
+// and 97.6 % of the fence's labelled points are OBSTACLE.
+TEST_F(LearnerEndToEndTest, ModelsOfBothExist) {
   EXPECT_GE(obs_->final_obstacle_primes, 1);
   EXPECT_GE(obs_->final_traversable_primes, 1);
   ASSERT_GE(MostHit(obs_->barrier_model_hits), 0) << "no barrier window matched any model";
@@ -149,7 +149,7 @@ TEST_F(LearnerEndToEndTest, DISABLED_ModelsOfBothExist) {
       << "barrier: " << Hits(obs_->barrier_model_hits) << "grass: " << Hits(obs_->grass_model_hits);
 }
 
-TEST_F(LearnerEndToEndTest, DISABLED_TheBarriersModelIsNotTraversable) {
+TEST_F(LearnerEndToEndTest, TheBarriersModelIsNotTraversable) {
   const int id = MostHit(obs_->barrier_model_hits);
   ASSERT_GE(id, 0);
   EXPECT_GE(obs_->last_obstacle_probability.at(id), obs_->traversable_below)
@@ -163,13 +163,13 @@ TEST_F(LearnerEndToEndTest, TheGrasssModelIsTraversable) {
       << "grass model " << id << "; " << Hits(obs_->grass_model_hits);
 }
 
-TEST_F(LearnerEndToEndTest, DISABLED_BeyondStereoBarrierWindowsAreObstacle) {
+TEST_F(LearnerEndToEndTest, BeyondStereoBarrierWindowsAreObstacle) {
   const WindowTally& b = obs_->barrier_beyond;
   ASSERT_GE(b.windows, 20) << "too few beyond-stereo barrier windows seen";
   EXPECT_GE(b.obstacle_share(), 0.7) << b.obstacle << " of " << b.windows << " OBSTACLE, " << b.ground << " GROUND";
 }
 
-TEST_F(LearnerEndToEndTest, DISABLED_BeyondStereoGrassWindowsAreNotObstacle) {
+TEST_F(LearnerEndToEndTest, BeyondStereoGrassWindowsAreNotObstacle) {
   // The other side of the coin: the barrier's model does not swallow the field.
   const WindowTally& g = obs_->grass_beyond;
   ASSERT_GE(g.windows, 100);

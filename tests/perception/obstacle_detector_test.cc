@@ -81,5 +81,69 @@ TEST_F(ObstacleDetectorTest, FarPixelsAndPixelsWithoutRangeGetNoLabel) {
   EXPECT_EQ(sky.ground + sky.obstacle, 0);
 }
 
+// A hand-made range image: each column sees flat ground out to x = 2 m, then a
+// surface rising from its foot at x = 2 m to `height_m`, with `run_m` of run
+// (0: a vertical face), seen row by row bottom-up (near to far), as a column
+// scan visits it. Row v's point is on the ground for the bottom rows, then on
+// the rising surface.
+RangeImage RisingSurface(double height_m, double run_m, int ground_rows = 60, int surface_rows = 100,
+                         int columns = 8) {
+  RangeImage r;
+  r.width = columns;
+  r.height = ground_rows + surface_rows;
+  const std::size_t n = static_cast<std::size_t>(r.width) * r.height;
+  r.points_V.resize(n);
+  r.points_W.resize(n);
+  r.state.assign(n, RangeState::kNear);
+  r.range_m.assign(n, 1.0f);
+  for (int v = 0; v < r.height; ++v) {
+    const int k = r.height - 1 - v;  // 0 at the bottom row
+    for (int u = 0; u < r.width; ++u) {
+      Eigen::Vector3f p;
+      if (k < ground_rows) {
+        p = {0.5f + 1.5f * k / ground_rows, 0.02f * u, 0.0f};
+      } else {
+        const double t = double(k - ground_rows + 1) / surface_rows;  // 0..1 up the surface
+        p = {static_cast<float>(2.0 + run_m * t), 0.02f * u, static_cast<float>(height_m * t)};
+      }
+      r.points_V[r.index(u, v)] = r.points_W[r.index(u, v)] = p;
+    }
+  }
+  return r;
+}
+
+TEST_F(ObstacleDetectorTest, AVerticalFaceIsObstacleFromItsFootAndAGentleSlopeOfTheSameHeightIsGround) {
+  // §3.1: the patch that rises high enough and abruptly enough is the
+  // obstacle, its lowest d metres included (they are not drivable ground: the
+  // second pass). A slope under max_ground_slope (0.5) rising as high is
+  // ground all the way up: the reference follows it.
+  const int ground_rows = 60, surface_rows = 100, columns = 8;
+  auto count = [&](const RangeImage& r, bool surface, PointLabel l) {
+    int c = 0;
+    for (int v = 0; v < r.height; ++v)
+      for (int u = 0; u < r.width; ++u)
+        c += (r.height - 1 - v >= ground_rows) == surface && labels_.at(u, v) == l;
+    return c;
+  };
+  const RangeImage face = RisingSurface(1.0, 0.0, ground_rows, surface_rows, columns);
+  detector_.Detect(face, &labels_);
+  // All but its lowest row (1 cm up, 2.5 cm beyond the last ground point:
+  // reachable along a drivable slope, so honestly ground).
+  EXPECT_GE(count(face, true, PointLabel::kObstacle), (surface_rows - 1) * columns)
+      << count(face, true, PointLabel::kGround) << " face pixels GROUND (the face's foot is under d = 0.15 m)";
+  EXPECT_EQ(count(face, false, PointLabel::kGround), ground_rows * columns) << "ground in front of the face";
+
+  const RangeImage slope = RisingSurface(1.0, 1.0 / 0.4, ground_rows, surface_rows, columns);  // rise/run 0.4
+  detector_.Detect(slope, &labels_);
+  EXPECT_EQ(count(slope, true, PointLabel::kGround), surface_rows * columns)
+      << count(slope, true, PointLabel::kObstacle) << " slope pixels OBSTACLE";
+  EXPECT_EQ(count(slope, false, PointLabel::kGround), ground_rows * columns);
+
+  // A face exactly d high is not an obstacle (it must rise more than d), nor is its foot.
+  const RangeImage low = RisingSurface(0.15, 0.0, ground_rows, surface_rows, columns);
+  detector_.Detect(low, &labels_);
+  EXPECT_EQ(count(low, true, PointLabel::kObstacle), 0);
+}
+
 }  // namespace
 }  // namespace lagr::perception
