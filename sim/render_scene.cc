@@ -5,6 +5,7 @@
 #include <map>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 #include "sim/polygon.h"
 #include "sim/procedural_texture.h"
@@ -102,7 +103,144 @@ double BladeWidthM(const std::string& texture) {
   return 0.015;
 }
 
-VegetationScene BuildVegetation(const World& world, const Heightfield& hf, double tile_m, int64_t max_blades) {
+void VegetationCoreOptions::Validate() const {
+  auto require = [](bool ok, const char* field, double value, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("vegetation core ") + field + " (" + std::to_string(value) + ") " + what);
+  };
+  require(band_m > 0, "band_m", band_m, "must be positive");
+  require(max_transmission > 0 && max_transmission < 1, "max_transmission", max_transmission, "must be in (0, 1)");
+  require(min_height_m >= 0, "min_height_m", min_height_m, "must be >= 0");
+  require(cell_m > 0, "cell_m", cell_m, "must be positive");
+  require(max_box_m >= cell_m, "max_box_m", max_box_m, "must be >= cell_m");
+  require(tile_m > 0, "tile_m", tile_m, "must be positive");
+  require(interior_fraction >= 0 && interior_fraction <= 1, "interior_fraction", interior_fraction, "must be in [0, 1]");
+}
+
+double VegetationOpticalDepthPerM(double density_per_m2, double width_m, double blade_height_m, double z_m) {
+  // The draws of BuildVegetation and the blade shader: height h = H (0.65 + 0.5 u),
+  // lean 0.1 + 0.5 u, width w (0.7 + 0.6 u) (mean w), half width at blade
+  // parameter t of 0.5 w (1 - 0.85 t), height at t of h t (1 - 0.3 lean^2 t);
+  // a face of random yaw shows 2/pi of its width on average. Midpoint rule.
+  constexpr int kHeights = 64, kLeans = 16;
+  double sum = 0;
+  for (int i = 0; i < kHeights; ++i) {
+    const double h = blade_height_m * (0.65 + 0.5 * (i + 0.5) / kHeights);
+    for (int j = 0; j < kLeans; ++j) {
+      const double lean = 0.1 + 0.5 * (j + 0.5) / kLeans;
+      const double a = 0.3 * lean * lean;  // z(t) = h (t - a t^2), rising on [0, 1]
+      if (z_m >= h * (1 - a)) continue;
+      const double t = z_m <= 0 ? 0.0 : (1 - std::sqrt(1 - 4 * a * z_m / h)) / (2 * a);
+      sum += width_m * (1 - 0.85 * t);
+    }
+  }
+  return density_per_m2 * (2 / kPi) * sum / (kHeights * kLeans);
+}
+
+double VegetationCoreHeightM(const VegetationPatch& patch, double width_m, double thinning,
+                             const VegetationCoreOptions& options) {
+  if (!options.enabled || patch.passable) return 0;
+  // Optical depth falls with height (fewer, narrower blades): the core top is
+  // the last height, going up in 1 cm steps, at which the band is still opaque.
+  const double needed = -std::log(options.max_transmission);
+  const double density = patch.density_per_m2 * thinning;
+  double top = 0;
+  for (double z = 0.01; z < 1.2 * patch.blade_height_m; z += 0.01) {
+    if (VegetationOpticalDepthPerM(density, width_m, patch.blade_height_m, z) * options.band_m < needed) break;
+    top = z;
+  }
+  return top >= options.min_height_m ? top : 0.0;
+}
+
+namespace {
+
+// Core raster of one patch: cells of `cell_m` from the bounding box's corner;
+// a cell is core when all of it is at least band_m inside the polygon (its
+// centre inside and at least band_m + half a diagonal from the boundary).
+struct CoreRaster {
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+  double cell_m = 1;
+  int nx = 0, ny = 0;
+  std::vector<uint8_t> core;
+  bool Contains(const Eigen::Vector2d& p) const {
+    const int i = static_cast<int>(std::floor((p.x() - origin.x()) / cell_m));
+    const int j = static_cast<int>(std::floor((p.y() - origin.y()) / cell_m));
+    return i >= 0 && j >= 0 && i < nx && j < ny && core[static_cast<size_t>(j) * nx + i] != 0;
+  }
+};
+
+CoreRaster RasterizeCore(const Polygon& polygon, const VegetationCoreOptions& options) {
+  CoreRaster r;
+  const Box2 box = BoundingBox(polygon);
+  r.origin = box.min_m;
+  r.cell_m = options.cell_m;
+  r.nx = static_cast<int>(std::ceil((box.max_m.x() - box.min_m.x()) / r.cell_m));
+  r.ny = static_cast<int>(std::ceil((box.max_m.y() - box.min_m.y()) / r.cell_m));
+  r.core.assign(static_cast<size_t>(r.nx) * r.ny, 0);
+  const double clearance = options.band_m + 0.5 * std::sqrt(2.0) * r.cell_m;
+  for (int j = 0; j < r.ny; ++j) {
+    for (int i = 0; i < r.nx; ++i) {
+      const Eigen::Vector2d c = r.origin + r.cell_m * Eigen::Vector2d(i + 0.5, j + 0.5);
+      r.core[static_cast<size_t>(j) * r.nx + i] =
+          PointInPolygon(polygon, c) && DistanceToBoundary(polygon, c) >= clearance ? 1 : 0;
+    }
+  }
+  return r;
+}
+
+// Greedy rectangles of core cells inside blocks of at most max_box_m a side.
+std::vector<VegetationCoreBox> CoreBoxes(const CoreRaster& r, int patch, double core_height_m, const Heightfield& hf,
+                                         const VegetationCoreOptions& options) {
+  std::vector<VegetationCoreBox> boxes;
+  const int block = std::max(1, static_cast<int>(std::floor(options.max_box_m / r.cell_m + 1e-9)));
+  std::vector<uint8_t> used(r.core.size(), 0);
+  auto free_core = [&](int i, int j) {
+    const size_t k = static_cast<size_t>(j) * r.nx + i;
+    return r.core[k] != 0 && used[k] == 0;
+  };
+  for (int j = 0; j < r.ny; ++j) {
+    for (int i = 0; i < r.nx; ++i) {
+      if (!free_core(i, j)) continue;
+      const int bi_end = std::min(r.nx, (i / block + 1) * block), bj_end = std::min(r.ny, (j / block + 1) * block);
+      int i1 = i + 1;
+      while (i1 < bi_end && free_core(i1, j)) ++i1;
+      int j1 = j + 1;
+      auto row_free = [&](int jj) {
+        for (int ii = i; ii < i1; ++ii) {
+          if (!free_core(ii, jj)) return false;
+        }
+        return true;
+      };
+      while (j1 < bj_end && row_free(j1)) ++j1;
+      for (int jj = j; jj < j1; ++jj) {
+        for (int ii = i; ii < i1; ++ii) used[static_cast<size_t>(jj) * r.nx + ii] = 1;
+      }
+      VegetationCoreBox b;
+      b.patch = patch;
+      b.min_m = r.origin + r.cell_m * Eigen::Vector2d(i, j);
+      b.max_m = r.origin + r.cell_m * Eigen::Vector2d(i1, j1);
+      // Lowest ground under the footprint, sampled at the heightfield's spacing.
+      const double step = std::max(1e-3, 0.5 * hf.resolution_m());
+      double lowest = 1e300;
+      for (double y = b.min_m.y();; y = std::min(y + step, b.max_m.y())) {
+        for (double x = b.min_m.x();; x = std::min(x + step, b.max_m.x())) {
+          lowest = std::min(lowest, hf.HeightAt(x, y));
+          if (x >= b.max_m.x()) break;
+        }
+        if (y >= b.max_m.y()) break;
+      }
+      b.base_z_m = lowest - 0.05;
+      b.top_z_m = lowest + core_height_m;
+      boxes.push_back(b);
+    }
+  }
+  return boxes;
+}
+
+}  // namespace
+
+VegetationScene BuildVegetation(const World& world, const Heightfield& hf, double tile_m, int64_t max_blades,
+                                const VegetationCoreOptions& core_options) {
+  core_options.Validate();
   VegetationScene scene;
   double wanted = 0;
   for (const VegetationPatch& p : world.vegetation) wanted += p.density_per_m2 * PolygonArea(p.polygon);
@@ -111,6 +249,7 @@ VegetationScene BuildVegetation(const World& world, const Heightfield& hf, doubl
     const VegetationPatch& patch = world.vegetation[pi];
     std::mt19937_64 rng(MixSeed(world.course.seed, 0x5EED0000 + pi));
     const Box2 box = BoundingBox(patch.polygon);
+    scene.core_height_m.push_back(0.0);
     if (box.empty()) continue;
     const Eigen::Vector2d extent = box.max_m - box.min_m;
     const double candidates = patch.density_per_m2 * scene.thinning * extent.x() * extent.y();
@@ -118,18 +257,43 @@ VegetationScene BuildVegetation(const World& world, const Heightfield& hf, doubl
     std::uniform_real_distribution<double> ux(box.min_m.x(), box.max_m.x()), uy(box.min_m.y(), box.max_m.y());
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const double width = BladeWidthM(world.materials.at(patch.material_id).texture);
+    const double core_height = VegetationCoreHeightM(patch, width, scene.thinning, core_options);
+    CoreRaster raster;
+    if (core_height > 0) {
+      raster = RasterizeCore(patch.polygon, core_options);
+      std::vector<VegetationCoreBox> boxes = CoreBoxes(raster, static_cast<int>(pi), core_height, hf, core_options);
+      if (!boxes.empty()) {
+        scene.core_height_m.back() = core_height;
+        scene.cores.insert(scene.cores.end(), boxes.begin(), boxes.end());
+      }
+    }
+    const bool has_core = scene.core_height_m.back() > 0;
+    const double patch_tile_m = has_core ? core_options.tile_m : tile_m;
     // Blades bucketed by tile (ordered map: deterministic iteration).
     std::map<std::pair<int, int>, std::vector<BladeInstance>> tiles;
     for (int64_t k = 0; k < count; ++k) {
       const Eigen::Vector2d p(ux(rng), uy(rng));
       // Draw every random number for every candidate, so placement does not
-      // depend on which candidates fall inside.
+      // depend on which candidates fall inside (or on a core).
       const double h = patch.blade_height_m * (0.65 + 0.5 * unit(rng));
       const double yaw = 2 * kPi * unit(rng);
       const double lean = 0.1 + 0.5 * unit(rng);
       std::mt19937_64 jitter_rng(rng());
       if (!PointInPolygon(patch.polygon, p)) continue;
       const Eigen::Vector3f jitter = JitterMultiplier(patch.color_jitter, jitter_rng);
+      const double blade_width = width * (0.7 + 0.6 * unit(jitter_rng));
+      float t_start = 0.0f, width_scale = 1.0f;
+      if (has_core && raster.Contains(p)) {
+        // Keep the top of a seeded share, from 5 cm under the core top.
+        const double z0 = scene.core_height_m.back() - 0.05, a = 0.3 * lean * lean;
+        if (unit(jitter_rng) >= core_options.interior_fraction || z0 >= h * (1 - a)) {
+          ++scene.blades_dropped;
+          continue;
+        }
+        t_start = static_cast<float>(z0 <= 0 ? 0.0 : (1 - std::sqrt(1 - 4 * a * z0 / h)) / (2 * a));
+        width_scale = static_cast<float>(1 / std::sqrt(core_options.interior_fraction));
+        ++scene.interior_tops;
+      }
       BladeInstance b{};
       b.base[0] = static_cast<float>(p.x());
       b.base[1] = static_cast<float>(p.y());
@@ -137,16 +301,19 @@ VegetationScene BuildVegetation(const World& world, const Heightfield& hf, doubl
       b.base[3] = static_cast<float>(h);
       b.shape[0] = static_cast<float>(yaw);
       b.shape[1] = static_cast<float>(lean);
-      b.shape[2] = static_cast<float>(width * (0.7 + 0.6 * unit(jitter_rng)));
+      b.shape[2] = static_cast<float>(blade_width) * width_scale;
+      b.shape[3] = t_start;
       b.color[0] = jitter.x();
       b.color[1] = jitter.y();
       b.color[2] = jitter.z();
-      tiles[{static_cast<int>(std::floor(p.x() / tile_m)), static_cast<int>(std::floor(p.y() / tile_m))}].push_back(b);
+      tiles[{static_cast<int>(std::floor(p.x() / patch_tile_m)), static_cast<int>(std::floor(p.y() / patch_tile_m))}]
+          .push_back(b);
     }
     for (auto& [key, blades] : tiles) {
       std::shuffle(blades.begin(), blades.end(), rng);  // first N = uniform thinning
       VegetationTile tile;
       tile.patch = static_cast<int>(pi);
+      tile.cored = has_core;
       tile.first = static_cast<uint32_t>(scene.blades.size());
       tile.count = static_cast<uint32_t>(blades.size());
       for (const BladeInstance& b : blades) {
@@ -343,6 +510,31 @@ SolidScene BuildSolids(const World& world, const Heightfield& hf, int canopy_lay
     scene.instances.insert(scene.instances.end(), by_mesh[k].begin(), by_mesh[k].end());
   }
   return scene;
+}
+
+void AppendVegetationCores(const World& world, const VegetationScene& vegetation, SolidScene& solids) {
+  if (vegetation.cores.empty()) return;
+  SolidBatch batch{UnitMeshKind::kCube, static_cast<uint32_t>(solids.instances.size()),
+                   static_cast<uint32_t>(vegetation.cores.size())};
+  for (const VegetationCoreBox& b : vegetation.cores) {
+    const VegetationPatch& patch = world.vegetation.at(static_cast<size_t>(b.patch));
+    SolidInstance in{};
+    in.center_yaw[0] = static_cast<float>(0.5 * (b.min_m.x() + b.max_m.x()));
+    in.center_yaw[1] = static_cast<float>(0.5 * (b.min_m.y() + b.max_m.y()));
+    in.center_yaw[2] = static_cast<float>(b.base_z_m);
+    in.size_layer[0] = static_cast<float>(b.max_m.x() - b.min_m.x());
+    in.size_layer[1] = static_cast<float>(b.max_m.y() - b.min_m.y());
+    in.size_layer[2] = static_cast<float>(b.top_z_m - b.base_z_m);
+    in.size_layer[3] = static_cast<float>(patch.material_id);
+    in.color[0] = in.color[1] = in.color[2] = 1.0f;
+    // The blade parameter t at the core top, for the blades' darkening toward the base.
+    const double core_height = vegetation.core_height_m.at(static_cast<size_t>(b.patch));
+    in.color[3] = static_cast<float>(std::clamp(core_height / (0.9 * patch.blade_height_m), 0.01, 1.0));
+    in.label[0] = patch.material_id;
+    in.label[1] = static_cast<uint32_t>(patch.passable ? TrueClass::kGround : TrueClass::kObstacle);
+    solids.instances.push_back(in);
+  }
+  solids.batches.push_back(batch);
 }
 
 }  // namespace lagr::sim

@@ -66,7 +66,7 @@ const ShaderSource kBladeShader = {
     "blade",
     R"(#version 330 core
 layout(location = 0) in vec4 i_base;   // x, y, ground z, height
-layout(location = 1) in vec4 i_shape;  // yaw, lean, width, 0
+layout(location = 1) in vec4 i_shape;  // yaw, lean, width, first t drawn
 layout(location = 2) in vec4 i_color;
 uniform mat4 u_view_proj;
 uniform float u_width_scale;
@@ -80,6 +80,7 @@ void main() {
   // blades, so they are kept few.
   int id = gl_VertexID;
   float t = id >= 4 ? 1.0 : float(id / 2) * 0.5;
+  t = mix(i_shape.w, 1.0, t);  // interior blades over a core: only their top
   float side = id >= 4 ? 0.0 : ((id % 2) == 0 ? -1.0 : 1.0);
   float h = i_base.w;
   float lean = i_shape.y;
@@ -125,7 +126,9 @@ uniform float u_tex_scale;
 out vec3 v_normal;
 out vec2 v_uv;
 out vec3 v_color;
+out float v_t;
 flat out float v_layer;
+flat out float v_core;
 flat out uvec2 v_label;
 void main() {
   vec3 local = a_pos * i_size_layer.xyz;
@@ -140,6 +143,17 @@ void main() {
   v_color = i_color.rgb;
   v_layer = i_size_layer.w;
   v_label = i_label;
+  v_core = i_color.w;
+  if (i_color.w > 0.0) {
+    // A vegetation core (sim/render_scene.h): mapped like the blades, whose
+    // texture runs 2 units a metre across and 1 a metre up (world metres, so
+    // neighbouring core boxes join seamlessly), darkened toward the ground.
+    vec2 across = an.z > max(an.x, an.y) ? world.xy : vec2(an.x > an.y ? world.y : world.x, local.z);
+    v_uv = vec2(2.0 * across.x, across.y);
+    v_t = i_color.w * a_pos.z;
+  } else {
+    v_t = 1.0;
+  }
   gl_Position = u_view_proj * vec4(world, 1.0);
 }
 )",
@@ -147,12 +161,22 @@ void main() {
 in vec3 v_normal;
 in vec2 v_uv;
 in vec3 v_color;
+in float v_t;
 flat in float v_layer;
+flat in float v_core;
 flat in uvec2 v_label;
 uniform sampler2DArray u_textures;
 void main() {
-  vec3 albedo = texture(u_textures, vec3(v_uv, v_layer)).rgb * v_color;
-  o_color = vec4(Shade(albedo, v_normal), 1.0);
+  if (v_core > 0.0) {
+    // Lit like the blades: their normals (0.5 dir, 1) average to the sun's
+    // elevation term over random yaw; darkened toward the base like them.
+    vec3 albedo = texture(u_textures, vec3(v_uv, v_layer)).rgb * v_color * (0.55 + 0.45 * v_t);
+    float diffuse = max(u_sun_dir.z, 0.0) / 1.118034;
+    o_color = vec4(albedo * (u_ambient + (1.0 - u_ambient) * diffuse), 1.0);
+  } else {
+    vec3 albedo = texture(u_textures, vec3(v_uv, v_layer)).rgb * v_color;
+    o_color = vec4(Shade(albedo, v_normal), 1.0);
+  }
   o_label = v_label;
 }
 )"};

@@ -99,8 +99,10 @@ void RendererOptions::Validate() const {
   Require(terrain_lod_pixel_edge > 0, "terrain_lod_pixel_edge", terrain_lod_pixel_edge, "must be positive");
   Require(vegetation_tile_m > 0, "vegetation_tile_m", vegetation_tile_m, "must be positive");
   Require(grass_full_detail_m > 0, "grass_full_detail_m", grass_full_detail_m, "must be positive");
+  Require(cored_full_detail_m > 0, "cored_full_detail_m", cored_full_detail_m, "must be positive");
   Require(grass_min_fraction > 0 && grass_min_fraction <= 1, "grass_min_fraction", grass_min_fraction, "must be in (0, 1]");
   Require(max_blades > 0, "max_blades", static_cast<double>(max_blades), "must be positive");
+  vegetation_cores.Validate();
 }
 
 struct Renderer::Gpu {
@@ -131,6 +133,7 @@ struct Renderer::Gpu {
   std::vector<uint16_t> label_scratch;
   std::vector<float> depth_buffer;
   std::vector<std::pair<double, size_t>> draw_order;
+  int core_boxes = 0;
 
   void EnsureFramebuffer(int w, int h) {
     if (w == fb_width && h == fb_height) return;
@@ -235,7 +238,9 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   g.terrain.indices = {};
 
   // Vegetation.
-  if (options_.draw_vegetation) g.vegetation = BuildVegetation(world, hf, options_.vegetation_tile_m, options_.max_blades);
+  if (options_.draw_vegetation) {
+    g.vegetation = BuildVegetation(world, hf, options_.vegetation_tile_m, options_.max_blades, options_.vegetation_cores);
+  }
   for (const VegetationPatch& p : world.vegetation) {
     g.patch_layer.push_back(p.material_id);
     g.patch_material.push_back(p.material_id);
@@ -257,6 +262,9 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   // Solids.
   g.unit_meshes = BuildUnitMeshes(world.course.seed);
   g.solids = BuildSolids(world, hf, canopy_layer, canopy_material);
+  AppendVegetationCores(world, g.vegetation, g.solids);
+  g.core_boxes = static_cast<int>(g.vegetation.cores.size());
+  g.vegetation.cores = {};
   glGenVertexArrays(1, &g.solid_vao);
   glBindVertexArray(g.solid_vao);
   glGenBuffers(1, &g.solid_vbo);
@@ -340,6 +348,10 @@ int64_t Renderer::blade_count() const {
 
 double Renderer::vegetation_thinning() const { return gpu_->vegetation.thinning; }
 
+int64_t Renderer::blades_dropped_for_cores() const { return gpu_->vegetation.blades_dropped; }
+
+int Renderer::vegetation_core_boxes() const { return gpu_->core_boxes; }
+
 RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrinsics& K,
                               const std::optional<Eigen::Vector3d>& lod_origin_W) {
   if (K.width <= 0 || K.height <= 0 || K.fx_px <= 0 || K.fy_px <= 0) {
@@ -385,6 +397,7 @@ RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrin
       glDrawElementsInstancedBaseVertexBaseInstance(GL_TRIANGLES, static_cast<GLsizei>(r.index_count), GL_UNSIGNED_INT,
                                                     Offset(r.first_index * sizeof(uint32_t)), static_cast<GLsizei>(b.count),
                                                     r.base_vertex, b.first);
+      stats_.solid_instances += static_cast<int>(b.count);
     }
   }
 
@@ -396,10 +409,17 @@ RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrin
     const GLint loc_layer = glGetUniformLocation(g.blade_program, "u_layer");
     const GLint loc_label = glGetUniformLocation(g.blade_program, "u_label");
     glBindVertexArray(g.blade_vao);
-    for (const VegetationTile& t : g.vegetation.tiles) {
-      if (!BoxVisible(planes, t.box)) continue;
-      const double d = HorizontalDistance(t.box, eye);
-      const double ratio = options_.grass_full_detail_m / std::max(d, 1e-3);
+    // Near to far (ties by index, so the order is deterministic).
+    g.draw_order.clear();
+    for (size_t k = 0; k < g.vegetation.tiles.size(); ++k) {
+      const VegetationTile& t = g.vegetation.tiles[k];
+      if (BoxVisible(planes, t.box)) g.draw_order.emplace_back(HorizontalDistance(t.box, eye), k);
+    }
+    std::sort(g.draw_order.begin(), g.draw_order.end());
+    for (const auto& [d, k] : g.draw_order) {
+      const VegetationTile& t = g.vegetation.tiles[k];
+      const double full_m = t.cored ? options_.cored_full_detail_m : options_.grass_full_detail_m;
+      const double ratio = full_m / std::max(d, 1e-3);
       const double fraction = std::clamp(ratio * ratio, options_.grass_min_fraction, 1.0);
       const GLsizei count = static_cast<GLsizei>(std::ceil(fraction * t.count));
       glUniform1f(loc_width, static_cast<float>(std::pow(fraction, -0.75)));

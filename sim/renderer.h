@@ -15,7 +15,9 @@
 // terrain is chunked with distance-based levels of detail, vegetation is
 // instanced blades grouped in tiles, both culled against the camera frustum,
 // and distant grass tiles draw a uniform subset of their blades, broadened to
-// keep the same coverage.
+// keep the same coverage. Vegetation tiles are drawn near to far, after the
+// solids and the opaque cores of dense brush (which stand in for its hidden
+// interior blades), so early depth rejection skips shading what is behind.
 #pragma once
 
 #include <cstdint>
@@ -27,6 +29,7 @@
 #include <Eigen/Geometry>
 
 #include "sim/heightfield.h"
+#include "sim/render_scene.h"
 #include "sim/world.h"
 #include "vehicle/interface/sensor_msgs.h"
 
@@ -46,9 +49,14 @@ struct RendererOptions {
   double terrain_lod_pixel_edge = 16.0; // coarsest on-screen triangle edge a chunk may have (px)
   double vegetation_tile_m = 4.0;       // blade tile side
   double grass_full_detail_m = 8.0;     // tiles nearer than this draw every blade
+  // The same for patches with an opaque core: their blades are a band in front
+  // of brush-textured boxes, so thinning shows the core, not the ground behind.
+  double cored_full_detail_m = 4.0;
   double grass_min_fraction = 0.03;     // the thinnest a distant tile gets
   int64_t max_blades = 3'000'000;       // densities are thinned beyond this
   bool draw_vegetation = true;
+  // Dense impassable patches: boundary band of blades + opaque core (render_scene.h).
+  VegetationCoreOptions vegetation_cores;
 
   // Throws std::invalid_argument naming the field and value.
   void Validate() const;
@@ -74,6 +82,7 @@ struct RenderStats {
   int terrain_chunks_drawn = 0;
   int vegetation_tiles_drawn = 0;
   int64_t blades_drawn = 0;
+  int solid_instances = 0;  // drawn instances incl. vegetation core boxes
 };
 
 class Renderer {
@@ -94,6 +103,8 @@ class Renderer {
 
   const RenderStats& last_stats() const { return stats_; }
   int64_t blade_count() const;
+  int64_t blades_dropped_for_cores() const;
+  int vegetation_core_boxes() const;
   double vegetation_thinning() const;
   const GlContext& context() const { return *context_; }
   const RendererOptions& options() const { return options_; }

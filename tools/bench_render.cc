@@ -11,9 +11,24 @@
 //    threads), which a loaded machine inflates far less than wall time.
 //  - setup_ms and first_frame_ms: building the renderer (texture generation,
 //    uploads, shader compiles) and the first frame, reported separately.
+//  - barrier_*: the same rig on worlds/barrier.yaml (dense brush, ~575,000
+//    blades) at poses along the worst stretch: the approach and corridor
+//    entrance (x -16..-6, y 1.5, facing the bush wall ahead), the turn north,
+//    lane 1 (x -6, y 2..29 going north) and lane 1 facing either bush wall.
+//    One tick is the four cameras rendered as the course renders them (each
+//    pair's level of detail from its midpoint); barrier_tick_ms_median, _p90
+//    and _max over all poses, plus per stretch medians.
+//    barrier_tick_cpu_ms_median: process CPU time of a tick (both llvmpipe
+//    threads), less inflated by a loaded machine.
+//    barrier_tick_ms_median_40x30: the same ticks at 1/8 the resolution (same
+//    field of view): what is left there is per-vertex/per-triangle work, the
+//    difference to the full figure is per-fragment work.
 #include <chrono>
 #include <ctime>
 #include <cmath>
+#include <algorithm>
+#include <map>
+#include <string>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
@@ -39,6 +54,99 @@ double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 // Process CPU time over all threads (llvmpipe's and OpenCV's workers included):
 // on a loaded machine wall time inflates, CPU time much less.
 double CpuMsSince(std::clock_t c0) { return 1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC; }
+
+double Percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1);
+  return v[k];
+}
+
+// Vehicle poses (x, y, yaw rad) along the corridor entrance and lane 1 of
+// worlds/barrier.yaml, tagged by stretch.
+struct BarrierPose {
+  double x, y, yaw;
+  const char* stretch;
+};
+
+std::vector<BarrierPose> BarrierPoses(bool quick) {
+  constexpr double kDeg = 3.14159265358979323846 / 180;
+  std::vector<BarrierPose> poses;
+  const double step = quick ? 4.0 : 1.0;
+  for (double x = -16; x <= -6 + 1e-9; x += step / 2) poses.push_back({x, 1.5, 0.0, "entrance"});
+  for (double yaw = 0; yaw <= 90 + 1e-9; yaw += quick ? 45 : 10) poses.push_back({-6, 1.5, yaw * kDeg, "turn"});
+  for (double y = 2; y <= 29 + 1e-9; y += step) poses.push_back({-6, y, 90 * kDeg, "lane"});
+  for (double y = 4; y <= 28 + 1e-9; y += 4 * step) {
+    poses.push_back({-6, y, 0.0, "facing_wall"});
+    poses.push_back({-6, y, 180 * kDeg, "facing_wall"});
+  }
+  return poses;
+}
+
+nlohmann::json BarrierFigures(const vehicle::CameraRigConfig& rig, const BenchOptions& options) {
+  const std::string world_path = sim::ResolveWorldPath("barrier");
+  const sim::World world = sim::LoadWorld(world_path);
+  const sim::Heightfield heightfield = sim::Heightfield::Build(world);
+  auto t0 = Clock::now();
+  sim::Renderer renderer(world, heightfield);
+  const double setup_ms = MsSince(t0);
+  const PinholeIntrinsics K = rig.Intrinsics();
+  PinholeIntrinsics K_small = K;
+  K_small.width = K.width / 8;
+  K_small.height = K.height / 8;
+  K_small.fx_px = K_small.fy_px = K.fx_px / 8;
+  K_small.cx_px = 0.5 * (K_small.width - 1);
+  K_small.cy_px = 0.5 * (K_small.height - 1);
+  int64_t blades = 0;
+  // One tick: both pairs, each eye with the pair's midpoint as LOD origin.
+  auto tick = [&](const BarrierPose& p, const PinholeIntrinsics& k) {
+    const Eigen::Isometry3d X_WV = sim::StandingPose(heightfield, p.x, p.y, p.yaw);
+    const auto t = Clock::now();
+    for (int pair = 0; pair < 2; ++pair) {
+      const Eigen::Isometry3d X_WL = X_WV * rig.X_VC(pair);
+      Eigen::Isometry3d X_WR = X_WL;
+      X_WR.translation() += X_WL.linear() * Eigen::Vector3d(rig.baseline_m, 0, 0);
+      const Eigen::Vector3d mid = 0.5 * (X_WL.translation() + X_WR.translation());
+      renderer.Render(X_WL, k, mid);
+      blades += renderer.last_stats().blades_drawn;
+      renderer.Render(X_WR, k, mid);
+      blades += renderer.last_stats().blades_drawn;
+    }
+    return MsSince(t);
+  };
+  const std::vector<BarrierPose> poses = BarrierPoses(options.quick);
+  const int warmup = options.quick ? 2 : 20;
+  for (int i = 0; i < warmup; ++i) tick(poses[static_cast<size_t>(i) % poses.size()], K);
+  blades = 0;
+  const int reps = options.quick ? 1 : 3;
+  std::vector<double> all, small, cpu;
+  std::map<std::string, std::vector<double>> by_stretch;
+  for (int r = 0; r < reps; ++r) {
+    for (const BarrierPose& p : poses) {
+      const std::clock_t c0 = std::clock();
+      const double ms = tick(p, K);
+      cpu.push_back(CpuMsSince(c0));
+      all.push_back(ms);
+      by_stretch[p.stretch].push_back(ms);
+    }
+  }
+  const double blades_per_tick = static_cast<double>(blades) / static_cast<double>(all.size());
+  for (const BarrierPose& p : poses) small.push_back(tick(p, K_small));
+  nlohmann::json j = {{"barrier_world", world_path},
+                      {"barrier_setup_ms", setup_ms},
+                      {"barrier_blades_in_world", renderer.blade_count()},
+                      {"barrier_blades_dropped_for_cores", renderer.blades_dropped_for_cores()},
+                      {"barrier_core_boxes", renderer.vegetation_core_boxes()},
+                      {"barrier_poses", poses.size()},
+                      {"barrier_ticks", all.size()},
+                      {"barrier_blades_drawn_per_tick_mean", blades_per_tick},
+                      {"barrier_tick_ms_median", Median(all)},
+                      {"barrier_tick_ms_p90", Percentile(all, 0.9)},
+                      {"barrier_tick_ms_max", Percentile(all, 1.0)},
+                      {"barrier_tick_cpu_ms_median", Median(cpu)},
+                      {"barrier_tick_ms_median_40x30", Median(small)}};
+  for (const auto& [name, v] : by_stretch) j["barrier_tick_ms_median_" + name] = Median(v);
+  return j;
+}
 
 nlohmann::json RunRenderBench(const BenchOptions& options) {
   sim::ApplyLlvmpipeMallocFix();
@@ -113,7 +221,8 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
     }
   }
 
-  return {{"world", world_path},
+  nlohmann::json barrier = BarrierFigures(rig, options);
+  nlohmann::json out = {{"world", world_path},
           {"width_px", K.width},
           {"height_px", K.height},
           {"gl_renderer", renderer.context().renderer()},
@@ -133,10 +242,12 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
           {"sgbm_ms_median", Median(sgbm_ms)},
           {"sgbm_cpu_ms_median", Median(sgbm_cpu_ms)},
           {"stereo_range_ms_median", Median(range_ms)}};
+  out.update(barrier);
+  return out;
 }
 
 const bool kRegistered = RegisterBench(
-    {"render", "Four 320x240 cameras on worlds/field.yaml (render + read-back) and SGBM per pair", &RunRenderBench});
+    {"render", "Four 320x240 cameras on worlds/field.yaml and in the barrier corridor (render + read-back), SGBM per pair", &RunRenderBench});
 
 }  // namespace
 }  // namespace lagr::tools

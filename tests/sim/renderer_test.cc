@@ -232,7 +232,11 @@ TEST_F(RendererTest, VegetationIsCulledOutsideTheView) {
   View(130, 25);  // looking away from both patches
   EXPECT_GT(toward, 1000);
   EXPECT_EQ(renderer_->last_stats().blades_drawn, 0);
-  EXPECT_NEAR(static_cast<double>(renderer_->blade_count()), 2 * 9 * 300, 0.1 * 2 * 9 * 300);
+  // Every stem is placed at the file's density; the brush patch's interior
+  // ones stand on its opaque core and are not drawn (sim/render_scene.h).
+  EXPECT_GT(renderer_->blades_dropped_for_cores(), 0);
+  EXPECT_NEAR(static_cast<double>(renderer_->blade_count() + renderer_->blades_dropped_for_cores()), 2 * 9 * 300,
+              0.1 * 2 * 9 * 300);
 }
 
 TEST_F(RendererTest, RendersAt640x480) {
