@@ -1,5 +1,6 @@
 #include "tools/course_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -63,6 +64,24 @@ struct Recorder {
     if (writer) writer->Write(run, p);
   }
 };
+
+// One control tick of DIR/trace.csv (columns: kTraceHeader).
+constexpr const char* kTraceHeader =
+    "run,t_s,x_m,y_m,yaw_deg,est_x_m,est_y_m,est_yaw_deg,left_mps,right_mps,status,reflex,replanned,reason\n";
+
+void AppendTraceRow(std::string& trace, int run, double t_s, const Eigen::Isometry3d& X_WV_true,
+                    const PoseEstimate& estimate, const planner::NavigatorOutput& out) {
+  static constexpr const char* kReflex[] = {"", "bumper", "stall", "stuck"};
+  const Eigen::Vector3d p = X_WV_true.translation();
+  const Eigen::Vector3d e = estimate.X_WV.translation();
+  const double yaw_deg = std::atan2(X_WV_true.linear()(1, 0), X_WV_true.linear()(0, 0)) * 180.0 / M_PI;
+  std::string reason = out.replan.planned ? out.replan.reason : "";
+  std::replace(reason.begin(), reason.end(), ',', ';');
+  trace += fmt::format("{},{:.3f},{:.3f},{:.3f},{:.1f},{:.3f},{:.3f},{:.1f},{:.3f},{:.3f},{},{},{},{}\n", run, t_s, p.x(),
+                       p.y(), yaw_deg, e.x(), e.y(), estimate.yaw_rad * 180.0 / M_PI, out.command.left_mps,
+                       out.command.right_mps, planner::ToString(out.status),
+                       kReflex[static_cast<int>(out.reflex_event)], out.replan.path_changed ? 1 : 0, reason);
+}
 
 }  // namespace
 
@@ -163,6 +182,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   const int control_steps = StepsPer(options.control_period_s, robot.step_s());
   const int progress_steps = StepsPer(options.progress_period_s, robot.step_s());
   int frame_index = 0;
+  std::string trace = kTraceHeader;
 
   for (int run = 1; run <= options.runs; ++run) {
     if (run > 1) robot.Reset(task.X_WV_start);
@@ -180,9 +200,10 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
     Eigen::Vector2d last_xy = robot.true_pose().translation().head<2>();
     rr.driven_path_W_m.push_back(last_xy);
     const int64_t max_steps = static_cast<int64_t>(std::ceil(task.time_limit_s / robot.step_s()));
-    const int view_every = std::max<int>(1, static_cast<int>(task.time_limit_s / rig.period_s()) /
-                                                std::max(1, options.operator_views_per_run + 1));
-    int views_kept = 0;
+    // Operator-view candidates every 5 s of the run; the report gets a few,
+    // evenly spread over however long the run turns out to be.
+    const int view_every = std::max(1, static_cast<int>(std::lround(5.0 / rig.period_s())));
+    std::vector<ReportImage> run_views;
     int run_frames = 0;
     for (int64_t step = 1; step <= max_steps; ++step) {
       const vehicle::RobotStepResult s = robot.Step(command);
@@ -216,14 +237,13 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
         stack.OnStereoFrames(frames);
         if (options.on_camera_tick) options.on_camera_tick({run, t_s, &frames, &left_truth, &stack});
         ++run_frames;
-        if (run_frames % view_every == 0 && views_kept < options.operator_views_per_run &&
+        if (run_frames % view_every == 0 && options.operator_views_per_run > 0 &&
             options.mode == OnboardMode::kLearn) {
-          report.operator_views.push_back(
+          run_views.push_back(
               {fmt::format("run {}, t = {:.1f} s", run, t_s - t0_s),
                "left pair (looks right) | right pair (looks left); below: green = learned GROUND, red = OBSTACLE, "
                "paler beyond stereo range",
                OperatorViewPng({frames[0].left, frames[1].left}, stack.learner().last_classifications())});
-          ++views_kept;
         }
       }
 
@@ -252,6 +272,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
         if (out.reflex_event == planner::ReflexEvent::kStuck || out.reflex_event == planner::ReflexEvent::kStall) {
           ++rr.stalls;
         }
+        if (options.trace) AppendTraceRow(trace, run, t_s - t0_s, robot.true_pose(), stack.pose_estimate(), out);
       }
       if (options.progress && step % progress_steps == 0) {
         const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
@@ -263,7 +284,13 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
       rr.time_s = t_s - t0_s;
     }
     rr.driven_path_W_m.push_back(last_xy);
+    const int n_views = static_cast<int>(run_views.size()), want = options.operator_views_per_run;
+    for (int k = 0; k < std::min(n_views, want); ++k) {
+      const int i = n_views <= want ? k : static_cast<int>(static_cast<int64_t>(k + 1) * n_views / (want + 1));
+      report.operator_views.push_back(std::move(run_views[static_cast<std::size_t>(i)]));
+    }
     stack.EndRun();
+    if (options.trace) WriteFileAtomically(out_dir + "/trace.csv", std::string_view(trace));  // whole after each run
     rr.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
     rr.realtime_factor = rr.time_s / std::max(rr.wall_s, 1e-9);
     if (const planner::Navigator* nav = stack.navigator()) {

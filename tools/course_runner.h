@@ -43,6 +43,7 @@ struct CourseRunOptions {
   std::string memory_path;             // load it if it exists, save after every run
   std::vector<int> no_stereo_runs;     // runs that navigate on learned models and memory alone
   bool record = false;                 // write DIR/robot_log.db
+  bool trace = false;                  // write DIR/trace.csv: one row per control tick (docs/course.md)
   std::string vehicle_yaml;            // default: vehicle/lagr.yaml
   std::string planner_yaml;            // default: planner/planner.yaml
   std::optional<std::string> stereo_mode;  // "sgbm" or "ideal": overrides the vehicle file

@@ -1,10 +1,13 @@
 // Automated course tests on worlds/quick.yaml (issue 6): the full system —
 // Bullet, OSMesa, real stereo, the learner, OMPL — three runs in learn mode,
 // recorded; then determinism, replay and the report checked on that one run.
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
+#include <sstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -38,6 +41,7 @@ class QuickCourseTest : public ::testing::Test {
     o.runs = 3;
     o.out_dir = *dir_;
     o.record = true;
+    o.trace = true;
     o.progress = false;
     o.memory_path = *dir_ + "/memory.lagrmem";
     output_ = new CourseRunOutput(RunCourse(o));
@@ -87,6 +91,30 @@ TEST_F(QuickCourseTest, ResultsJsonIsCompleteAndValid) {
   EXPECT_NEAR(j["ratio_run3_run1"].get<double>(), t3 / t1, 1e-9);
   const std::string csv = ReadFileToString(*dir_ + "/results.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;
+}
+
+// trace.csv: a header and one row per 0.05 s control tick of every run, and
+// its true positions agree with the run's path length.
+TEST_F(QuickCourseTest, TraceHasOneRowPerControlTickOfEveryRun) {
+  std::istringstream in(ReadFileToString(*dir_ + "/trace.csv"));
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line.rfind("run,t_s,x_m,y_m,", 0), 0u) << line;
+  std::map<int, int> rows;
+  std::map<int, double> length_m;
+  std::map<int, Eigen::Vector2d> last;
+  while (std::getline(in, line)) {
+    int run = 0;
+    double t = 0, x = 0, y = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%d,%lf,%lf,%lf", &run, &t, &x, &y), 4) << line;
+    if (last.count(run)) length_m[run] += (Eigen::Vector2d(x, y) - last[run]).norm();
+    last[run] = Eigen::Vector2d(x, y);
+    ++rows[run];
+  }
+  for (const RunResult& r : output_->results.runs) {
+    EXPECT_NEAR(rows[r.run], r.time_s / 0.05, 2.0) << "run " << r.run << " lasted " << r.time_s << " s";
+    EXPECT_NEAR(length_m[r.run], r.path_length_m, 0.05 * r.path_length_m) << "run " << r.run;
+  }
 }
 
 TEST_F(QuickCourseTest, SameSeedTwiceGivesIdenticalResults) {
