@@ -2,6 +2,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "planner/grid_planner.h"
 #include "tests/planner/planner_test_helpers.h"
@@ -91,6 +92,28 @@ TEST(OmplPlannerTest, SameSeedGivesAnIdenticalPlanAndAnotherSeedMayDiffer) {
   const PlanResult c = planner.Plan(m, {2, 2}, {38, 38}, 8);
   ASSERT_TRUE(c.solved);
   EXPECT_NE(a.path, c.path) << "the plan index should change the samples";
+}
+
+// A plan must not depend on what the process did before: OMPL seeds every
+// ompl::RNG it makes from one process-wide sequence, so a draw from any of them
+// would make a second course in the same process plan differently.
+TEST(OmplPlannerTest, PlanDoesNotDependOnOmplsProcessWideRandomState) {
+  RawMap raw(40, 40);
+  raw.Box(10, 0, 12, 30, kLethal).Box(25, 10, 27, 40, kLethal).Box(14, 14, 22, 22, 3.0f);
+  const CostMap m = raw.Build();
+  for (const bool refine : {false, true}) {
+    auto o = Options();
+    o.refine = refine;
+    const PlanResult a = OmplPlanner(o).Plan(m, {2, 2}, {38, 38}, 7);
+    for (int k = 0; k < 50; ++k) {
+      ompl::RNG rng;  // advances the process-wide seed sequence, as other planners' samplers do
+      rng.uniform01();
+    }
+    (void)OmplPlanner(o).Plan(m, {38, 2}, {2, 38}, 3);  // another plan in between
+    const PlanResult b = OmplPlanner(o).Plan(m, {2, 2}, {38, 38}, 7);
+    ASSERT_TRUE(a.solved && b.solved);
+    EXPECT_EQ(a.path, b.path) << "refine " << refine << ": the same plan differed after other OMPL use";
+  }
 }
 
 TEST(OmplPlannerTest, LethalStartOrGoalFailsWithAMessage) {
