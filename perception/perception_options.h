@@ -25,7 +25,7 @@ struct PerceptionOptions {
   // --- Obstacle detection from range (§3.1 opening).
   double max_step_m = 0.15;               // d: the largest step the vehicle can negotiate
   double max_ground_slope = 0.5;          // rise over run; steeper than this is "abrupt"
-  double front_wheel_contact_x_m = 0.3;   // V-frame x where the front wheels touch (wheelbase / 2)
+  double front_wheel_contact_x_m = 0.225; // V-frame x where the front wheels touch (wheelbase / 2)
 
   // --- Occupancy grid (§3.1 step 2).
   int grid_cells = 201;                   // cells per side (odd, the vehicle in the centre one)

@@ -21,7 +21,7 @@ body:
 drive:
   wheel_radius_m: 0.2
   track_width_m: 0.6     # between left and right wheel centres
-  wheelbase_m: 0.6       # between front and rear axles
+  wheelbase_m: 0.45      # between front and rear axles (shorter than the track, so it pivots)
   wheels_per_side: 2     # ray-cast contact points per side
   max_speed_mps: 1.3
   max_torque_nm: 60.0    # per side, at the wheels
@@ -33,7 +33,7 @@ drive:
   suspension_damping_nspm: 800.0     # per wheel
   suspension_travel_m: 0.08
   slip_velocity_mps: 0.05  # tyre friction saturates at this slip speed
-  lateral_friction_scale: 0.6  # lugged tyres scrub sideways more easily
+  lateral_friction_scale: 0.45  # lugged tyres scrub sideways more easily
 
 sensors:                 # each sampled on the simulation clock at rate_hz
   gps:
@@ -104,7 +104,7 @@ perception:              # the learner of Shneier et al.; every key: docs/learne
   stereo: sgbm           # sgbm (real stereo) or ideal (range from rendered depth): docs/cameras.md
   max_step_m: 0.15       # d in §3.1: the largest step the vehicle can negotiate
   max_ground_slope: 0.5  # rise over run; steeper counts as "abrupt"
-  front_wheel_contact_x_m: 0.3  # drive.wheelbase_m / 2: the ground seed of each column
+  front_wheel_contact_x_m: 0.225  # drive.wheelbase_m / 2: the ground seed of each column
   grid_cells: 201        # 201 x 201 cells of 0.2 m: 40 m, north/east aligned
   cell_size_m: 0.2
   min_cell_points: 510   # sample size for a model candidate (§3.1 step 3)

@@ -25,7 +25,7 @@ struct BodyConfig {
 struct DriveConfig {
   double wheel_radius_m = 0.2;
   double track_width_m = 0.6;       // between left and right wheel centres
-  double wheelbase_m = 0.6;         // between front and rear axles
+  double wheelbase_m = 0.45;        // between front and rear axles
   int wheels_per_side = 2;          // contact points per side, spread over the wheelbase
   double max_speed_mps = 1.3;       // wheel-speed commands are clamped to this
   double max_torque_nm = 60.0;      // per side, at the wheels
@@ -37,7 +37,7 @@ struct DriveConfig {
   double suspension_damping_nspm = 800.0;     // per wheel
   double suspension_travel_m = 0.08;          // up and down from rest
   double slip_velocity_mps = 0.05;  // tyre friction reaches its limit at this slip speed
-  double lateral_friction_scale = 0.6;  // lateral / longitudinal friction of the tyres
+  double lateral_friction_scale = 0.45;  // lateral / longitudinal friction of the tyres
 };
 
 struct VehicleConfig {
