@@ -15,6 +15,7 @@
 #include "sim/heightfield.h"
 #include "sim/polygon.h"
 #include "sim/renderer.h"
+#include "tests/sim/render_test_helpers.h"
 
 namespace lagr::sim {
 namespace {
@@ -27,23 +28,11 @@ World BrushWorld(double density = 500, double height = 1.2) {
   World w;
   w.name = "core_test";
   auto add = [&](const std::string& name, const std::string& texture, Eigen::Vector3d rgb, TrueClass c) {
-    Material m;
-    m.name = name;
-    m.texture = texture;
-    m.color_rgb = rgb;
-    m.true_class = c;
-    m.id = static_cast<uint16_t>(w.materials.size());
-    w.materials.push_back(m);
-    return m.id;
+    return testing::AddMaterial(w, name, texture, rgb, c);
   };
-  const uint16_t dirt = add("dirt", "dirt", {0.45, 0.36, 0.26}, TrueClass::kGround);
+  testing::FlatDirtTerrain(w);
   const uint16_t brush = add("brush", "brush", {0.2, 0.3, 0.1}, TrueClass::kObstacle);
   const uint16_t grass = add("tall_grass", "tall_grass", {0.45, 0.52, 0.22}, TrueClass::kGround);
-  w.terrain.min_m = {-20, -20};
-  w.terrain.max_m = {20, 20};
-  w.terrain.resolution_m = 0.2;
-  w.terrain.base_material = "dirt";
-  w.terrain.base_material_id = dirt;
   VegetationPatch b;
   b.name = "bushes";
   b.material = "brush";

@@ -1,0 +1,27 @@
+#include "tests/sim/render_test_helpers.h"
+
+namespace lagr::sim::testing {
+
+uint16_t AddMaterial(World& w, const std::string& name, const std::string& texture, const Eigen::Vector3d& rgb,
+                     TrueClass true_class) {
+  Material m;
+  m.name = name;
+  m.texture = texture;
+  m.color_rgb = rgb;
+  m.true_class = true_class;
+  m.id = static_cast<uint16_t>(w.materials.size());
+  w.materials.push_back(m);
+  return m.id;
+}
+
+uint16_t FlatDirtTerrain(World& w) {
+  const uint16_t dirt = AddMaterial(w, "dirt", "dirt", {0.45, 0.36, 0.26}, TrueClass::kGround);
+  w.terrain.min_m = {-20, -20};
+  w.terrain.max_m = {20, 20};
+  w.terrain.resolution_m = 0.2;
+  w.terrain.base_material = "dirt";
+  w.terrain.base_material_id = dirt;
+  return dirt;
+}
+
+}  // namespace lagr::sim::testing
