@@ -7,6 +7,11 @@
 //  - sgbm_ms_median: StereoSGBM (3-way) on one pair's grey images, as
 //    perception/stereo_range.cc runs it (left padding included);
 //    stereo_range_ms_median: the whole StereoRange::ComputeRange.
+//  - sgbm_both_pairs_ms_median: both pairs of one camera tick matched side by
+//    side, one on a worker thread, as tools/onboard_stack.cc runs them (3-way
+//    SGBM gains only about 1.2x from a second thread inside one pair);
+//    sgbm_ms_per_pair_side_by_side is half of it; stereo_range_both_pairs_ms_median
+//    likewise for two StereoRange::ComputeRange calls.
 //  - frame_cpu_ms_mean, sgbm_cpu_ms_median: the same in process CPU time (all
 //    threads), which a loaded machine inflates far less than wall time.
 //  - setup_ms and first_frame_ms: building the renderer (texture generation,
@@ -23,10 +28,12 @@
 //    barrier_tick_ms_median_40x30: the same ticks at 1/8 the resolution (same
 //    field of view): what is left there is per-vertex/per-triangle work, the
 //    difference to the full figure is per-fragment work.
-#include <chrono>
-#include <ctime>
-#include <cmath>
 #include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <future>
 #include <map>
 #include <string>
 
@@ -191,33 +198,59 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
   }
   const double frame_cpu_ms_mean = CpuMsSince(c0) / frames;
 
-  // Stereo on real rendered pairs.
-  perception::StereoRange stereo;
-  const int nd = stereo.options().NumDisparitiesFor(K.fx_px, rig.baseline_m);
-  const int bs = stereo.options().block_size;
-  cv::Ptr<cv::StereoSGBM> sgbm = cv::StereoSGBM::create(0, nd, bs, 8 * bs * bs, 32 * bs * bs, 1, 63, 10, 100, 2,
-                                                        cv::StereoSGBM::MODE_SGBM_3WAY);
-  std::vector<double> sgbm_ms, range_ms, sgbm_cpu_ms;
-  const int pairs = options.quick ? 4 : 40;
-  for (int i = 0; i < pairs; ++i) {
-    const int pair = i % 2;
-    const Eigen::Isometry3d X_WV = sim::StandingPose(heightfield, start.x() + 0.5 * i, start.y(), yaw);
-    const sim::StereoRenderResult r = sim::RenderStereoFrame(renderer, X_WV, rig.PairModel(pair), pair, 0.0,
-                                                             {rig.noise_sigma, rig.exposure_gain}, sim::MixSeed(1, i), false);
-    cv::Mat l, rr, lp, rp, disparity;
-    cv::cvtColor(cv::Mat(K.height, K.width, CV_8UC3, const_cast<uint8_t*>(r.frame.left.data.data())), l, cv::COLOR_RGB2GRAY);
-    cv::cvtColor(cv::Mat(K.height, K.width, CV_8UC3, const_cast<uint8_t*>(r.frame.right.data.data())), rr, cv::COLOR_RGB2GRAY);
-    cv::copyMakeBorder(l, lp, 0, 0, nd, 0, cv::BORDER_REPLICATE);
-    cv::copyMakeBorder(rr, rp, 0, 0, nd, 0, cv::BORDER_REPLICATE);
+  // Stereo on real rendered pairs: each pair alone, and both pairs of one
+  // camera tick side by side (one on a worker thread), as the onboard stack runs them.
+  perception::StereoRange stereo, stereo_other;
+  const perception::StereoOptions& so = stereo.options();
+  const int nd = so.NumDisparitiesFor(K.fx_px, rig.baseline_m);
+  const int bs = so.block_size;
+  auto make_sgbm = [&] {
+    return cv::StereoSGBM::create(0, nd, bs, 8 * bs * bs, 32 * bs * bs, so.disp12_max_diff, so.pre_filter_cap,
+                                  so.uniqueness_ratio, so.speckle_window, so.speckle_range, cv::StereoSGBM::MODE_SGBM_3WAY);
+  };
+  cv::Ptr<cv::StereoSGBM> sgbm = make_sgbm(), sgbm_other = make_sgbm();
+  auto padded_grey = [&](const ImageRgb8& img) {
+    cv::Mat grey, padded;
+    cv::cvtColor(cv::Mat(K.height, K.width, CV_8UC3, const_cast<uint8_t*>(img.data.data())), grey, cv::COLOR_RGB2GRAY);
+    cv::copyMakeBorder(grey, padded, 0, 0, nd, 0, cv::BORDER_REPLICATE);
+    return padded;
+  };
+  std::vector<double> sgbm_ms, range_ms, sgbm_cpu_ms, sgbm_both_ms, range_both_ms;
+  const int ticks = options.quick ? 3 : 20;
+  for (int i = 0; i < ticks; ++i) {
+    const Eigen::Isometry3d X_WV = sim::StandingPose(heightfield, start.x() + 1.0 * i, start.y(), yaw);
+    std::array<sim::StereoRenderResult, 2> r;
+    std::array<cv::Mat, 2> lp, rp;
+    for (int pair = 0; pair < 2; ++pair) {
+      r[pair] = sim::RenderStereoFrame(renderer, X_WV, rig.PairModel(pair), pair, 0.0,
+                                       {rig.noise_sigma, rig.exposure_gain}, sim::MixSeed(1, 2 * i + pair), false);
+      lp[pair] = padded_grey(r[pair].frame.left);
+      rp[pair] = padded_grey(r[pair].frame.right);
+    }
     for (int rep = 0; rep < 3; ++rep) {
+      const bool record = i > 0;  // the first tick warms OpenCV's thread pool
+      for (int pair = 0; pair < 2; ++pair) {
+        cv::Mat disparity;
+        t0 = Clock::now();
+        c0 = std::clock();
+        sgbm->compute(lp[pair], rp[pair], disparity);
+        if (record) sgbm_ms.push_back(MsSince(t0));
+        if (record) sgbm_cpu_ms.push_back(CpuMsSince(c0));
+        t0 = Clock::now();
+        stereo.ComputeRange(r[pair].frame, X_WV);
+        if (record) range_ms.push_back(MsSince(t0));
+      }
+      cv::Mat d0, d1;
       t0 = Clock::now();
-      c0 = std::clock();
-      sgbm->compute(lp, rp, disparity);
-      if (i > 0) sgbm_ms.push_back(MsSince(t0));
-      if (i > 0) sgbm_cpu_ms.push_back(CpuMsSince(c0));  // the first pair warms OpenCV's thread pool
+      auto other = std::async(std::launch::async, [&] { sgbm_other->compute(lp[1], rp[1], d1); });
+      sgbm->compute(lp[0], rp[0], d0);
+      other.get();
+      if (record) sgbm_both_ms.push_back(MsSince(t0));
       t0 = Clock::now();
-      stereo.ComputeRange(r.frame, X_WV);
-      if (i > 0) range_ms.push_back(MsSince(t0));
+      auto other_range = std::async(std::launch::async, [&] { return stereo_other.ComputeRange(r[1].frame, X_WV); });
+      stereo.ComputeRange(r[0].frame, X_WV);
+      other_range.get();
+      if (record) range_both_ms.push_back(MsSince(t0));
     }
   }
 
@@ -241,7 +274,10 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
           {"opencv_threads", cv::getNumThreads()},
           {"sgbm_ms_median", Median(sgbm_ms)},
           {"sgbm_cpu_ms_median", Median(sgbm_cpu_ms)},
-          {"stereo_range_ms_median", Median(range_ms)}};
+          {"sgbm_both_pairs_ms_median", Median(sgbm_both_ms)},
+          {"sgbm_ms_per_pair_side_by_side", 0.5 * Median(sgbm_both_ms)},
+          {"stereo_range_ms_median", Median(range_ms)},
+          {"stereo_range_both_pairs_ms_median", Median(range_both_ms)}};
   out.update(barrier);
   return out;
 }
