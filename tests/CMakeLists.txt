@@ -35,6 +35,9 @@ lagr_add_test_suite(planner planner opencv_core opencv_imgcodecs)
 lagr_add_test_suite(tools tooling)
 # Whole courses through the whole stack: minutes, not seconds.
 lagr_add_test_suite(course WHOLE tooling LABELS long)
+# The default course in all three modes (tests/barrier/barrier_course_test.cc):
+# its own CTest test, so that `ctest -j2` runs it beside the course suite.
+lagr_add_test_suite(barrier WHOLE tooling LABELS long)
 
 # The tools suite runs the `lagr` program itself (tests/tools/drive_command_test.cc).
 add_dependencies(tools_tests lagr)
