@@ -21,6 +21,7 @@
 #include "tools/command_registry.h"
 #include "tools/course_images.h"
 #include "tools/course_report.h"
+#include "tools/course_task_from_world.h"
 #include "tools/robot_log.h"
 #include "vehicle/camera_rig_config.h"
 #include "vehicle/interface/atomic_file.h"
@@ -127,14 +128,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   const bool ideal_depth = onboard_config.stereo.mode == perception::StereoMode::kIdeal;
 
   vehicle::SimulatedRobot robot(world, heightfield, vehicle_config, sensor_config, seed);
-  CourseTask task;
-  task.X_WV_start = robot.CourseStartPose();
-  task.goal_W_m = world.course.goal_m;
-  task.goal_tolerance_m = world.course.goal_tolerance_m;
-  task.time_limit_s = world.course.time_limit_s;
-  task.seed = seed;
-  task.area_min_W_m = world.terrain.min_m;
-  task.area_max_W_m = world.terrain.max_m;
+  const CourseTask task = CourseTaskFromWorld(world, robot.CourseStartPose(), seed);
   OnboardStack stack(onboard_config, task, options.mode);
   if (!options.memory_path.empty() && std::filesystem::exists(options.memory_path)) {
     stack.LoadMemory(planner::LoadMemoryFile(options.memory_path, onboard_config.planner.world_model));

@@ -11,6 +11,7 @@
 
 #include "planner/memory_file.h"
 #include "sim/world_loader.h"
+#include "tools/course_task_from_world.h"
 #include "tools/onboard_stack.h"
 #include "tools/robot_log.h"
 #include "vehicle/interface/atomic_file.h"
@@ -82,14 +83,8 @@ ReplayReport ReplayLog(const ReplayOptions& options) {
     }
   }
 
-  CourseTask task;
-  task.X_WV_start = ParsePose(Require(log, options.log_path, "start_pose"), options.log_path);
-  task.goal_W_m = world.course.goal_m;
-  task.goal_tolerance_m = world.course.goal_tolerance_m;
-  task.time_limit_s = world.course.time_limit_s;
-  task.seed = seed;
-  task.area_min_W_m = world.terrain.min_m;
-  task.area_max_W_m = world.terrain.max_m;
+  const CourseTask task =
+      CourseTaskFromWorld(world, ParsePose(Require(log, options.log_path, "start_pose"), options.log_path), seed);
 
   ReplayReport report;
   report.live_digest = log.metadata("learner_output_digest").value_or("");
