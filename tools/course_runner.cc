@@ -194,8 +194,8 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
     Eigen::Vector2d last_xy = robot.true_pose().translation().head<2>();
     rr.driven_path_W_m.push_back(last_xy);
     const int64_t max_steps = static_cast<int64_t>(std::ceil(task.time_limit_s / robot.step_s()));
-    // Operator-view candidates every 5 s of the run; the report gets a few,
-    // evenly spread over however long the run turns out to be.
+    // Operator-view candidates (for the report only) every 5 s of the run; the
+    // report gets a few, evenly spread over however long the run turns out to be.
     const int view_every = std::max(1, static_cast<int>(std::lround(5.0 / rig.period_s())));
     std::vector<ReportImage> run_views;
     int run_frames = 0;
@@ -231,8 +231,8 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
         stack.OnStereoFrames(frames);
         if (options.on_camera_tick) options.on_camera_tick({run, t_s, &frames, &left_truth, &stack});
         ++run_frames;
-        if (run_frames % view_every == 0 && options.operator_views_per_run > 0 &&
-            options.mode == OnboardMode::kLearn) {
+        if (options.write_report && options.operator_views_per_run > 0 && options.mode == OnboardMode::kLearn &&
+            run_frames % view_every == 0) {
           run_views.push_back(
               {fmt::format("run {}, t = {:.1f} s", run, t_s - t0_s),
                "left pair (looks right) | right pair (looks left); below: green = learned GROUND, red = OBSTACLE, "
