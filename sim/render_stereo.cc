@@ -67,16 +67,22 @@ Eigen::Isometry3d StandingPose(const Heightfield& heightfield, double x_m, doubl
   return X;
 }
 
+StereoEyePoses EyePoses(const Eigen::Isometry3d& X_WV, const StereoPairModel& model) {
+  StereoEyePoses eyes;
+  eyes.X_WL = X_WV * model.X_VC;
+  eyes.X_WR = eyes.X_WL;
+  eyes.X_WR.translation() += eyes.X_WL.linear() * Eigen::Vector3d(model.baseline_m, 0, 0);
+  return eyes;
+}
+
 StereoRenderResult RenderStereoFrame(Renderer& renderer, const Eigen::Isometry3d& X_WV, const StereoPairModel& model,
                                      int pair_index, double t_s, const CameraNoise& noise, uint64_t noise_seed,
                                      bool with_ideal_depth) {
-  const Eigen::Isometry3d X_WL = X_WV * model.X_VC;
-  Eigen::Isometry3d X_WR = X_WL;
-  X_WR.translation() += X_WL.linear() * Eigen::Vector3d(model.baseline_m, 0, 0);
-  const Eigen::Vector3d midpoint = 0.5 * (X_WL.translation() + X_WR.translation());
+  const StereoEyePoses eyes = EyePoses(X_WV, model);
+  const Eigen::Vector3d midpoint = eyes.midpoint_W();
   StereoRenderResult out;
-  out.left_truth = renderer.Render(X_WL, model.intrinsics, midpoint);
-  out.right_truth = renderer.Render(X_WR, model.intrinsics, midpoint);
+  out.left_truth = renderer.Render(eyes.X_WL, model.intrinsics, midpoint);
+  out.right_truth = renderer.Render(eyes.X_WR, model.intrinsics, midpoint);
   StereoFrame& f = out.frame;
   f.t_s = t_s;
   f.pair_index = pair_index;

@@ -26,6 +26,16 @@ struct StereoRenderResult {
   RenderedView right_truth;  // the right eye's
 };
 
+// The two eyes of a pair on a vehicle at X_WV: the left camera at X_VC, the
+// right one baseline_m along the left camera's x axis (rectified).
+struct StereoEyePoses {
+  Eigen::Isometry3d X_WL = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
+  // Both eyes take their level of detail from here, so they see the same geometry.
+  Eigen::Vector3d midpoint_W() const { return 0.5 * (X_WL.translation() + X_WR.translation()); }
+};
+StereoEyePoses EyePoses(const Eigen::Isometry3d& X_WV, const StereoPairModel& model);
+
 // Renders pair `pair_index` of a vehicle at X_WV (true pose). `noise_seed`
 // seeds the pixel noise; pass a different one per frame (e.g. MixSeed(world
 // seed, frame number * 2 + pair)) so noise is independent over time yet the run

@@ -109,14 +109,11 @@ nlohmann::json BarrierFigures(const vehicle::CameraRigConfig& rig, const BenchOp
     const Eigen::Isometry3d X_WV = sim::StandingPose(heightfield, p.x, p.y, p.yaw);
     const auto t = Clock::now();
     for (int pair = 0; pair < 2; ++pair) {
-      const Eigen::Isometry3d X_WL = X_WV * rig.X_VC(pair);
-      Eigen::Isometry3d X_WR = X_WL;
-      X_WR.translation() += X_WL.linear() * Eigen::Vector3d(rig.baseline_m, 0, 0);
-      const Eigen::Vector3d mid = 0.5 * (X_WL.translation() + X_WR.translation());
-      renderer.Render(X_WL, k, mid);
-      blades += renderer.last_stats().blades_drawn;
-      renderer.Render(X_WR, k, mid);
-      blades += renderer.last_stats().blades_drawn;
+      const sim::StereoEyePoses eyes = sim::EyePoses(X_WV, rig.PairModel(pair));
+      for (const Eigen::Isometry3d& X_WC : {eyes.X_WL, eyes.X_WR}) {
+        renderer.Render(X_WC, k, eyes.midpoint_W());
+        blades += renderer.last_stats().blades_drawn;
+      }
     }
     return MsSince(t);
   };
@@ -175,9 +172,8 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
     const double s = std::fmod(0.05 * tick, (goal - start).norm() - 1.0);
     const Eigen::Vector2d p = start + s * (goal - start).normalized();
     const Eigen::Isometry3d X_WV = sim::StandingPose(heightfield, p.x(), p.y(), yaw);
-    Eigen::Isometry3d X_WC = X_WV * rig.X_VC(camera / 2);
-    if (camera % 2 == 1) X_WC.translation() += X_WC.linear() * Eigen::Vector3d(rig.baseline_m, 0, 0);
-    return X_WC;
+    const sim::StereoEyePoses eyes = sim::EyePoses(X_WV, rig.PairModel(camera / 2));
+    return camera % 2 == 0 ? eyes.X_WL : eyes.X_WR;
   };
   const PinholeIntrinsics K = rig.Intrinsics();
   t0 = Clock::now();
