@@ -8,10 +8,11 @@
 //    perception/stereo_range.cc runs it (left padding included);
 //    stereo_range_ms_median: the whole StereoRange::ComputeRange.
 //  - sgbm_both_pairs_ms_median: both pairs of one camera tick matched side by
-//    side, one on a worker thread, as tools/onboard_stack.cc runs them (3-way
-//    SGBM gains only about 1.2x from a second thread inside one pair);
-//    sgbm_ms_per_pair_side_by_side is half of it; stereo_range_both_pairs_ms_median
-//    likewise for two StereoRange::ComputeRange calls.
+//    side, one on a worker thread; sgbm_ms_per_pair_side_by_side is half of it;
+//    stereo_range_both_pairs_ms_median likewise for two ComputeRange calls. On a
+//    quiet 2-core machine this was only ~4 % better than one pair after the
+//    other (3-way SGBM already keeps both cores busy), so tools/onboard_stack.cc
+//    matches the pairs one after the other; the figure is kept to show it.
 //  - frame_cpu_ms_mean, sgbm_cpu_ms_median: the same in process CPU time (all
 //    threads), which a loaded machine inflates far less than wall time.
 //  - setup_ms and first_frame_ms: building the renderer (texture generation,
@@ -195,7 +196,7 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
   const double frame_cpu_ms_mean = CpuMsSince(c0) / frames;
 
   // Stereo on real rendered pairs: each pair alone, and both pairs of one
-  // camera tick side by side (one on a worker thread), as the onboard stack runs them.
+  // camera tick side by side (one on a worker thread).
   perception::StereoRange stereo, stereo_other;
   const perception::StereoOptions& so = stereo.options();
   const int nd = so.NumDisparitiesFor(K.fx_px, rig.baseline_m);

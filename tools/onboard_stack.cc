@@ -1,7 +1,6 @@
 #include "tools/onboard_stack.h"
 
 #include <cmath>
-#include <future>
 #include <limits>
 #include <stdexcept>
 
@@ -128,24 +127,13 @@ void OnboardStack::OnStereoFrames(std::span<const StereoFrame> frames) {
   if (mode_ == OnboardMode::kOracle) return;  // the oracle plans on the true map alone
   const PoseEstimate pose = filter_->Estimate();
   ranges_.clear();
-  ranges_.resize(frames.size());
-  auto range_of = [&](std::size_t k) {
-    const StereoFrame& f = frames[k];
-    ranges_[k] = stereo_enabled_ ? stereo_.at(static_cast<std::size_t>(f.pair_index))->ComputeRange(f, pose.X_WV)
-                                 : EmptyRange(f, pose.X_WV);
-  };
-  // The pairs' matchers are independent and SGBM's 3-way mode parallelises
-  // poorly on two cores (about 1.2x), so the pairs are matched side by side,
-  // one on a worker thread. The results do not depend on the threads.
-  for (std::size_t a = 0; a < frames.size(); ++a)
-    for (std::size_t b = a + 1; b < frames.size(); ++b)
-      if (frames[a].pair_index == frames[b].pair_index) {
-        throw std::invalid_argument("OnStereoFrames: two frames of the same stereo pair in one camera tick");
-      }
-  std::vector<std::future<void>> workers;
-  for (std::size_t k = 1; k < frames.size(); ++k) workers.push_back(std::async(std::launch::async, range_of, k));
-  if (!frames.empty()) range_of(0);
-  for (auto& w : workers) w.get();  // rethrows a worker's exception
+  for (const StereoFrame& f : frames) {
+    if (stereo_enabled_) {
+      ranges_.push_back(stereo_.at(static_cast<std::size_t>(f.pair_index))->ComputeRange(f, pose.X_WV));
+    } else {
+      ranges_.push_back(EmptyRange(f, pose.X_WV));
+    }
+  }
   ++frames_processed_;
   const double t_s = frames.empty() ? pose.t_s : frames.front().t_s;
   if (mode_ == OnboardMode::kGeometry) {
