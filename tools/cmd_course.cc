@@ -1,5 +1,5 @@
 // `lagr course [WORLD] [--runs 3] [--out DIR] [--seed N] [--mode learn|geometry|oracle]
-//              [--memory FILE] [--no-stereo RUNS] [--record] [--trace] [--stereo sgbm|ideal]`
+//              [--memory FILE] [--no-stereo RUNS] [--record] [--trace] [--snapshots PERIOD_S] [--stereo sgbm|ideal]`
 // The main job: a course run three times from the same start, learning carried
 // from run to run (tools/course_runner.h).
 #include <sstream>
@@ -50,6 +50,9 @@ CommandRun SetUpCourse(CLI::App& app) {
   app.add_flag("--record", args->options.record, "Write DIR/robot_log.db (see docs/logs.md)");
   app.add_flag("--trace", args->options.trace,
                "Write DIR/trace.csv: per control tick the true and estimated pose, the command, reflexes, replans");
+  app.add_option("--snapshots", args->options.snapshot_period_s,
+                 "Every PERIOD_S simulated seconds write DIR/snapshots/: the world model's cost map with the plan "
+                 "and the operator view (default 0: off)");
   app.add_option("--stereo", args->stereo, "sgbm (default) or ideal range, overriding vehicle/lagr.yaml")
       ->check(CLI::IsMember({"sgbm", "ideal"}));
   app.add_option("--vehicle", args->options.vehicle_yaml, "Vehicle file (default vehicle/lagr.yaml)");

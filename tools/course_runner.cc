@@ -86,11 +86,31 @@ void AppendTraceRow(std::string& trace, int run, double t_s, const Eigen::Isomet
 
 }  // namespace
 
+// One snapshot (--snapshots): the cost map of the world model as it is now,
+// with the current plan (magenta) and this run's driven path so far (cyan), and
+// the operator view of this tick: DIR/snapshots/runR_tSSSS.S_{map,view}.png.
+void WriteSnapshot(const std::string& out_dir, int run, double t_run_s, const std::vector<StereoFrame>& frames,
+                   const OnboardStack& stack, const planner::CostMapOptions& cost_options,
+                   const std::vector<Eigen::Vector2d>& driven_W_m) {
+  const std::string dir = out_dir + "/snapshots";
+  std::filesystem::create_directories(dir);
+  const std::string stem = fmt::format("{}/run{}_t{:06.1f}", dir, run, t_run_s);
+  const planner::CostMap cost_map = planner::CostMap::FromWorldModel(stack.world_model(), cost_options);
+  const planner::Path driven{driven_W_m};
+  const planner::Path* planned = stack.navigator() ? &stack.navigator()->planned_path() : nullptr;
+  planner::WriteCostMapPng(stem + "_map.png", cost_map, planned, &driven);
+  const std::vector<uint8_t> view =
+      OperatorViewPng({frames[0].left, frames[1].left}, stack.learner().last_classifications());
+  WriteFileAtomically(stem + "_view.png", std::span<const uint8_t>(view));
+}
+
 void CourseRunOptions::Validate() const {
   if (runs < 1 || runs > 100) throw ConfigError(fmt::format("--runs ({}) must be in [1, 100]", runs));
   for (int r : no_stereo_runs) {
     if (r < 1 || r > runs) throw ConfigError(fmt::format("--no-stereo: run {} is not in 1..{}", r, runs));
   }
+  if (!(snapshot_period_s >= 0.0))
+    throw ConfigError(fmt::format("--snapshots ({}) must be a period in seconds, >= 0", snapshot_period_s));
   if (!(control_period_s > 0.0)) throw ConfigError(fmt::format("control period ({}) must be positive", control_period_s));
   if (stereo_mode && *stereo_mode != "sgbm" && *stereo_mode != "ideal") {
     throw ConfigError(fmt::format("--stereo '{}' is not one of sgbm, ideal", *stereo_mode));
@@ -198,6 +218,8 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
     // report gets a few, evenly spread over however long the run turns out to be.
     const int view_every = std::max(1, static_cast<int>(std::lround(5.0 / rig.period_s())));
     std::vector<ReportImage> run_views;
+    const int snapshot_every =
+        options.snapshot_period_s > 0.0 ? std::max(1, static_cast<int>(std::lround(options.snapshot_period_s / rig.period_s()))) : 0;
     int run_frames = 0;
     for (int64_t step = 1; step <= max_steps; ++step) {
       const vehicle::RobotStepResult s = robot.Step(command);
@@ -231,6 +253,8 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
         stack.OnStereoFrames(frames);
         if (options.on_camera_tick) options.on_camera_tick({run, t_s, &frames, &left_truth, &stack});
         ++run_frames;
+        if (snapshot_every > 0 && run_frames % snapshot_every == 0)
+          WriteSnapshot(out_dir, run, t_s - t0_s, frames, stack, onboard_config.planner.cost_map, rr.driven_path_W_m);
         if (options.write_report && options.operator_views_per_run > 0 && options.mode == OnboardMode::kLearn &&
             run_frames % view_every == 0) {
           run_views.push_back(

@@ -44,6 +44,7 @@ struct CourseRunOptions {
   std::vector<int> no_stereo_runs;     // runs that navigate on learned models and memory alone
   bool record = false;                 // write DIR/robot_log.db
   bool trace = false;                  // write DIR/trace.csv: one row per control tick (docs/course.md)
+  double snapshot_period_s = 0.0;      // > 0: DIR/snapshots/ every this many simulated seconds (docs/course.md)
   std::string vehicle_yaml;            // default: vehicle/lagr.yaml
   std::string planner_yaml;            // default: planner/planner.yaml
   std::optional<std::string> stereo_mode;  // "sgbm" or "ideal": overrides the vehicle file

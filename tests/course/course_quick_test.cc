@@ -1,6 +1,7 @@
 // Automated course tests on worlds/quick.yaml (issue 6): the full system —
 // Bullet, OSMesa, real stereo, the learner, OMPL — three runs in learn mode,
 // recorded; then determinism, replay and the report checked on that one run.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -42,6 +43,7 @@ class QuickCourseTest : public ::testing::Test {
     o.out_dir = *dir_;
     o.record = true;
     o.trace = true;
+    o.snapshot_period_s = 10.0;  // SameSeedTwice runs without: snapshots must not change results
     o.progress = false;
     o.memory_path = *dir_ + "/memory.lagrmem";
     output_ = new CourseRunOutput(RunCourse(o));
@@ -114,6 +116,27 @@ TEST_F(QuickCourseTest, TraceHasOneRowPerControlTickOfEveryRun) {
   for (const RunResult& r : output_->results.runs) {
     EXPECT_NEAR(rows[r.run], r.time_s / 0.05, 2.0) << "run " << r.run << " lasted " << r.time_s << " s";
     EXPECT_NEAR(length_m[r.run], r.path_length_m, 0.05 * r.path_length_m) << "run " << r.run;
+  }
+}
+
+// --snapshots 10: a cost map and an operator view every 10 s of every run.
+TEST_F(QuickCourseTest, SnapshotsAreWrittenEveryPeriodOfEveryRun) {
+  std::map<int, int> maps, views;
+  for (const auto& entry : fs::directory_iterator(*dir_ + "/snapshots")) {
+    const std::string name = entry.path().filename().string();
+    int run = 0;
+    double t = 0;
+    char kind[8] = {};
+    ASSERT_EQ(std::sscanf(name.c_str(), "run%d_t%lf_%4[a-z].png", &run, &t, kind), 3) << name;
+    EXPECT_NEAR(std::fmod(t + 1.0, 10.0), 1.0, 0.3) << name << " is not at a multiple of 10 s";
+    const std::string bytes = ReadFileToString(entry.path().string());
+    EXPECT_EQ(bytes.substr(0, 4), "\x89PNG") << name << " is not a PNG";
+    ++(std::string(kind) == "map" ? maps : views)[run];
+  }
+  for (const RunResult& r : output_->results.runs) {
+    const int expected = static_cast<int>(std::floor(r.time_s / 10.0));
+    EXPECT_NEAR(maps[r.run], expected, 1) << "run " << r.run << " lasted " << r.time_s << " s";
+    EXPECT_EQ(views[r.run], maps[r.run]) << "run " << r.run;
   }
 }
 
