@@ -1,0 +1,151 @@
+// A corrupt or hand-edited robot log's metadata (tools/replay.cc): every
+// number and name the replay reads back is checked, and a bad one is a
+// ConfigError naming the log file, the key and the value, which `lagr replay`
+// prints with exit status 2. Each test writes a small well-formed log with the
+// metadata the course runner writes (tools/course_runner.cc), then edits one
+// value in the database as a person with sqlite3 would.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include "tools/replay.h"
+#include "tools/robot_log.h"
+#include "vehicle/interface/atomic_file.h"
+#include "vehicle/interface/config_error.h"
+
+namespace lagr::tools {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+// start_pose as the course runner writes it: 12 hex floats, 3x4 X_WV row by row.
+std::string StartPoseText(int numbers = 12) {
+  const double m[12] = {1.0, 0.0, 0.0, -20.5, 0.0, 1.0, 0.0, 3.25, 0.0, 0.0, 1.0, 0.4};
+  std::string text;
+  for (int i = 0; i < numbers; ++i) text += fmt::format("{}{:a}", i == 0 ? "" : ",", m[i]);
+  return text;
+}
+
+class ReplayMetadataTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = ::testing::TempDir() + "/replay_metadata_test/" +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    log_path_ = dir_ + "/robot_log.db";
+    const std::string src = LAGR_SOURCE_DIR;
+    RobotLogWriter w(log_path_);
+    w.SetMetadata("world", "quick");
+    w.SetMetadata("world_path", src + "/worlds/quick.yaml");
+    w.SetMetadata("seed", "7");
+    w.SetMetadata("mode", "learn");
+    w.SetMetadata("vehicle_yaml", ReadFileToString(src + "/vehicle/lagr.yaml"));
+    w.SetMetadata("planner_yaml", ReadFileToString(src + "/planner/planner.yaml"));
+    w.SetMetadata("stereo_mode", "sgbm");
+    w.SetMetadata("no_stereo_runs", "2");
+    w.SetMetadata("start_pose", StartPoseText());
+    w.SetMetadata("run_1_start_t_s", fmt::format("{:a}", 0.0));
+    w.SetMetadata("run_2_start_t_s", fmt::format("{:a}", 61.25));
+    w.Write(1, GpsFix{0.2, true, 39.1, -77.2, -20.5, 3.25, 0.7});
+    w.Write(2, GpsFix{61.45, true, 39.1, -77.2, -20.5, 3.25, 0.7});
+    w.Close();
+  }
+
+  // Replaces one metadata value in the closed log, outside the writer.
+  void EditMetadata(const std::string& key, const std::string& value) {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(log_path_.c_str(), &db), SQLITE_OK);
+    sqlite3_stmt* st = nullptr;
+    ASSERT_EQ(sqlite3_prepare_v2(db, "UPDATE metadata SET value = ? WHERE key = ?", -1, &st, nullptr), SQLITE_OK);
+    sqlite3_bind_text(st, 1, value.c_str(), -1, SQLITE_TRANSIENT);
+    sqlite3_bind_text(st, 2, key.c_str(), -1, SQLITE_TRANSIENT);
+    EXPECT_EQ(sqlite3_step(st), SQLITE_DONE);
+    EXPECT_EQ(sqlite3_changes(db), 1) << "no metadata key " << key << " in the test log";
+    sqlite3_finalize(st);
+    sqlite3_close(db);
+  }
+
+  ReplayOptions Options() const {
+    ReplayOptions o;
+    o.log_path = log_path_;
+    o.out_dir = dir_ + "/replay";
+    return o;
+  }
+
+  std::string dir_;
+  std::string log_path_;
+};
+
+// The base log is valid, so the errors below come from the one edited value.
+TEST_F(ReplayMetadataTest, TheUneditedLogReplays) {
+  const ReplayReport r = ReplayLog(Options());
+  EXPECT_EQ(r.messages, 2);
+  EXPECT_EQ(r.runs, 2);
+  EXPECT_FALSE(r.digest.empty());
+  EXPECT_TRUE(fs::exists(dir_ + "/replay/replay.json"));
+}
+
+struct BadValue {
+  std::string key;
+  std::string value;
+  std::string expected;  // the message after "LOG: "
+};
+
+TEST_F(ReplayMetadataTest, EachBadValueIsAConfigErrorNamingFileKeyAndValue) {
+  const std::string pose = StartPoseText();
+  const std::string pose_with_word = pose.substr(0, pose.rfind(',')) + ",zz";
+  const std::vector<BadValue> cases = {
+      {"run_2_start_t_s", "x", "metadata run_2_start_t_s ('x') is not a number"},
+      {"run_1_start_t_s", "", "metadata run_1_start_t_s ('') is not a number"},
+      {"run_1_start_t_s", "0x1p+0s", "metadata run_1_start_t_s ('0x1p+0s') is not a number"},
+      {"run_1_start_t_s", "nan", "metadata run_1_start_t_s ('nan') is not a finite number"},
+      {"start_pose", pose_with_word, "metadata start_pose ('" + pose_with_word + "'): 'zz' is not a number"},
+      {"start_pose", StartPoseText(11), "metadata start_pose ('" + StartPoseText(11) + "') has 11 numbers, expected 12"},
+      {"no_stereo_runs", "2,x", "metadata no_stereo_runs ('2,x'): 'x' is not a whole number"},
+      {"no_stereo_runs", "2,", "metadata no_stereo_runs ('2,'): '' is not a whole number"},
+      {"no_stereo_runs", "2.5", "metadata no_stereo_runs ('2.5') is not a whole number"},
+      {"no_stereo_runs", "99999999999", "metadata no_stereo_runs ('99999999999') is not a whole number"},
+      {"seed", "12abc", "metadata seed ('12abc') is not a whole number"},
+      {"seed", "-1", "metadata seed ('-1') is not a whole number"},
+      {"mode", "learner", "metadata mode ('learner') is not one of learn, geometry, oracle"},
+      {"stereo_mode", "idea", "metadata stereo_mode ('idea') is not one of sgbm, ideal"},
+  };
+  for (const BadValue& c : cases) {
+    SetUp();
+    EditMetadata(c.key, c.value);
+    try {
+      ReplayLog(Options());
+      ADD_FAILURE() << c.key << " = '" << c.value << "' was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_THAT(e.what(), HasSubstr(log_path_ + ": " + c.expected)) << c.key << " = '" << c.value << "'";
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << c.key << " = '" << c.value << "' threw a non-ConfigError: " << e.what();
+    }
+  }
+}
+
+// `lagr replay` on such a log: the message on stderr and exit status 2, not a crash.
+TEST_F(ReplayMetadataTest, LagrReplayExitsTwoWithTheMessage) {
+  EditMetadata("run_2_start_t_s", "x");
+  const std::string err_path = dir_ + "/stderr.txt";
+  const std::string command = fmt::format("'{}/bin/lagr' replay '{}' --out '{}/replay' >/dev/null 2>'{}'",
+                                          LAGR_BINARY_DIR, log_path_, dir_, err_path);
+  const int raw = std::system(command.c_str());
+  const std::string err = fs::exists(err_path) ? ReadFileToString(err_path) : "";
+  ASSERT_TRUE(WIFEXITED(raw)) << "lagr replay did not exit normally; stderr:\n" << err;
+  EXPECT_EQ(WEXITSTATUS(raw), 2) << "stderr:\n" << err;
+  EXPECT_EQ(err, "lagr: " + log_path_ + ": metadata run_2_start_t_s ('x') is not a number\n");
+}
+
+}  // namespace
+}  // namespace lagr::tools
