@@ -2,38 +2,18 @@
 //              [--memory FILE] [--no-stereo RUNS] [--record] [--trace] [--snapshots PERIOD_S] [--stereo sgbm|ideal]`
 // The main job: a course run three times from the same start, learning carried
 // from run to run (tools/course_runner.h).
-#include <sstream>
-
 #include <fmt/format.h>
 
 #include "tools/command_registry.h"
 #include "tools/course_runner.h"
-#include "vehicle/interface/config_error.h"
 
 namespace lagr::tools {
 namespace {
-
-std::vector<int> ParseRunList(const std::string& text) {
-  std::vector<int> runs;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      std::size_t used = 0;
-      runs.push_back(std::stoi(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw ConfigError(fmt::format("--no-stereo: '{}' is not a run number (expected e.g. 2,3)", item));
-    }
-  }
-  return runs;
-}
 
 CommandRun SetUpCourse(CLI::App& app) {
   struct Args {
     CourseRunOptions options;
     std::string mode = "learn";
-    std::string no_stereo;
     std::string stereo;
     uint64_t seed = 0;
   };
@@ -46,7 +26,12 @@ CommandRun SetUpCourse(CLI::App& app) {
       ->check(CLI::IsMember({"learn", "geometry", "oracle"}));
   app.add_option("--memory", args->options.memory_path,
                  "Memory file: loaded if it exists, saved after every run (world model, models, paths)");
-  app.add_option("--no-stereo", args->no_stereo, "Runs without stereo, e.g. 2,3 (learned models and memory only)");
+  // One argument per --no-stereo, split at commas: "--no-stereo 2,3 WORLD" leaves WORLD to the positional.
+  // A non-number is a CLI11 parse error; a run outside 1..runs is caught by CourseRunOptions::Validate.
+  app.add_option("--no-stereo", args->options.no_stereo_runs,
+                 "Runs without stereo, e.g. 2,3 (learned models and memory only)")
+      ->delimiter(',')
+      ->allow_extra_args(false);
   app.add_flag("--record", args->options.record, "Write DIR/robot_log.db (see docs/logs.md)");
   app.add_flag("--trace", args->options.trace,
                "Write DIR/trace.csv: per control tick the true and estimated pose, the command, reflexes, replans");
@@ -63,7 +48,6 @@ CommandRun SetUpCourse(CLI::App& app) {
     CourseRunOptions o = args->options;
     o.mode = ParseOnboardMode(args->mode);
     if (seed->count() > 0) o.seed = args->seed;
-    if (!args->no_stereo.empty()) o.no_stereo_runs = ParseRunList(args->no_stereo);
     if (!args->stereo.empty()) o.stereo_mode = args->stereo;
     const CourseRunOutput out = RunCourse(o);
     const CourseResults& r = out.results;
