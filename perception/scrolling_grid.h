@@ -1,7 +1,13 @@
 // ScrollingGrid: the learner's local occupancy map (§3.1, Fig. 2). A square of
 // N x N cells (201 x 201 of 0.2 m by default), fixed to the earth and aligned
 // east/north, that scrolls so the vehicle always occupies the centre cell.
-// Cell (ix, iy) covers the world square centred on (ix, iy) * cell_size.
+// Cell (ix, iy) covers the world square [ix, ix + 1) x [iy, iy + 1) times
+// cell_size: cell boundaries lie on multiples of the cell size, as in the world
+// model's grid (planner/grid_geometry.h snaps its origin to such a multiple), so
+// at equal sizes every learner cell's centre falls inside exactly one world
+// model cell. (Centred on multiples, the centres fell on the world model's cell
+// boundaries, and rounding sent two learner cells to one world-model cell and
+// none to its neighbour, leaving rows of cells the learner never reached.)
 // Storage is a torus (index mod N), so scrolling moves no data: the rows and
 // columns that scroll off are cleared and reused for the ones that scroll on,
 // which therefore start empty; what left the map is forgotten, as in the paper.
@@ -35,10 +41,10 @@ class ScrollingGrid {
 
   // The cell whose square contains p_W (whether or not it is on the map).
   CellIndex IndexOf(const Eigen::Vector2d& p_W) const {
-    return {static_cast<int>(std::floor(p_W.x() / cell_size_m_ + 0.5)),
-            static_cast<int>(std::floor(p_W.y() / cell_size_m_ + 0.5))};
+    return {static_cast<int>(std::floor(p_W.x() / cell_size_m_)),
+            static_cast<int>(std::floor(p_W.y() / cell_size_m_))};
   }
-  Eigen::Vector2d CenterOf(CellIndex c) const { return {c.ix * cell_size_m_, c.iy * cell_size_m_}; }
+  Eigen::Vector2d CenterOf(CellIndex c) const { return {(c.ix + 0.5) * cell_size_m_, (c.iy + 0.5) * cell_size_m_}; }
   bool Contains(CellIndex c) const {
     return c.ix >= center_.ix - half_ && c.ix <= center_.ix + half_ && c.iy >= center_.iy - half_ &&
            c.iy <= center_.iy + half_;

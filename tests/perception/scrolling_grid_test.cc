@@ -1,5 +1,7 @@
 #include "perception/scrolling_grid.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace lagr::perception {
@@ -16,10 +18,30 @@ class ScrollingGridTest : public ::testing::Test {
   int ValueAt(const Eigen::Vector2d& p) { return grid_.at(*grid_.Find(p)).value; }
 };
 
-TEST_F(ScrollingGridTest, CoversFortyMetresCentredOnTheVehicle) {
-  EXPECT_TRUE(grid_.Find({20.09, -20.09}).has_value());
-  EXPECT_FALSE(grid_.Find({20.11, 0.0}).has_value());
+TEST_F(ScrollingGridTest, CoversFortyMetresAroundTheVehicleCell) {
+  // Centre cell 0 covers [0, 0.2); 100 cells either side.
+  EXPECT_TRUE(grid_.Find({20.19, -20.0}).has_value());
+  EXPECT_FALSE(grid_.Find({20.21, 0.0}).has_value());
+  EXPECT_FALSE(grid_.Find({0.0, -20.01}).has_value());
   EXPECT_EQ(grid_.IndexOf({0.29, -0.31}), (CellIndex{1, -2}));
+  EXPECT_EQ(grid_.IndexOf({0.0, -0.0001}), (CellIndex{0, -1}));
+}
+
+// The world model's grid has its origin on a multiple of its resolution
+// (GridGeometry::Covering) and finds a cell by floor((x - origin) / res). At
+// the same size every learner cell's centre must land in its own world-model
+// cell, never on a boundary, or rounding sends two learner cells to one
+// world-model cell and leaves its neighbour unobserved.
+TEST_F(ScrollingGridTest, CellCentresFallInsideWorldModelCellsOneToOne) {
+  const double res = 0.2, origin = -1234 * res;
+  int mismatches = 0, first_bad = 0;
+  for (int ix = -3000; ix <= 3000; ++ix) {
+    const double x = grid_.CenterOf({ix, 0}).x();
+    const int wm = static_cast<int>(std::floor((x - origin) / res));
+    if (wm != ix + 1234 && mismatches++ == 0) first_bad = ix;
+    if (grid_.IndexOf({x, 0.0}).ix != ix && mismatches++ == 0) first_bad = ix;
+  }
+  EXPECT_EQ(mismatches, 0) << "first at learner cell " << first_bad;
 }
 
 TEST_F(ScrollingGridTest, ScrollingForgetsCellsThatLeaveAndNewCellsStartEmpty) {
@@ -29,8 +51,8 @@ TEST_F(ScrollingGridTest, ScrollingForgetsCellsThatLeaveAndNewCellsStartEmpty) {
   EXPECT_EQ(cleared, 10u * 201u);
   EXPECT_FALSE(grid_.Find({-19.0, 0.0}).has_value());
   EXPECT_EQ(ValueAt({5.0, 3.0}), 9);
-  // The slot that held x = -19 now holds x = 21.2, and it starts empty.
-  EXPECT_EQ(ValueAt({21.2 - 0.2 * 0, 0.0}), 0);
+  // The slot that held x = -19 now holds x = 21.2 to 21.4, and it starts empty.
+  EXPECT_EQ(ValueAt({21.3, 0.0}), 0);
   // Coming back does not bring the forgotten cell back.
   grid_.ScrollTo({0.0, 0.0});
   EXPECT_EQ(ValueAt({-19.0, 0.0}), 0);

@@ -22,9 +22,11 @@ class TraversabilityLearnerTest : public ::testing::Test {
  protected:
   TraversabilityLearner learner_{PerceptionOptions{}};
   const LearnerCell& CellAt(const Eigen::Vector2d& p) { return learner_.grid().at(*learner_.grid().Find(p)); }
-  static const CellEvidence* EvidenceAt(const TraversabilityEvidence& e, const Eigen::Vector2d& p) {
+  // The evidence sent for the grid cell containing p, if any.
+  const CellEvidence* EvidenceAt(const TraversabilityEvidence& e, const Eigen::Vector2d& p) const {
+    const CellIndex want = learner_.grid().IndexOf(p);
     for (const CellEvidence& c : e.cells)
-      if ((c.position_W_m - p).norm() < 0.11) return &c;
+      if (learner_.grid().IndexOf(c.position_W_m) == want) return &c;
     return nullptr;
   }
 };
