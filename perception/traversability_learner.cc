@@ -22,6 +22,7 @@ TraversabilityEvidence TraversabilityLearner::ProcessFrame(const VehicleState& s
   stats_ = FrameStats{};
   TraversabilityEvidence evidence;
   evidence.t_s = state.pose.t_s;
+  evidence.cell_estimates = true;  // step 5 sends each changed cell's current value
 
   // The map scrolls so the vehicle occupies the centre cell.
   stats_.cells_forgotten = static_cast<int>(grid_.ScrollTo(state.pose.X_WV.translation().head<2>()));

@@ -89,7 +89,7 @@ CostMap CostMap::FromWorldModel(const WorldModel& wm, const CostMapOptions& opti
       } else if (*p >= options.lethal_probability) {
         raw[f] = std::numeric_limits<float>::infinity();
       } else {
-        raw[f] = static_cast<float>(options.cost_per_probability * *p);
+        raw[f] = static_cast<float>(options.cost_per_probability * std::max(0.0, *p - options.free_probability));
       }
     }
   }

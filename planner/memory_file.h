@@ -27,7 +27,8 @@
 
 namespace lagr::planner {
 
-inline constexpr uint32_t kMemoryFileVersion = 1;
+// 2: the world model gained its estimate layer (planner/world_model.h).
+inline constexpr uint32_t kMemoryFileVersion = 2;
 
 struct CourseMemory {
   std::optional<WorldModel> world_model;

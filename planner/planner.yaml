@@ -8,6 +8,7 @@ planner:
     stereo_weight: 1.0
     learned_near_weight: 0.5
     learned_far_weight: 0.15
+    estimate_weight_scale: 1.0
     learned_far_max_probability: 0.6
     infrared_weight: 1.0
     driven_weight: 4.0
@@ -23,6 +24,7 @@ planner:
   cost_map:
     unknown_cost: 0.1
     cost_per_probability: 6.0
+    free_probability: 0.15
     lethal_probability: 0.65
     vehicle_length_m: 1.2
     vehicle_width_m: 0.7

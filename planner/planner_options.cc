@@ -28,6 +28,7 @@ void WorldModelOptions::Validate() const {
   RequirePositive("world_model.stereo_weight", stereo_weight);
   RequirePositive("world_model.learned_near_weight", learned_near_weight);
   RequirePositive("world_model.learned_far_weight", learned_far_weight);
+  RequirePositive("world_model.estimate_weight_scale", estimate_weight_scale);
   RequirePositive("world_model.infrared_weight", infrared_weight);
   RequirePositive("world_model.driven_weight", driven_weight);
   RequirePositive("world_model.bumper_weight", bumper_weight);
@@ -48,6 +49,7 @@ void WorldModelOptions::Validate() const {
 void CostMapOptions::Validate() const {
   RequireNonNegative("cost_map.unknown_cost", unknown_cost);
   RequireNonNegative("cost_map.cost_per_probability", cost_per_probability);
+  RequireIn("cost_map.free_probability", free_probability, 0.0, lethal_probability);
   RequireIn("cost_map.lethal_probability", lethal_probability, 0.0, 1.0);
   if (lethal_probability <= 0.0)
     throw ConfigError(fmt::format("planner.cost_map.lethal_probability ({}) must be positive",
@@ -150,6 +152,7 @@ PlannerOptions PlannerOptions::FromYaml(YamlMap& m) {
     x.stereo_weight = w->Get("stereo_weight", x.stereo_weight, pos);
     x.learned_near_weight = w->Get("learned_near_weight", x.learned_near_weight, pos);
     x.learned_far_weight = w->Get("learned_far_weight", x.learned_far_weight, pos);
+    x.estimate_weight_scale = w->Get("estimate_weight_scale", x.estimate_weight_scale, pos);
     x.learned_far_max_probability =
         w->Get("learned_far_max_probability", x.learned_far_max_probability, Range::Closed(0.0, 1.0));
     x.infrared_weight = w->Get("infrared_weight", x.infrared_weight, pos);
@@ -169,6 +172,7 @@ PlannerOptions PlannerOptions::FromYaml(YamlMap& m) {
     auto& x = o.cost_map;
     x.unknown_cost = c->Get("unknown_cost", x.unknown_cost, nonneg);
     x.cost_per_probability = c->Get("cost_per_probability", x.cost_per_probability, nonneg);
+    x.free_probability = c->Get("free_probability", x.free_probability, Range::Closed(0.0, 1.0));
     x.lethal_probability = c->Get("lethal_probability", x.lethal_probability, Range::LeftOpen(0.0, 1.0));
     x.vehicle_length_m = c->Get("vehicle_length_m", x.vehicle_length_m, pos);
     x.vehicle_width_m = c->Get("vehicle_width_m", x.vehicle_width_m, pos);

@@ -20,6 +20,9 @@ struct WorldModelOptions {
   double stereo_weight = 1.0;
   double learned_near_weight = 0.5;
   double learned_far_weight = 0.15;
+  // The learner's current stereo estimate of a cell (TraversabilityEvidence::
+  // cell_estimates; world_model.h) weighs stereo_weight times this.
+  double estimate_weight_scale = 1.0;
   // Far evidence alone never makes a cell more likely an obstacle than this
   // (below cost_map.lethal_probability: far classification raises cost, never blocks).
   double learned_far_max_probability = 0.6;
@@ -50,6 +53,10 @@ struct CostMapOptions {
   // Cost is added to 1 per metre driven: a path's cost = length + integral of cost.
   double unknown_cost = 0.1;           // optimistic, so run 1 heads straight for the goal
   double cost_per_probability = 6.0;   // cost per metre at obstacle probability 1 (below lethal)
+  // Cells observed at or under this obstacle probability cost nothing: ground
+  // read through label noise (p ~ 0.02-0.1) must not cost more than unknown
+  // ground, or plans leave a known lane for unseen country (cost_map.h).
+  double free_probability = 0.15;
   double lethal_probability = 0.65;    // at or above: lethal, never planned through
   double vehicle_length_m = 1.2;
   double vehicle_width_m = 0.7;

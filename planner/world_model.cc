@@ -15,6 +15,8 @@ WorldModel::WorldModel(const WorldModelOptions& options, const GridGeometry& geo
       geometry_(geometry),
       weight_(geometry.cell_count(), 0.0f),
       weighted_p_(geometry.cell_count(), 0.0f),
+      estimate_p_(geometry.cell_count(), 0.0f),
+      estimate_weight_(geometry.cell_count(), 0.0f),
       far_weight_(geometry.cell_count(), 0.0f),
       far_weighted_p_(geometry.cell_count(), 0.0f),
       flags_(geometry.cell_count(), 0) {
@@ -56,7 +58,7 @@ bool WorldModel::ObserveFar(int64_t flat, float p, float w) {
   W += w;
   S += w * p;
   // Far evidence matters only where nothing nearer has spoken.
-  if (weight_[flat] > 0.0f || std::abs(S / W - before) < 1e-6f) return false;
+  if (weight_[flat] > 0.0f || estimate_weight_[flat] > 0.0f || std::abs(S / W - before) < 1e-6f) return false;
   ++revision_;
   return true;
 }
@@ -93,6 +95,22 @@ bool WorldModel::AddObservation(const Eigen::Vector2d& p_W_m, float obstacle_pro
   return Observe(flat, obstacle_probability, WeightOf(source));
 }
 
+bool WorldModel::SetEstimate(const Eigen::Vector2d& p_W_m, float obstacle_probability, EvidenceSource source) {
+  if (source != EvidenceSource::kStereoGeometry) return AddObservation(p_W_m, obstacle_probability, source);
+  const auto c = geometry_.CellOf(p_W_m);
+  if (!c) return false;
+  const int64_t flat = geometry_.Flat(c->ix, c->iy);
+  if (source == EvidenceSource::kDrivenOver) flags_[flat] |= kDrivenFlag;
+  if (source == EvidenceSource::kBumper || source == EvidenceSource::kStall) flags_[flat] |= kHitFlag;
+  const float p = std::clamp(obstacle_probability, 0.0f, 1.0f),
+              w = static_cast<float>(std::min(options_.max_weight, WeightOf(source) * options_.estimate_weight_scale));
+  if (estimate_weight_[flat] == w && estimate_p_[flat] == p) return false;
+  estimate_p_[flat] = p;
+  estimate_weight_[flat] = w;
+  ++revision_;
+  return true;
+}
+
 int WorldModel::AddEvidence(const TraversabilityEvidence& evidence,
                             const std::optional<Eigen::Vector2d>& vehicle_W_m) {
   int changed = 0;
@@ -102,7 +120,10 @@ int WorldModel::AddEvidence(const TraversabilityEvidence& evidence,
         (e.position_W_m - *vehicle_W_m).squaredNorm() > max_range2)
       continue;
     if (!std::isfinite(e.obstacle_probability) || !e.position_W_m.allFinite()) continue;
-    changed += AddObservation(e.position_W_m, e.obstacle_probability, e.source) ? 1 : 0;
+    changed += (evidence.cell_estimates ? SetEstimate(e.position_W_m, e.obstacle_probability, e.source)
+                                        : AddObservation(e.position_W_m, e.obstacle_probability, e.source))
+                   ? 1
+                   : 0;
   }
   return changed;
 }
@@ -164,16 +185,17 @@ int WorldModel::AddInfraredRay(const Eigen::Vector2d& sensor_W_m, double yaw_rad
 
 std::optional<float> WorldModel::ObstacleProbability(int ix, int iy) const {
   const int64_t f = geometry_.Flat(ix, iy);
-  if (weight_[f] <= 0.0f) {
+  const float w = weight_[f] + estimate_weight_[f];
+  if (w <= 0.0f) {
     if (far_weight_[f] <= 0.0f) return std::nullopt;
     return std::min(far_weighted_p_[f] / far_weight_[f], static_cast<float>(options_.learned_far_max_probability));
   }
-  const float p = weighted_p_[f] / weight_[f];
+  const float p = (weighted_p_[f] + estimate_weight_[f] * estimate_p_[f]) / w;
   return (flags_[f] & kHitFlag) ? std::max(p, static_cast<float>(options_.hit_floor_probability)) : p;
 }
 
 float WorldModel::Confidence(int ix, int iy) const {
-  return std::min(1.0f, weight_[geometry_.Flat(ix, iy)] / static_cast<float>(options_.full_confidence_weight));
+  return std::min(1.0f, Weight(ix, iy) / static_cast<float>(options_.full_confidence_weight));
 }
 
 std::string WorldModel::Serialize() const {
@@ -186,6 +208,8 @@ std::string WorldModel::Serialize() const {
   out.Put<uint64_t>(revision_);
   out.PutArray(weight_);
   out.PutArray(weighted_p_);
+  out.PutArray(estimate_p_);
+  out.PutArray(estimate_weight_);
   out.PutArray(far_weight_);
   out.PutArray(far_weighted_p_);
   out.PutArray(flags_);
@@ -209,11 +233,14 @@ WorldModel WorldModel::Deserialize(const WorldModelOptions& options, std::string
     wm.revision_ = in.Get<uint64_t>();
     wm.weight_ = in.GetArray<float>();
     wm.weighted_p_ = in.GetArray<float>();
+    wm.estimate_p_ = in.GetArray<float>();
+    wm.estimate_weight_ = in.GetArray<float>();
     wm.far_weight_ = in.GetArray<float>();
     wm.far_weighted_p_ = in.GetArray<float>();
     wm.flags_ = in.GetArray<uint8_t>();
     const auto n = static_cast<size_t>(g.cell_count());
-    if (wm.weight_.size() != n || wm.weighted_p_.size() != n || wm.far_weight_.size() != n ||
+    if (wm.weight_.size() != n || wm.weighted_p_.size() != n || wm.estimate_p_.size() != n ||
+        wm.estimate_weight_.size() != n || wm.far_weight_.size() != n ||
         wm.far_weighted_p_.size() != n || wm.flags_.size() != n)
       throw ConfigError(fmt::format("{}: world_model: cell arrays do not match the {} x {} grid",
                                     source_name, g.width, g.height));
@@ -227,6 +254,7 @@ WorldModel WorldModel::Deserialize(const WorldModelOptions& options, std::string
 
 bool WorldModel::SameContents(const WorldModel& o) const {
   return geometry_ == o.geometry_ && weight_ == o.weight_ && weighted_p_ == o.weighted_p_ &&
+         estimate_p_ == o.estimate_p_ && estimate_weight_ == o.estimate_weight_ &&
          far_weight_ == o.far_weight_ && far_weighted_p_ == o.far_weighted_p_ && flags_ == o.flags_;
 }
 

@@ -18,9 +18,23 @@
 // the bumper or a stall keeps at least hit_floor_probability (0.9, lethal)
 // until the vehicle has driven over it so often that its fused probability
 // falls under hit_clear_probability (0.3, about 12 drives): no amount of
-// sensing from afar undoes a hit, only the vehicle's own experience. Confidence = min(1, W /
-// full_confidence_weight). A cell never observed is unknown (W = 0); the cost
+// sensing from afar undoes a hit, only the vehicle's own experience. Confidence =
+// min(1, (W + E_w) / full_confidence_weight), E_w below. A cell never observed
+// is unknown (W = E_w = 0); the cost
 // map gives it an optimistic cost so the first run heads for the goal.
+//
+// Estimate layer. For a cell with no model the learner does not send an
+// observation but its current cumulative label ratio (§3.1 steps 4-5), re-sent
+// whenever it changes. Summing those re-sends counts the same points again and
+// again, and the first values, from far off where stereo is noisiest, weigh as
+// much as the later ones from close up. So kStereoGeometry evidence marked
+// cell_estimates keeps, per cell, only the latest value with weight E_w =
+// stereo_weight x estimate_weight_scale; it replaces the previous one, and the
+// cell reads (S + E_w E_p) / (W + E_w), W and S the accumulated observations.
+// A model's traversability (kLearnedNear) stays an observation: the model
+// changes as it learns from experience (driving over, bumper), and each send
+// carries that new knowledge, which must be able to outweigh what stereo alone
+// said of the cell (tall grass).
 //
 // Long-range layer. Classification beyond stereo range (§3.2, kLearnedFar) is
 // kept apart, in its own W_far / S_far with the same rule. It speaks only for
@@ -64,6 +78,10 @@ class WorldModel {
                   const std::optional<Eigen::Vector2d>& vehicle_W_m = std::nullopt);
   // One observation of one point with the weight of its source.
   bool AddObservation(const Eigen::Vector2d& p_W_m, float obstacle_probability, EvidenceSource source);
+  // The sender's current kStereoGeometry estimate of one point's cell,
+  // replacing its previous one (the estimate layer); other sources are
+  // observations (AddObservation).
+  bool SetEstimate(const Eigen::Vector2d& p_W_m, float obstacle_probability, EvidenceSource source);
 
   // Marks every cell under the footprint (length x width, centred on the
   // vehicle origin, yawed) as driven over. Returns the cells touched.
@@ -78,7 +96,11 @@ class WorldModel {
   std::optional<float> ObstacleProbability(int ix, int iy) const;
   float Confidence(int ix, int iy) const;
   uint8_t Flags(int ix, int iy) const { return flags_[geometry_.Flat(ix, iy)]; }
-  float Weight(int ix, int iy) const { return weight_[geometry_.Flat(ix, iy)]; }
+  // W + E_w: all near evidence of the cell.
+  float Weight(int ix, int iy) const {
+    const int64_t f = geometry_.Flat(ix, iy);
+    return weight_[f] + estimate_weight_[f];
+  }
 
   const GridGeometry& geometry() const { return geometry_; }
   const WorldModelOptions& options() const { return options_; }
@@ -101,6 +123,8 @@ class WorldModel {
   GridGeometry geometry_;
   std::vector<float> weight_;       // W per cell
   std::vector<float> weighted_p_;   // S per cell
+  std::vector<float> estimate_p_;      // E_p per cell (the latest estimate)
+  std::vector<float> estimate_weight_; // E_w per cell (0: none)
   std::vector<float> far_weight_;      // W_far per cell (kLearnedFar only)
   std::vector<float> far_weighted_p_;  // S_far per cell
   std::vector<uint8_t> flags_;

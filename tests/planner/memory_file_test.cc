@@ -19,6 +19,7 @@ class MemoryFileTest : public ::testing::Test {
     memory_.world_model.emplace(WorldModelOptions{}, GridGeometry::Covering({-5, -5}, {15, 10}, 2.0, 0.2));
     memory_.world_model->AddObservation({1.0, 2.0}, 0.3f, EvidenceSource::kStereoGeometry);
     memory_.world_model->MarkHit({4.0, 4.0}, EvidenceSource::kBumper);
+    memory_.world_model->SetEstimate({3.0, 1.0}, 0.8f, EvidenceSource::kLearnedNear);  // the estimate layer too
     memory_.world_model->MarkDrivenOver({0.0, 0.0}, 0.3, 1.2, 0.7);
     memory_.driven_paths = {Path{{{0, 0}, {1.5, 0.25}, {3.0, 1.0 / 3.0}}}, Path{{{0, 0}, {2, 2}}}};
     memory_.sections["learner/models"] = std::string("\x00\x01\xffmodels", 9);
@@ -59,7 +60,7 @@ TEST_F(MemoryFileTest, TruncatedFileIsAClearError) {
 TEST_F(MemoryFileTest, WrongVersionIsAClearError) {
   std::string bytes = EncodeMemory(memory_);
   bytes[8] = 7;  // the u32 version after the 8-byte magic
-  EXPECT_THAT(ErrorLoading(bytes), HasSubstr("memory file format version 7, this lagr reads version 1"));
+  EXPECT_THAT(ErrorLoading(bytes), HasSubstr("memory file format version 7, this lagr reads version " + std::to_string(kMemoryFileVersion)));
 }
 
 TEST_F(MemoryFileTest, CorruptionAndForeignFilesAreClearErrors) {

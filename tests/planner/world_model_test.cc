@@ -63,6 +63,53 @@ TEST_F(WorldModelTest, BumperHitDominatesAndDrivingOverSlowlyUndoesIt) {
   EXPECT_EQ(wm_.Flags(c->ix, c->iy), WorldModel::kDrivenFlag) << "the hit is cleared by driving over it";
 }
 
+// The learner re-sends a cell's cumulative stereo label ratio whenever it
+// changes: the latest replaces the earlier ones instead of being averaged
+// with them.
+TEST_F(WorldModelTest, AStereoEstimateReplacesTheSendersPreviousOne) {
+  TraversabilityEvidence e;
+  e.cell_estimates = true;
+  e.cells = {{{4.1, 4.1}, 0.9f, EvidenceSource::kStereoGeometry}};
+  for (int i = 0; i < 5; ++i) wm_.AddEvidence(e);  // the same estimate again changes nothing
+  EXPECT_NEAR(P(4.1, 4.1), 0.9f, 1e-6);
+  e.cells[0].obstacle_probability = 0.1f;  // seen from close up: the cumulative ratio fell
+  wm_.AddEvidence(e);
+  EXPECT_NEAR(P(4.1, 4.1), 0.1f, 1e-6) << "five far-off sends must not outweigh the latest";
+  const auto c = wm_.geometry().CellOf({4.1, 4.1});
+  EXPECT_FLOAT_EQ(wm_.Weight(c->ix, c->iy), 1.0f) << "one estimate, weighing stereo_weight x estimate_weight_scale";
+  // A model's traversability (kLearnedNear) is an observation: each send, as
+  // the model learns from experience, adds to the cell's evidence.
+  e.cells[0] = {{4.1, 4.1}, 0.4f, EvidenceSource::kLearnedNear};
+  wm_.AddEvidence(e);
+  wm_.AddEvidence(e);
+  EXPECT_NEAR(P(4.1, 4.1), (1.0f * 0.1f + 2 * 0.5f * 0.4f) / 2.0f, 1e-6);
+  EXPECT_FLOAT_EQ(wm_.Weight(c->ix, c->iy), 2.0f);
+}
+
+// Observations (the baseline's stereo frames, the vehicle's own driving) still
+// accumulate, and fuse with the estimate by weight.
+TEST_F(WorldModelTest, StereoEstimatesFuseWithAccumulatedObservationsByWeight) {
+  TraversabilityEvidence e;
+  e.cell_estimates = true;
+  e.cells = {{{6.1, 6.1}, 1.0f, EvidenceSource::kStereoGeometry}};
+  wm_.AddEvidence(e);
+  Observe(6.1, 6.1, 0.0f, EvidenceSource::kStereoGeometry, 3);
+  EXPECT_NEAR(P(6.1, 6.1), 1.0f / 4.0f, 1e-6);
+  wm_.MarkDrivenOver({6.1, 6.1}, 0.0, 1.2, 0.7);
+  EXPECT_NEAR(P(6.1, 6.1), 1.0f / 8.0f, 1e-6);
+  // Far classifications stay observations in their own layer, silent here.
+  e.cells = {{{6.1, 6.1}, 1.0f, EvidenceSource::kLearnedFar}};
+  for (int i = 0; i < 10; ++i) wm_.AddEvidence(e);
+  EXPECT_NEAR(P(6.1, 6.1), 1.0f / 8.0f, 1e-6);
+  // An estimate alone on a cell silences its far layer too.
+  e.cells = {{{8.1, 8.1}, 1.0f, EvidenceSource::kLearnedFar}};
+  wm_.AddEvidence(e);
+  EXPECT_NEAR(P(8.1, 8.1), 0.6f, 1e-6);
+  e.cells = {{{8.1, 8.1}, 0.05f, EvidenceSource::kStereoGeometry}};
+  wm_.AddEvidence(e);
+  EXPECT_NEAR(P(8.1, 8.1), 0.05f, 1e-6);
+}
+
 TEST_F(WorldModelTest, FootprintMarksCellsUnderTheRotatedVehicle) {
   const int n = wm_.MarkDrivenOver({5.0, 5.0}, M_PI / 2, 1.2, 0.7);
   EXPECT_NEAR(n, (1.2 / 0.2) * (0.7 / 0.2), 8) << "cells under a 1.2 x 0.7 m footprint";
@@ -82,10 +129,13 @@ TEST_F(WorldModelTest, StereoBeyondRangeIsIgnoredAndIrMarksItsReturn) {
 TEST_F(WorldModelTest, CostMapUsesLethalThresholdAndOptimisticUnknown) {
   Observe(5.1, 5.1, 0.9f, EvidenceSource::kStereoGeometry);
   Observe(3.1, 3.1, 0.5f, EvidenceSource::kStereoGeometry);
+  Observe(7.1, 7.1, 0.1f, EvidenceSource::kStereoGeometry);
   const CostMap m = CostMap::FromWorldModel(wm_, CostMapOptions{});
   EXPECT_TRUE(m.IsLethalAt({5.1, 5.1}));
-  EXPECT_NEAR(m.CostAt({3.1, 3.1}), 6.0 * 0.5, 1e-6);
+  EXPECT_NEAR(m.CostAt({3.1, 3.1}), 6.0 * (0.5 - 0.15), 1e-6) << "cost_per_probability above free_probability";
+  EXPECT_NEAR(m.CostAt({7.1, 7.1}), 0.0, 1e-6) << "ground read through label noise costs nothing";
   EXPECT_NEAR(m.CostAt({8.1, 1.1}), 0.1, 1e-6) << "unknown cells get the optimistic cost";
+  EXPECT_LT(m.CostAt({7.1, 7.1}), m.CostAt({8.1, 1.1})) << "known ground must not cost more than unknown";
 }
 
 }  // namespace

@@ -34,6 +34,13 @@ struct CellEvidence {
 struct TraversabilityEvidence {
   double t_s = 0.0;
   std::vector<CellEvidence> cells;
+  // false: each cell is a new, independent observation (one frame of stereo
+  // votes, as the geometry baseline sends), to be accumulated. true: each
+  // kStereoGeometry cell is the sender's current estimate of that cell (the
+  // learner's cumulative label ratio, §3.1 steps 4-5), which replaces the one
+  // it sent before; cells of other sources are observations either way
+  // (planner/world_model.h).
+  bool cell_estimates = false;
 };
 
 }  // namespace lagr
