@@ -29,7 +29,18 @@ FollowerOutput PathFollower::Update(const PoseEstimate& pose, const Path& path, 
   const double s = path.ClosestArcLength(p);
   const double length = path.Length();
   out.remaining_m = std::max(0.0, length - s);
-  const Eigen::Vector2d target = path.PointAt(std::min(length, s + options_.lookahead_m));
+  // The lookahead shrinks (to a fifth at most) while the chord to its point
+  // would cross a lethal cell: where the path bends round a corner the arc
+  // then follows the bend instead of cutting it, and the 1.2 m body no longer
+  // swings into the wall it was planned to pass. Skipped when the vehicle
+  // itself stands in a lethal (inflated) cell, where every chord is blocked.
+  double lookahead_m = options_.lookahead_m;
+  if (map != nullptr && !map->IsLethalAt(p)) {
+    while (lookahead_m > 0.2 * options_.lookahead_m &&
+           !map->SegmentIsFree(p, path.PointAt(std::min(length, s + lookahead_m))))
+      lookahead_m -= 0.1 * options_.lookahead_m;
+  }
+  const Eigen::Vector2d target = path.PointAt(std::min(length, s + lookahead_m));
   const Eigen::Vector2d d = target - p;
   const double dist = d.norm();
   if (dist < 1e-6) return out;

@@ -1,7 +1,10 @@
 // PathFollower: pure pursuit for the skid-steer LAGR drive.
 //
 // The lookahead point is lookahead_m along the path beyond the vehicle's
-// projection onto it. With heading error alpha to that point, the arc through
+// projection onto it, or nearer (down to a fifth of it) where the straight
+// chord to it would cross a lethal cell of the map: round a corner the
+// vehicle follows the bend rather than cutting it (cf. the collision check of
+// Nav2's regulated pure pursuit). With heading error alpha to that point, the arc through
 // it has curvature k = 2 sin(alpha) / d. When |alpha| exceeds
 // turn_in_place_rad the vehicle turns on the spot (skid steer can) until the
 // error falls under half that; otherwise it drives the arc. Forward speed is

@@ -1,5 +1,7 @@
 #include "planner/path_follower.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "tests/planner/planner_test_helpers.h"
@@ -62,6 +64,37 @@ TEST(PathFollowerTest, SlowsInCostlyCells) {
   const double rough_v = f.Update(car.Pose(), path, &m, 1.3).speed_mps;
   EXPECT_NEAR(free_v, 1.3, 1e-9);
   EXPECT_NEAR(rough_v, 0.65, 1e-9) << "cost 3 = slow_cost halves the speed";
+}
+
+// A path bending round a wall's corner 0.45 m off it: plain pure pursuit cuts
+// the bend and brings the centre within a half-width (0.35 m) of the corner,
+// so the body strikes it; with the map the chord stays out of the inflated
+// lethal cells and the centre keeps its distance.
+TEST(PathFollowerTest, DoesNotCutACornerThroughAWall) {
+  // A wall x 0..4, y 0..4, inflated by the default 0.35 m.
+  const CostMap m = testing::RawMap(10, 10).Box(0, 0, 4, 4, testing::kLethal).Build(CostMapOptions{});
+  const Path path{{{0.5, 4.45}, {4.45, 4.45}, {4.45, 0.2}}};
+  const auto clearance = [](double x, double y) {  // centre to the wall box
+    return std::hypot(std::max(0.0, x - 4.0), std::max(0.0, y - 4.0));
+  };
+  for (const bool with_map : {false, true}) {
+    Unicycle car;
+    car.x = 0.5;
+    car.y = 4.45;
+    PathFollower f{PathFollowerOptions{}};
+    double closest_m = 1e9;
+    while (car.t < 30.0 && car.y > 1.0) {
+      const FollowerOutput o = f.Update(car.Pose(), path, with_map ? &m : nullptr, 1.3);
+      car.Step(o.command, 0.05);
+      closest_m = std::min(closest_m, clearance(car.x, car.y));
+    }
+    EXPECT_LT(car.y, 1.01) << "did not get down the path: stopped at " << car.x << ", " << car.y;
+    if (with_map) {
+      EXPECT_GE(closest_m, 0.3) << "the centre came within " << closest_m << " m of the corner";
+    } else {
+      EXPECT_LT(closest_m, 0.3) << "the test's corner is too easy: plain pure pursuit kept " << closest_m << " m";
+    }
+  }
 }
 
 }  // namespace
