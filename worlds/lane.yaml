@@ -6,13 +6,14 @@
 #   start (0, 0) on a mown lane 4 m wide, flanked by bands of brush (4 m) with
 #   trees; x 7..21: the lane divides into two parallel 3 m channels round a
 #   brush island and rejoins; x 33..37: a crossing lane. Its north branch runs
-#   26 m north toward the goal side and ends in impassable tall grass and
-#   brush (the end is beyond stereo range from the crossing); east of it a
-#   large patch of impassable tall grass. Its south stub is closed after 8 m.
-#   x 58..62: the lane reaches the open field; on its left a patch of
-#   passable-looking but impassable tall grass; the goal (74, 38) lies across
-#   the field to the north. Lane route about 105 m; exploring the north branch
-#   adds about 52 m.
+#   34 m north, then turns east, straight at the goal, for 19 m (y 36..40) and
+#   ends in impassable tall grass and brush at x 56..63, 11 m short of the
+#   goal's easting (the end is far beyond stereo range from the crossing and
+#   from the bend); inside the bend a large patch of impassable tall grass. Its
+#   south stub is closed after 8 m. x 58..62: the lane reaches the open field;
+#   on its left a patch of passable-looking but impassable tall grass; the goal
+#   (74, 38) lies across the field to the north. Lane route about 105 m;
+#   exploring the branch to its end and back adds about 100 m.
 name: lane
 description: >
   After the paper's Test 9: a mown lane through trees, brush and tall grass that
@@ -37,7 +38,8 @@ terrain:
     - {material: mown_grass, polygon: [[-5, -2], [62, -2], [62, 2], [-5, 2]]}
     - {material: mown_grass, polygon: [[7, 1.5], [21, 1.5], [21, 4.5], [7, 4.5]]}
     - {material: mown_grass, polygon: [[7, -4.5], [21, -4.5], [21, -1.5], [7, -1.5]]}
-    - {material: mown_grass, polygon: [[33, 2], [37, 2], [37, 26], [33, 26]]}
+    - {material: mown_grass, polygon: [[33, 2], [37, 2], [37, 40], [33, 40]]}
+    - {material: mown_grass, polygon: [[37, 36], [56, 36], [56, 40], [37, 40]]}
     - {material: mown_grass, polygon: [[33, -10], [37, -10], [37, -2], [33, -2]]}
 vegetation:
   # Bands of brush that keep the lane a lane.
@@ -51,12 +53,15 @@ vegetation:
   - {name: south_band_2, passable: false, polygon: [[21, -6], [33, -6], [33, -2], [21, -2]], blade_height_m: 1.2, density_per_m2: 450}
   - {name: south_band_3, passable: false, polygon: [[37, -6], [62, -6], [62, -2], [37, -2]], blade_height_m: 1.2, density_per_m2: 450}
   - {name: split_island, passable: false, polygon: [[9, -1.5], [19, -1.5], [19, 1.5], [9, 1.5]], blade_height_m: 1.1, density_per_m2: 450}
-  # The crossing lane's north branch: flanked by brush, closed by impassable grass and brush.
-  - {name: branch_west_band, passable: false, polygon: [[29, 6], [33, 6], [33, 32], [29, 32]], blade_height_m: 1.2, density_per_m2: 450}
-  - {name: branch_east_band, passable: false, polygon: [[37, 6], [41, 6], [41, 32], [37, 32]], blade_height_m: 1.2, density_per_m2: 450}
-  - {name: branch_end_grass, passable: false, material: tall_grass, polygon: [[33, 26], [37, 26], [37, 30], [33, 30]], blade_height_m: 1.0, density_per_m2: 1200}
-  - {name: branch_end_brush, passable: false, polygon: [[29, 30], [41, 30], [41, 34], [29, 34]], blade_height_m: 1.3, density_per_m2: 450}
-  - {name: goalward_grass, passable: false, material: tall_grass, polygon: [[41, 6], [55, 6], [55, 24], [41, 24]], blade_height_m: 1.0, density_per_m2: 1200}
+  # The crossing lane's north branch and its east arm toward the goal: flanked
+  # by brush, closed at the arm's end by impassable grass and brush.
+  - {name: branch_west_band, passable: false, polygon: [[29, 6], [33, 6], [33, 44], [29, 44]], blade_height_m: 1.2, density_per_m2: 450}
+  - {name: branch_east_band, passable: false, polygon: [[37, 6], [41, 6], [41, 36], [37, 36]], blade_height_m: 1.2, density_per_m2: 450}
+  - {name: arm_south_band, passable: false, polygon: [[41, 32], [63, 32], [63, 36], [41, 36]], blade_height_m: 1.2, density_per_m2: 450}
+  - {name: arm_north_band, passable: false, polygon: [[33, 40], [63, 40], [63, 44], [33, 44]], blade_height_m: 1.2, density_per_m2: 450}
+  - {name: branch_end_grass, passable: false, material: tall_grass, polygon: [[56, 36], [60, 36], [60, 40], [56, 40]], blade_height_m: 1.0, density_per_m2: 1200}
+  - {name: branch_end_brush, passable: false, polygon: [[60, 36], [63, 36], [63, 40], [60, 40]], blade_height_m: 1.3, density_per_m2: 450}
+  - {name: goalward_grass, passable: false, material: tall_grass, polygon: [[41, 6], [55, 6], [55, 28], [41, 28]], blade_height_m: 1.0, density_per_m2: 1200}
   # The crossing lane's south stub, closed.
   - {name: stub_west_band, passable: false, polygon: [[29, -14], [33, -14], [33, -6], [29, -6]], blade_height_m: 1.2, density_per_m2: 450}
   - {name: stub_east_band, passable: false, polygon: [[37, -14], [41, -14], [41, -6], [37, -6]], blade_height_m: 1.2, density_per_m2: 450}

@@ -193,12 +193,17 @@ TEST(CourseSuiteTest, LaneChannelsBothPassAndTheNorthBranchDeadEnds) {
   ASSERT_TRUE(north_channel && south_channel);
   EXPECT_NEAR(*north_channel, *best, 1.5);
   EXPECT_NEAR(*south_channel, *best, 1.5);
-  // From the end of the north branch the way to the goal is back down the branch.
-  const auto from_branch_end = c.PathFrom({35, 24.5});
+  // From the end of the branch's east arm, 11 m west of the goal's easting,
+  // the way to the goal is back along the arm and down the branch.
+  const Eigen::Vector2d arm_end(54.5, 38);
+  const auto from_branch_end = c.PathFrom(arm_end);
   ASSERT_TRUE(from_branch_end.has_value());
-  // Back down 22 m of branch, then the lane route from the crossing on (best less its first 37 m).
-  EXPECT_GT(*from_branch_end, 22.0 + (*best - 37.0));
-  EXPECT_GT(*from_branch_end, 1.8 * (c.world.course.goal_m - Eigen::Vector2d(35, 24.5)).norm());
+  // Back at least 17 m along the arm (to x = 37) and 34 m down the branch (to
+  // y = 2), then the lane route from the crossing on (best less its first 37 m).
+  EXPECT_GT(*from_branch_end, 17.0 + 34.0 + (*best - 37.0));
+  EXPECT_GT(*from_branch_end, 4.0 * (c.world.course.goal_m - arm_end).norm());
+  // The arm leads straight at the goal: its end is no farther from it than the crossing is.
+  EXPECT_LT((c.world.course.goal_m - arm_end).norm(), (c.world.course.goal_m - Eigen::Vector2d(35, 0)).norm());
   // The straight line from the crossing to the goal is blocked by vegetation.
   EXPECT_EQ(c.map.TrueClassAt(45, 10), TrueClass::kObstacle);
   // Where the lane meets the field, the tall grass on the left is not traversable.
