@@ -307,7 +307,12 @@ PlanResult OmplPlanner::Plan(const CostMap& map, const Eigen::Vector2d& start, c
     bit->setSamplesPerBatch(static_cast<unsigned int>(options_.samples_per_batch));
     bit->setRewireFactor(options_.rewire_factor);
     bit->setUseKNearest(true);
-    bit->setPruning(true);
+    // No graph pruning: OMPL 1.6 (Debian 12) can prune the start and goal of
+    // a trivial start-goal solution when the heuristic is exact, and
+    // publishSolution() then dereferences a freed vertex (SIGSEGV in
+    // BITstar::Vertex::state(); ompl/ompl#949, fixed after 1.6 by #1070). It
+    // crashed barrier's learn run 3 here.
+    bit->setPruning(false);
     bit->setStopOnSolnImprovement(false);
     planner = bit;
   }
