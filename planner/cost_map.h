@@ -7,10 +7,10 @@
 //
 // From the world model: obstacle probability p >= lethal_probability is lethal;
 // otherwise cost = cost_per_probability * max(0, p - free_probability);
-// never-observed cells cost unknown_cost (optimistic). The free band matters:
-// with cost 6 p, ground read at p = 0.05 through label noise cost three times
-// as much as unknown ground (0.1), and a robot on a known lane kept turning
-// toward unseen country behind it (lane, run 3 spun for 22 s at the start). Footprint: the planners treat the footprint centre
+// never-observed cells cost unknown_cost (optimistic). With cost 6 p, ground
+// read at p = 0.05 through label noise costs three times as much as unknown
+// ground (0.1); a free band (e.g. 0.15) removes that, but is off by default
+// because lane measured worse with it (docs/planner.md). Footprint: the planners treat the footprint centre
 // as a point, and lethal cells are inflated by lethal_inflation_m (default half
 // the vehicle width, 0.35 m, measured between cell centres) rather than by the
 // half length (0.6 m), which would close every opening narrower than 1.2 m +

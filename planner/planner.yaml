@@ -24,7 +24,7 @@ planner:
   cost_map:
     unknown_cost: 0.1
     cost_per_probability: 6.0
-    free_probability: 0.15
+    free_probability: 0.0
     lethal_probability: 0.65
     vehicle_length_m: 1.2
     vehicle_width_m: 0.7

@@ -53,10 +53,11 @@ struct CostMapOptions {
   // Cost is added to 1 per metre driven: a path's cost = length + integral of cost.
   double unknown_cost = 0.1;           // optimistic, so run 1 heads straight for the goal
   double cost_per_probability = 6.0;   // cost per metre at obstacle probability 1 (below lethal)
-  // Cells observed at or under this obstacle probability cost nothing: ground
-  // read through label noise (p ~ 0.02-0.1) must not cost more than unknown
-  // ground, or plans leave a known lane for unseen country (cost_map.h).
-  double free_probability = 0.15;
+  // Cells observed at or under this obstacle probability cost nothing, so
+  // ground read through label noise (p ~ 0.02-0.1) costs no more than unknown
+  // ground (cost_map.h). Off by default: at 0.15 lane's learn runs measured
+  // worse (docs/planner.md).
+  double free_probability = 0.0;
   double lethal_probability = 0.65;    // at or above: lethal, never planned through
   double vehicle_length_m = 1.2;
   double vehicle_width_m = 0.7;

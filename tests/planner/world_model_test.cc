@@ -130,12 +130,17 @@ TEST_F(WorldModelTest, CostMapUsesLethalThresholdAndOptimisticUnknown) {
   Observe(5.1, 5.1, 0.9f, EvidenceSource::kStereoGeometry);
   Observe(3.1, 3.1, 0.5f, EvidenceSource::kStereoGeometry);
   Observe(7.1, 7.1, 0.1f, EvidenceSource::kStereoGeometry);
-  const CostMap m = CostMap::FromWorldModel(wm_, CostMapOptions{});
+  const CostMap m = CostMap::FromWorldModel(wm_, CostMapOptions{});  // free_probability 0 by default
   EXPECT_TRUE(m.IsLethalAt({5.1, 5.1}));
-  EXPECT_NEAR(m.CostAt({3.1, 3.1}), 6.0 * (0.5 - 0.15), 1e-6) << "cost_per_probability above free_probability";
-  EXPECT_NEAR(m.CostAt({7.1, 7.1}), 0.0, 1e-6) << "ground read through label noise costs nothing";
+  EXPECT_NEAR(m.CostAt({3.1, 3.1}), 6.0 * 0.5, 1e-6);
+  EXPECT_NEAR(m.CostAt({7.1, 7.1}), 6.0 * 0.1, 1e-6);
   EXPECT_NEAR(m.CostAt({8.1, 1.1}), 0.1, 1e-6) << "unknown cells get the optimistic cost";
-  EXPECT_LT(m.CostAt({7.1, 7.1}), m.CostAt({8.1, 1.1})) << "known ground must not cost more than unknown";
+  CostMapOptions banded;
+  banded.free_probability = 0.15;
+  const CostMap b = CostMap::FromWorldModel(wm_, banded);
+  EXPECT_NEAR(b.CostAt({3.1, 3.1}), 6.0 * (0.5 - 0.15), 1e-6) << "cost_per_probability above free_probability";
+  EXPECT_NEAR(b.CostAt({7.1, 7.1}), 0.0, 1e-6) << "ground read through label noise costs nothing";
+  EXPECT_LT(b.CostAt({7.1, 7.1}), b.CostAt({8.1, 1.1})) << "known ground must not cost more than unknown";
 }
 
 }  // namespace
