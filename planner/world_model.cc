@@ -100,10 +100,8 @@ bool WorldModel::SetEstimate(const Eigen::Vector2d& p_W_m, float obstacle_probab
   const auto c = geometry_.CellOf(p_W_m);
   if (!c) return false;
   const int64_t flat = geometry_.Flat(c->ix, c->iy);
-  if (source == EvidenceSource::kDrivenOver) flags_[flat] |= kDrivenFlag;
-  if (source == EvidenceSource::kBumper || source == EvidenceSource::kStall) flags_[flat] |= kHitFlag;
   const float p = std::clamp(obstacle_probability, 0.0f, 1.0f),
-              w = static_cast<float>(std::min(options_.max_weight, WeightOf(source) * options_.estimate_weight_scale));
+              w = static_cast<float>(std::min(options_.max_weight, options_.stereo_weight * options_.estimate_weight_scale));
   if (estimate_weight_[flat] == w && estimate_p_[flat] == p) return false;
   estimate_p_[flat] = p;
   estimate_weight_[flat] = w;

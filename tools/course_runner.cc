@@ -84,8 +84,6 @@ void AppendTraceRow(std::string& trace, int run, double t_s, const Eigen::Isomet
                        kReflex[static_cast<int>(out.reflex_event)], out.replan.path_changed ? 1 : 0, reason);
 }
 
-}  // namespace
-
 // One snapshot (--snapshots): the cost map of the world model as it is now,
 // with the current plan (magenta) and this run's driven path so far (cyan), and
 // the operator view of this tick: DIR/snapshots/runR_tSSSS.S_{map,view}.png.
@@ -103,6 +101,8 @@ void WriteSnapshot(const std::string& out_dir, int run, double t_run_s, const st
       OperatorViewPng({frames[0].left, frames[1].left}, stack.learner().last_classifications());
   WriteFileAtomically(stem + "_view.png", std::span<const uint8_t>(view));
 }
+
+}  // namespace
 
 void CourseRunOptions::Validate() const {
   if (runs < 1 || runs > 100) throw ConfigError(fmt::format("--runs ({}) must be in [1, 100]", runs));
@@ -216,10 +216,9 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
     const int64_t max_steps = static_cast<int64_t>(std::ceil(task.time_limit_s / robot.step_s()));
     // Operator-view candidates (for the report only) every 5 s of the run; the
     // report gets a few, evenly spread over however long the run turns out to be.
-    const int view_every = std::max(1, static_cast<int>(std::lround(5.0 / rig.period_s())));
+    const int view_every = StepsPer(5.0, rig.period_s());
     std::vector<ReportImage> run_views;
-    const int snapshot_every =
-        options.snapshot_period_s > 0.0 ? std::max(1, static_cast<int>(std::lround(options.snapshot_period_s / rig.period_s()))) : 0;
+    const int snapshot_every = options.snapshot_period_s > 0.0 ? StepsPer(options.snapshot_period_s, rig.period_s()) : 0;
     int run_frames = 0;
     for (int64_t step = 1; step <= max_steps; ++step) {
       const vehicle::RobotStepResult s = robot.Step(command);
