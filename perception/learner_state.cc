@@ -25,7 +25,7 @@ namespace lagr::perception {
 namespace {
 
 constexpr std::array<uint8_t, 8> kMagic = {'L', 'A', 'G', 'R', 'L', 'R', 'N', 0};
-constexpr uint32_t kLearnerStateVersion = 1;
+constexpr uint32_t kLearnerStateVersion = 2;  // 2: cells keep sent_felt
 constexpr std::size_t kHeaderBytes = 8 + 4 + 8;
 
 uint64_t Fnv1a64(std::span<const uint8_t> bytes) {
@@ -51,6 +51,7 @@ void PutCell(ByteWriter& w, const LearnerCell& c) {
   w.Put(c.experience_probability);
   w.Put(c.sent_probability);
   w.Put(c.sent_source);
+  w.Put<uint8_t>(c.sent_felt ? 1 : 0);
 }
 
 LearnerCell GetCell(ByteReader& r) {
@@ -70,6 +71,7 @@ LearnerCell GetCell(ByteReader& r) {
   c.sent_probability = r.Get<float>();
   c.sent_source = r.Get<EvidenceSource>();
   if (static_cast<uint8_t>(c.sent_source) > 6) throw ConfigError("a cell has an unknown evidence source");
+  c.sent_felt = r.Get<uint8_t>() != 0;
   return c;
 }
 

@@ -50,6 +50,9 @@ struct Model {
   int shadow_id = -1;  // for a prime: its shadow, if any
 
   double ObstacleProbability() const;
+  // The vehicle's own experience of this model says obstacle: more bumper,
+  // stall and strain evidence than drive-over evidence.
+  bool ExperienceSaysObstacle() const { return experience_obstacle > experience_ground; }
 };
 
 class ModelLibrary {

@@ -158,15 +158,33 @@ void TraversabilityLearner::ApplyExperience(const VehicleState& state) {
     }
   }
   bumper_was_pressed_ = state.bumper.pressed;
+
+  // Stalls and stuck pushes: like a press at each reported point; each model
+  // is told once per report, as for a press.
+  std::vector<int> told;
+  for (const Eigen::Vector2d& hit_W : state.felt_hits_W_m) {
+    const auto idx = grid_.Find(hit_W);
+    if (!idx) continue;
+    LearnerCell& cell = grid_.at(*idx);
+    List(grid_.StorageIndex(*idx), cell);
+    cell.experience = CellExperience::kBumped;
+    cell.experience_probability = static_cast<float>(options_.bumper_obstacle_probability);
+    const int model = library_.Resolve(cell.model_id);
+    if (model < 0 || std::find(told.begin(), told.end(), model) != told.end()) continue;
+    told.push_back(model);
+    library_.AddExperience(model, 0.0, options_.bumper_model_points);
+  }
 }
 
 std::optional<TraversabilityLearner::CellValue> TraversabilityLearner::ValueOf(const LearnerCell& cell) const {
-  if (cell.experience == CellExperience::kBumped) return CellValue{cell.experience_probability, EvidenceSource::kBumper};
+  if (cell.experience == CellExperience::kBumped)
+    return CellValue{cell.experience_probability, EvidenceSource::kBumper, true};
   if (cell.experience == CellExperience::kDriven)
-    return CellValue{cell.experience_probability, EvidenceSource::kDrivenOver};
+    return CellValue{cell.experience_probability, EvidenceSource::kDrivenOver, cell.experience_probability >= 0.5f};
   if (cell.model_id >= 0) {
     if (const Model* m = library_.Find(cell.model_id))
-      return CellValue{static_cast<float>(m->ObstacleProbability()), EvidenceSource::kLearnedNear};
+      return CellValue{static_cast<float>(m->ObstacleProbability()), EvidenceSource::kLearnedNear,
+                       m->ExperienceSaysObstacle()};
   }
   const uint32_t n = cell.ground_total + cell.obstacle_total;
   if (n == 0) return std::nullopt;
@@ -184,11 +202,13 @@ void TraversabilityLearner::EmitChangedCells(std::vector<CellEvidence>* out) {
     const auto value = ValueOf(cell);
     if (!value) continue;
     const bool changed = cell.sent_probability < 0.0f || cell.sent_source != value->source ||
+                         cell.sent_felt != value->felt ||
                          std::fabs(value->obstacle_probability - cell.sent_probability) > options_.change_epsilon;
     if (!changed) continue;
     cell.sent_probability = value->obstacle_probability;
     cell.sent_source = value->source;
-    out->push_back({grid_.CenterOf(grid_.IndexOfSlot(slot)), value->obstacle_probability, value->source});
+    cell.sent_felt = value->felt;
+    out->push_back({grid_.CenterOf(grid_.IndexOfSlot(slot)), value->obstacle_probability, value->source, value->felt});
   }
   active_slots_.resize(kept);
 }

@@ -14,15 +14,19 @@
 //      matched afresh the next time it reaches the threshold);
 //   4. cells under the footprint are driven (known traversable, made less so
 //      by wheel slip or motor current, beyond the paper) and their models gain
-//      GROUND evidence; at a bumper press the bumper cell is known obstacle and
-//      its model gains OBSTACLE evidence; other cells use numOBSTACLE /
+//      GROUND evidence; at a bumper press (or a stall or stuck push the
+//      reflexes report) the cell ahead is known obstacle and its model gains
+//      OBSTACLE evidence; other cells use numOBSTACLE /
 //      (numOBSTACLE + numGROUND), their model's when linked;
 //   6. every sweep_period_s of simulation time the models are swept (step 6
 //      runs before step 5 so the output reflects the merged models);
 //   5. only cells whose value changed by more than change_epsilon (or whose
 //      source changed) are output: kDrivenOver / kBumper for cells with
 //      experience, the model's traversability (kLearnedNear) when linked, the
-//      cell's own label ratio (kStereoGeometry) otherwise;
+//      cell's own label ratio (kStereoGeometry) otherwise; each marked felt
+//      when it rests on experience of an obstacle (a press or stall at the
+//      cell, a model whose experience says obstacle), so the planner knows
+//      which obstacles are only sensed;
 //   §3.2 each pair's whole image is classified by windows; the beyond-stereo
 //      results are appended as kLearnedFar.
 // Values are obstacle probabilities (0 = traversable, 1 = obstacle).
@@ -59,6 +63,7 @@ struct LearnerCell {
   float experience_probability = 0.0f;
   float sent_probability = -1.0f;  // last value output; < 0 = never
   EvidenceSource sent_source = EvidenceSource::kStereoGeometry;
+  bool sent_felt = false;
   bool touched = false;          // received points this frame
   bool listed = false;           // in the learner's list of cells with data
 
@@ -72,6 +77,10 @@ struct VehicleState {
   PoseEstimate pose;
   BumperState bumper;
   MotorState motor;
+  // Where the reflexes felt an obstacle without a bumper press since the last
+  // frame (a stall, or stuck pushing against something the IR sees): each is
+  // treated like a bumper press there. Bumper presses come in `bumper`.
+  std::vector<Eigen::Vector2d> felt_hits_W_m;
 };
 
 // One stereo pair's left image with its range (non-owning views).
@@ -115,6 +124,7 @@ class TraversabilityLearner {
   struct CellValue {
     float obstacle_probability;
     EvidenceSource source;
+    bool felt = false;  // CellEvidence::felt
   };
   std::optional<CellValue> ValueOf(const LearnerCell& cell) const;
 

@@ -11,12 +11,15 @@
 namespace lagr::planner {
 
 CostMap CostMap::FromRawCosts(const GridGeometry& geometry, std::vector<float> raw_cost,
-                              const CostMapOptions& options, std::vector<uint8_t> unknown) {
+                              const CostMapOptions& options, std::vector<uint8_t> unknown,
+                              const std::vector<uint8_t>& sensed) {
   options.Validate();
   if (static_cast<int64_t>(raw_cost.size()) != geometry.cell_count())
     throw std::invalid_argument("CostMap: raw cost size does not match the grid");
   if (!unknown.empty() && unknown.size() != raw_cost.size())
     throw std::invalid_argument("CostMap: unknown mask size does not match the grid");
+  if (!sensed.empty() && sensed.size() != raw_cost.size())
+    throw std::invalid_argument("CostMap: sensed-obstacle mask size does not match the grid");
   CostMap m;
   m.geometry_ = geometry;
   m.unknown_ = std::move(unknown);
@@ -49,29 +52,49 @@ CostMap CostMap::FromRawCosts(const GridGeometry& geometry, std::vector<float> r
       }
     }
   }
-  std::vector<uint8_t> grown = m.lethal_;
-  std::vector<float> extra(raw_cost.size(), 0.0f);
-  for (int iy = 0; iy < h; ++iy) {
-    for (int ix = 0; ix < w; ++ix) {
-      if (!m.lethal_[geometry.Flat(ix, iy)]) continue;
-      bool boundary = false;
-      for (int k = 0; k < 4 && !boundary; ++k) {
-        const int nx = ix + (k == 0) - (k == 1), ny = iy + (k == 2) - (k == 3);
-        boundary = geometry.Contains(nx, ny) && !m.lethal_[geometry.Flat(nx, ny)];
-      }
-      if (!boundary) continue;
-      for (const Offset& o : offsets) {
-        const int nx = ix + o.dx, ny = iy + o.dy;
-        if (!geometry.Contains(nx, ny)) continue;
-        const int64_t f = geometry.Flat(nx, ny);
-        if (o.lethal) grown[f] = 1;
-        else extra[f] = std::max(extra[f], o.cost);
+  // Sensed-only obstacles grow the same way, into probe cost instead of lethal.
+  const auto grow = [&](const std::vector<uint8_t>& mask, std::vector<uint8_t>& grown, std::vector<float>& extra) {
+    for (int iy = 0; iy < h; ++iy) {
+      for (int ix = 0; ix < w; ++ix) {
+        if (!mask[geometry.Flat(ix, iy)]) continue;
+        bool boundary = false;
+        for (int k = 0; k < 4 && !boundary; ++k) {
+          const int nx = ix + (k == 0) - (k == 1), ny = iy + (k == 2) - (k == 3);
+          boundary = geometry.Contains(nx, ny) && !mask[geometry.Flat(nx, ny)];
+        }
+        if (!boundary) continue;
+        for (const Offset& o : offsets) {
+          const int nx = ix + o.dx, ny = iy + o.dy;
+          if (!geometry.Contains(nx, ny)) continue;
+          const int64_t f = geometry.Flat(nx, ny);
+          if (o.lethal) grown[f] = 1;
+          else extra[f] = std::max(extra[f], o.cost);
+        }
       }
     }
-  }
+  };
+  std::vector<uint8_t> grown = m.lethal_;
+  std::vector<float> extra(raw_cost.size(), 0.0f);
+  grow(m.lethal_, grown, extra);
   m.lethal_ = std::move(grown);
+  std::vector<uint8_t> probed;
+  std::vector<float> probe_extra;
+  if (!sensed.empty()) {
+    probed = sensed;
+    probe_extra.assign(raw_cost.size(), 0.0f);
+    grow(sensed, probed, probe_extra);
+  }
   m.cost_.resize(raw_cost.size());
-  for (size_t i = 0; i < raw_cost.size(); ++i) m.cost_[i] = m.lethal_[i] ? 0.0f : raw_cost[i] + extra[i];
+  const float probe = static_cast<float>(options.probe_cost);
+  for (size_t i = 0; i < raw_cost.size(); ++i) {
+    if (m.lethal_[i]) {
+      m.cost_[i] = 0.0f;
+    } else if (!probed.empty() && probed[i]) {
+      m.cost_[i] = std::max(probe, raw_cost[i]) + extra[i];  // its own ramp is inside the probe cost
+    } else {
+      m.cost_[i] = raw_cost[i] + std::max(extra[i], probed.empty() ? 0.0f : probe_extra[i]);
+    }
+  }
   return m;
 }
 
@@ -79,6 +102,8 @@ CostMap CostMap::FromWorldModel(const WorldModel& wm, const CostMapOptions& opti
   const GridGeometry& g = wm.geometry();
   std::vector<float> raw(g.cell_count());
   std::vector<uint8_t> unknown(g.cell_count(), 0);
+  std::vector<uint8_t> sensed;
+  if (options.probe_cost > 0.0) sensed.assign(g.cell_count(), 0);
   for (int iy = 0; iy < g.height; ++iy) {
     for (int ix = 0; ix < g.width; ++ix) {
       const int64_t f = g.Flat(ix, iy);
@@ -86,6 +111,9 @@ CostMap CostMap::FromWorldModel(const WorldModel& wm, const CostMapOptions& opti
       if (!p) {
         raw[f] = static_cast<float>(options.unknown_cost);
         unknown[f] = 1;
+      } else if (*p >= options.lethal_probability && !sensed.empty() && !wm.ObstacleIsFelt(ix, iy)) {
+        raw[f] = static_cast<float>(options.probe_cost);
+        sensed[f] = 1;
       } else if (*p >= options.lethal_probability) {
         raw[f] = std::numeric_limits<float>::infinity();
       } else {
@@ -93,7 +121,7 @@ CostMap CostMap::FromWorldModel(const WorldModel& wm, const CostMapOptions& opti
       }
     }
   }
-  return FromRawCosts(g, std::move(raw), options, std::move(unknown));
+  return FromRawCosts(g, std::move(raw), options, std::move(unknown), sensed);
 }
 
 bool CostMap::IsLethalAt(const Eigen::Vector2d& p) const {

@@ -5,7 +5,11 @@
 // cells a straight segment crosses (SegmentCost), so no step size can skip an
 // expensive or lethal cell.
 //
-// From the world model: obstacle probability p >= lethal_probability is lethal;
+// From the world model: obstacle probability p >= lethal_probability is lethal
+// (with probe_cost > 0, as learn mode runs, only where the obstacle is felt:
+// a hit or felt model evidence; sensed-only obstacles then cost probe_cost per
+// metre, so the planner drives into them when going round costs more, and
+// what the vehicle then feels, driving on or bumping, decides; §3.1 step 4);
 // otherwise cost = cost_per_probability * max(0, p - free_probability);
 // never-observed cells cost unknown_cost (optimistic). With cost 6 p, ground
 // read at p = 0.05 through label noise costs three times as much as unknown
@@ -38,8 +42,12 @@ class CostMap {
  public:
   // `raw_cost` per cell (row-major, iy * width + ix): cost per metre, or +inf
   // for lethal. Applies the inflation of `options`. `unknown` may be empty.
+  // `sensed` (may be empty) marks sensed-only obstacles: they and their
+  // lethal_inflation_m ring cost at least options.probe_cost, and the decaying
+  // inflation cost surrounds them as it does lethal cells.
   static CostMap FromRawCosts(const GridGeometry& geometry, std::vector<float> raw_cost,
-                              const CostMapOptions& options, std::vector<uint8_t> unknown = {});
+                              const CostMapOptions& options, std::vector<uint8_t> unknown = {},
+                              const std::vector<uint8_t>& sensed = {});
   static CostMap FromWorldModel(const WorldModel& world_model, const CostMapOptions& options);
 
   const GridGeometry& geometry() const { return geometry_; }

@@ -31,6 +31,7 @@ planner:
     lethal_inflation_m: 0.35
     cost_inflation_m: 0.7
     inflation_cost: 3.0
+    probe_cost: 6.0
   ompl:
     planner: bitstar
     budget_iterations: 5000

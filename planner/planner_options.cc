@@ -59,6 +59,7 @@ void CostMapOptions::Validate() const {
   RequireNonNegative("cost_map.lethal_inflation_m", lethal_inflation_m);
   RequireNonNegative("cost_map.cost_inflation_m", cost_inflation_m);
   RequireNonNegative("cost_map.inflation_cost", inflation_cost);
+  RequireNonNegative("cost_map.probe_cost", probe_cost);
 }
 
 void OmplPlannerOptions::Validate() const {
@@ -179,6 +180,7 @@ PlannerOptions PlannerOptions::FromYaml(YamlMap& m) {
     x.lethal_inflation_m = c->Get("lethal_inflation_m", x.lethal_inflation_m, nonneg);
     x.cost_inflation_m = c->Get("cost_inflation_m", x.cost_inflation_m, nonneg);
     x.inflation_cost = c->Get("inflation_cost", x.inflation_cost, nonneg);
+    x.probe_cost = c->Get("probe_cost", x.probe_cost, nonneg);
     c->Finish();
   }
   if (auto p = m.GetMap("ompl")) {

@@ -68,6 +68,14 @@ struct CostMapOptions {
   // at this radius (default: the footprint's circumscribed radius, 0.69 m).
   double cost_inflation_m = 0.7;
   double inflation_cost = 3.0;
+  // Sensed-only obstacles (p >= lethal_probability but not felt: no hit and
+  // no felt model evidence, planner/world_model.h) cost this per metre instead
+  // of being lethal, grown like lethal cells, so the planner probes them when
+  // the way round is long enough: driving into tall grass teaches the learner
+  // that it is traversable, a bump into brush that it is not. 0 makes them
+  // lethal (the geometry baseline's rule, and what this struct defaults to);
+  // planner/planner.yaml sets the value learn mode uses.
+  double probe_cost = 0.0;
 
   void Validate() const;
 };

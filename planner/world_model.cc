@@ -118,10 +118,20 @@ int WorldModel::AddEvidence(const TraversabilityEvidence& evidence,
         (e.position_W_m - *vehicle_W_m).squaredNorm() > max_range2)
       continue;
     if (!std::isfinite(e.obstacle_probability) || !e.position_W_m.allFinite()) continue;
-    changed += (evidence.cell_estimates ? SetEstimate(e.position_W_m, e.obstacle_probability, e.source)
-                                        : AddObservation(e.position_W_m, e.obstacle_probability, e.source))
-                   ? 1
-                   : 0;
+    bool felt_changed = false;
+    if (e.felt || e.source == EvidenceSource::kLearnedNear) {
+      if (const auto c = geometry_.CellOf(e.position_W_m)) {
+        uint8_t& flags = flags_[geometry_.Flat(c->ix, c->iy)];
+        const uint8_t before = flags;
+        flags = e.felt ? (flags | kFeltFlag) : (flags & static_cast<uint8_t>(~kFeltFlag));
+        felt_changed = flags != before;
+        if (felt_changed) ++revision_;
+      }
+    }
+    const bool value_changed = evidence.cell_estimates
+                                   ? SetEstimate(e.position_W_m, e.obstacle_probability, e.source)
+                                   : AddObservation(e.position_W_m, e.obstacle_probability, e.source);
+    changed += (felt_changed || value_changed) ? 1 : 0;
   }
   return changed;
 }

@@ -43,6 +43,13 @@
 // raises the cost of far ground so plans lean away from what looks like an
 // obstacle, but it never blocks a route — only evidence from within stereo
 // range, the bumper or a stall can, once the vehicle gets there.
+//
+// Felt and sensed obstacles. A hit (bumper, stall, stuck) flags its cell, and
+// evidence marked felt (CellEvidence::felt: a learned model whose experience
+// says obstacle) flags the cells it speaks for, until unfelt model evidence
+// replaces it. Learn mode's cost map makes only felt obstacles lethal and lets
+// the planner probe sensed-only ones at a cost (planner/cost_map.h), which is
+// how the vehicle finds out that tall grass is not an obstacle (§1, §3.1 step 4).
 #pragma once
 
 #include <cstdint>
@@ -65,6 +72,9 @@ class WorldModel {
   // Flags recording what the vehicle itself found (for images and reports).
   static constexpr uint8_t kDrivenFlag = 1;
   static constexpr uint8_t kHitFlag = 2;
+  // The latest model evidence of the cell was felt (CellEvidence::felt): the
+  // vehicle's experience of that model says obstacle.
+  static constexpr uint8_t kFeltFlag = 4;
 
   WorldModel(const WorldModelOptions& options, const GridGeometry& geometry);
   // The grid of a course: the start/goal box plus options.margin_m on every side.
@@ -96,6 +106,9 @@ class WorldModel {
   std::optional<float> ObstacleProbability(int ix, int iy) const;
   float Confidence(int ix, int iy) const;
   uint8_t Flags(int ix, int iy) const { return flags_[geometry_.Flat(ix, iy)]; }
+  // The cell's obstacle evidence includes the vehicle's own experience: a hit
+  // there, or felt model evidence. Cheap.
+  bool ObstacleIsFelt(int ix, int iy) const { return (Flags(ix, iy) & (kHitFlag | kFeltFlag)) != 0; }
   // W + E_w: all near evidence of the cell.
   float Weight(int ix, int iy) const {
     const int64_t f = geometry_.Flat(ix, iy);

@@ -104,8 +104,12 @@ void OnboardStack::BeginRun(int run, double t_s, bool stereo_enabled) {
   // decimetres, and the referee judges the true position against the tolerance.
   options.navigator.goal_tolerance_m = 0.5 * task_.goal_tolerance_m;
   options.navigator.time_limit_s = task_.time_limit_s;
+  // The baseline treats every stereo obstacle as lethal; only a learning
+  // system can find out that one is not (planner/cost_map.h).
+  if (mode_ != OnboardMode::kLearn) options.cost_map.probe_cost = 0.0;
   navigator_ = std::make_unique<planner::Navigator>(options, world_model_.get(), task_.goal_W_m, task_.seed, t_s);
   pending_.clear();
+  felt_hits_W_m_.clear();
   ir_ = IrRanges{};
   bumper_ = BumperState{};
   motor_ = MotorState{};
@@ -145,7 +149,8 @@ void OnboardStack::OnStereoFrames(std::span<const StereoFrame> frames) {
     for (std::size_t k = 0; k < frames.size(); ++k) {
       views.push_back({&frames[k].left, &ranges_[k], frames[k].model.intrinsics});
     }
-    perception::VehicleState state{pose, bumper_, motor_};
+    perception::VehicleState state{pose, bumper_, motor_, std::move(felt_hits_W_m_)};
+    felt_hits_W_m_.clear();
     pending_.push_back(learner_->ProcessFrame(state, views));
     for (const auto& wc : learner_->last_classifications()) {
       for (const auto& w : wc.windows) Digest(w.cls);
@@ -156,6 +161,7 @@ void OnboardStack::OnStereoFrames(std::span<const StereoFrame> frames) {
     Digest(c.position_W_m.y());
     Digest(c.obstacle_probability);
     Digest(c.source);
+    Digest(c.felt);
   }
 }
 
@@ -169,6 +175,12 @@ planner::NavigatorOutput OnboardStack::StepNavigator(double t_s) {
   in.evidence = std::move(pending_);
   pending_.clear();
   planner::NavigatorOutput out = navigator_->Step(in);
+  // A stall reaches the learner at its next frame, like a bumper press (which
+  // it sees itself, in the bumper state). A stuck event does not: no contact
+  // or current says what held the vehicle (it may be drag at the edge of
+  // grass beside brush), so it marks only the world model's cells.
+  if (out.reflex_event == planner::ReflexEvent::kStall)
+    for (const CellEvidence& c : out.learner_feedback) felt_hits_W_m_.push_back(c.position_W_m);
   Digest(out.command.left_mps);
   Digest(out.command.right_mps);
   return out;

@@ -125,6 +125,7 @@ class OnboardStack {
   std::unique_ptr<planner::Navigator> navigator_;
   std::vector<planner::Path> driven_paths_;
   std::vector<TraversabilityEvidence> pending_;
+  std::vector<Eigen::Vector2d> felt_hits_W_m_;  // stall and stuck points for the learner's next frame
   std::vector<perception::RangeImage> ranges_;
   bool stereo_enabled_ = true;
   int run_ = 0;

@@ -170,6 +170,43 @@ TEST_F(TraversabilityLearnerTest, ABumperHitMakesTheBumperCellAndItsModelLessTra
   EXPECT_DOUBLE_EQ(learner_.library().Find(model)->experience_obstacle, o.bumper_model_points);
 }
 
+TEST_F(TraversabilityLearnerTest, AStallTeachesTheCellAndItsModelAndMarksThemFelt) {
+  const Eigen::Vector2d ahead(1.5, 0.0);
+  Step(learner_, CellFrame(ahead, 0, 600), StateAt(0.0, {-10.0, 0.0}));  // an obstacle model, sensed from afar
+  const int model = CellAt(ahead).model_id;
+  ASSERT_GE(model, 0);
+  {
+    const auto e = Step(learner_, CellFrame(kCell, 10, 0), StateAt(0.1, {-10.0, 0.0}));
+    const CellEvidence* c = EvidenceAt(e, ahead);
+    if (c) EXPECT_FALSE(c->felt) << "sensed only";
+  }
+  VehicleState s = StateAt(0.2, {-10.0, 0.0});
+  s.felt_hits_W_m = {ahead, ahead + Eigen::Vector2d(0.0, 0.1)};  // one report, two points in one model
+  const auto e = Step(learner_, CellFrame(kCell, 10, 0), s);
+  const CellEvidence* c = EvidenceAt(e, ahead);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->source, EvidenceSource::kBumper);
+  EXPECT_TRUE(c->felt);
+  EXPECT_DOUBLE_EQ(learner_.library().Find(model)->experience_obstacle, PerceptionOptions{}.bumper_model_points)
+      << "the model is told once per report";
+  EXPECT_TRUE(learner_.library().Find(model)->ExperienceSaysObstacle());
+}
+
+TEST_F(TraversabilityLearnerTest, CellsOfABumpedModelAreSentAgainAsFelt) {
+  const PerceptionOptions o;
+  const Eigen::Vector2d bumper(0.5 * o.footprint_length_m + o.bumper_ahead_m, 0.0);
+  Step(learner_, CellFrame(bumper, 0, 600), StateAt(0.0, {-10.0, 0.0}));
+  Step(learner_, CellFrame(kCell, 0, 600, {70, 120, 50}), StateAt(0.1, {-10.0, 0.0}));  // same look, far cell
+  ASSERT_EQ(learner_.library().Resolve(CellAt(bumper).model_id), learner_.library().Resolve(CellAt(kCell).model_id));
+  VehicleState s = StateAt(0.2);
+  s.bumper.pressed = true;
+  const auto e = Step(learner_, CellFrame({-8.0, -8.0}, 10, 0), s);
+  const CellEvidence* far = EvidenceAt(e, kCell);
+  ASSERT_NE(far, nullptr) << "a cell of the bumped model must be re-sent";
+  EXPECT_EQ(far->source, EvidenceSource::kLearnedNear);
+  EXPECT_TRUE(far->felt);
+}
+
 TEST_F(TraversabilityLearnerTest, ScrollingForgetsCellsLeftBehind) {
   Step(learner_, CellFrame({-15.0, 0.0}, 300, 0), StateAt(0.0));
   EXPECT_EQ(CellAt({-15.0, 0.0}).ground_total, 300u);

@@ -56,5 +56,29 @@ TEST(CostMapTest, FineSamplingAgreesWithTheExactWalk) {
   EXPECT_EQ(sampled.lethal_samples, 0);
 }
 
+TEST(CostMapTest, SensedObstaclesGrowIntoProbeCostNotLethal) {
+  // A sensed-only wall at x in [5, 5.4] across the whole map.
+  RawMap raw(10, 4);
+  raw.Box(5.0, 0.0, 5.4, 4.0, 0.0f);
+  std::vector<uint8_t> sensed(raw.cost.size(), 0);
+  for (int iy = 0; iy < raw.geometry.height; ++iy)
+    for (int ix = 25; ix < 27; ++ix) sensed[raw.geometry.Flat(ix, iy)] = 1;
+  CostMapOptions o;
+  o.probe_cost = 6.0;
+  const CostMap m = CostMap::FromRawCosts(raw.geometry, raw.cost, o, {}, sensed);
+  EXPECT_EQ(m.lethal_count(), 0);
+  EXPECT_NEAR(m.CostAt({5.1, 2.1}), 6.0, 1e-6) << "inside";
+  EXPECT_NEAR(m.CostAt({4.9, 2.1}), 6.0, 1e-6) << "within lethal_inflation_m of the wall";
+  EXPECT_GT(m.CostAt({4.5, 2.1}), 0.0) << "the decaying inflation cost surrounds it";
+  EXPECT_LT(m.CostAt({4.5, 2.1}), 6.0);
+  EXPECT_NEAR(m.CostAt({2.1, 2.1}), 0.0, 1e-6);
+  // Crossing costs length plus probe_cost over the grown band (x 4.8..5.6)
+  // plus the ramps either side (at most inflation_cost over 0.35 m each).
+  const auto c = m.SegmentCost({0.1, 2.1}, {9.9, 2.1});
+  ASSERT_TRUE(c.has_value());
+  EXPECT_GT(*c, 9.8 + 6.0 * 0.8);
+  EXPECT_LT(*c, 9.8 + 6.0 * 0.8 + 2.0 * 3.0 * 0.35);
+}
+
 }  // namespace
 }  // namespace lagr::planner

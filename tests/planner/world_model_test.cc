@@ -143,5 +143,39 @@ TEST_F(WorldModelTest, CostMapUsesLethalThresholdAndOptimisticUnknown) {
   EXPECT_LT(b.CostAt({7.1, 7.1}), b.CostAt({8.1, 1.1})) << "known ground must not cost more than unknown";
 }
 
+// Learn mode (probe_cost > 0): an obstacle only sensed costs probe_cost and
+// can be planned through; a hit or felt model evidence makes it lethal again.
+TEST_F(WorldModelTest, SensedObstaclesAreProbedFeltOnesAreLethal) {
+  CostMapOptions learn;
+  learn.probe_cost = 6.0;
+  Observe(5.1, 5.1, 1.0f, EvidenceSource::kStereoGeometry);
+  TraversabilityEvidence e;
+  e.cells = {{{3.1, 3.1}, 0.9f, EvidenceSource::kLearnedNear, /*felt=*/false}};
+  wm_.AddEvidence(e);
+  {
+    const CostMap m = CostMap::FromWorldModel(wm_, learn);
+    EXPECT_FALSE(m.IsLethalAt({5.1, 5.1})) << "a stereo-only obstacle is probed in learn mode";
+    EXPECT_NEAR(m.CostAt({5.1, 5.1}), 6.0, 1e-6);
+    EXPECT_NEAR(m.CostAt({3.1, 3.1}), 6.0, 1e-6) << "an unfelt model's obstacle is probed";
+    EXPECT_TRUE(CostMap::FromWorldModel(wm_, CostMapOptions{}).IsLethalAt({5.1, 5.1}))
+        << "probe_cost 0 (the baseline) keeps every sensed obstacle lethal";
+  }
+  wm_.MarkHit({5.1, 5.1}, EvidenceSource::kStall);
+  e.cells[0].felt = true;
+  const uint64_t before = wm_.revision();
+  EXPECT_EQ(wm_.AddEvidence(e), 1) << "only the felt flag changed, and that is a change";
+  EXPECT_GT(wm_.revision(), before);
+  {
+    const CostMap m = CostMap::FromWorldModel(wm_, learn);
+    EXPECT_TRUE(m.IsLethalAt({5.1, 5.1})) << "a hit is felt";
+    EXPECT_TRUE(m.IsLethalAt({3.1, 3.1})) << "felt model evidence is lethal";
+  }
+  e.cells[0].felt = false;  // the model's experience now says traversable
+  wm_.AddEvidence(e);
+  const auto c = wm_.geometry().CellOf({3.1, 3.1});
+  EXPECT_FALSE(wm_.ObstacleIsFelt(c->ix, c->iy));
+  EXPECT_FALSE(CostMap::FromWorldModel(wm_, learn).IsLethalAt({3.1, 3.1}));
+}
+
 }  // namespace
 }  // namespace lagr::planner

@@ -28,6 +28,12 @@ struct CellEvidence {
   Eigen::Vector2d position_W_m = Eigen::Vector2d::Zero();
   float obstacle_probability = 0.5f;
   EvidenceSource source = EvidenceSource::kStereoGeometry;
+  // The value rests on the vehicle's own experience of an obstacle: a bumper
+  // press, a stall or a stuck push there, or a learned model whose experience
+  // (§3.1 step 4) says obstacle. A sensed-only obstacle (stereo, or a model
+  // never felt as one) is not felt; learn mode's planner may probe it
+  // (planner/cost_map.h).
+  bool felt = false;
 };
 
 // One frame's worth of changed cells (§3.1 step 5: only changed cells are sent).
