@@ -25,7 +25,7 @@ namespace lagr::perception {
 namespace {
 
 constexpr std::array<uint8_t, 8> kMagic = {'L', 'A', 'G', 'R', 'L', 'R', 'N', 0};
-constexpr uint32_t kLearnerStateVersion = 2;  // 2: cells keep sent_felt
+constexpr uint32_t kLearnerStateVersion = 3;  // 2: cells keep sent_felt; 3: failed probes
 constexpr std::size_t kHeaderBytes = 8 + 4 + 8;
 
 uint64_t Fnv1a64(std::span<const uint8_t> bytes) {
@@ -90,6 +90,7 @@ std::vector<uint8_t> TraversabilityLearner::SaveState() const {
   p.Put<uint8_t>(have_swept_ ? 1 : 0);
   p.Put(last_sweep_t_s_);
   p.Put<uint8_t>(bumper_was_pressed_ ? 1 : 0);
+  p.Put(failed_probes_);
   library_.Save(p);
   uint32_t count = 0;
   for (std::size_t s = 0; s < grid_.size(); ++s) count += grid_.slot(s).has_data() || !grid_.slot(s).acc.empty();
@@ -146,6 +147,7 @@ void TraversabilityLearner::LoadState(std::span<const uint8_t> bytes) {
     const bool have_swept = r.Get<uint8_t>() != 0;
     const double last_sweep = r.Get<double>();
     const bool bumper = r.Get<uint8_t>() != 0;
+    const uint32_t failed_probes = r.Get<uint32_t>();
     ModelLibrary library(options_);
     library.Load(r);
     const uint32_t count = r.Get<uint32_t>();
@@ -169,6 +171,7 @@ void TraversabilityLearner::LoadState(std::span<const uint8_t> bytes) {
     have_swept_ = have_swept;
     last_sweep_t_s_ = last_sweep;
     bumper_was_pressed_ = bumper;
+    failed_probes_ = failed_probes;
   } catch (const std::out_of_range&) {
     fail("truncated payload");
   } catch (const ConfigError& e) {

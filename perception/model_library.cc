@@ -214,6 +214,19 @@ int ModelLibrary::Sweep() {
   }
 }
 
+ModelLibrary::ProbeOutcomes ModelLibrary::ComputeProbeOutcomes() const {
+  ProbeOutcomes o;
+  for (const Model& m : models_) {
+    if (m.appearance.obstacle <= m.appearance.ground) continue;
+    if (m.ExperienceSaysObstacle()) {
+      ++o.felt;
+    } else if (m.experience_ground > 0.0 && IsTraversable(m.ObstacleProbability())) {
+      ++o.passable;
+    }
+  }
+  return o;
+}
+
 void ModelLibrary::AddExperience(int id, double ground_points, double obstacle_points) {
   Model* m = Mutable(id);
   if (!m) return;

@@ -97,6 +97,16 @@ class ModelLibrary {
     return obstacle_probability < options_.traversable_below;
   }
 
+  // What probing taught: of the models whose appearance labels say obstacle
+  // (stereo called them obstacles), how many the vehicle's experience found
+  // passable (its drive-over evidence has made the model traversable, against
+  // its labels) and how many it felt as obstacles. Walks the library.
+  struct ProbeOutcomes {
+    int passable = 0;
+    int felt = 0;
+  };
+  ProbeOutcomes ComputeProbeOutcomes() const;
+
   const std::vector<Model>& models() const { return models_; }  // primes and shadows
   int prime_count() const;
   int next_id() const { return static_cast<int>(forward_.size()); }

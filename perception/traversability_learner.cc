@@ -50,6 +50,13 @@ TraversabilityEvidence TraversabilityLearner::ProcessFrame(const VehicleState& s
     last_sweep_t_s_ = state.pose.t_s;
   }
   EmitChangedCells(&evidence.cells);  // step 5
+  {
+    // Laplace's rule over the probes so far: 1/2 before any. A success is an
+    // obstacle model that driving made traversable; a failure, each press,
+    // stall or stuck push at what the learner held to be an obstacle.
+    const int passable = library_.ComputeProbeOutcomes().passable;
+    evidence.sensed_obstacle_passable_probability = (passable + 1.0) / (passable + failed_probes_ + 2.0);
+  }
 
   // §3.2: classify every pair's whole image with the models as they now are.
   for (std::size_t k = 0; k < views.size(); ++k) {
@@ -151,10 +158,13 @@ void TraversabilityLearner::ApplyExperience(const VehicleState& state) {
     if (const auto idx = grid_.Find(bumper_W.head<2>())) {
       LearnerCell& cell = grid_.at(*idx);
       List(grid_.StorageIndex(*idx), cell);
+      // The model is told once per press, not once per frame the bumper stays in.
+      if (!bumper_was_pressed_) {
+        failed_probes_ += HeldToBeObstacle(cell) ? 1 : 0;
+        library_.AddExperience(cell.model_id, 0.0, options_.bumper_model_points);
+      }
       cell.experience = CellExperience::kBumped;
       cell.experience_probability = static_cast<float>(options_.bumper_obstacle_probability);
-      // The model is told once per press, not once per frame the bumper stays in.
-      if (!bumper_was_pressed_) library_.AddExperience(cell.model_id, 0.0, options_.bumper_model_points);
     }
   }
   bumper_was_pressed_ = state.bumper.pressed;
@@ -162,11 +172,13 @@ void TraversabilityLearner::ApplyExperience(const VehicleState& state) {
   // Stalls and stuck pushes: like a press at each reported point; each model
   // is told once per report, as for a press.
   std::vector<int> told;
+  bool probe_failed = false;
   for (const Eigen::Vector2d& hit_W : state.felt_hits_W_m) {
     const auto idx = grid_.Find(hit_W);
     if (!idx) continue;
     LearnerCell& cell = grid_.at(*idx);
     List(grid_.StorageIndex(*idx), cell);
+    probe_failed = probe_failed || HeldToBeObstacle(cell);
     cell.experience = CellExperience::kBumped;
     cell.experience_probability = static_cast<float>(options_.bumper_obstacle_probability);
     const int model = library_.Resolve(cell.model_id);
@@ -174,6 +186,12 @@ void TraversabilityLearner::ApplyExperience(const VehicleState& state) {
     told.push_back(model);
     library_.AddExperience(model, 0.0, options_.bumper_model_points);
   }
+  failed_probes_ += probe_failed ? 1 : 0;
+}
+
+bool TraversabilityLearner::HeldToBeObstacle(const LearnerCell& cell) const {
+  const auto value = ValueOf(cell);
+  return value && value->obstacle_probability >= 0.5f;
 }
 
 std::optional<TraversabilityLearner::CellValue> TraversabilityLearner::ValueOf(const LearnerCell& cell) const {

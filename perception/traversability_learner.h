@@ -127,6 +127,10 @@ class TraversabilityLearner {
     bool felt = false;  // CellEvidence::felt
   };
   std::optional<CellValue> ValueOf(const LearnerCell& cell) const;
+  // What the cell's value said before any hit there: obstacle (>= 1/2).
+  bool HeldToBeObstacle(const LearnerCell& cell) const;
+  // Probes of sensed-only obstacles that found them solid, over all runs.
+  uint32_t failed_probe_count() const { return failed_probes_; }
 
  private:
   void BinPoints(const CameraView& view, const FeatureImage& features, const ObstacleLabels& labels);
@@ -144,6 +148,9 @@ class TraversabilityLearner {
   bool have_swept_ = false;
   double last_sweep_t_s_ = 0.0;
   bool bumper_was_pressed_ = false;
+  // Presses, stalls and stuck pushes at cells the learner held to be
+  // obstacles: probes of a sensed-only obstacle that found it solid.
+  uint32_t failed_probes_ = 0;
 
   // Per-frame scratch, reused to avoid allocation.
   std::vector<FeatureImage> features_;

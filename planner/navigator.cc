@@ -1,5 +1,6 @@
 #include "planner/navigator.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lagr::planner {
@@ -53,7 +54,11 @@ NavigatorOutput Navigator::Step(const NavigatorInput& in) {
   }
 
   // 2. Evidence into the world model.
-  for (const auto& e : in.evidence) world_model_->AddEvidence(e, p);
+  for (const auto& e : in.evidence) {
+    world_model_->AddEvidence(e, p);
+    if (e.sensed_obstacle_passable_probability >= 0.0)
+      sensed_passable_p_ = std::clamp(e.sensed_obstacle_passable_probability, 1e-3, 1.0 - 1e-3);
+  }
   if (driven_.points_W_m.empty() ||
       (p - driven_.points_W_m.back()).norm() >= options_.navigator.driven_mark_every_m) {
     driven_.points_W_m.push_back(p);
@@ -74,15 +79,32 @@ NavigatorOutput Navigator::Step(const NavigatorInput& in) {
   if (reflex.event != ReflexEvent::kNone) {
     ++hit_count_;
     for (const CellEvidence& c : reflex.hit_cells) world_model_->MarkHit(c.position_W_m, c.source);
-    out.learner_feedback = reflex.hit_cells;
+    if (reflex.event != ReflexEvent::kStuck) {
+      out.learner_feedback = reflex.hit_cells;
+    } else {
+      // Stuck: what held the vehicle is known only where the IR holding it
+      // returned (a solid: the IR sees through passable grass); held by
+      // nothing the IR sees (drag), the learner is told nothing.
+      const Eigen::Vector2d fwd(std::cos(yaw), std::sin(yaw)), left(-fwd.y(), fwd.x());
+      const auto& wm = options_.world_model;
+      for (const auto& [side, range_m] : {std::pair{1.0, in.ir.left_range_m}, std::pair{-1.0, in.ir.right_range_m}}) {
+        if (!(in.ir.max_range_m > 0.0) || !(range_m < options_.reflexes.ir_slow_m)) continue;
+        const Eigen::Vector2d sensor = p + wm.ir_forward_m * fwd + side * wm.ir_lateral_m * left;
+        out.learner_feedback.push_back({sensor + range_m * fwd, 1.0f, EvidenceSource::kStall});
+      }
+    }
   }
   if (reflex.backup_finished) force_replan_ = true;
 
   // 4. Cost map and replanning.
   const bool map_due = t >= next_cost_map_t_s_ || force_replan_;
-  if (!cost_map_ || (map_due && world_model_->revision() != cost_map_revision_)) {
-    cost_map_ = std::make_unique<CostMap>(CostMap::FromWorldModel(*world_model_, options_.cost_map));
+  if (!cost_map_ || (map_due && (world_model_->revision() != cost_map_revision_ ||
+                                  sensed_passable_p_ != cost_map_passable_p_))) {
+    CostMapOptions cost_options = options_.cost_map;
+    cost_options.probe_cost *= (1.0 - sensed_passable_p_) / sensed_passable_p_;
+    cost_map_ = std::make_unique<CostMap>(CostMap::FromWorldModel(*world_model_, cost_options));
     cost_map_revision_ = world_model_->revision();
+    cost_map_passable_p_ = sensed_passable_p_;
     next_cost_map_t_s_ = t + options_.replanner.cycle_period_s;
   }
   if (!reflex.backing_up) {

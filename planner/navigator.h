@@ -6,7 +6,9 @@
 //   2. fuses the evidence, the footprint (driven over) and the IR rays into
 //      the world model (owned by the caller, so it outlives the run);
 //   3. runs the reflexes; a hit is marked in the world model and returned in
-//      `learner_feedback` for the learner (Shneier et al. §3.1 step 4);
+//      `learner_feedback` for the learner (Shneier et al. §3.1 step 4): the
+//      hit cells of a bumper press or stall, and for a stuck event the points
+//      where the IR holding the vehicle returned (none if no IR held it);
 //   4. rebuilds the cost map on the replanner's cycle when the world model
 //      changed, and lets the replanner validate / replan (forced after a backup);
 //   5. drives: the reflex's command while it acts, otherwise pure pursuit on
@@ -81,6 +83,12 @@ class Navigator {
   Reflexes reflexes_;
   std::unique_ptr<CostMap> cost_map_;
   uint64_t cost_map_revision_ = 0;
+  // The learner's latest estimate that a sensed-only obstacle is passable
+  // (TraversabilityEvidence), and the one the cost map was built with: the
+  // probe cost per metre is cost_map.probe_cost x (1 - p) / p, the odds
+  // against a probe paying off (1 at p = 1/2, before any probe).
+  double sensed_passable_p_ = 0.5;
+  double cost_map_passable_p_ = -1.0;
   double next_cost_map_t_s_ = -1e300;
   Path driven_;
   bool driving_forward_ = false;

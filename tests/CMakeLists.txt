@@ -38,6 +38,8 @@ lagr_add_test_suite(course WHOLE tooling LABELS long)
 # The default course in all three modes (tests/barrier/barrier_course_test.cc):
 # its own CTest test, so that `ctest -j2` runs it beside the course suite.
 lagr_add_test_suite(barrier WHOLE tooling LABELS long)
+# Learn mode finding out that tall grass is passable (tests/tall_grass/).
+lagr_add_test_suite(tall_grass WHOLE tooling LABELS long)
 
 # The tools suite runs the `lagr` program itself (tests/tools/drive_command_test.cc).
 add_dependencies(tools_tests lagr)

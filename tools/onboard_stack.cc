@@ -175,11 +175,10 @@ planner::NavigatorOutput OnboardStack::StepNavigator(double t_s) {
   in.evidence = std::move(pending_);
   pending_.clear();
   planner::NavigatorOutput out = navigator_->Step(in);
-  // A stall reaches the learner at its next frame, like a bumper press (which
-  // it sees itself, in the bumper state). A stuck event does not: no contact
-  // or current says what held the vehicle (it may be drag at the edge of
-  // grass beside brush), so it marks only the world model's cells.
-  if (out.reflex_event == planner::ReflexEvent::kStall)
+  // Stalls and stuck pushes reach the learner at its next frame, like a
+  // bumper press (which it sees itself, in the bumper state); for a stuck
+  // event the navigator names only the IR returns that held the vehicle.
+  if (out.reflex_event != planner::ReflexEvent::kBumper)
     for (const CellEvidence& c : out.learner_feedback) felt_hits_W_m_.push_back(c.position_W_m);
   Digest(out.command.left_mps);
   Digest(out.command.right_mps);

@@ -1,6 +1,7 @@
 #include "perception/traversability_learner.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -205,6 +206,29 @@ TEST_F(TraversabilityLearnerTest, CellsOfABumpedModelAreSentAgainAsFelt) {
   ASSERT_NE(far, nullptr) << "a cell of the bumped model must be re-sent";
   EXPECT_EQ(far->source, EvidenceSource::kLearnedNear);
   EXPECT_TRUE(far->felt);
+}
+
+TEST_F(TraversabilityLearnerTest, TheOddsThatASensedObstacleIsPassableFollowWhatProbesFound) {
+  const PerceptionOptions o;
+  const Eigen::Vector2d bumper(0.5 * o.footprint_length_m + o.bumper_ahead_m, 0.0);
+  auto e = Step(learner_, CellFrame(bumper, 0, 600), StateAt(0.0, {-10.0, 0.0}));  // an obstacle model
+  EXPECT_DOUBLE_EQ(e.sensed_obstacle_passable_probability, 0.5) << "nothing probed yet";
+  VehicleState s = StateAt(0.1);
+  s.bumper.pressed = true;
+  e = Step(learner_, CellFrame(kCell, 10, 0), s);
+  EXPECT_DOUBLE_EQ(e.sensed_obstacle_passable_probability, 1.0 / 3.0) << "one obstacle model felt: (0+1)/(1+2)";
+  // A second obstacle model, of another look (600 OBSTACLE points), driven
+  // over until its experience overturns its labels: one linked cell under the
+  // footprint gains drive_over_model_points a frame, so after 600 / 20 = 30
+  // frames the model is at 1/2, and traversable below that.
+  const Eigen::Vector2d grass(-6.0, -4.0);
+  Step(learner_, CellFrame(grass, 0, 600, {150, 150, 40}), StateAt(0.2, {-10.0, 0.0}));
+  ASSERT_NE(learner_.library().Resolve(CellAt(grass).model_id), learner_.library().Resolve(CellAt(bumper).model_id));
+  const int frames = static_cast<int>(std::lround(600.0 / o.drive_over_model_points));
+  for (int k = 0; k < frames; ++k) e = Step(learner_, CellFrame(kCell, 10, 0), StateAt(0.3 + 0.1 * k, grass));
+  EXPECT_DOUBLE_EQ(e.sensed_obstacle_passable_probability, 1.0 / 3.0) << "driven, but still an obstacle model";
+  e = Step(learner_, CellFrame(kCell, 10, 0), StateAt(0.3 + 0.1 * frames, grass));
+  EXPECT_DOUBLE_EQ(e.sensed_obstacle_passable_probability, 0.5) << "one felt, one passable: (1+1)/(2+2)";
 }
 
 TEST_F(TraversabilityLearnerTest, ScrollingForgetsCellsLeftBehind) {

@@ -1,5 +1,7 @@
 #include "planner/navigator.h"
 
+#include <optional>
+
 #include <gtest/gtest.h>
 
 #include "tests/planner/planner_test_helpers.h"
@@ -35,11 +37,23 @@ class NavigatorLoop : public ::testing::Test {
         e.cells.push_back({{x, y}, 1.0f, EvidenceSource::kLearnedNear});
     return e;
   }
+  // The forward IR range of one sensor (side +1 left, -1 right) to the wall's
+  // west face, when `ir_sees_wall_`; the sensors sit where the world model
+  // assumes (ir_forward_m ahead, ir_lateral_m aside), looking along the heading.
+  double IrRange(double side) const {
+    if (!ir_sees_wall_ || std::cos(car_.yaw) < 0.1) return 2.0;
+    const WorldModelOptions o;
+    const Eigen::Vector2d fwd(std::cos(car_.yaw), std::sin(car_.yaw)), left(-fwd.y(), fwd.x());
+    const Eigen::Vector2d b = car_.position() + o.ir_forward_m * fwd + side * o.ir_lateral_m * left;
+    const double d = (wall_.x0 - b.x()) / fwd.x();  // along the heading to the face's plane
+    const double y = b.y() + d * fwd.y();
+    return d >= 0.0 && d < 2.0 && y >= wall_.y0 && y <= wall_.y1 ? d : 2.0;
+  }
   NavigatorOutput Step(Navigator& nav, std::vector<TraversabilityEvidence> evidence = {}) {
     NavigatorInput in;
     in.pose = car_.Pose();
     in.bumper = {car_.t, pressed_};
-    in.ir = {car_.t, 2.0, 2.0, 2.0};
+    in.ir = {car_.t, IrRange(1.0), IrRange(-1.0), 2.0};
     in.motor = {car_.t, 2.0, 2.0, 0.0};
     in.evidence = std::move(evidence);
     NavigatorOutput out = nav.Step(in);
@@ -58,7 +72,64 @@ class NavigatorLoop : public ::testing::Test {
   Unicycle car_;
   Box wall_{12.0, 4.0, 12.4, 16.0};
   bool pressed_ = false;
+  bool ir_sees_wall_ = false;
 };
+
+// Learn mode's probing (planner/cost_map.h): a wall known only from sensing
+// (unfelt model evidence) spanning the whole course is driven into when the
+// way round is long; at the odds of a probe paying off (the learner's
+// estimate, TraversabilityEvidence) the probe cost rises, and with
+// probe_cost 0 (the baseline) the wall is lethal.
+class NavigatorProbeTest : public NavigatorLoop {
+ protected:
+  // The way round either end: about 16 m longer than the 22 m straight line.
+  NavigatorProbeTest() { wall_ = {12.0, -5.0, 12.4, 25.0}; }
+  // Whether the first plan crosses the wall (x = 12..12.4) or finds none.
+  std::optional<bool> FirstPlanCrossesTheWall(double probe_cost, double passable_probability) {
+    PlannerOptions o;
+    o.cost_map.probe_cost = probe_cost;
+    Navigator nav(o, &wm_, {25, 10}, 42, 0.0);
+    TraversabilityEvidence e = WallEvidence();
+    e.sensed_obstacle_passable_probability = passable_probability;
+    Step(nav, {e});
+    if (nav.planned_path().empty()) return std::nullopt;
+    const Path& plan = nav.planned_path();
+    for (double s = 0.0; s <= plan.Length(); s += 0.05)
+      if (InWall(plan.PointAt(s))) return true;
+    return false;
+  }
+};
+
+TEST_F(NavigatorProbeTest, ASensedWallIsProbedWhenNothingSaysProbesFail) {
+  EXPECT_EQ(FirstPlanCrossesTheWall(6.0, 0.5), std::optional<bool>(true));
+}
+
+TEST_F(NavigatorProbeTest, TheOddsOfFailedProbesMakeItLethalInEffect) {
+  // 1 in 50: probe cost 6 x 49 per metre, far more than the way round.
+  EXPECT_EQ(FirstPlanCrossesTheWall(6.0, 0.02), std::optional<bool>(false));
+}
+
+TEST_F(NavigatorProbeTest, ProbeCostZeroKeepsTheWallLethal) {
+  EXPECT_EQ(FirstPlanCrossesTheWall(0.0, 0.5), std::optional<bool>(false));
+}
+
+TEST_F(NavigatorProbeTest, StuckAtAnIrReturnTellsTheLearnerWhereTheIrReturned) {
+  // Probing the unknown wall: the IR (which marks what it sees, but that is
+  // sensing, not feeling) holds the vehicle off it until it counts as stuck.
+  ir_sees_wall_ = true;
+  PlannerOptions o;
+  o.cost_map.probe_cost = 6.0;
+  Navigator nav(o, &wm_, {25, 10}, 42, 0.0);
+  NavigatorOutput out;
+  while (out.reflex_event != ReflexEvent::kStuck && car_.t < 120) out = Step(nav);  // bumps may come first
+  ASSERT_EQ(out.reflex_event, ReflexEvent::kStuck) << "the IR should hold the vehicle off the wall; at " << car_.x;
+  ASSERT_GE(out.learner_feedback.size(), 1u) << "the IR holding the vehicle returned somewhere";
+  ASSERT_LE(out.learner_feedback.size(), 2u) << "at most one point per IR sensor";
+  for (const CellEvidence& c : out.learner_feedback) {
+    EXPECT_NEAR(c.position_W_m.x(), 12.0, 0.1) << "the IR return is on the wall's face";
+    EXPECT_EQ(c.source, EvidenceSource::kStall);
+  }
+}
 
 TEST_F(NavigatorLoop, ReachesTheGoalAroundAKnownWall) {
   Navigator nav(PlannerOptions{}, &wm_, {25, 10}, 42, 0.0);

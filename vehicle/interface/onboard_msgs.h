@@ -47,6 +47,10 @@ struct TraversabilityEvidence {
   // it sent before; cells of other sources are observations either way
   // (planner/world_model.h).
   bool cell_estimates = false;
+  // The sender's estimate that an obstacle it only senses is passable, learned
+  // from the obstacles it has probed (perception/traversability_learner.h);
+  // < 0: the sender makes none (the geometry baseline).
+  double sensed_obstacle_passable_probability = -1.0;
 };
 
 }  // namespace lagr
