@@ -8,7 +8,7 @@
 // here through learn mode's probing of sensed-only obstacles
 // (planner/cost_map.h), and take the shortcut in later runs:
 //  - every run reaches the goal;
-//  - runs 2 and 3 drive through the grass (path under 60 m);
+//  - runs 2 and 3 drive through the grass (path under 75 m);
 //  - run 3 takes at most half of run 1's time.
 // Minutes of wall time: the suite is labelled `long`.
 #include <fmt/format.h>
@@ -19,8 +19,10 @@
 namespace lagr::tools {
 namespace {
 
-// Through the band the course is 40 m; round the south end of the brush, 85 m or more.
-constexpr double kThroughTheGrassMaxPathM = 60.0;
+// Through the band the course is 40 m (measured: 42 m straight through, 64 m
+// through with detours round cells where the drag stopped the vehicle); round
+// the south end of the brush it is 85 m or more (measured 86-114 m).
+constexpr double kThroughTheGrassMaxPathM = 75.0;
 
 class TallGrassCourseTest : public ::testing::Test {
  protected:
