@@ -179,7 +179,9 @@ TEST_F(TraversabilityLearnerTest, AStallTeachesTheCellAndItsModelAndMarksThemFel
   {
     const auto e = Step(learner_, CellFrame(kCell, 10, 0), StateAt(0.1, {-10.0, 0.0}));
     const CellEvidence* c = EvidenceAt(e, ahead);
-    if (c) EXPECT_FALSE(c->felt) << "sensed only";
+    if (c) {
+      EXPECT_FALSE(c->felt) << "sensed only";
+    }
   }
   VehicleState s = StateAt(0.2, {-10.0, 0.0});
   s.felt_hits_W_m = {ahead, ahead + Eigen::Vector2d(0.0, 0.1)};  // one report, two points in one model
