@@ -214,17 +214,11 @@ int ModelLibrary::Sweep() {
   }
 }
 
-ModelLibrary::ProbeOutcomes ModelLibrary::ComputeProbeOutcomes() const {
-  ProbeOutcomes o;
-  for (const Model& m : models_) {
-    if (m.appearance.obstacle <= m.appearance.ground) continue;
-    if (m.ExperienceSaysObstacle()) {
-      ++o.felt;
-    } else if (m.experience_ground > 0.0 && IsTraversable(m.ObstacleProbability())) {
-      ++o.passable;
-    }
-  }
-  return o;
+int ModelLibrary::CountPassableObstacleModels() const {
+  return static_cast<int>(std::count_if(models_.begin(), models_.end(), [this](const Model& m) {
+    return m.appearance.obstacle > m.appearance.ground && !m.ExperienceSaysObstacle() && m.experience_ground > 0.0 &&
+           IsTraversable(m.ObstacleProbability());
+  }));
 }
 
 void ModelLibrary::AddExperience(int id, double ground_points, double obstacle_points) {

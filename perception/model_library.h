@@ -97,15 +97,11 @@ class ModelLibrary {
     return obstacle_probability < options_.traversable_below;
   }
 
-  // What probing taught: of the models whose appearance labels say obstacle
-  // (stereo called them obstacles), how many the vehicle's experience found
-  // passable (its drive-over evidence has made the model traversable, against
-  // its labels) and how many it felt as obstacles. Walks the library.
-  struct ProbeOutcomes {
-    int passable = 0;
-    int felt = 0;
-  };
-  ProbeOutcomes ComputeProbeOutcomes() const;
+  // Probes that paid off: the models whose appearance labels say obstacle
+  // (stereo called them obstacles) and whose drive-over evidence has made them
+  // traversable, against their labels, without felt obstacle evidence
+  // outweighing it. Walks the library.
+  int CountPassableObstacleModels() const;
 
   const std::vector<Model>& models() const { return models_; }  // primes and shadows
   int prime_count() const;

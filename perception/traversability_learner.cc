@@ -54,7 +54,7 @@ TraversabilityEvidence TraversabilityLearner::ProcessFrame(const VehicleState& s
     // Laplace's rule over the probes so far: 1/2 before any. A success is an
     // obstacle model that driving made traversable; a failure, each press,
     // stall or stuck push at what the learner held to be an obstacle.
-    const int passable = library_.ComputeProbeOutcomes().passable;
+    const int passable = library_.CountPassableObstacleModels();
     evidence.sensed_obstacle_passable_probability = (passable + 1.0) / (passable + failed_probes_ + 2.0);
   }
 
@@ -156,15 +156,13 @@ void TraversabilityLearner::ApplyExperience(const VehicleState& state) {
   if (state.bumper.pressed) {
     const Eigen::Vector3d bumper_W = X_WV * Eigen::Vector3d(hl + options_.bumper_ahead_m, 0.0, 0.0);
     if (const auto idx = grid_.Find(bumper_W.head<2>())) {
-      LearnerCell& cell = grid_.at(*idx);
-      List(grid_.StorageIndex(*idx), cell);
+      const LearnerCell& cell = grid_.at(*idx);
       // The model is told once per press, not once per frame the bumper stays in.
       if (!bumper_was_pressed_) {
         failed_probes_ += HeldToBeObstacle(cell) ? 1 : 0;
         library_.AddExperience(cell.model_id, 0.0, options_.bumper_model_points);
       }
-      cell.experience = CellExperience::kBumped;
-      cell.experience_probability = static_cast<float>(options_.bumper_obstacle_probability);
+      MarkBumped(*idx);
     }
   }
   bumper_was_pressed_ = state.bumper.pressed;
@@ -176,17 +174,21 @@ void TraversabilityLearner::ApplyExperience(const VehicleState& state) {
   for (const Eigen::Vector2d& hit_W : state.felt_hits_W_m) {
     const auto idx = grid_.Find(hit_W);
     if (!idx) continue;
-    LearnerCell& cell = grid_.at(*idx);
-    List(grid_.StorageIndex(*idx), cell);
-    probe_failed = probe_failed || HeldToBeObstacle(cell);
-    cell.experience = CellExperience::kBumped;
-    cell.experience_probability = static_cast<float>(options_.bumper_obstacle_probability);
-    const int model = library_.Resolve(cell.model_id);
+    probe_failed = probe_failed || HeldToBeObstacle(grid_.at(*idx));
+    const int model = library_.Resolve(MarkBumped(*idx).model_id);
     if (model < 0 || std::find(told.begin(), told.end(), model) != told.end()) continue;
     told.push_back(model);
     library_.AddExperience(model, 0.0, options_.bumper_model_points);
   }
   failed_probes_ += probe_failed ? 1 : 0;
+}
+
+LearnerCell& TraversabilityLearner::MarkBumped(const CellIndex& idx) {
+  LearnerCell& cell = grid_.at(idx);
+  List(grid_.StorageIndex(idx), cell);
+  cell.experience = CellExperience::kBumped;
+  cell.experience_probability = static_cast<float>(options_.bumper_obstacle_probability);
+  return cell;
 }
 
 bool TraversabilityLearner::HeldToBeObstacle(const LearnerCell& cell) const {

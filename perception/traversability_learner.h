@@ -129,13 +129,13 @@ class TraversabilityLearner {
   std::optional<CellValue> ValueOf(const LearnerCell& cell) const;
   // What the cell's value said before any hit there: obstacle (>= 1/2).
   bool HeldToBeObstacle(const LearnerCell& cell) const;
-  // Probes of sensed-only obstacles that found them solid, over all runs.
-  uint32_t failed_probe_count() const { return failed_probes_; }
 
  private:
   void BinPoints(const CameraView& view, const FeatureImage& features, const ObstacleLabels& labels);
   void BuildModels();
   void ApplyExperience(const VehicleState& state);
+  // The cell at idx is known obstacle by experience (a press, stall or stuck push there).
+  LearnerCell& MarkBumped(const CellIndex& idx);
   void EmitChangedCells(std::vector<CellEvidence>* out);
 
   const PerceptionOptions options_;

@@ -64,13 +64,14 @@ NavigatorOutput Navigator::Step(const NavigatorInput& in) {
     driven_.points_W_m.push_back(p);
     world_model_->MarkDrivenOver(p, yaw, options_.cost_map.vehicle_length_m, options_.cost_map.vehicle_width_m);
   }
+  // The two IR sensors (side +1 left, -1 right), looking along the heading.
+  const Eigen::Vector2d fwd(std::cos(yaw), std::sin(yaw)), left(-fwd.y(), fwd.x());
+  const auto ir_sensor_W = [&](double side) {
+    return Eigen::Vector2d(p + options_.world_model.ir_forward_m * fwd + side * options_.world_model.ir_lateral_m * left);
+  };
   if (in.ir.max_range_m > 0.0) {
-    const Eigen::Vector2d fwd(std::cos(yaw), std::sin(yaw)), left(-fwd.y(), fwd.x());
-    const auto& wm = options_.world_model;
-    world_model_->AddInfraredRay(p + wm.ir_forward_m * fwd + wm.ir_lateral_m * left, yaw, in.ir.left_range_m,
-                                 in.ir.max_range_m);
-    world_model_->AddInfraredRay(p + wm.ir_forward_m * fwd - wm.ir_lateral_m * left, yaw, in.ir.right_range_m,
-                                 in.ir.max_range_m);
+    world_model_->AddInfraredRay(ir_sensor_W(1.0), yaw, in.ir.left_range_m, in.ir.max_range_m);
+    world_model_->AddInfraredRay(ir_sensor_W(-1.0), yaw, in.ir.right_range_m, in.ir.max_range_m);
   }
 
   // 3. Reflexes.
@@ -85,12 +86,9 @@ NavigatorOutput Navigator::Step(const NavigatorInput& in) {
       // Stuck: what held the vehicle is known only where the IR holding it
       // returned (a solid: the IR sees through passable grass); held by
       // nothing the IR sees (drag), the learner is told nothing.
-      const Eigen::Vector2d fwd(std::cos(yaw), std::sin(yaw)), left(-fwd.y(), fwd.x());
-      const auto& wm = options_.world_model;
       for (const auto& [side, range_m] : {std::pair{1.0, in.ir.left_range_m}, std::pair{-1.0, in.ir.right_range_m}}) {
         if (!(in.ir.max_range_m > 0.0) || !(range_m < options_.reflexes.ir_slow_m)) continue;
-        const Eigen::Vector2d sensor = p + wm.ir_forward_m * fwd + side * wm.ir_lateral_m * left;
-        out.learner_feedback.push_back({sensor + range_m * fwd, 1.0f, EvidenceSource::kStall});
+        out.learner_feedback.push_back({ir_sensor_W(side) + range_m * fwd, 1.0f, EvidenceSource::kStall});
       }
     }
   }
