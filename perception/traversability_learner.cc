@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "perception/concurrent_for_each.h"
+
 namespace lagr::perception {
 
 TraversabilityLearner::TraversabilityLearner(const PerceptionOptions& options)
@@ -12,7 +14,6 @@ TraversabilityLearner::TraversabilityLearner(const PerceptionOptions& options)
         options.Validate();
         return options;
       }()),
-      detector_(options_),
       classifier_(options_),
       library_(options_),
       grid_(options_.grid_cells, options_.cell_size_m) {}
@@ -27,18 +28,23 @@ TraversabilityEvidence TraversabilityLearner::ProcessFrame(const VehicleState& s
   // The map scrolls so the vehicle occupies the centre cell.
   stats_.cells_forgotten = static_cast<int>(grid_.ScrollTo(state.pose.X_WV.translation().head<2>()));
 
-  features_.resize(views.size());
-  labels_.resize(views.size());
-  classifications_.resize(views.size());
-  for (std::size_t k = 0; k < views.size(); ++k) {
-    const CameraView& view = views[k];
+  for (const CameraView& view : views) {
     if (!view.image || !view.range) throw std::invalid_argument("ProcessFrame: a view needs an image and a range");
     if (view.image->width != view.range->width || view.image->height != view.range->height)
       throw std::invalid_argument("ProcessFrame: image and range sizes differ");
-    features_[k].Compute(*view.image);
-    detector_.Detect(*view.range, &labels_[k]);
-    BinPoints(view, features_[k], labels_[k]);  // steps 1 and 2
   }
+  while (detectors_.size() < views.size()) detectors_.emplace_back(options_);
+  features_.resize(views.size());
+  labels_.resize(views.size());
+  classifications_.resize(views.size());
+  // Features and labels of each view are independent of the others: the views
+  // are worked on side by side, then binned in order (binning order decides
+  // which cells are listed first).
+  ForEachIndexConcurrently(views.size(), [&](std::size_t k) {
+    features_[k].Compute(*views[k].image);
+    detectors_[k].Detect(*views[k].range, &labels_[k]);
+  });
+  for (std::size_t k = 0; k < views.size(); ++k) BinPoints(views[k], features_[k], labels_[k]);  // steps 1 and 2
   BuildModels();              // step 3
   ApplyExperience(state);     // step 4
   if (!have_swept_ || state.pose.t_s - last_sweep_t_s_ >= options_.sweep_period_s) {
@@ -58,12 +64,13 @@ TraversabilityEvidence TraversabilityLearner::ProcessFrame(const VehicleState& s
     evidence.sensed_obstacle_passable_probability = (passable + 1.0) / (passable + failed_probes_ + 2.0);
   }
 
-  // §3.2: classify every pair's whole image with the models as they now are.
-  for (std::size_t k = 0; k < views.size(); ++k) {
+  // §3.2: classify every pair's whole image with the models as they now are
+  // (side by side: the library is only read), then emit in view order.
+  ForEachIndexConcurrently(views.size(), [&](std::size_t k) {
     const FlatGroundCamera camera{views[k].intrinsics, state.pose.X_WV, views[k].range->X_VC};
     classifier_.Classify(features_[k], views[k].range, library_, camera, &classifications_[k]);
-    WindowClassifier::AppendFarEvidence(classifications_[k], &evidence.cells);
-  }
+  });
+  for (const WindowClassification& c : classifications_) WindowClassifier::AppendFarEvidence(c, &evidence.cells);
   return evidence;
 }
 

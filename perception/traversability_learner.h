@@ -139,7 +139,6 @@ class TraversabilityLearner {
   void EmitChangedCells(std::vector<CellEvidence>* out);
 
   const PerceptionOptions options_;
-  ObstacleDetector detector_;
   WindowClassifier classifier_;
   ModelLibrary library_;
   ScrollingGrid<LearnerCell> grid_;
@@ -152,7 +151,9 @@ class TraversabilityLearner {
   // obstacles: probes of a sensed-only obstacle that found it solid.
   uint32_t failed_probes_ = 0;
 
-  // Per-frame scratch, reused to avoid allocation.
+  // Per-frame scratch, reused to avoid allocation; per view, so views are
+  // worked on concurrently.
+  std::vector<ObstacleDetector> detectors_;
   std::vector<FeatureImage> features_;
   std::vector<ObstacleLabels> labels_;
   std::vector<WindowClassification> classifications_;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace lagr::sim {
 
@@ -34,24 +35,33 @@ const std::array<float, 4096>& NormalTable() {
 
 void ApplyCameraNoise(ImageRgb8& image, const CameraNoise& noise, uint64_t seed) {
   if (noise.pixel_sigma <= 0 && noise.exposure_gain == 1.0) return;
-  std::mt19937_64 rng(seed);
-  const std::array<float, 4096>& normal = NormalTable();
+  // gain * p and sigma * z tabulated once per image: the same float products
+  // as per pixel, so the same bytes, at a fraction of the work.
   const float sigma = static_cast<float>(noise.pixel_sigma);
   const float gain = static_cast<float>(noise.exposure_gain);
-  uint64_t bits = 0;
-  int left = 0;
-  for (uint8_t& p : image.data) {
-    float v = gain * static_cast<float>(p);
-    if (sigma > 0) {
-      if (left == 0) {
-        bits = rng();
-        left = 5;  // five 12-bit indices per 64-bit draw
-      }
-      v += sigma * normal[bits & 4095u];
-      bits >>= 12;
-      --left;
-    }
-    p = static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+  std::array<float, 256> scaled;
+  for (int i = 0; i < 256; ++i) scaled[i] = gain * static_cast<float>(i);
+  // std::lround(v) clamped to [0, 255], without the libm call: v + 0.5 is
+  // exact in double, and truncating it equals rounding half away from zero
+  // wherever the result is not clamped.
+  const auto to_byte = [](float v) {
+    const double r = static_cast<double>(v) + 0.5;
+    return r <= 0.0 ? uint8_t{0} : r >= 255.0 ? uint8_t{255} : static_cast<uint8_t>(static_cast<int>(r));
+  };
+  std::vector<uint8_t>& data = image.data;
+  if (sigma <= 0) {
+    for (uint8_t& p : data) p = to_byte(scaled[p]);
+    return;
+  }
+  const std::array<float, 4096>& normal = NormalTable();
+  std::array<float, 4096> offsets;
+  for (std::size_t k = 0; k < offsets.size(); ++k) offsets[k] = sigma * normal[k];
+  std::mt19937_64 rng(seed);
+  // Five 12-bit indices per 64-bit draw, low bits first.
+  for (std::size_t i = 0; i < data.size(); i += 5) {
+    uint64_t bits = rng();
+    const std::size_t end = std::min(data.size(), i + 5);
+    for (std::size_t j = i; j < end; ++j, bits >>= 12) data[j] = to_byte(scaled[data[j]] + offsets[bits & 4095u]);
   }
 }
 
@@ -75,27 +85,60 @@ StereoEyePoses EyePoses(const Eigen::Isometry3d& X_WV, const StereoPairModel& mo
   return eyes;
 }
 
-StereoRenderResult RenderStereoFrame(Renderer& renderer, const Eigen::Isometry3d& X_WV, const StereoPairModel& model,
-                                     int pair_index, double t_s, const CameraNoise& noise, uint64_t noise_seed,
-                                     bool with_ideal_depth) {
+std::array<EyeRequest, 2> StereoEyeRequests(const Eigen::Isometry3d& X_WV, const StereoPairModel& model,
+                                            uint64_t noise_seed, bool with_truth, bool with_ideal_depth) {
   const StereoEyePoses eyes = EyePoses(X_WV, model);
-  const Eigen::Vector3d midpoint = eyes.midpoint_W();
+  // Two independent noise streams from one seed.
+  std::seed_seq seq{static_cast<uint32_t>(noise_seed), static_cast<uint32_t>(noise_seed >> 32)};
+  std::mt19937_64 split(seq);
+  std::array<EyeRequest, 2> requests;
+  requests[0].X_WC = eyes.X_WL;
+  requests[1].X_WC = eyes.X_WR;
+  for (EyeRequest& r : requests) {
+    r.K = model.intrinsics;
+    r.lod_origin_W = eyes.midpoint_W();
+    r.outputs = {.depth = with_truth, .labels = with_truth};
+    r.noise_seed = split();
+  }
+  requests[0].outputs.depth = with_truth || with_ideal_depth;
+  return requests;
+}
+
+EyeResult RenderEye(Renderer& renderer, const EyeRequest& request, const CameraNoise& noise, bool keep_clean_rgb) {
+  EyeResult out;
+  out.truth = renderer.Render(request.X_WC, request.K, request.lod_origin_W, request.outputs);
+  if (keep_clean_rgb) {
+    out.image = out.truth.rgb;
+  } else {
+    out.image = std::move(out.truth.rgb);
+    out.truth.rgb = {};
+  }
+  ApplyCameraNoise(out.image, noise, request.noise_seed);
+  return out;
+}
+
+StereoRenderResult AssembleStereoFrame(const StereoPairModel& model, int pair_index, double t_s, EyeResult left,
+                                       EyeResult right, bool with_ideal_depth) {
   StereoRenderResult out;
-  out.left_truth = renderer.Render(eyes.X_WL, model.intrinsics, midpoint);
-  out.right_truth = renderer.Render(eyes.X_WR, model.intrinsics, midpoint);
   StereoFrame& f = out.frame;
   f.t_s = t_s;
   f.pair_index = pair_index;
   f.model = model;
-  f.left = out.left_truth.rgb;
-  f.right = out.right_truth.rgb;
-  // Two independent noise streams from one seed.
-  std::seed_seq seq{static_cast<uint32_t>(noise_seed), static_cast<uint32_t>(noise_seed >> 32)};
-  std::mt19937_64 split(seq);
-  ApplyCameraNoise(f.left, noise, split());
-  ApplyCameraNoise(f.right, noise, split());
-  if (with_ideal_depth) f.ideal_depth_m = out.left_truth.depth_m;
+  f.left = std::move(left.image);
+  f.right = std::move(right.image);
+  if (with_ideal_depth) f.ideal_depth_m = left.truth.depth_m;
+  out.left_truth = std::move(left.truth);
+  out.right_truth = std::move(right.truth);
   return out;
+}
+
+StereoRenderResult RenderStereoFrame(Renderer& renderer, const Eigen::Isometry3d& X_WV, const StereoPairModel& model,
+                                     int pair_index, double t_s, const CameraNoise& noise, uint64_t noise_seed,
+                                     bool with_ideal_depth) {
+  const std::array<EyeRequest, 2> eyes = StereoEyeRequests(X_WV, model, noise_seed, true, with_ideal_depth);
+  EyeResult left = RenderEye(renderer, eyes[0], noise, true);
+  EyeResult right = RenderEye(renderer, eyes[1], noise, true);
+  return AssembleStereoFrame(model, pair_index, t_s, std::move(left), std::move(right), with_ideal_depth);
 }
 
 }  // namespace lagr::sim

@@ -5,6 +5,7 @@
 // `stereo: ideal`, and the left eye's truth for evaluation.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include <Eigen/Geometry>
@@ -36,7 +37,31 @@ struct StereoEyePoses {
 };
 StereoEyePoses EyePoses(const Eigen::Isometry3d& X_WV, const StereoPairModel& model);
 
-// Renders pair `pair_index` of a vehicle at X_WV (true pose). `noise_seed`
+// One eye of a stereo render: where it looks, what it reads back, its noise.
+struct EyeRequest {
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  PinholeIntrinsics K;
+  Eigen::Vector3d lod_origin_W = Eigen::Vector3d::Zero();
+  RenderOutputs outputs;
+  uint64_t noise_seed = 0;
+};
+struct EyeResult {
+  RenderedView truth;  // the clean render (rgb empty unless `keep_clean_rgb`)
+  ImageRgb8 image;     // what the camera delivers: gain and noise applied
+};
+
+// The left and right eye requests of one pair. `with_truth` reads back depth
+// and labels for both eyes; `with_ideal_depth` the left eye's depth.
+std::array<EyeRequest, 2> StereoEyeRequests(const Eigen::Isometry3d& X_WV, const StereoPairModel& model,
+                                            uint64_t noise_seed, bool with_truth, bool with_ideal_depth);
+// Renders one eye and applies the camera noise to a copy (`keep_clean_rgb`) or
+// in place, moving the colour into EyeResult::image.
+EyeResult RenderEye(Renderer& renderer, const EyeRequest& request, const CameraNoise& noise, bool keep_clean_rgb);
+// The pair's frame from its two rendered eyes.
+StereoRenderResult AssembleStereoFrame(const StereoPairModel& model, int pair_index, double t_s, EyeResult left,
+                                       EyeResult right, bool with_ideal_depth);
+
+// Renders pair `pair_index` of a vehicle at X_WV (true pose), truth included. `noise_seed`
 // seeds the pixel noise; pass a different one per frame (e.g. MixSeed(world
 // seed, frame number * 2 + pair)) so noise is independent over time yet the run
 // is reproducible. With `with_ideal_depth` the frame carries the left eye's

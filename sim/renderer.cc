@@ -155,8 +155,6 @@ struct Renderer::Gpu {
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb);
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) throw std::runtime_error(fmt::format("framebuffer incomplete: 0x{:x}", status));
-    const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    glDrawBuffers(2, buffers);
     fb_width = w;
     fb_height = h;
   }
@@ -353,7 +351,7 @@ int64_t Renderer::blades_dropped_for_cores() const { return gpu_->vegetation.bla
 int Renderer::vegetation_core_boxes() const { return gpu_->core_boxes; }
 
 RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrinsics& K,
-                              const std::optional<Eigen::Vector3d>& lod_origin_W) {
+                              const std::optional<Eigen::Vector3d>& lod_origin_W, const RenderOutputs& outputs) {
   if (K.width <= 0 || K.height <= 0 || K.fx_px <= 0 || K.fy_px <= 0) {
     throw std::invalid_argument(fmt::format("Render: bad intrinsics {}x{} fx {} fy {}", K.width, K.height, K.fx_px, K.fy_px));
   }
@@ -376,8 +374,10 @@ RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrin
   const GLfloat clear_color[4] = {0, 0, 0, 1};
   const GLuint clear_label[4] = {kSkyMaterialId, static_cast<GLuint>(TrueClass::kNone), 0, 0};
   const GLfloat clear_depth = 1.0f;
+  const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, outputs.labels ? GLenum{GL_COLOR_ATTACHMENT1} : GLenum{GL_NONE}};
+  glDrawBuffers(2, buffers);
   glClearBufferfv(GL_COLOR, 0, clear_color);
-  glClearBufferuiv(GL_COLOR, 1, clear_label);
+  if (outputs.labels) glClearBufferuiv(GL_COLOR, 1, clear_label);
   glClearBufferfv(GL_DEPTH, 0, &clear_depth);
 
   glActiveTexture(GL_TEXTURE0);
@@ -469,41 +469,63 @@ RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrin
   const int w = K.width, h = K.height;
   const size_t n = static_cast<size_t>(w) * h;
   g.rgba.resize(n * 4);
-  g.label_scratch.resize(n * 2);
-  g.depth_buffer.resize(n);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, g.rgba.data());
-  glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glReadPixels(0, 0, w, h, GL_RG_INTEGER, GL_UNSIGNED_SHORT, g.label_scratch.data());
-  glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, g.depth_buffer.data());
+  if (outputs.labels) {
+    g.label_scratch.resize(n * 2);
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(0, 0, w, h, GL_RG_INTEGER, GL_UNSIGNED_SHORT, g.label_scratch.data());
+  }
+  if (outputs.depth) {
+    g.depth_buffer.resize(n);
+    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, g.depth_buffer.data());
+  }
   const GLenum err = glGetError();
   if (err != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x} while rendering", err));
 
   RenderedView out;
-  out.rgb.width = out.depth_m.width = out.labels.width = w;
-  out.rgb.height = out.depth_m.height = out.labels.height = h;
+  out.rgb.width = w;
+  out.rgb.height = h;
   out.rgb.data.resize(n * 3);
-  out.depth_m.data.resize(n);
-  out.labels.material_id.resize(n);
-  out.labels.true_class.resize(n);
-  const double f = options_.far_m, ne = options_.near_m;
-  const float inf = std::numeric_limits<float>::infinity();
   for (int v = 0; v < h; ++v) {
-    const size_t src_row = static_cast<size_t>(h - 1 - v) * w, dst_row = static_cast<size_t>(v) * w;
-    for (int u = 0; u < w; ++u) {
-      const size_t s = src_row + u, d = dst_row + u;
-      out.rgb.data[d * 3 + 0] = g.rgba[s * 4 + 0];
-      out.rgb.data[d * 3 + 1] = g.rgba[s * 4 + 1];
-      out.rgb.data[d * 3 + 2] = g.rgba[s * 4 + 2];
-      out.labels.material_id[d] = g.label_scratch[s * 2 + 0];
-      out.labels.true_class[d] = static_cast<TrueClass>(g.label_scratch[s * 2 + 1]);
-      const double depth = g.depth_buffer[s];
-      if (depth >= 1.0) {
-        out.depth_m.data[d] = inf;
-      } else {
-        const double z_ndc = 2.0 * depth - 1.0;
-        out.depth_m.data[d] = static_cast<float>(2.0 * f * ne / ((f + ne) - z_ndc * (f - ne)));
+    const uint8_t* src = g.rgba.data() + static_cast<size_t>(h - 1 - v) * w * 4;
+    uint8_t* dst = out.rgb.data.data() + static_cast<size_t>(v) * w * 3;
+    for (int u = 0; u < w; ++u, src += 4, dst += 3) {
+      dst[0] = src[0];
+      dst[1] = src[1];
+      dst[2] = src[2];
+    }
+  }
+  if (outputs.labels) {
+    out.labels.width = w;
+    out.labels.height = h;
+    out.labels.material_id.resize(n);
+    out.labels.true_class.resize(n);
+    for (int v = 0; v < h; ++v) {
+      const size_t src_row = static_cast<size_t>(h - 1 - v) * w, dst_row = static_cast<size_t>(v) * w;
+      for (int u = 0; u < w; ++u) {
+        out.labels.material_id[dst_row + u] = g.label_scratch[(src_row + u) * 2 + 0];
+        out.labels.true_class[dst_row + u] = static_cast<TrueClass>(g.label_scratch[(src_row + u) * 2 + 1]);
+      }
+    }
+  }
+  if (outputs.depth) {
+    out.depth_m.width = w;
+    out.depth_m.height = h;
+    out.depth_m.data.resize(n);
+    const double f = options_.far_m, ne = options_.near_m;
+    const float inf = std::numeric_limits<float>::infinity();
+    for (int v = 0; v < h; ++v) {
+      const size_t src_row = static_cast<size_t>(h - 1 - v) * w, dst_row = static_cast<size_t>(v) * w;
+      for (int u = 0; u < w; ++u) {
+        const double depth = g.depth_buffer[src_row + u];
+        if (depth >= 1.0) {
+          out.depth_m.data[dst_row + u] = inf;
+        } else {
+          const double z_ndc = 2.0 * depth - 1.0;
+          out.depth_m.data[dst_row + u] = static_cast<float>(2.0 * f * ne / ((f + ne) - z_ndc * (f - ne)));
+        }
       }
     }
   }

@@ -78,6 +78,14 @@ struct RenderedView {
   LabelImage labels;
 };
 
+// What Render reads back besides colour. Leaving labels out also drops the
+// label target from the pass (one colour target shaded instead of two);
+// colour is the same either way.
+struct RenderOutputs {
+  bool depth = true;
+  bool labels = true;
+};
+
 struct RenderStats {
   int terrain_chunks_drawn = 0;
   int vegetation_tiles_drawn = 0;
@@ -97,9 +105,10 @@ class Renderer {
   // Renders the view of a camera at X_WC (OpenCV optical frame: x right, y down,
   // z forward) with pinhole intrinsics K. Level of detail is chosen from
   // `lod_origin_W` (default: the camera's position); a stereo pair passes its
-  // midpoint so both eyes see the same blades.
+  // midpoint so both eyes see the same blades. Outputs left out stay empty.
   RenderedView Render(const Eigen::Isometry3d& X_WC, const PinholeIntrinsics& K,
-                      const std::optional<Eigen::Vector3d>& lod_origin_W = std::nullopt);
+                      const std::optional<Eigen::Vector3d>& lod_origin_W = std::nullopt,
+                      const RenderOutputs& outputs = {});
 
   const RenderStats& last_stats() const { return stats_; }
   int64_t blade_count() const;

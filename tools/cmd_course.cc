@@ -42,6 +42,8 @@ CommandRun SetUpCourse(CLI::App& app) {
       ->check(CLI::IsMember({"sgbm", "ideal"}));
   app.add_option("--vehicle", args->options.vehicle_yaml, "Vehicle file (default vehicle/lagr.yaml)");
   app.add_option("--planner", args->options.planner_yaml, "Planner file (default planner/planner.yaml)");
+  app.add_option("--render-threads", args->options.render_threads,
+                 "Renderer threads, each drawing one eye of a tick at a time (default 2); results do not depend on it");
   app.add_flag("--no-report", [args](int64_t) { args->options.write_report = false; }, "Skip report.html");
   app.add_flag("--quiet", [args](int64_t) { args->options.progress = false; }, "No progress lines");
   return [args, seed]() {

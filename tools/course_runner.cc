@@ -1,6 +1,7 @@
 #include "tools/course_runner.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include "planner/cost_map_image.h"
 #include "sim/ground_truth.h"
 #include "sim/heightfield.h"
+#include "sim/parallel_stereo_renderer.h"
 #include "sim/procedural_texture.h"
 #include "sim/render_stereo.h"
 #include "sim/renderer.h"
@@ -111,6 +113,8 @@ void CourseRunOptions::Validate() const {
   }
   if (!(snapshot_period_s >= 0.0))
     throw ConfigError(fmt::format("--snapshots ({}) must be a period in seconds, >= 0", snapshot_period_s));
+  if (render_threads < 1 || render_threads > 16)
+    throw ConfigError(fmt::format("--render-threads ({}) must be in [1, 16]", render_threads));
   if (!(control_period_s > 0.0)) throw ConfigError(fmt::format("control period ({}) must be positive", control_period_s));
   if (stereo_mode && *stereo_mode != "sgbm" && *stereo_mode != "ideal") {
     throw ConfigError(fmt::format("--stereo '{}' is not one of sgbm, ideal", *stereo_mode));
@@ -156,8 +160,10 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   if (options.mode == OnboardMode::kOracle) FillWorldModelFromTruth(stack.world_model(), truth);
 
   // The oracle needs no cameras: it plans on the true map.
-  std::unique_ptr<sim::Renderer> renderer;
-  if (options.mode != OnboardMode::kOracle) renderer = std::make_unique<sim::Renderer>(world, heightfield);
+  std::unique_ptr<sim::ParallelStereoRenderer> renderer;
+  if (options.mode != OnboardMode::kOracle) {
+    renderer = std::make_unique<sim::ParallelStereoRenderer>(world, heightfield, options.render_threads);
+  }
   const sim::CameraNoise noise{rig.noise_sigma, rig.exposure_gain};
   const std::array<StereoPairModel, 2> pair_models = {rig.PairModel(0), rig.PairModel(1)};
 
@@ -238,14 +244,17 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
 
       if (renderer && step % camera_steps == 0) {
         const Eigen::Isometry3d X_WV = robot.true_pose();
+        std::array<uint64_t, 2> noise_seeds;
+        for (int p = 0; p < 2; ++p)
+          noise_seeds[p] = sim::MixSeed(seed, (static_cast<uint64_t>(run) << 40) + frame_index * 2 + p);
+        const bool with_truth = static_cast<bool>(options.on_camera_tick);
+        std::vector<sim::StereoRenderResult> rendered =
+            renderer->Render(X_WV, pair_models, t_s, noise, noise_seeds, with_truth, ideal_depth);
         std::vector<StereoFrame> frames;
         std::vector<sim::RenderedView> left_truth;
-        for (int p = 0; p < 2; ++p) {
-          const uint64_t noise_seed = sim::MixSeed(seed, (static_cast<uint64_t>(run) << 40) + frame_index * 2 + p);
-          sim::StereoRenderResult rendered =
-              sim::RenderStereoFrame(*renderer, X_WV, pair_models[p], p, t_s, noise, noise_seed, ideal_depth);
-          frames.push_back(std::move(rendered.frame));
-          if (options.on_camera_tick) left_truth.push_back(std::move(rendered.left_truth));
+        for (sim::StereoRenderResult& r : rendered) {
+          frames.push_back(std::move(r.frame));
+          if (with_truth) left_truth.push_back(std::move(r.left_truth));
         }
         ++frame_index;
         for (const auto& f : frames) recorder.Write(f);

@@ -4,6 +4,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "perception/concurrent_for_each.h"
 #include "vehicle/interface/yaml_map.h"
 
 namespace lagr::tools {
@@ -130,14 +133,17 @@ void OnboardStack::OnEncoders(const WheelEncoders& encoders) { filter_->AddEncod
 void OnboardStack::OnStereoFrames(std::span<const StereoFrame> frames) {
   if (mode_ == OnboardMode::kOracle) return;  // the oracle plans on the true map alone
   const PoseEstimate pose = filter_->Estimate();
-  ranges_.clear();
-  for (const StereoFrame& f : frames) {
-    if (stereo_enabled_) {
-      ranges_.push_back(stereo_.at(static_cast<std::size_t>(f.pair_index))->ComputeRange(f, pose.X_WV));
-    } else {
-      ranges_.push_back(EmptyRange(f, pose.X_WV));
-    }
-  }
+  // Each pair has its own matcher, so the pairs are matched side by side.
+  for (std::size_t a = 0; a < frames.size(); ++a)
+    for (std::size_t b = a + 1; b < frames.size(); ++b)
+      if (frames[a].pair_index == frames[b].pair_index)
+        throw std::invalid_argument(fmt::format("OnStereoFrames: two frames of stereo pair {}", frames[a].pair_index));
+  ranges_.assign(frames.size(), {});
+  perception::ForEachIndexConcurrently(frames.size(), [&](std::size_t k) {
+    const StereoFrame& f = frames[k];
+    ranges_[k] = stereo_enabled_ ? stereo_.at(static_cast<std::size_t>(f.pair_index))->ComputeRange(f, pose.X_WV)
+                                 : EmptyRange(f, pose.X_WV);
+  });
   ++frames_processed_;
   const double t_s = frames.empty() ? pose.t_s : frames.front().t_s;
   if (mode_ == OnboardMode::kGeometry) {

@@ -44,6 +44,7 @@ class QuickCourseTest : public ::testing::Test {
     o.record = true;
     o.trace = true;
     o.snapshot_period_s = 10.0;  // SameSeedTwice runs without: snapshots must not change results
+    o.render_threads = 3;        // ... and with one render thread: nor must the thread count
     o.progress = false;
     o.memory_path = *dir_ + "/memory.lagrmem";
     output_ = new CourseRunOutput(RunCourse(o));
@@ -145,6 +146,7 @@ TEST_F(QuickCourseTest, SameSeedTwiceGivesIdenticalResults) {
   o.world = "quick";
   o.runs = 3;
   o.out_dir = ::testing::TempDir() + "/quick_course_again";
+  o.render_threads = 1;
   o.progress = false;
   o.write_report = false;
   fs::remove_all(o.out_dir);

@@ -1,0 +1,54 @@
+// ParallelStereoRenderer: renders the eyes of a camera tick's stereo pairs at
+// once, one eye per worker thread, each worker with its own Renderer and GL
+// context.
+//
+// Why: llvmpipe vertex-shades and bins a whole frame on the calling thread
+// before its rasterizer threads start, so one renderer leaves a core idle for
+// about a fifth of every frame. Eyes are independent, so several renderers in
+// flight keep both cores busy. Each eye's pixels are the same whichever worker
+// draws it (the renderers are built identically from the same world), so the
+// thread count never changes a result.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "sim/heightfield.h"
+#include "sim/render_stereo.h"
+#include "sim/renderer.h"
+#include "sim/world.h"
+#include "vehicle/interface/sensor_msgs.h"
+
+namespace lagr::sim {
+
+class ParallelStereoRenderer {
+ public:
+  // Builds `threads` renderers (>= 1), one after another, each on its own
+  // worker thread. The world and heightfield are not referenced afterwards.
+  ParallelStereoRenderer(const World& world, const Heightfield& heightfield, int threads,
+                         const RendererOptions& options = {});
+  ~ParallelStereoRenderer();
+  ParallelStereoRenderer(const ParallelStereoRenderer&) = delete;
+  ParallelStereoRenderer& operator=(const ParallelStereoRenderer&) = delete;
+
+  // Renders pair k = models[k] of a vehicle at X_WV with noise seed
+  // noise_seeds[k] (as RenderStereoFrame does, pair_index k), eye j of the
+  // tick on worker j mod threads, and returns once all are done. Truth
+  // (depth, labels, clean colour) is read back only `with_truth`. Rethrows a
+  // worker's exception.
+  std::vector<StereoRenderResult> Render(const Eigen::Isometry3d& X_WV, std::span<const StereoPairModel> models,
+                                         double t_s, const CameraNoise& noise, std::span<const uint64_t> noise_seeds,
+                                         bool with_truth, bool with_ideal_depth);
+
+  int thread_count() const { return static_cast<int>(workers_.size()); }
+
+ private:
+  class Worker;
+  std::vector<std::unique_ptr<Worker>> workers_;
+};
+
+}  // namespace lagr::sim
