@@ -11,8 +11,9 @@
 //    side, one on a worker thread; sgbm_ms_per_pair_side_by_side is half of it;
 //    stereo_range_both_pairs_ms_median likewise for two ComputeRange calls. On a
 //    quiet 2-core machine this was only ~4 % better than one pair after the
-//    other (3-way SGBM already keeps both cores busy), so tools/onboard_stack.cc
-//    matches the pairs one after the other; the figure is kept to show it.
+//    other (3-way SGBM already keeps both cores busy); tools/onboard_stack.cc
+//    matches them side by side all the same, since in a course the serial
+//    parts of ComputeRange then overlap too.
 //  - frame_cpu_ms_mean, sgbm_cpu_ms_median: the same in process CPU time (all
 //    threads), which a loaded machine inflates far less than wall time.
 //  - setup_ms and first_frame_ms: building the renderer (texture generation,
@@ -29,6 +30,9 @@
 //    barrier_tick_ms_median_40x30: the same ticks at 1/8 the resolution (same
 //    field of view): what is left there is per-vertex/per-triangle work, the
 //    difference to the full figure is per-fragment work.
+//    barrier_parallel_tick_ms_median, _p90: the same poses as `lagr course`
+//    renders a tick: colour only plus camera noise, the four eyes on two
+//    renderers side by side (sim/parallel_stereo_renderer.h).
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -46,6 +50,7 @@
 #include "perception/stereo_range.h"
 #include "sim/gl_context.h"
 #include "sim/heightfield.h"
+#include "sim/parallel_stereo_renderer.h"
 #include "sim/procedural_texture.h"
 #include "sim/render_stereo.h"
 #include "sim/renderer.h"
@@ -136,6 +141,27 @@ nlohmann::json BarrierFigures(const vehicle::CameraRigConfig& rig, const BenchOp
   }
   const double blades_per_tick = static_cast<double>(blades) / static_cast<double>(all.size());
   for (const BarrierPose& p : poses) small.push_back(tick(p, K_small));
+
+  // The same ticks as `lagr course` draws them: colour only, camera noise, the
+  // four eyes on two renderers side by side.
+  std::vector<double> parallel;
+  {
+    sim::ParallelStereoRenderer two(world, heightfield, 2);
+    const std::array<StereoPairModel, 2> models = {rig.PairModel(0), rig.PairModel(1)};
+    const sim::CameraNoise noise{rig.noise_sigma, rig.exposure_gain};
+    uint64_t frame = 0;
+    auto parallel_tick = [&](const BarrierPose& p) {
+      const Eigen::Isometry3d X_WV = sim::StandingPose(heightfield, p.x, p.y, p.yaw);
+      const std::array<uint64_t, 2> seeds = {sim::MixSeed(1, 2 * frame), sim::MixSeed(1, 2 * frame + 1)};
+      ++frame;
+      const auto t = Clock::now();
+      two.Render(X_WV, models, 0.0, noise, seeds, false, false);
+      return MsSince(t);
+    };
+    for (int i = 0; i < warmup; ++i) parallel_tick(poses[static_cast<size_t>(i) % poses.size()]);
+    for (int r = 0; r < reps; ++r)
+      for (const BarrierPose& p : poses) parallel.push_back(parallel_tick(p));
+  }
   nlohmann::json j = {{"barrier_world", world_path},
                       {"barrier_setup_ms", setup_ms},
                       {"barrier_blades_in_world", renderer.blade_count()},
@@ -148,7 +174,9 @@ nlohmann::json BarrierFigures(const vehicle::CameraRigConfig& rig, const BenchOp
                       {"barrier_tick_ms_p90", Percentile(all, 0.9)},
                       {"barrier_tick_ms_max", Percentile(all, 1.0)},
                       {"barrier_tick_cpu_ms_median", Median(cpu)},
-                      {"barrier_tick_ms_median_40x30", Median(small)}};
+                      {"barrier_tick_ms_median_40x30", Median(small)},
+                      {"barrier_parallel_tick_ms_median", Median(parallel)},
+                      {"barrier_parallel_tick_ms_p90", Percentile(parallel, 0.9)}};
   for (const auto& [name, v] : by_stretch) j["barrier_tick_ms_median_" + name] = Median(v);
   return j;
 }
