@@ -5,8 +5,8 @@
 
 #include <fmt/format.h>
 
-#include "planner/byte_io.h"
 #include "vehicle/interface/atomic_file.h"
+#include "vehicle/interface/byte_codec.h"
 #include "vehicle/interface/config_error.h"
 
 namespace lagr::planner {
@@ -18,7 +18,7 @@ constexpr const char* kWorldModelSection = "planner/world_model";
 constexpr const char* kDrivenPathsSection = "planner/driven_paths";
 
 std::string EncodePaths(const std::vector<Path>& paths) {
-  ByteAppender out;
+  ByteWriter out;
   out.Put<uint64_t>(paths.size());
   for (const Path& p : paths) {
     out.Put<uint64_t>(p.points_W_m.size());
@@ -27,11 +27,11 @@ std::string EncodePaths(const std::vector<Path>& paths) {
       out.Put<double>(q.y());
     }
   }
-  return std::move(out.bytes());
+  return out.TakeString();
 }
 
 std::vector<Path> DecodePaths(std::string_view bytes) {
-  ByteCursor again(bytes);
+  ByteReader again(bytes);
   const uint64_t n = again.Get<uint64_t>();
   if (n > again.remaining() / 8) throw std::out_of_range("count");
   std::vector<Path> paths;
@@ -76,7 +76,7 @@ std::string EncodeMemory(const CourseMemory& memory) {
       throw std::invalid_argument("memory section name '" + name + "' is reserved for the planner");
     sections.emplace_back(name, bytes);
   }
-  ByteAppender body;
+  ByteWriter body;
   uint64_t offset = 0;
   for (const auto& [name, bytes] : sections) {
     body.PutString(name);
@@ -84,15 +84,16 @@ std::string EncodeMemory(const CourseMemory& memory) {
     body.Put<uint64_t>(bytes.size());
     offset += bytes.size();
   }
-  for (const auto& s : sections) body.bytes() += s.second;
-  ByteAppender out;
-  out.bytes().append(kMagic, sizeof(kMagic));
+  for (const auto& s : sections) body.PutRaw(s.second);
+  const std::string body_bytes = body.TakeString();
+  ByteWriter out;
+  out.PutRaw({kMagic, sizeof(kMagic)});
   out.Put<uint32_t>(kMemoryFileVersion);
   out.Put<uint32_t>(static_cast<uint32_t>(sections.size()));
-  out.Put<uint64_t>(body.bytes().size());
-  out.Put<uint32_t>(Crc32(body.bytes()));
-  out.bytes() += body.bytes();
-  return std::move(out.bytes());
+  out.Put<uint64_t>(body_bytes.size());
+  out.Put<uint32_t>(Crc32(body_bytes));
+  out.PutRaw(body_bytes);
+  return out.TakeString();
 }
 
 CourseMemory DecodeMemory(std::string_view bytes, const WorldModelOptions& options, const std::string& name) {
@@ -101,7 +102,7 @@ CourseMemory DecodeMemory(std::string_view bytes, const WorldModelOptions& optio
                                   bytes.size(), kHeaderBytes));
   if (std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
     throw ConfigError(fmt::format("{}: not a lagr memory file (bad magic)", name));
-  ByteCursor header(bytes.substr(8));
+  ByteReader header(bytes.substr(8));
   const uint32_t version = header.Get<uint32_t>();
   if (version != kMemoryFileVersion)
     throw ConfigError(fmt::format("{}: memory file format version {}, this lagr reads version {}", name, version,
@@ -118,7 +119,7 @@ CourseMemory DecodeMemory(std::string_view bytes, const WorldModelOptions& optio
                                   Crc32(body), crc));
   CourseMemory memory;
   try {
-    ByteCursor table(body);
+    ByteReader table(body);
     struct Entry { std::string name; uint64_t offset, size; };
     std::vector<Entry> entries;
     for (uint32_t i = 0; i < count; ++i) {

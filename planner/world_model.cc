@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "planner/byte_io.h"
+#include "vehicle/interface/byte_codec.h"
 #include "vehicle/interface/config_error.h"
 
 namespace lagr::planner {
@@ -207,27 +207,27 @@ float WorldModel::Confidence(int ix, int iy) const {
 }
 
 std::string WorldModel::Serialize() const {
-  ByteAppender out;
+  ByteWriter out;
   out.Put<double>(geometry_.origin_W_m.x());
   out.Put<double>(geometry_.origin_W_m.y());
   out.Put<double>(geometry_.resolution_m);
   out.Put<int32_t>(geometry_.width);
   out.Put<int32_t>(geometry_.height);
   out.Put<uint64_t>(revision_);
-  out.PutArray(weight_);
-  out.PutArray(weighted_p_);
-  out.PutArray(estimate_p_);
-  out.PutArray(estimate_weight_);
-  out.PutArray(far_weight_);
-  out.PutArray(far_weighted_p_);
-  out.PutArray(flags_);
-  return std::move(out.bytes());
+  out.PutVector(weight_);
+  out.PutVector(weighted_p_);
+  out.PutVector(estimate_p_);
+  out.PutVector(estimate_weight_);
+  out.PutVector(far_weight_);
+  out.PutVector(far_weighted_p_);
+  out.PutVector(flags_);
+  return out.TakeString();
 }
 
 WorldModel WorldModel::Deserialize(const WorldModelOptions& options, std::string_view bytes,
                                    const std::string& source_name) {
   try {
-    ByteCursor in(bytes);
+    ByteReader in(bytes);
     GridGeometry g;
     g.origin_W_m.x() = in.Get<double>();
     g.origin_W_m.y() = in.Get<double>();
@@ -239,13 +239,13 @@ WorldModel WorldModel::Deserialize(const WorldModelOptions& options, std::string
                                     g.height, g.resolution_m));
     WorldModel wm(options, g);
     wm.revision_ = in.Get<uint64_t>();
-    wm.weight_ = in.GetArray<float>();
-    wm.weighted_p_ = in.GetArray<float>();
-    wm.estimate_p_ = in.GetArray<float>();
-    wm.estimate_weight_ = in.GetArray<float>();
-    wm.far_weight_ = in.GetArray<float>();
-    wm.far_weighted_p_ = in.GetArray<float>();
-    wm.flags_ = in.GetArray<uint8_t>();
+    wm.weight_ = in.GetVector<float>();
+    wm.weighted_p_ = in.GetVector<float>();
+    wm.estimate_p_ = in.GetVector<float>();
+    wm.estimate_weight_ = in.GetVector<float>();
+    wm.far_weight_ = in.GetVector<float>();
+    wm.far_weighted_p_ = in.GetVector<float>();
+    wm.flags_ = in.GetVector<uint8_t>();
     const auto n = static_cast<size_t>(g.cell_count());
     if (wm.weight_.size() != n || wm.weighted_p_.size() != n || wm.estimate_p_.size() != n ||
         wm.estimate_weight_.size() != n || wm.far_weight_.size() != n ||

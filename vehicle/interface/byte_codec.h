@@ -2,7 +2,8 @@
 // file formats (robot logs, memory files, learner state). Values are written
 // bit-exactly (doubles as their IEEE-754 bits), so a round trip is exact.
 // A read past the end throws std::out_of_range, which callers
-// turn into a message naming their file ("truncated").
+// turn into a message naming their file ("truncated"). Bytes go in and out as
+// std::vector<uint8_t> or, for formats kept in std::string, as chars.
 #pragma once
 
 #include <bit>
@@ -40,9 +41,20 @@ class ByteWriter {
     const auto* p = reinterpret_cast<const uint8_t*>(v.data());
     bytes_.insert(bytes_.end(), p, p + v.size() * sizeof(T));
   }
+  // Appends the bytes as they are, with no length in front (magic numbers,
+  // payloads whose length a table elsewhere gives).
+  void PutRaw(std::string_view raw) {
+    const auto* p = reinterpret_cast<const uint8_t*>(raw.data());
+    bytes_.insert(bytes_.end(), p, p + raw.size());
+  }
 
   const std::vector<uint8_t>& bytes() const { return bytes_; }
   std::vector<uint8_t> TakeBytes() { return std::move(bytes_); }
+  std::string TakeString() {
+    std::string out(bytes_.begin(), bytes_.end());
+    bytes_.clear();
+    return out;
+  }
 
  private:
   std::vector<uint8_t> bytes_;
@@ -51,6 +63,8 @@ class ByteWriter {
 class ByteReader {
  public:
   explicit ByteReader(std::span<const uint8_t> data) : data_(data) {}
+  explicit ByteReader(std::string_view data)
+      : data_(reinterpret_cast<const uint8_t*>(data.data()), data.size()) {}
 
   template <typename T>
     requires std::is_arithmetic_v<T> || std::is_enum_v<T>
