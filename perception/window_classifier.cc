@@ -1,6 +1,7 @@
 #include "perception/window_classifier.h"
 
 #include <cmath>
+#include <limits>
 
 namespace lagr::perception {
 
@@ -45,10 +46,22 @@ WindowClass WindowClassification::ClassAtPixel(int u, int v) const {
 
 void AssignGroundPoints(const FlatGroundCamera& camera, double max_range_m, WindowClassification* windows) {
   const int px = windows->window_px;
+  constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+  // §3.2 classifies "from directly in front of the vehicle to the horizon":
+  // what looks above it (sky, mostly, that matched a ground model by colour)
+  // is left unknown. It had no ground point, so this changes no evidence.
+  const auto unclassify = [](WindowResult& w) {
+    w.cls = WindowClass::kUnknown;
+    w.obstacle_probability = 0.5f;
+    w.model_id = -1;
+    w.run_base = false;
+    w.has_ground = false;
+  };
   for (int c = 0; c < windows->cols; ++c) {
     // The base of the OBSTACLE run we are in, if any (bottom-up: near to far).
     bool in_run = false;
     bool run_has_ground = false;
+    bool run_above_horizon = false;
     Eigen::Vector2d run_ground = Eigen::Vector2d::Zero();
     for (int r = windows->rows - 1; r >= 0; --r) {
       WindowResult& w = windows->at(c, r);
@@ -58,17 +71,28 @@ void AssignGroundPoints(const FlatGroundCamera& camera, double max_range_m, Wind
         if (!in_run) {  // the obstacle first appears here: its foot
           in_run = true;
           w.run_base = true;
-          const auto p = camera.GroundPoint_W(w.u0 + 0.5 * px, w.v0 + px, max_range_m);
+          const double u = w.u0 + 0.5 * px, v = w.v0 + px;
+          const auto p = camera.GroundPoint_W(u, v, max_range_m);
           run_has_ground = p.has_value();
           if (p) run_ground = p->head<2>();
+          run_above_horizon = !p && !camera.GroundPoint_W(u, v, kNoLimit);
+        }
+        if (run_above_horizon) {  // a run whose foot is above the horizon stands on nothing we see
+          unclassify(w);
+          continue;
         }
         w.has_ground = run_has_ground;
         w.ground_W = run_ground;
       } else {
         in_run = false;
         if (w.cls == WindowClass::kGround) {
-          const auto p = camera.GroundPoint_W(w.u0 + 0.5 * px, w.v0 + 0.5 * px, max_range_m);
-          if (p) w.has_ground = true, w.ground_W = p->head<2>();
+          const double u = w.u0 + 0.5 * px, v = w.v0 + 0.5 * px;
+          const auto p = camera.GroundPoint_W(u, v, max_range_m);
+          if (p) {
+            w.has_ground = true, w.ground_W = p->head<2>();
+          } else if (!camera.GroundPoint_W(u, v, kNoLimit)) {
+            unclassify(w);  // ground above the horizon: sky
+          }
         }
       }
     }

@@ -16,7 +16,10 @@
 // meets the plane, and every OBSTACLE window contiguous above it in the column
 // maps to that same point, so a tall obstacle lands on its base only (obstacles
 // are assumed normal to the ground and touching it). Rays above the horizon or
-// beyond max_projection_range_m have no ground point.
+// beyond max_projection_range_m have no ground point. Windows that look above
+// the horizon (a GROUND window by its centre, an OBSTACLE run by its foot) are
+// left unknown: §3.2 classifies from in front of the vehicle to the horizon,
+// and what matched a model up there is sky.
 // A window is beyond stereo when fewer than beyond_stereo_near_fraction of its
 // pixels have near range; only those reach the world model from here (as
 // kLearnedFar), since within stereo range the cells already speak.
@@ -78,7 +81,7 @@ struct WindowClassification {
   void Reset(int image_width, int image_height, int window_px);
 };
 
-// Bottom-up flat-ground projection (see the file comment).
+// Bottom-up flat-ground projection, and unknown above the horizon (see the file comment).
 void AssignGroundPoints(const FlatGroundCamera& camera, double max_range_m, WindowClassification* windows);
 
 class WindowClassifier {

@@ -62,6 +62,48 @@ TEST_F(WindowClassifierTest, AGroundGapStartsANewObstacleRun) {
   EXPECT_GT(w.at(3, 12).ground_W.x(), w.at(3, 14).ground_W.x() + 0.1);
 }
 
+// Rows whose window centre (row 0, v = 8) is above the horizon and whose
+// centre (row 14, v = 232) is below it, at the test camera's 20 deg pitch.
+TEST_F(WindowClassifierTest, GroundAboveTheHorizonIsLeftUnknown) {
+  WindowClassification w;
+  w.Reset(320, 240, 16);
+  w.at(5, 0).cls = WindowClass::kGround;
+  w.at(5, 0).model_id = 3;
+  w.at(5, 14).cls = WindowClass::kGround;
+  AssignGroundPoints(camera_, 60.0, &w);
+  EXPECT_EQ(w.at(5, 0).cls, WindowClass::kUnknown);
+  EXPECT_EQ(w.at(5, 0).model_id, -1);
+  EXPECT_FALSE(w.at(5, 0).has_ground);
+  EXPECT_EQ(w.at(5, 14).cls, WindowClass::kGround);
+  EXPECT_TRUE(w.at(5, 14).has_ground);
+}
+
+TEST_F(WindowClassifierTest, AnObstacleRunWhoseFootIsAboveTheHorizonIsLeftUnknown) {
+  WindowClassification w;
+  w.Reset(320, 240, 16);
+  // Sky that matched an obstacle model: row 0, foot at v = 16 (horizon at v = 29).
+  w.at(7, 0).cls = WindowClass::kObstacle;
+  // A pole whose foot (row 1, v = 32) is just below the horizon keeps its class.
+  w.at(8, 0).cls = w.at(8, 1).cls = WindowClass::kObstacle;
+  AssignGroundPoints(camera_, 60.0, &w);
+  EXPECT_EQ(w.at(7, 0).cls, WindowClass::kUnknown);
+  EXPECT_FALSE(w.at(7, 0).run_base);
+  EXPECT_EQ(w.at(8, 0).cls, WindowClass::kObstacle);
+  EXPECT_TRUE(w.at(8, 1).run_base);
+  std::vector<CellEvidence> out;
+  WindowClassifier::AppendFarEvidence(w, &out);
+  EXPECT_TRUE(out.empty()) << out.size() << " points: the sky run stands on nothing, the pole's foot lies beyond 60 m";
+}
+
+TEST_F(WindowClassifierTest, GroundBelowTheHorizonBeyondProjectionRangeStaysGround) {
+  WindowClassification w;
+  w.Reset(320, 240, 16);
+  w.at(5, 14).cls = WindowClass::kGround;
+  AssignGroundPoints(camera_, 0.5, &w);  // nearer than any ground the camera sees
+  EXPECT_EQ(w.at(5, 14).cls, WindowClass::kGround);
+  EXPECT_FALSE(w.at(5, 14).has_ground);
+}
+
 TEST_F(WindowClassifierTest, WindowsMatchModelsLikeCellsAndUnmatchedStayUnknown) {
   PerceptionOptions o;
   // A model learned from the synthetic ground texture.
