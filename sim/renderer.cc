@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -81,6 +82,16 @@ GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type, 
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
   if (filter == GL_LINEAR_MIPMAP_LINEAR) glGenerateMipmap(GL_TEXTURE_2D);
   return t;
+}
+
+// Held for all of a frame's GL work, so that however many renderers a process
+// has, one draws at a time: llvmpipe (Mesa 22.3.6) crashed, within minutes
+// under load, with two contexts drawing at once on different threads (a
+// use-after-free inside libOSMesa). What runs outside the lock, side by side,
+// is the CPU work around a frame: read-back conversion and camera noise.
+std::mutex& GlMutex() {
+  static std::mutex m;
+  return m;
 }
 
 }  // namespace
@@ -355,6 +366,7 @@ RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrin
   if (K.width <= 0 || K.height <= 0 || K.fx_px <= 0 || K.fy_px <= 0) {
     throw std::invalid_argument(fmt::format("Render: bad intrinsics {}x{} fx {} fy {}", K.width, K.height, K.fx_px, K.fy_px));
   }
+  std::unique_lock gl_lock(GlMutex());
   context_->MakeCurrent();
   Gpu& g = *gpu_;
   g.EnsureFramebuffer(K.width, K.height);
@@ -482,6 +494,7 @@ RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrin
     glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, g.depth_buffer.data());
   }
   const GLenum err = glGetError();
+  gl_lock.unlock();
   if (err != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x} while rendering", err));
 
   RenderedView out;
