@@ -1,13 +1,15 @@
-// ParallelStereoRenderer: renders the eyes of a camera tick's stereo pairs at
-// once, one eye per worker thread, each worker with its own Renderer and GL
-// context.
+// ParallelStereoRenderer: renders the eyes of a camera tick's stereo pairs
+// with one Renderer (and GL context) per worker thread, eye j on worker
+// j mod threads.
 //
-// Why: llvmpipe vertex-shades and bins a whole frame on the calling thread
-// before its rasterizer threads start, so one renderer leaves a core idle for
-// about a fifth of every frame. Eyes are independent, so several renderers in
-// flight keep both cores busy. Each eye's pixels are the same whichever worker
-// draws it (the renderers are built identically from the same world), so the
-// thread count never changes a result.
+// The GL work itself runs one frame at a time: Renderer::Render holds a
+// process-wide lock for it, because llvmpipe (Mesa 22.3.6) crashed with two
+// contexts drawing at once. What runs side by side is the CPU work around a
+// frame (read-back conversion, camera noise) and one eye's GL with another's
+// finishing; on `barrier` two workers give run 1 in 84.6 s of wall time
+// against 101.4 s with one (docs/PERFORMANCE.md). Each eye's pixels are the
+// same whichever worker draws it (the renderers are built identically from
+// the same world), so the thread count never changes a result.
 #pragma once
 
 #include <cstdint>

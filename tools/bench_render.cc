@@ -31,8 +31,9 @@
 //    field of view): what is left there is per-vertex/per-triangle work, the
 //    difference to the full figure is per-fragment work.
 //    barrier_parallel_tick_ms_median, _p90: the same poses as `lagr course`
-//    renders a tick: colour only plus camera noise, the four eyes on two
-//    renderers side by side (sim/parallel_stereo_renderer.h).
+//    renders a tick: colour only plus camera noise, the four eyes shared by
+//    two renderers (sim/parallel_stereo_renderer.h; their GL work one frame
+//    at a time).
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -143,7 +144,7 @@ nlohmann::json BarrierFigures(const vehicle::CameraRigConfig& rig, const BenchOp
   for (const BarrierPose& p : poses) small.push_back(tick(p, K_small));
 
   // The same ticks as `lagr course` draws them: colour only, camera noise, the
-  // four eyes on two renderers side by side.
+  // four eyes shared by two renderers.
   std::vector<double> parallel;
   {
     sim::ParallelStereoRenderer two(world, heightfield, 2);

@@ -50,8 +50,9 @@ struct CourseRunOptions {
   std::optional<std::string> stereo_mode;  // "sgbm" or "ideal": overrides the vehicle file
   double control_period_s = 0.05;      // navigator rate
   double progress_period_s = 10.0;     // a progress line every this many simulated seconds
-  // Renderer threads, each with its own GL context, drawing a tick's four eyes
-  // at once (sim/parallel_stereo_renderer.h). Results do not depend on it.
+  // Renderer threads, each with its own GL context, sharing a tick's four eyes
+  // (sim/parallel_stereo_renderer.h; their GL work runs one frame at a time).
+  // Results do not depend on it.
   int render_threads = 2;
   bool progress = true;
   bool write_report = true;
