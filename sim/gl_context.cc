@@ -16,6 +16,11 @@ constexpr int kBufferSide = 16;  // the default framebuffer is unused: we draw t
 
 }  // namespace
 
+std::unique_lock<std::mutex> LockGl() {
+  static std::mutex m;
+  return std::unique_lock(m);
+}
+
 void ApplyLlvmpipeMallocFix() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -26,6 +31,7 @@ void ApplyLlvmpipeMallocFix() {
 
 GlContext::GlContext() {
   ApplyLlvmpipeMallocFix();
+  const auto gl = LockGl();
   const int attribs[] = {OSMESA_FORMAT,
                          OSMESA_RGBA,
                          OSMESA_DEPTH_BITS,
@@ -53,6 +59,7 @@ GlContext::GlContext() {
 }
 
 GlContext::~GlContext() {
+  const auto gl = LockGl();
   if (context_ != nullptr) OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
 }
 

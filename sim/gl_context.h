@@ -9,6 +9,7 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,13 @@ class GlContext {
   std::string renderer_;
   std::string version_;
 };
+
+// The process-wide lock that every piece of GL work holds (context creation
+// and destruction here; a renderer's building, frames and teardown), so that
+// however many contexts a process has, one works at a time: llvmpipe (Mesa
+// 22.3.6) crashed, within minutes under load, with two contexts drawing at
+// once on different threads (a use-after-free inside libOSMesa).
+[[nodiscard]] std::unique_lock<std::mutex> LockGl();
 
 // Raises glibc's malloc mmap/trim thresholds (idempotent). GlContext calls it;
 // exposed so a program can apply it before anything else allocates.

@@ -2,8 +2,8 @@
 // with one Renderer (and GL context) per worker thread, eye j on worker
 // j mod threads.
 //
-// The GL work itself runs one frame at a time: Renderer::Render holds a
-// process-wide lock for it, because llvmpipe (Mesa 22.3.6) crashed with two
+// The GL work itself runs one frame at a time: Renderer::Render holds the
+// process-wide GL lock (LockGl, sim/gl_context.h) for it, because llvmpipe (Mesa 22.3.6) crashed with two
 // contexts drawing at once. What runs side by side is the CPU work around a
 // frame (read-back conversion, camera noise) and one eye's GL with another's
 // finishing; on `barrier` two workers give run 1 in 84.6 s of wall time
@@ -45,8 +45,6 @@ class ParallelStereoRenderer {
   std::vector<StereoRenderResult> Render(const Eigen::Isometry3d& X_WV, std::span<const StereoPairModel> models,
                                          double t_s, const CameraNoise& noise, std::span<const uint64_t> noise_seeds,
                                          bool with_truth, bool with_ideal_depth);
-
-  int thread_count() const { return static_cast<int>(workers_.size()); }
 
  private:
   class Worker;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -82,16 +81,6 @@ GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type, 
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
   if (filter == GL_LINEAR_MIPMAP_LINEAR) glGenerateMipmap(GL_TEXTURE_2D);
   return t;
-}
-
-// Held for all of a frame's GL work, so that however many renderers a process
-// has, one draws at a time: llvmpipe (Mesa 22.3.6) crashed, within minutes
-// under load, with two contexts drawing at once on different threads (a
-// use-after-free inside libOSMesa). What runs outside the lock, side by side,
-// is the CPU work around a frame: read-back conversion and camera noise.
-std::mutex& GlMutex() {
-  static std::mutex m;
-  return m;
 }
 
 }  // namespace
@@ -175,6 +164,7 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
     : options_(options), context_(std::make_unique<GlContext>()), gpu_(std::make_unique<Gpu>()) {
   options_.Validate();
   Gpu& g = *gpu_;
+  const auto gl = LockGl();
   context_->MakeCurrent();
 
   g.terrain_program = CompileProgram(kTerrainShader);
@@ -333,6 +323,7 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
 
 Renderer::~Renderer() {
   if (!gpu_) return;
+  const auto gl = LockGl();
   context_->MakeCurrent();
   Gpu& g = *gpu_;
   for (GLuint p : {g.terrain_program, g.blade_program, g.solid_program, g.sky_program}) glDeleteProgram(p);
@@ -366,7 +357,7 @@ RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrin
   if (K.width <= 0 || K.height <= 0 || K.fx_px <= 0 || K.fy_px <= 0) {
     throw std::invalid_argument(fmt::format("Render: bad intrinsics {}x{} fx {} fy {}", K.width, K.height, K.fx_px, K.fy_px));
   }
-  std::unique_lock gl_lock(GlMutex());
+  auto gl_lock = LockGl();  // released before the CPU-only read-back conversion
   context_->MakeCurrent();
   Gpu& g = *gpu_;
   g.EnsureFramebuffer(K.width, K.height);
