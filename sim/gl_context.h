@@ -39,7 +39,8 @@ class GlContext {
 };
 
 // The process-wide lock that every piece of GL work holds (context creation
-// and destruction here; a renderer's building, frames and teardown), so that
+// and destruction here; a renderer's building and teardown, and its frames
+// from the first draw until the last view in flight is read back), so that
 // however many contexts a process has, one works at a time: llvmpipe (Mesa
 // 22.3.6) crashed, within minutes under load, with two contexts drawing at
 // once on different threads (a use-after-free inside libOSMesa).

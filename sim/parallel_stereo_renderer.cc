@@ -46,22 +46,51 @@ class ParallelStereoRenderer::Worker {
     thread_.join();
   }
 
-  std::future<EyeResult> Submit(const EyeRequest& request, const CameraNoise& noise, bool keep_clean_rgb) {
-    std::packaged_task<EyeResult()> task(
-        [this, request, noise, keep_clean_rgb] { return RenderEye(*renderer_, request, noise, keep_clean_rgb); });
-    std::future<EyeResult> result = task.get_future();
+  // Draws the eyes one after another into slots 0, 1, ... (each eye's binning
+  // overlapping the previous eye's rasterization), then reads each back and
+  // exposes it; eye i's future is ready as soon as eye i is.
+  std::vector<std::future<EyeResult>> Submit(std::vector<EyeRequest> requests, const CameraNoise& noise,
+                                             bool keep_clean_rgb) {
+    if (requests.size() > static_cast<std::size_t>(Renderer::kMaxDrawSlots)) {
+      throw std::invalid_argument(fmt::format("{} eyes for one renderer (at most {})", requests.size(),
+                                              Renderer::kMaxDrawSlots));
+    }
+    auto promises = std::make_shared<std::vector<std::promise<EyeResult>>>(requests.size());
+    std::vector<std::future<EyeResult>> results;
+    for (auto& p : *promises) results.push_back(p.get_future());
+    std::packaged_task<void()> task([this, requests = std::move(requests), noise, keep_clean_rgb, promises] {
+      std::size_t drawn = 0;
+      try {
+        for (; drawn < requests.size(); ++drawn) {
+          const EyeRequest& r = requests[drawn];
+          renderer_->Draw(static_cast<int>(drawn), r.X_WC, r.K, r.lod_origin_W, r.outputs);
+        }
+      } catch (...) {
+        for (std::size_t i = 0; i < drawn; ++i) renderer_->ReadBack(static_cast<int>(i));  // gives the GL lock back
+        for (auto& p : *promises) p.set_exception(std::current_exception());
+        return;
+      }
+      for (std::size_t i = 0; i < requests.size(); ++i) {
+        try {
+          (*promises)[i].set_value(
+              ExposeEye(renderer_->ReadBack(static_cast<int>(i)), requests[i], noise, keep_clean_rgb));
+        } catch (...) {
+          (*promises)[i].set_exception(std::current_exception());
+        }
+      }
+    });
     {
       std::lock_guard lock(mutex_);
       jobs_.push_back(std::move(task));
     }
     wake_.notify_one();
-    return result;
+    return results;
   }
 
  private:
   void Loop() {
     for (;;) {
-      std::packaged_task<EyeResult()> job;
+      std::packaged_task<void()> job;
       {
         std::unique_lock lock(mutex_);
         wake_.wait(lock, [this] { return stopping_ || !jobs_.empty(); });
@@ -77,7 +106,7 @@ class ParallelStereoRenderer::Worker {
   std::unique_ptr<Renderer> renderer_;
   std::mutex mutex_;
   std::condition_variable wake_;
-  std::deque<std::packaged_task<EyeResult()>> jobs_;
+  std::deque<std::packaged_task<void()>> jobs_;
   bool stopping_ = false;
   std::thread thread_;
 };
@@ -98,11 +127,22 @@ std::vector<StereoRenderResult> ParallelStereoRenderer::Render(const Eigen::Isom
   if (noise_seeds.size() != models.size()) {
     throw std::invalid_argument(fmt::format("{} noise seeds for {} stereo pairs", noise_seeds.size(), models.size()));
   }
-  std::vector<std::future<EyeResult>> eyes;
+  // The eyes in order, in contiguous runs, one run per worker.
+  std::vector<EyeRequest> requests;
   for (std::size_t k = 0; k < models.size(); ++k) {
     for (const EyeRequest& eye : StereoEyeRequests(X_WV, models[k], noise_seeds[k], with_truth, with_ideal_depth)) {
-      eyes.push_back(workers_[eyes.size() % workers_.size()]->Submit(eye, noise, with_truth));
+      requests.push_back(eye);
     }
+  }
+  std::vector<std::future<EyeResult>> eyes;
+  const std::size_t n_workers = workers_.size();
+  for (std::size_t w = 0, begin = 0; w < n_workers; ++w) {
+    const std::size_t end = (w + 1) * requests.size() / n_workers;
+    if (end == begin) continue;
+    for (auto& f : workers_[w]->Submit({requests.begin() + begin, requests.begin() + end}, noise, with_truth)) {
+      eyes.push_back(std::move(f));
+    }
+    begin = end;
   }
   std::vector<StereoRenderResult> frames;
   for (std::size_t k = 0; k < models.size(); ++k) {

@@ -1,15 +1,18 @@
-// ParallelStereoRenderer: renders the eyes of a camera tick's stereo pairs
-// with one Renderer (and GL context) per worker thread, eye j on worker
-// j mod threads.
+// ParallelStereoRenderer: renders the eyes of a camera tick's stereo pairs on
+// worker threads, each owning one Renderer (and GL context); the tick's eyes,
+// in order, are split into contiguous runs, one run per worker.
 //
-// The GL work itself runs one frame at a time: Renderer::Render holds the
-// process-wide GL lock (LockGl, sim/gl_context.h) for it, because llvmpipe (Mesa 22.3.6) crashed with two
-// contexts drawing at once. What runs side by side is the CPU work around a
-// frame (read-back conversion, camera noise) and one eye's GL with another's
-// finishing; on `barrier` two workers give run 1 in 84.6 s of wall time
-// against 101.4 s with one (docs/PERFORMANCE.md). Each eye's pixels are the
-// same whichever worker draws it (the renderers are built identically from
-// the same world), so the thread count never changes a result.
+// A worker draws every eye of its run (Renderer::Draw, into a slot each)
+// before it reads any back, so llvmpipe bins eye k + 1 on the worker thread
+// while its rasterizer threads fill eye k; then it reads each eye back and
+// applies the camera noise, and eye k's result is ready as soon as eye k is.
+// One context draws at a time (the process-wide GL lock, sim/gl_context.h,
+// held while a renderer has views in flight), because llvmpipe (Mesa 22.3.6)
+// crashed with two contexts drawing at once; so one worker is the fastest on
+// a 2-core machine (docs/PERFORMANCE.md), and more only overlap one's
+// read-back and noise with another's drawing. Each eye's pixels are the same
+// whichever worker draws it (the renderers are built identically from the
+// same world), so the thread count never changes a result.
 #pragma once
 
 #include <cstdint>
@@ -38,8 +41,8 @@ class ParallelStereoRenderer {
   ParallelStereoRenderer& operator=(const ParallelStereoRenderer&) = delete;
 
   // Renders pair k = models[k] of a vehicle at X_WV with noise seed
-  // noise_seeds[k] (as RenderStereoFrame does, pair_index k), eye j of the
-  // tick on worker j mod threads, and returns once all are done. Truth
+  // noise_seeds[k] (as RenderStereoFrame does, pair_index k), and returns
+  // once all are done. Truth
   // (depth, labels, clean colour) is read back only `with_truth`. Rethrows a
   // worker's exception.
   std::vector<StereoRenderResult> Render(const Eigen::Isometry3d& X_WV, std::span<const StereoPairModel> models,

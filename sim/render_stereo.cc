@@ -105,8 +105,13 @@ std::array<EyeRequest, 2> StereoEyeRequests(const Eigen::Isometry3d& X_WV, const
 }
 
 EyeResult RenderEye(Renderer& renderer, const EyeRequest& request, const CameraNoise& noise, bool keep_clean_rgb) {
+  return ExposeEye(renderer.Render(request.X_WC, request.K, request.lod_origin_W, request.outputs), request, noise,
+                   keep_clean_rgb);
+}
+
+EyeResult ExposeEye(RenderedView clean, const EyeRequest& request, const CameraNoise& noise, bool keep_clean_rgb) {
   EyeResult out;
-  out.truth = renderer.Render(request.X_WC, request.K, request.lod_origin_W, request.outputs);
+  out.truth = std::move(clean);
   if (keep_clean_rgb) {
     out.image = out.truth.rgb;
   } else {

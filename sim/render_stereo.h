@@ -57,6 +57,8 @@ std::array<EyeRequest, 2> StereoEyeRequests(const Eigen::Isometry3d& X_WV, const
 // Renders one eye and applies the camera noise to a copy (`keep_clean_rgb`) or
 // in place, moving the colour into EyeResult::image.
 EyeResult RenderEye(Renderer& renderer, const EyeRequest& request, const CameraNoise& noise, bool keep_clean_rgb);
+// The second half of RenderEye, for a view drawn and read back already.
+EyeResult ExposeEye(RenderedView clean, const EyeRequest& request, const CameraNoise& noise, bool keep_clean_rgb);
 // The pair's frame from its two rendered eyes.
 StereoRenderResult AssembleStereoFrame(const StereoPairModel& model, int pair_index, double t_s, EyeResult left,
                                        EyeResult right, bool with_ideal_depth);

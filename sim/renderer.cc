@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -115,9 +116,15 @@ struct Renderer::Gpu {
   GLuint sky_vao = 0;
   // Textures.
   GLuint texture_array = 0, ground_ids = 0, jitter_field = 0;
-  // Framebuffer, resized on demand.
-  GLuint fbo = 0, color_rb = 0, label_rb = 0, depth_rb = 0;
-  int fb_width = 0, fb_height = 0;
+  // Draw targets (one framebuffer each), made and resized on demand, with
+  // what was drawn into each and not yet read back.
+  struct Target {
+    GLuint fbo = 0, color_rb = 0, label_rb = 0, depth_rb = 0;
+    int width = 0, height = 0;
+    bool drawn = false;
+    RenderOutputs outputs;
+  };
+  std::vector<Target> targets;
 
   TerrainMesh terrain;
   VegetationScene vegetation;
@@ -135,28 +142,31 @@ struct Renderer::Gpu {
   std::vector<std::pair<double, size_t>> draw_order;
   int core_boxes = 0;
 
-  void EnsureFramebuffer(int w, int h) {
-    if (w == fb_width && h == fb_height) return;
-    if (fbo == 0) {
-      glGenFramebuffers(1, &fbo);
-      glGenRenderbuffers(1, &color_rb);
-      glGenRenderbuffers(1, &label_rb);
-      glGenRenderbuffers(1, &depth_rb);
+  Target& EnsureTarget(int slot, int w, int h) {
+    if (slot >= static_cast<int>(targets.size())) targets.resize(static_cast<std::size_t>(slot) + 1);
+    Target& t = targets[static_cast<std::size_t>(slot)];
+    if (w == t.width && h == t.height) return t;
+    if (t.fbo == 0) {
+      glGenFramebuffers(1, &t.fbo);
+      glGenRenderbuffers(1, &t.color_rb);
+      glGenRenderbuffers(1, &t.label_rb);
+      glGenRenderbuffers(1, &t.depth_rb);
     }
-    glBindRenderbuffer(GL_RENDERBUFFER, color_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, t.color_rb);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-    glBindRenderbuffer(GL_RENDERBUFFER, label_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, t.label_rb);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RG16UI, w, h);
-    glBindRenderbuffer(GL_RENDERBUFFER, depth_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, t.depth_rb);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, w, h);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, label_rb);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb);
+    glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.color_rb);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, t.label_rb);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth_rb);
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) throw std::runtime_error(fmt::format("framebuffer incomplete: 0x{:x}", status));
-    fb_width = w;
-    fb_height = h;
+    t.width = w;
+    t.height = h;
+    return t;
   }
 };
 
@@ -321,9 +331,18 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   if (err != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x} while building the renderer", err));
 }
 
+void Renderer::HoldGlForDraw() {
+  if (!gl_.owns_lock()) {
+    gl_ = LockGl();
+    gl_holder_ = std::this_thread::get_id();
+  } else if (std::this_thread::get_id() != gl_holder_) {
+    throw std::logic_error("Draw: a renderer's views are drawn and read back on one thread");
+  }
+}
+
 Renderer::~Renderer() {
   if (!gpu_) return;
-  const auto gl = LockGl();
+  const auto gl = gl_.owns_lock() ? std::move(gl_) : LockGl();  // views left in flight are dropped
   context_->MakeCurrent();
   Gpu& g = *gpu_;
   for (GLuint p : {g.terrain_program, g.blade_program, g.solid_program, g.sky_program}) glDeleteProgram(p);
@@ -333,10 +352,11 @@ Renderer::~Renderer() {
   glDeleteBuffers(6, buffers);
   GLuint textures[] = {g.texture_array, g.ground_ids, g.jitter_field};
   glDeleteTextures(3, textures);
-  GLuint rbs[] = {g.color_rb, g.label_rb, g.depth_rb};
-  if (g.fbo != 0) {
+  for (const Gpu::Target& t : g.targets) {
+    if (t.fbo == 0) continue;
+    GLuint rbs[] = {t.color_rb, t.label_rb, t.depth_rb};
     glDeleteRenderbuffers(3, rbs);
-    glDeleteFramebuffers(1, &g.fbo);
+    glDeleteFramebuffers(1, &t.fbo);
   }
 }
 
@@ -354,13 +374,33 @@ int Renderer::vegetation_core_boxes() const { return gpu_->core_boxes; }
 
 RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrinsics& K,
                               const std::optional<Eigen::Vector3d>& lod_origin_W, const RenderOutputs& outputs) {
+  Draw(0, X_WC, K, lod_origin_W, outputs);
+  return ReadBack(0);
+}
+
+void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrinsics& K,
+                    const std::optional<Eigen::Vector3d>& lod_origin_W, const RenderOutputs& outputs) {
   if (K.width <= 0 || K.height <= 0 || K.fx_px <= 0 || K.fy_px <= 0) {
     throw std::invalid_argument(fmt::format("Render: bad intrinsics {}x{} fx {} fy {}", K.width, K.height, K.fx_px, K.fy_px));
   }
-  auto gl_lock = LockGl();  // released before the CPU-only read-back conversion
+  if (slot < 0 || slot >= kMaxDrawSlots) {
+    throw std::invalid_argument(fmt::format("Draw: slot {} (0 to {})", slot, kMaxDrawSlots - 1));
+  }
+  HoldGlForDraw();
+  // A draw that fails leaves no view in flight, and gives the lock back if no
+  // other view is.
+  struct ReleaseIfIdle {
+    Renderer& r;
+    ~ReleaseIfIdle() {
+      if (r.views_in_flight_ == 0) r.gl_.unlock();
+    }
+  } release_if_idle{*this};
   context_->MakeCurrent();
   Gpu& g = *gpu_;
-  g.EnsureFramebuffer(K.width, K.height);
+  if (slot < static_cast<int>(g.targets.size()) && g.targets[static_cast<std::size_t>(slot)].drawn) {
+    throw std::logic_error(fmt::format("Draw: slot {} was drawn and not read back", slot));
+  }
+  Gpu::Target& target = g.EnsureTarget(slot, K.width, K.height);
   stats_ = {};
 
   const Eigen::Matrix4d view = X_WC.inverse().matrix();
@@ -369,7 +409,7 @@ RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrin
   const auto planes = FrustumPlanes(view_proj_d);
   const Eigen::Vector3d eye = lod_origin_W.value_or(X_WC.translation());
 
-  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, target.fbo);
   glViewport(0, 0, K.width, K.height);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
@@ -467,9 +507,29 @@ RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrin
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glDepthMask(GL_TRUE);
   glBindVertexArray(0);
+  glFlush();  // hands the frame to llvmpipe's rasterizer threads; this thread goes on
+  const GLenum err = glGetError();
+  if (err != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x} while drawing", err));
+  target.drawn = true;  // in flight only once drawn without error
+  target.outputs = outputs;
+  ++views_in_flight_;
+}
 
+RenderedView Renderer::ReadBack(int slot) {
+  Gpu& g = *gpu_;
+  if (slot < 0 || slot >= static_cast<int>(g.targets.size()) || !g.targets[static_cast<std::size_t>(slot)].drawn) {
+    throw std::logic_error(fmt::format("ReadBack: nothing drawn in slot {}", slot));
+  }
+  if (std::this_thread::get_id() != gl_holder_) {
+    throw std::logic_error("ReadBack: a renderer's views are drawn and read back on one thread");
+  }
+  Gpu::Target& target = g.targets[static_cast<std::size_t>(slot)];
+  target.drawn = false;
+  const RenderOutputs outputs = target.outputs;
+  context_->MakeCurrent();
+  glBindFramebuffer(GL_FRAMEBUFFER, target.fbo);
   // Read back and flip rows (GL's are bottom-up).
-  const int w = K.width, h = K.height;
+  const int w = target.width, h = target.height;
   const size_t n = static_cast<size_t>(w) * h;
   g.rgba.resize(n * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -485,7 +545,8 @@ RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrin
     glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, g.depth_buffer.data());
   }
   const GLenum err = glGetError();
-  gl_lock.unlock();
+  // The GL lock goes with the last view in flight, before the CPU-only conversion.
+  if (--views_in_flight_ == 0) gl_.unlock();
   if (err != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x} while rendering", err));
 
   RenderedView out;

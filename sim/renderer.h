@@ -22,7 +22,9 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include <Eigen/Core>
@@ -106,11 +108,28 @@ class Renderer {
   // z forward) with pinhole intrinsics K. Level of detail is chosen from
   // `lod_origin_W` (default: the camera's position); a stereo pair passes its
   // midpoint so both eyes see the same blades. Outputs left out stay empty.
+  // Draw(0, ...) then ReadBack(0).
   RenderedView Render(const Eigen::Isometry3d& X_WC, const PinholeIntrinsics& K,
                       const std::optional<Eigen::Vector3d>& lod_origin_W = std::nullopt,
                       const RenderOutputs& outputs = {});
 
-  const RenderStats& last_stats() const { return stats_; }
+  // Rendering in two steps, so that several views are in flight: Draw issues a
+  // view's draw calls into target `slot` (its own framebuffer) and returns
+  // without waiting for the pixels; ReadBack(slot) waits for them and reads
+  // them back. llvmpipe bins a view's triangles on the calling thread and
+  // rasterizes on its own threads, so drawing view k + 1 while view k is
+  // rasterized keeps both cores busy, in one context: the process-wide GL lock
+  // (sim/gl_context.h) is held from the first Draw until the last view in
+  // flight is read back, so no other context draws meanwhile. Hence a
+  // renderer's views in flight are drawn and read back on one thread, and a
+  // slot is read back before it is drawn again (std::logic_error otherwise);
+  // slots are 0 to kMaxDrawSlots - 1. The pixels are those Render gives.
+  static constexpr int kMaxDrawSlots = 8;
+  void Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrinsics& K,
+            const std::optional<Eigen::Vector3d>& lod_origin_W = std::nullopt, const RenderOutputs& outputs = {});
+  RenderedView ReadBack(int slot);
+
+  const RenderStats& last_stats() const { return stats_; }  // of the last Draw
   int64_t blade_count() const;
   int64_t blades_dropped_for_cores() const;
   int vegetation_core_boxes() const;
@@ -120,10 +139,14 @@ class Renderer {
 
  private:
   struct Gpu;
+  void HoldGlForDraw();  // takes the GL lock for the first view in flight
   const RendererOptions options_;
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<Gpu> gpu_;
   RenderStats stats_;
+  std::unique_lock<std::mutex> gl_;  // held while views are in flight
+  std::thread::id gl_holder_;
+  int views_in_flight_ = 0;
 };
 
 }  // namespace lagr::sim

@@ -30,10 +30,13 @@
 //    barrier_tick_ms_median_40x30: the same ticks at 1/8 the resolution (same
 //    field of view): what is left there is per-vertex/per-triangle work, the
 //    difference to the full figure is per-fragment work.
-//    barrier_parallel_tick_ms_median, _p90: the same poses as `lagr course`
-//    renders a tick: colour only plus camera noise, the four eyes shared by
-//    two renderers (sim/parallel_stereo_renderer.h; their GL work one frame
-//    at a time).
+//    barrier_course_tick_ms_median, _p90: the same poses as `lagr course`
+//    renders a tick: colour only plus camera noise, all four eyes drawn by one
+//    renderer before any is read back (sim/parallel_stereo_renderer.h, the
+//    course's default); barrier_course_tick_ms_median_2_renderers: the eyes
+//    shared by two renderers, two each (--render-threads 2). Until session 6
+//    the course drew one eye at a time on two renderers
+//    (barrier_parallel_tick_ms_median, no longer measured).
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -143,26 +146,28 @@ nlohmann::json BarrierFigures(const vehicle::CameraRigConfig& rig, const BenchOp
   const double blades_per_tick = static_cast<double>(blades) / static_cast<double>(all.size());
   for (const BarrierPose& p : poses) small.push_back(tick(p, K_small));
 
-  // The same ticks as `lagr course` draws them: colour only, camera noise, the
-  // four eyes shared by two renderers.
-  std::vector<double> parallel;
-  {
-    sim::ParallelStereoRenderer two(world, heightfield, 2);
+  // The same ticks as `lagr course` draws them: colour only, camera noise.
+  const auto course_ticks = [&](int renderers) {
+    std::vector<double> ms;
+    sim::ParallelStereoRenderer course_renderer(world, heightfield, renderers);
     const std::array<StereoPairModel, 2> models = {rig.PairModel(0), rig.PairModel(1)};
     const sim::CameraNoise noise{rig.noise_sigma, rig.exposure_gain};
     uint64_t frame = 0;
-    auto parallel_tick = [&](const BarrierPose& p) {
+    auto course_tick = [&](const BarrierPose& p) {
       const Eigen::Isometry3d X_WV = sim::StandingPose(heightfield, p.x, p.y, p.yaw);
       const std::array<uint64_t, 2> seeds = {sim::MixSeed(1, 2 * frame), sim::MixSeed(1, 2 * frame + 1)};
       ++frame;
       const auto t = Clock::now();
-      two.Render(X_WV, models, 0.0, noise, seeds, false, false);
+      course_renderer.Render(X_WV, models, 0.0, noise, seeds, false, false);
       return MsSince(t);
     };
-    for (int i = 0; i < warmup; ++i) parallel_tick(poses[static_cast<size_t>(i) % poses.size()]);
+    for (int i = 0; i < warmup; ++i) course_tick(poses[static_cast<size_t>(i) % poses.size()]);
     for (int r = 0; r < reps; ++r)
-      for (const BarrierPose& p : poses) parallel.push_back(parallel_tick(p));
-  }
+      for (const BarrierPose& p : poses) ms.push_back(course_tick(p));
+    return ms;
+  };
+  const std::vector<double> course = course_ticks(1);
+  const std::vector<double> course_2 = course_ticks(2);
   nlohmann::json j = {{"barrier_world", world_path},
                       {"barrier_setup_ms", setup_ms},
                       {"barrier_blades_in_world", renderer.blade_count()},
@@ -176,8 +181,9 @@ nlohmann::json BarrierFigures(const vehicle::CameraRigConfig& rig, const BenchOp
                       {"barrier_tick_ms_max", Percentile(all, 1.0)},
                       {"barrier_tick_cpu_ms_median", Median(cpu)},
                       {"barrier_tick_ms_median_40x30", Median(small)},
-                      {"barrier_parallel_tick_ms_median", Median(parallel)},
-                      {"barrier_parallel_tick_ms_p90", Percentile(parallel, 0.9)}};
+                      {"barrier_course_tick_ms_median", Median(course)},
+                      {"barrier_course_tick_ms_p90", Percentile(course, 0.9)},
+                      {"barrier_course_tick_ms_median_2_renderers", Median(course_2)}};
   for (const auto& [name, v] : by_stretch) j["barrier_tick_ms_median_" + name] = Median(v);
   return j;
 }

@@ -43,7 +43,7 @@ CommandRun SetUpCourse(CLI::App& app) {
   app.add_option("--vehicle", args->options.vehicle_yaml, "Vehicle file (default vehicle/lagr.yaml)");
   app.add_option("--planner", args->options.planner_yaml, "Planner file (default planner/planner.yaml)");
   app.add_option("--render-threads", args->options.render_threads,
-                 "Renderer threads, each drawing one eye of a tick at a time (default 2); results do not depend on it");
+                 "Renderer threads (GL contexts) sharing a tick's eyes (default 1, the fastest); results do not depend on it");
   app.add_flag("--no-report", [args](int64_t) { args->options.write_report = false; }, "Skip report.html");
   app.add_flag("--quiet", [args](int64_t) { args->options.progress = false; }, "No progress lines");
   return [args, seed]() {

@@ -51,9 +51,10 @@ struct CourseRunOptions {
   double control_period_s = 0.05;      // navigator rate
   double progress_period_s = 10.0;     // a progress line every this many simulated seconds
   // Renderer threads, each with its own GL context, sharing a tick's four eyes
-  // (sim/parallel_stereo_renderer.h; their GL work runs one frame at a time).
-  // Results do not depend on it.
-  int render_threads = 2;
+  // (sim/parallel_stereo_renderer.h; one context draws at a time, and one
+  // keeps llvmpipe busiest, since it draws all four eyes before reading any
+  // back). Results do not depend on it.
+  int render_threads = 1;
   bool progress = true;
   bool write_report = true;
   int operator_views_per_run = 2;      // frames of each run kept for the report

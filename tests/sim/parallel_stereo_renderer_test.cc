@@ -1,5 +1,6 @@
 // ParallelStereoRenderer draws the same pixels as RenderStereoFrame on one
-// renderer, whatever its thread count, and reads back truth only when asked.
+// renderer, whatever its thread count (each renderer drawing its eyes before
+// reading them back), and reads back truth only when asked.
 #include "sim/parallel_stereo_renderer.h"
 
 #include <array>
@@ -162,6 +163,10 @@ TEST_F(ParallelStereoRendererTest, IdealDepthComesFromTheLeftEye) {
     differ += !(r[0].frame.ideal_depth_m.data[i] == s.frame.ideal_depth_m.data[i]);
   EXPECT_EQ(differ, 0);
   EXPECT_EQ(r[1].frame.ideal_depth_m.data.size(), 320u * 240u) << "every pair carries its left eye's depth";
+}
+
+TEST_F(ParallelStereoRendererTest, FourThreadsForFourEyesGiveTheSerialImages) {
+  ExpectSameFrames(Serial(), Parallel(4, false), 4);
 }
 
 TEST_F(ParallelStereoRendererTest, ZeroThreadsIsAnError) {

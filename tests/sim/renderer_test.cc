@@ -1,14 +1,19 @@
 #include "sim/renderer.h"
 
+#include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <future>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include <gtest/gtest.h>
 
+#include "sim/gl_context.h"
 #include "sim/heightfield.h"
 #include "sim/render_scene.h"
 #include "sim/world_loader.h"
@@ -125,6 +130,58 @@ TEST_F(RendererTest, SamePoseGivesByteIdenticalImages) {
   EXPECT_EQ(a.rgb.data, c.rgb.data);
   EXPECT_EQ(a.labels.material_id, c.labels.material_id);
   EXPECT_EQ(0, std::memcmp(a.depth_m.data.data(), c.depth_m.data.data(), a.depth_m.data.size() * sizeof(float)));
+}
+
+// Views in flight: several drawn before any is read back give the pixels of
+// one Render each, read back in any order, of any size.
+TEST_F(RendererTest, ViewsInFlightGiveTheRenderedPixels) {
+  const std::array<double, 3> yaws = {-20, 0, 25};
+  std::vector<RenderedView> one_by_one;
+  for (double yaw : yaws) one_by_one.push_back(View(yaw, 15));
+  const RenderedView small = View(10, 10, 160, 120);
+  for (int k = 0; k < 3; ++k) renderer_->Draw(k, Camera({0, 0, 0.5}, yaws[k], 15), Intrinsics(320, 240));
+  renderer_->Draw(3, Camera({0, 0, 0.5}, 10, 10), Intrinsics(160, 120));
+  const RenderedView third = renderer_->ReadBack(2);  // out of order
+  const RenderedView first = renderer_->ReadBack(0);
+  const RenderedView fourth = renderer_->ReadBack(3);
+  const RenderedView second = renderer_->ReadBack(1);
+  const std::array<const RenderedView*, 3> in_flight = {&first, &second, &third};
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(in_flight[k]->rgb.data, one_by_one[k].rgb.data) << "view " << k;
+    EXPECT_EQ(in_flight[k]->labels.true_class, one_by_one[k].labels.true_class) << "view " << k;
+    EXPECT_EQ(0, std::memcmp(in_flight[k]->depth_m.data.data(), one_by_one[k].depth_m.data.data(),
+                             one_by_one[k].depth_m.data.size() * sizeof(float)))
+        << "view " << k;
+  }
+  EXPECT_NE(first.rgb.data, second.rgb.data) << "the views must differ for the comparison to mean anything";
+  EXPECT_EQ(fourth.rgb.width, 160);
+  EXPECT_EQ(fourth.rgb.data, small.rgb.data);
+}
+
+TEST_F(RendererTest, ReadingBackAnUndrawnSlotIsAnError) {
+  EXPECT_THROW(renderer_->ReadBack(0), std::logic_error);
+  EXPECT_THROW(renderer_->ReadBack(Renderer::kMaxDrawSlots), std::logic_error);
+}
+
+TEST_F(RendererTest, DrawingASlotInFlightOrOutOfRangeIsAnError) {
+  renderer_->Draw(1, Camera({0, 0, 0.5}, 0, 15), Intrinsics(320, 240));
+  EXPECT_THROW(renderer_->Draw(1, Camera({0, 0, 0.5}, 0, 15), Intrinsics(320, 240)), std::logic_error);
+  EXPECT_THROW(renderer_->Draw(Renderer::kMaxDrawSlots, Camera({0, 0, 0.5}, 0, 15), Intrinsics(320, 240)),
+               std::invalid_argument);
+  EXPECT_EQ(renderer_->ReadBack(1).rgb.width, 320);
+  EXPECT_EQ(View(0, 15).rgb.width, 320) << "the renderer works on after the errors";
+}
+
+// The GL lock is held while views are in flight, so another context cannot
+// draw until they are read back; and they are read back on the drawing thread.
+TEST_F(RendererTest, ViewsInFlightHoldTheGlLock) {
+  renderer_->Draw(0, Camera({0, 0, 0.5}, 0, 15), Intrinsics(320, 240));
+  std::future<void> other = std::async(std::launch::async, [] { const auto gl = LockGl(); });
+  EXPECT_EQ(other.wait_for(std::chrono::milliseconds(200)), std::future_status::timeout)
+      << "another thread took the GL lock while a view was in flight";
+  EXPECT_THROW(std::async(std::launch::async, [] { renderer_->ReadBack(0); }).get(), std::logic_error);
+  EXPECT_EQ(renderer_->ReadBack(0).rgb.width, 320);
+  EXPECT_EQ(other.wait_for(std::chrono::seconds(30)), std::future_status::ready) << "the lock was not given back";
 }
 
 TEST_F(RendererTest, BoxDepthWithinOnePercent) {
