@@ -1,16 +1,23 @@
 #include "perception/window_classifier.h"
 
 #include <cmath>
-#include <limits>
 
 namespace lagr::perception {
 
-std::optional<Eigen::Vector3d> FlatGroundCamera::GroundPoint_W(double u, double v, double max_range_m) const {
+Eigen::Vector3d FlatGroundCamera::RayDirection_V(double u, double v) const {
   const Eigen::Vector3d ray_C((u - intrinsics.cx_px) / intrinsics.fx_px, (v - intrinsics.cy_px) / intrinsics.fy_px,
                               1.0);
+  return X_VC.linear() * ray_C;
+}
+
+bool FlatGroundCamera::BelowHorizon(double u, double v) const {
+  return RayDirection_V(u, v).z() < 0.0 && X_VC.translation().z() > 0.0;
+}
+
+std::optional<Eigen::Vector3d> FlatGroundCamera::GroundPoint_W(double u, double v, double max_range_m) const {
+  if (!BelowHorizon(u, v)) return std::nullopt;
   const Eigen::Vector3d o_V = X_VC.translation();
-  const Eigen::Vector3d d_V = X_VC.linear() * ray_C;
-  if (!(d_V.z() < 0.0) || !(o_V.z() > 0.0)) return std::nullopt;  // at or above the horizon
+  const Eigen::Vector3d d_V = RayDirection_V(u, v);
   const double t = -o_V.z() / d_V.z();
   const Eigen::Vector3d p_V = o_V + t * d_V;
   if ((p_V - o_V).head<2>().norm() > max_range_m) return std::nullopt;
@@ -46,7 +53,6 @@ WindowClass WindowClassification::ClassAtPixel(int u, int v) const {
 
 void AssignGroundPoints(const FlatGroundCamera& camera, double max_range_m, WindowClassification* windows) {
   const int px = windows->window_px;
-  constexpr double kNoLimit = std::numeric_limits<double>::infinity();
   // §3.2 classifies "from directly in front of the vehicle to the horizon":
   // what looks above it (sky, mostly, that matched a ground model by colour)
   // is left unknown. It had no ground point, so this changes no evidence.
@@ -75,7 +81,7 @@ void AssignGroundPoints(const FlatGroundCamera& camera, double max_range_m, Wind
           const auto p = camera.GroundPoint_W(u, v, max_range_m);
           run_has_ground = p.has_value();
           if (p) run_ground = p->head<2>();
-          run_above_horizon = !p && !camera.GroundPoint_W(u, v, kNoLimit);
+          run_above_horizon = !p && !camera.BelowHorizon(u, v);
         }
         if (run_above_horizon) {  // a run whose foot is above the horizon stands on nothing we see
           unclassify(w);
@@ -90,7 +96,7 @@ void AssignGroundPoints(const FlatGroundCamera& camera, double max_range_m, Wind
           const auto p = camera.GroundPoint_W(u, v, max_range_m);
           if (p) {
             w.has_ground = true, w.ground_W = p->head<2>();
-          } else if (!camera.GroundPoint_W(u, v, kNoLimit)) {
+          } else if (!camera.BelowHorizon(u, v)) {
             unclassify(w);  // ground above the horizon: sky
           }
         }

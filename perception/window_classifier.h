@@ -51,6 +51,11 @@ struct FlatGroundCamera {
   // Where the ray through pixel (u, v) meets the plane z_V = 0, in W; none
   // above the horizon or beyond max_range_m (horizontal, from the camera).
   std::optional<Eigen::Vector3d> GroundPoint_W(double u, double v, double max_range_m) const;
+  // Whether the ray through pixel (u, v) meets that plane at all, at any range.
+  bool BelowHorizon(double u, double v) const;
+
+ private:
+  Eigen::Vector3d RayDirection_V(double u, double v) const;
 };
 
 struct WindowResult {
