@@ -48,17 +48,14 @@ class ParallelStereoRenderer::Worker {
 
   // Draws the eyes one after another into slots 0, 1, ... (each eye's binning
   // overlapping the previous eye's rasterization), then reads each back and
-  // exposes it; eye i's future is ready as soon as eye i is.
-  std::vector<std::future<EyeResult>> Submit(std::vector<EyeRequest> requests, const CameraNoise& noise,
+  // exposes it.
+  std::future<std::vector<EyeResult>> Submit(std::vector<EyeRequest> requests, const CameraNoise& noise,
                                              bool keep_clean_rgb) {
     if (requests.size() > static_cast<std::size_t>(Renderer::kMaxDrawSlots)) {
       throw std::invalid_argument(fmt::format("{} eyes for one renderer (at most {})", requests.size(),
                                               Renderer::kMaxDrawSlots));
     }
-    auto promises = std::make_shared<std::vector<std::promise<EyeResult>>>(requests.size());
-    std::vector<std::future<EyeResult>> results;
-    for (auto& p : *promises) results.push_back(p.get_future());
-    std::packaged_task<void()> task([this, requests = std::move(requests), noise, keep_clean_rgb, promises] {
+    std::packaged_task<std::vector<EyeResult>()> task([this, requests = std::move(requests), noise, keep_clean_rgb] {
       std::size_t drawn = 0;
       try {
         for (; drawn < requests.size(); ++drawn) {
@@ -67,30 +64,27 @@ class ParallelStereoRenderer::Worker {
         }
       } catch (...) {
         for (std::size_t i = 0; i < drawn; ++i) renderer_->ReadBack(static_cast<int>(i));  // gives the GL lock back
-        for (auto& p : *promises) p.set_exception(std::current_exception());
-        return;
+        throw;
       }
+      std::vector<EyeResult> eyes;
       for (std::size_t i = 0; i < requests.size(); ++i) {
-        try {
-          (*promises)[i].set_value(
-              ExposeEye(renderer_->ReadBack(static_cast<int>(i)), requests[i], noise, keep_clean_rgb));
-        } catch (...) {
-          (*promises)[i].set_exception(std::current_exception());
-        }
+        eyes.push_back(ExposeEye(renderer_->ReadBack(static_cast<int>(i)), requests[i], noise, keep_clean_rgb));
       }
+      return eyes;
     });
+    std::future<std::vector<EyeResult>> result = task.get_future();
     {
       std::lock_guard lock(mutex_);
       jobs_.push_back(std::move(task));
     }
     wake_.notify_one();
-    return results;
+    return result;
   }
 
  private:
   void Loop() {
     for (;;) {
-      std::packaged_task<void()> job;
+      std::packaged_task<std::vector<EyeResult>()> job;
       {
         std::unique_lock lock(mutex_);
         wake_.wait(lock, [this] { return stopping_ || !jobs_.empty(); });
@@ -106,7 +100,7 @@ class ParallelStereoRenderer::Worker {
   std::unique_ptr<Renderer> renderer_;
   std::mutex mutex_;
   std::condition_variable wake_;
-  std::deque<std::packaged_task<void()>> jobs_;
+  std::deque<std::packaged_task<std::vector<EyeResult>()>> jobs_;
   bool stopping_ = false;
   std::thread thread_;
 };
@@ -134,22 +128,22 @@ std::vector<StereoRenderResult> ParallelStereoRenderer::Render(const Eigen::Isom
       requests.push_back(eye);
     }
   }
-  std::vector<std::future<EyeResult>> eyes;
+  std::vector<std::future<std::vector<EyeResult>>> runs;
   const std::size_t n_workers = workers_.size();
   for (std::size_t w = 0, begin = 0; w < n_workers; ++w) {
     const std::size_t end = (w + 1) * requests.size() / n_workers;
     if (end == begin) continue;
-    for (auto& f : workers_[w]->Submit({requests.begin() + begin, requests.begin() + end}, noise, with_truth)) {
-      eyes.push_back(std::move(f));
-    }
+    runs.push_back(workers_[w]->Submit({requests.begin() + begin, requests.begin() + end}, noise, with_truth));
     begin = end;
+  }
+  std::vector<EyeResult> eyes;
+  for (auto& run : runs) {
+    for (EyeResult& eye : run.get()) eyes.push_back(std::move(eye));
   }
   std::vector<StereoRenderResult> frames;
   for (std::size_t k = 0; k < models.size(); ++k) {
-    EyeResult left = eyes[2 * k].get();
-    EyeResult right = eyes[2 * k + 1].get();
-    frames.push_back(AssembleStereoFrame(models[k], static_cast<int>(k), t_s, std::move(left), std::move(right),
-                                         with_ideal_depth));
+    frames.push_back(AssembleStereoFrame(models[k], static_cast<int>(k), t_s, std::move(eyes[2 * k]),
+                                         std::move(eyes[2 * k + 1]), with_ideal_depth));
   }
   return frames;
 }

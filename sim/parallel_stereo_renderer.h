@@ -5,7 +5,7 @@
 // A worker draws every eye of its run (Renderer::Draw, into a slot each)
 // before it reads any back, so llvmpipe bins eye k + 1 on the worker thread
 // while its rasterizer threads fill eye k; then it reads each eye back and
-// applies the camera noise, and eye k's result is ready as soon as eye k is.
+// applies the camera noise.
 // One context draws at a time (the process-wide GL lock, sim/gl_context.h,
 // held while a renderer has views in flight), because llvmpipe (Mesa 22.3.6)
 // crashed with two contexts drawing at once; so one worker is the fastest on

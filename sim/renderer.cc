@@ -125,6 +125,9 @@ struct Renderer::Gpu {
     RenderOutputs outputs;
   };
   std::vector<Target> targets;
+  bool AnyInFlight() const {
+    return std::any_of(targets.begin(), targets.end(), [](const Target& t) { return t.drawn; });
+  }
 
   TerrainMesh terrain;
   VegetationScene vegetation;
@@ -392,7 +395,7 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
   struct ReleaseIfIdle {
     Renderer& r;
     ~ReleaseIfIdle() {
-      if (r.views_in_flight_ == 0) r.gl_.unlock();
+      if (!r.gpu_->AnyInFlight()) r.gl_.unlock();
     }
   } release_if_idle{*this};
   context_->MakeCurrent();
@@ -512,7 +515,6 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
   if (err != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x} while drawing", err));
   target.drawn = true;  // in flight only once drawn without error
   target.outputs = outputs;
-  ++views_in_flight_;
 }
 
 RenderedView Renderer::ReadBack(int slot) {
@@ -546,7 +548,7 @@ RenderedView Renderer::ReadBack(int slot) {
   }
   const GLenum err = glGetError();
   // The GL lock goes with the last view in flight, before the CPU-only conversion.
-  if (--views_in_flight_ == 0) gl_.unlock();
+  if (!g.AnyInFlight()) gl_.unlock();
   if (err != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x} while rendering", err));
 
   RenderedView out;

@@ -146,7 +146,6 @@ class Renderer {
   RenderStats stats_;
   std::unique_lock<std::mutex> gl_;  // held while views are in flight
   std::thread::id gl_holder_;
-  int views_in_flight_ = 0;
 };
 
 }  // namespace lagr::sim
