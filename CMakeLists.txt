@@ -2,13 +2,8 @@ cmake_minimum_required(VERSION 3.25)
 project(lagr VERSION 0.1.0 LANGUAGES C CXX)
 
 # lagr: a physics-simulated testbed of the DARPA LAGR robot with the learner in
-# the loop. Layers (see docs/ARCHITECTURE.md):
-#   vehicle/interface  plain robot-interface types and shared plumbing (no Bullet, no GL)
-#   sim                world files, Bullet physics, OSMesa renderer, ground truth
-#   vehicle            skid-steer LAGR model, its sensors, the pose filter
-#   perception         onboard: stereo range, obstacle detection, the paper's learner
-#   planner            onboard: world model, OMPL planning, path following, reflexes
-#   tools              the `lagr` program (wires the layers; the only place truth meets the robot)
+# the loop. The libraries and what each may link are declared together below
+# ("The architecture"); docs/ARCHITECTURE.md draws the same picture.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -63,12 +58,102 @@ target_link_libraries(bullet_system INTERFACE ${BULLET_LIBRARIES})
 
 set(LAGR_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
-enable_testing()
+# ---- Include roots -------------------------------------------------------------
+# A library's headers are reachable only through an include root of its own: a
+# folder in the build tree holding one symbolic link, named like the source
+# folder, to that folder. lagr_perception's root holds perception/ -> the
+# source's perception/, so "perception/learner/model_library.h" resolves for
+# whoever links lagr_perception, and "sim/world/world.h" resolves only for who
+# links lagr_sim. The repository root is on no include path, so what a library
+# may include is exactly what it links: the onboard libraries cannot include the
+# simulator, and a file that tries does not compile (tests/architecture).
+function(lagr_include_root target scope folder)
+  string(REPLACE "/" "_" tag ${folder})
+  set(root ${CMAKE_BINARY_DIR}/include/${tag})
+  get_filename_component(parent ${root}/${folder} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  if(NOT IS_SYMLINK ${root}/${folder})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${folder} ${root}/${folder} SYMBOLIC)
+  endif()
+  target_include_directories(${target} ${scope} ${root})
+endfunction()
 
-add_subdirectory(vehicle/interface)
-add_subdirectory(sim)
-add_subdirectory(vehicle)
-add_subdirectory(perception)
-add_subdirectory(planner)
-add_subdirectory(tools)
+# lagr_library(NAME FOLDER [PUBLIC libs...] [PRIVATE libs...]): every .cc under
+# FOLDER (recursively) as the static library NAME, whose include root is FOLDER.
+function(lagr_library name folder)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${folder}/*.cc)
+  if(sources)
+    add_library(${name} STATIC ${sources})
+    lagr_include_root(${name} PUBLIC ${folder})
+    target_link_libraries(${name} ${ARGN})
+  else()
+    add_library(${name} INTERFACE)
+    lagr_include_root(${name} INTERFACE ${folder})
+    string(REPLACE "PUBLIC" "INTERFACE" links "${ARGN}")
+    target_link_libraries(${name} ${links})
+  endif()
+endfunction()
+
+# ---- The architecture ------------------------------------------------------------
+# Plumbing with no robot in it: strict YAML, config errors, whole-file writes,
+# byte codec, hashes, seeded streams, data files.
+lagr_library(lagr_common tools/common PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt)
+# The robot interface: what the onboard software receives and sends.
+lagr_library(lagr_interface vehicle/interface PUBLIC Eigen3::Eigen)
+
+# The onboard software: sees the interface, never the simulator or ground truth.
+# Its link lines hold no Bullet, no OSMesa and no sim/ (tests/architecture).
+lagr_library(lagr_perception perception            # pose filter, stereo range, obstacles, the learner
+             PUBLIC lagr_interface lagr_common opencv_core opencv_imgproc opencv_calib3d)
+lagr_library(lagr_planner planner                  # world model, planning, driving
+             PUBLIC lagr_interface lagr_common ompl_system
+             PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+lagr_library(lagr_onboard vehicle/onboard          # the onboard stack: all of the above, wired
+             PUBLIC lagr_perception lagr_planner)
+
+# The simulator: the world, Bullet, OSMesa, ground truth; and the simulated vehicle.
+lagr_library(lagr_sim sim
+             PUBLIC lagr_interface lagr_common bullet_system PkgConfig::OSMESA
+             PRIVATE opencv_core opencv_imgproc opencv_imgcodecs spdlog::spdlog)
+target_compile_definitions(lagr_sim PRIVATE GL_GLEXT_PROTOTYPES)
+lagr_library(lagr_vehicle vehicle/model PUBLIC lagr_sim)
+
+# Tools: robot logs and their replay (onboard software and log reader only),
+# the course runner and everything it writes, evaluation, scripted drives.
+lagr_library(lagr_log tools/log PUBLIC lagr_interface lagr_common
+             PRIVATE SQLite::SQLite3 opencv_core opencv_imgproc opencv_imgcodecs)
+lagr_library(lagr_replay tools/replay PUBLIC lagr_onboard lagr_log PRIVATE nlohmann_json::nlohmann_json)
+lagr_library(lagr_course tools/course
+             PUBLIC lagr_onboard lagr_vehicle lagr_log nlohmann_json::nlohmann_json
+             PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+lagr_library(lagr_eval tools/eval PUBLIC lagr_course)
+lagr_library(lagr_drive tools/drive PUBLIC lagr_vehicle lagr_perception)
+
+# The `lagr` program: main.cc, one file per subcommand (cmd_*.cc) and benchmark
+# (tools/bench/bench_*.cc), each registering itself, so adding one never touches main.cc.
+file(GLOB LAGR_PROGRAM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/lagr/*.cc ${CMAKE_SOURCE_DIR}/tools/bench/*.cc)
+add_executable(lagr ${LAGR_PROGRAM_SOURCES})
+lagr_include_root(lagr PRIVATE tools/lagr)
+lagr_include_root(lagr PRIVATE tools/bench)
+target_link_libraries(lagr PRIVATE lagr_course lagr_eval lagr_replay lagr_drive CLI11::CLI11 benchmark::benchmark)
+
+# ---- Data files and the install ------------------------------------------------
+# The program finds its data in share/lagr beside its bin/ (tools/common/data_dir.h).
+# In the build tree, build/share/lagr links to the source tree's files, so an
+# edit to a world takes effect without a rebuild; `cmake --install` copies them.
+set(LAGR_DATA_ITEMS worlds assets vehicle/lagr.yaml planner/planner.yaml)
+foreach(item ${LAGR_DATA_ITEMS})
+  set(link ${CMAKE_BINARY_DIR}/share/lagr/${item})
+  get_filename_component(parent ${link} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  if(NOT IS_SYMLINK ${link})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${item} ${link} SYMBOLIC)
+  endif()
+endforeach()
+install(TARGETS lagr RUNTIME DESTINATION bin)
+install(DIRECTORY worlds assets DESTINATION share/lagr)
+install(FILES vehicle/lagr.yaml DESTINATION share/lagr/vehicle)
+install(FILES planner/planner.yaml DESTINATION share/lagr/planner)
+
+enable_testing()
 add_subdirectory(tests)

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "vehicle/interface/config_error.h"
+#include "tools/common/config_error.h"
 
 namespace lagr::planner {
 namespace {

@@ -7,11 +7,11 @@
 #include <cstdint>
 #include <string>
 
-#include "vehicle/interface/yaml_map.h"
+#include "tools/common/yaml_map.h"
 
 namespace lagr::planner {
 
-// How evidence is fused into the world model (planner/world_model.h).
+// How evidence is fused into the world model (planner/world_model/world_model.h).
 struct WorldModelOptions {
   double resolution_m = 0.2;
   double margin_m = 20.0;  // added around the course's start/goal box
@@ -48,7 +48,7 @@ struct WorldModelOptions {
   void Validate() const;
 };
 
-// How the world model becomes a cost map (planner/cost_map.h).
+// How the world model becomes a cost map (planner/planning/cost_map.h).
 struct CostMapOptions {
   // Cost is added to 1 per metre driven: a path's cost = length + integral of cost.
   double unknown_cost = 0.1;           // optimistic, so run 1 heads straight for the goal
@@ -69,7 +69,7 @@ struct CostMapOptions {
   double cost_inflation_m = 0.7;
   double inflation_cost = 3.0;
   // Sensed-only obstacles (p >= lethal_probability but not felt: no hit and
-  // no felt model evidence, planner/world_model.h) cost this per metre instead
+  // no felt model evidence, planner/world_model/world_model.h) cost this per metre instead
   // of being lethal, grown like lethal cells, so the planner probes them when
   // the way round is long enough: driving into tall grass teaches the learner
   // that it is traversable, a bump into brush that it is not. 0 makes them
@@ -80,7 +80,7 @@ struct CostMapOptions {
   void Validate() const;
 };
 
-// The OMPL planner and its post-processing (planner/ompl_planner.h).
+// The OMPL planner and its post-processing (planner/planning/ompl_planner.h).
 struct OmplPlannerOptions {
   std::string planner = "bitstar";  // rrtstar | informed_rrtstar | bitstar | abitstar | grid
   int budget_iterations = 5000;     // termination checks of the planner loop, never wall time
@@ -100,7 +100,7 @@ struct OmplPlannerOptions {
   void Validate() const;
 };
 
-// When to plan (planner/replanner.h).
+// When to plan (planner/planning/replanner.h).
 struct ReplannerOptions {
   double cycle_period_s = 0.2;   // re-validate the current path this often
   double replan_period_s = 2.0;  // plan afresh this often even if nothing changed
@@ -110,7 +110,7 @@ struct ReplannerOptions {
   void Validate() const;
 };
 
-// Pure pursuit for the skid-steer drive (planner/path_follower.h).
+// Pure pursuit for the skid-steer drive (planner/driving/path_follower.h).
 struct PathFollowerOptions {
   double lookahead_m = 1.2;
   double max_speed_mps = 1.3;            // the LAGR vehicle's top speed
@@ -126,7 +126,7 @@ struct PathFollowerOptions {
   void Validate() const;
 };
 
-// Bumper, IR and stuck reflexes (planner/reflexes.h).
+// Bumper, IR and stuck reflexes (planner/driving/reflexes.h).
 struct ReflexOptions {
   double backup_distance_m = 1.0;
   double backup_speed_mps = 0.4;
@@ -147,7 +147,7 @@ struct ReflexOptions {
   void Validate() const;
 };
 
-// The run (planner/navigator.h).
+// The run (planner/driving/navigator.h).
 struct NavigatorOptions {
   double goal_tolerance_m = 1.0;
   double time_limit_s = 600.0;

@@ -18,6 +18,7 @@ function(lagr_add_test_suite name)
   endif()
   add_executable(${name}_tests ${sources})
   target_link_libraries(${name}_tests PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+  lagr_include_root(${name}_tests PRIVATE tests/${name})
   target_compile_definitions(${name}_tests PRIVATE LAGR_SOURCE_DIR="${LAGR_SOURCE_DIR}"
                              LAGR_BINARY_DIR="${CMAKE_BINARY_DIR}")
   if(SUITE_WHOLE)
@@ -32,19 +33,104 @@ function(lagr_add_test_suite name)
   endif()
 endfunction()
 
-lagr_add_test_suite(interface interface)
-lagr_add_test_suite(sim sim opencv_core opencv_imgcodecs)
-lagr_add_test_suite(vehicle vehicle sim)
-lagr_add_test_suite(perception perception opencv_core opencv_imgproc opencv_imgcodecs)
-lagr_add_test_suite(planner planner opencv_core opencv_imgcodecs)
-lagr_add_test_suite(tools tooling)
+lagr_add_test_suite(common lagr_common)
+lagr_add_test_suite(sim lagr_sim opencv_core opencv_imgcodecs)
+lagr_add_test_suite(vehicle lagr_vehicle lagr_drive)
+lagr_add_test_suite(perception lagr_perception opencv_core opencv_imgproc opencv_imgcodecs)
+lagr_add_test_suite(planner lagr_planner opencv_core opencv_imgcodecs)
+lagr_add_test_suite(tools lagr_course lagr_eval lagr_replay lagr_drive)
 # Whole courses through the whole stack: minutes, not seconds.
-lagr_add_test_suite(course WHOLE COST_S 110 tooling LABELS long)
+lagr_add_test_suite(course WHOLE COST_S 110 lagr_course lagr_eval lagr_replay LABELS long)
 # The default course in all three modes (tests/barrier/barrier_course_test.cc):
 # its own CTest test, so that `ctest -j2` runs it beside the course suite.
-lagr_add_test_suite(barrier WHOLE COST_S 400 tooling LABELS long)
+lagr_add_test_suite(barrier WHOLE COST_S 400 lagr_course LABELS long)
 # Learn mode finding out that tall grass is passable (tests/tall_grass/).
-lagr_add_test_suite(tall_grass WHOLE COST_S 300 tooling LABELS long)
+lagr_add_test_suite(tall_grass WHOLE COST_S 300 lagr_course LABELS long)
 
 # The tools suite runs the `lagr` program itself (tests/tools/drive_command_test.cc).
 add_dependencies(tools_tests lagr)
+
+# ---- The architecture, enforced by the build --------------------------------
+# No test greps the sources: the build refuses what the architecture forbids.
+#  1. At configure time, the link closure of every onboard library and of the
+#     replay is walked, and a simulator, Bullet or OSMesa target in it stops
+#     the configuration.
+#  2. Probes: for each rule, a file that includes a header of the library it
+#     links must compile, and the same file including a header the library must
+#     not reach must fail to compile for exactly that reason (tests named
+#     architecture.*). The probes are built by the tests, not by `all`.
+function(lagr_link_closure target out)
+  set(seen ${${out}})
+  foreach(prop LINK_LIBRARIES INTERFACE_LINK_LIBRARIES)
+    get_target_property(libs ${target} ${prop})
+    if(NOT libs)
+      continue()
+    endif()
+    foreach(lib ${libs})
+      if(TARGET ${lib} AND NOT lib IN_LIST seen)
+        list(APPEND seen ${lib})
+        lagr_link_closure(${lib} seen)
+      endif()
+    endforeach()
+  endforeach()
+  set(${out} ${seen} PARENT_SCOPE)
+endfunction()
+
+foreach(target lagr_perception lagr_planner lagr_onboard lagr_log lagr_replay)
+  set(closure "")
+  lagr_link_closure(${target} closure)
+  foreach(forbidden lagr_sim lagr_vehicle bullet_system PkgConfig::OSMESA)
+    if(forbidden IN_LIST closure)
+      message(FATAL_ERROR "${target} links ${forbidden}: the onboard software and the replay must not "
+                          "link the simulator, Bullet or OSMesa (docs/ARCHITECTURE.md)")
+    endif()
+  endforeach()
+endforeach()
+
+# lagr_architecture_probe(NAME LIBRARY OWN_HEADER FORBIDDEN_HEADER)
+function(lagr_architecture_probe name library own forbidden)
+  foreach(variant allowed refused)
+    add_executable(probe_${name}_${variant} EXCLUDE_FROM_ALL architecture/probe.cc)
+    target_link_libraries(probe_${name}_${variant} PRIVATE ${library})
+    target_compile_definitions(probe_${name}_${variant} PRIVATE LAGR_PROBE_OWN_HEADER="${own}")
+  endforeach()
+  target_compile_definitions(probe_${name}_refused PRIVATE LAGR_PROBE_FORBIDDEN_HEADER="${forbidden}")
+  add_test(NAME architecture.${name}.Allowed
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target probe_${name}_allowed)
+  add_test(NAME architecture.${name}.Refused
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target probe_${name}_refused)
+  # Refused only for the right reason: the forbidden header is not found.
+  string(REPLACE "." "\\." pattern "${forbidden}: No such file or directory")
+  set_tests_properties(architecture.${name}.Refused PROPERTIES PASS_REGULAR_EXPRESSION "${pattern}")
+  # One build of the tree at a time (ninja does not share a build folder).
+  set_tests_properties(architecture.${name}.Allowed architecture.${name}.Refused PROPERTIES
+                       RESOURCE_LOCK lagr_build_tree LABELS architecture)
+endfunction()
+
+lagr_architecture_probe(OnboardWithoutSimulator lagr_onboard "vehicle/onboard/onboard_stack.h" "sim/world/world.h")
+lagr_architecture_probe(OnboardWithoutGroundTruth lagr_onboard "vehicle/onboard/onboard_stack.h" "sim/truth/ground_truth.h")
+lagr_architecture_probe(OnboardWithoutVehicleModel lagr_onboard "vehicle/onboard/onboard_stack.h" "vehicle/model/simulated_robot.h")
+lagr_architecture_probe(OnboardWithoutBullet lagr_onboard "vehicle/onboard/onboard_stack.h" "btBulletDynamicsCommon.h")
+lagr_architecture_probe(PerceptionWithoutPlanner lagr_perception "perception/learner/traversability_learner.h" "planner/world_model/world_model.h")
+lagr_architecture_probe(PlannerWithoutPerception lagr_planner "planner/driving/navigator.h" "perception/learner/model_library.h")
+lagr_architecture_probe(InterfaceWithoutCommon lagr_interface "vehicle/interface/sensor_msgs.h" "tools/common/yaml_map.h")
+lagr_architecture_probe(ReplayWithoutSimulator lagr_replay "tools/replay/replay.h" "sim/world/world.h")
+
+# OSMesa's header is on the system include path, so its rule is the link line:
+# onboard code that calls OSMesa does not link.
+add_executable(probe_OnboardCallsOsMesa_refused EXCLUDE_FROM_ALL architecture/probe.cc)
+target_link_libraries(probe_OnboardCallsOsMesa_refused PRIVATE lagr_onboard)
+target_compile_definitions(probe_OnboardCallsOsMesa_refused PRIVATE
+                           LAGR_PROBE_OWN_HEADER="vehicle/onboard/onboard_stack.h" LAGR_PROBE_CALL_OSMESA)
+add_test(NAME architecture.OnboardCallsOsMesa.Refused
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target probe_OnboardCallsOsMesa_refused)
+set_tests_properties(architecture.OnboardCallsOsMesa.Refused PROPERTIES
+                     PASS_REGULAR_EXPRESSION "undefined reference to .OSMesaGetCurrentContext"
+                     RESOURCE_LOCK lagr_build_tree LABELS architecture)
+
+# What the onboard link line holds: the allowed onboard probe, linked, needs no
+# Bullet and no OSMesa shared library.
+add_test(NAME architecture.OnboardLinksNoBulletNorOsMesa
+         COMMAND sh -c "${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target probe_OnboardWithoutSimulator_allowed >/dev/null && \
+readelf -d ${CMAKE_BINARY_DIR}/bin/probe_OnboardWithoutSimulator_allowed | tee /dev/stderr | grep -Ei 'NEEDED.*(Bullet|LinearMath|OSMesa)' && exit 1 || exit 0")
+set_tests_properties(architecture.OnboardLinksNoBulletNorOsMesa PROPERTIES RESOURCE_LOCK lagr_build_tree LABELS architecture)

@@ -2,11 +2,11 @@
 # Every key, its unit and default: docs/vehicle.md. Frames: vehicle frame V is
 # x forward, y left, z up, origin on the ground at the footprint centre.
 # Each top-level section is decoded by its own module:
-#   body, drive       -> vehicle/vehicle_config.h
-#   sensors           -> vehicle/sensor_config.h
-#   pose_filter       -> vehicle/pose_filter.h
-#   cameras           -> vehicle/camera_rig_config.h
-#   perception        -> perception/perception_options.h
+#   body, drive       -> vehicle/model/vehicle_config.h
+#   sensors           -> vehicle/model/sensor_config.h
+#   pose_filter       -> perception/pose/pose_filter.h
+#   cameras           -> vehicle/model/camera_rig_config.h
+#   perception        -> perception/learner/perception_options.h
 
 body:
   mass_kg: 120.0

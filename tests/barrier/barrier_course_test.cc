@@ -16,7 +16,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "tools/course_runner.h"
+#include "tools/course/course_runner.h"
 
 namespace lagr::tools {
 namespace {
@@ -24,9 +24,9 @@ namespace {
 class BarrierCourseTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    results_ = new std::map<OnboardMode, CourseResults>;
-    for (const auto& [mode, runs] : {std::pair{OnboardMode::kOracle, 1}, std::pair{OnboardMode::kLearn, 3},
-                                     std::pair{OnboardMode::kGeometry, 2}}) {
+    results_ = new std::map<onboard::OnboardMode, CourseResults>;
+    for (const auto& [mode, runs] : {std::pair{onboard::OnboardMode::kOracle, 1}, std::pair{onboard::OnboardMode::kLearn, 3},
+                                     std::pair{onboard::OnboardMode::kGeometry, 2}}) {
       CourseRunOptions o;
       o.world = "barrier";
       o.mode = mode;
@@ -39,7 +39,7 @@ class BarrierCourseTest : public ::testing::Test {
   }
   static void TearDownTestSuite() { delete results_; }
 
-  static const CourseResults& Of(OnboardMode mode) { return results_->at(mode); }
+  static const CourseResults& Of(onboard::OnboardMode mode) { return results_->at(mode); }
   static std::string Times(const CourseResults& r) {
     std::string s;
     for (const RunResult& run : r.runs) {
@@ -49,33 +49,33 @@ class BarrierCourseTest : public ::testing::Test {
     return r.mode + s;
   }
 
-  static std::map<OnboardMode, CourseResults>* results_;
+  static std::map<onboard::OnboardMode, CourseResults>* results_;
 };
-std::map<OnboardMode, CourseResults>* BarrierCourseTest::results_ = nullptr;
+std::map<onboard::OnboardMode, CourseResults>* BarrierCourseTest::results_ = nullptr;
 
 TEST_F(BarrierCourseTest, LearnModeReachesTheGoalInEveryRun) {
-  const CourseResults& learn = Of(OnboardMode::kLearn);
+  const CourseResults& learn = Of(onboard::OnboardMode::kLearn);
   ASSERT_EQ(learn.runs.size(), 3u);
   for (const RunResult& run : learn.runs) EXPECT_TRUE(run.reached_goal) << Times(learn);
 }
 
 TEST_F(BarrierCourseTest, LearnRunThreeTakesAtMostHalfOfRunOne) {
-  const CourseResults& learn = Of(OnboardMode::kLearn);
+  const CourseResults& learn = Of(onboard::OnboardMode::kLearn);
   ASSERT_EQ(learn.runs.size(), 3u);
   EXPECT_LE(learn.runs[2].time_s, 0.5 * learn.runs[0].time_s) << Times(learn);
 }
 
 TEST_F(BarrierCourseTest, LearnRunThreeIsWithinAQuarterOfTheOracle) {
-  const CourseResults& learn = Of(OnboardMode::kLearn);
-  const CourseResults& oracle = Of(OnboardMode::kOracle);
+  const CourseResults& learn = Of(onboard::OnboardMode::kLearn);
+  const CourseResults& oracle = Of(onboard::OnboardMode::kOracle);
   ASSERT_EQ(learn.runs.size(), 3u);
   ASSERT_TRUE(oracle.runs.at(0).reached_goal) << Times(oracle);
   EXPECT_LE(learn.runs[2].time_s, 1.25 * oracle.runs[0].time_s) << Times(learn) << "\n" << Times(oracle);
 }
 
 TEST_F(BarrierCourseTest, GeometryModeShowsNoSuchImprovement) {
-  const CourseResults& geometry = Of(OnboardMode::kGeometry);
-  const CourseResults& learn = Of(OnboardMode::kLearn);
+  const CourseResults& geometry = Of(onboard::OnboardMode::kGeometry);
+  const CourseResults& learn = Of(onboard::OnboardMode::kLearn);
   ASSERT_EQ(geometry.runs.size(), 2u);
   EXPECT_GT(geometry.runs[1].time_s, 0.5 * geometry.runs[0].time_s) << Times(geometry);
   // And the learner's run 3 is at least twice as fast as the baseline's last run.
@@ -83,8 +83,8 @@ TEST_F(BarrierCourseTest, GeometryModeShowsNoSuchImprovement) {
 }
 
 TEST_F(BarrierCourseTest, OracleIsFastest) {
-  const double oracle_s = Of(OnboardMode::kOracle).runs.at(0).time_s;
-  for (OnboardMode mode : {OnboardMode::kLearn, OnboardMode::kGeometry}) {
+  const double oracle_s = Of(onboard::OnboardMode::kOracle).runs.at(0).time_s;
+  for (onboard::OnboardMode mode : {onboard::OnboardMode::kLearn, onboard::OnboardMode::kGeometry}) {
     for (const RunResult& run : Of(mode).runs) {
       EXPECT_LE(oracle_s, run.time_s) << "oracle " << oracle_s << " s vs " << Times(Of(mode));
     }

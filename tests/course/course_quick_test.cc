@@ -14,9 +14,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "tools/course_runner.h"
-#include "tools/replay.h"
-#include "vehicle/interface/atomic_file.h"
+#include "tools/course/course_runner.h"
+#include "tools/replay/replay.h"
+#include "tools/common/atomic_file.h"
 
 namespace lagr::tools {
 namespace {

@@ -12,7 +12,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "tools/course_runner.h"
+#include "tools/course/course_runner.h"
 
 namespace lagr::tools {
 namespace {
@@ -71,7 +71,7 @@ class LearnerEndToEndTest : public ::testing::Test {
     o.progress = false;
     o.write_report = false;
     o.operator_views_per_run = 0;
-    o.on_camera_tick = [](const CameraTickObservation& tick) {
+    static CameraTickHook hook([](const CameraTickView& tick) {
       const perception::TraversabilityLearner* learner = &tick.stack->learner();
       const perception::ModelLibrary& library = learner->library();
       const double below = obs_->traversable_below = learner->options().traversable_below;
@@ -104,7 +104,8 @@ class LearnerEndToEndTest : public ::testing::Test {
       }
       for (const auto* hits : {&obs_->barrier_model_hits, &obs_->grass_model_hits})
         for (const auto& [id, n] : *hits) obs_->last_obstacle_probability[id] = library.ObstacleProbability(id);
-    };
+    });
+    o.observers = {&hook};
     const CourseRunOutput out = RunCourse(o);
     obs_->reached_goal = !out.results.runs.empty() && out.results.runs.front().reached_goal;
   }
@@ -137,7 +138,7 @@ TEST_F(LearnerEndToEndTest, GrassWindowsMatchAModel) {
 // the range error of grass at the same distance and 16-34 % of fence pixels
 // off by more than 0.5 m), so 28 % of the fence's labelled points came out
 // GROUND and no fence cell reached the 95 % rule of §3.1 step 3. With the
-// fence texture of sim/procedural_texture.cc (openings showing the mottled
+// fence texture of sim/render/procedural_texture.cc (openings showing the mottled
 // field behind, sagging, weathered strands) fence range is as good as grass
 // and 97.6 % of the fence's labelled points are OBSTACLE.
 TEST_F(LearnerEndToEndTest, ModelsOfBothExist) {

@@ -16,18 +16,18 @@
 
 #include <gtest/gtest.h>
 
-#include "planner/cost_map.h"
-#include "planner/grid_geometry.h"
-#include "planner/navigator.h"
-#include "planner/path.h"
+#include "planner/planning/cost_map.h"
+#include "planner/world_model/grid_geometry.h"
+#include "planner/driving/navigator.h"
+#include "planner/planning/path.h"
 #include "planner/planner_options.h"
-#include "planner/world_model.h"
-#include "sim/heightfield.h"
-#include "sim/world_loader.h"
-#include "vehicle/pose_filter.h"
-#include "vehicle/sensor_config.h"
-#include "vehicle/simulated_robot.h"
-#include "vehicle/vehicle_config.h"
+#include "planner/world_model/world_model.h"
+#include "sim/world/heightfield.h"
+#include "sim/world/world_loader.h"
+#include "perception/pose/pose_filter.h"
+#include "vehicle/model/sensor_config.h"
+#include "vehicle/model/simulated_robot.h"
+#include "vehicle/model/vehicle_config.h"
 
 namespace lagr {
 namespace {
@@ -76,7 +76,7 @@ struct DriveOutcome {
 
 std::string Source(const std::string& rel) { return std::string(LAGR_SOURCE_DIR) + "/" + rel; }
 
-// Drives the course's first run as the onboard stack does (tools/onboard_stack.cc),
+// Drives the course's first run as the onboard stack does (vehicle/onboard/onboard_stack.cc),
 // the referee being the true position within the goal tolerance.
 DriveOutcome DriveLowBarrier() {
   const sim::World world = sim::LoadWorld(Source("tests/data/worlds/low_barrier.yaml"));
@@ -84,7 +84,7 @@ DriveOutcome DriveLowBarrier() {
   const std::string vehicle_yaml = Source("vehicle/lagr.yaml");
   const vehicle::VehicleConfig vehicle_config = vehicle::VehicleConfig::LoadFile(vehicle_yaml);
   const vehicle::SensorConfig sensor_config = vehicle::SensorConfig::LoadFile(vehicle_yaml);
-  vehicle::PoseFilter filter(vehicle::PoseFilterOptions::LoadFile(vehicle_yaml));
+  perception::PoseFilter filter(perception::PoseFilterOptions::LoadFile(vehicle_yaml));
   planner::PlannerOptions options = planner::PlannerOptions::LoadFile(Source("planner/planner.yaml"));
   // As the onboard stack: aim well inside the goal circle (the estimate is off by decimetres).
   options.navigator.goal_tolerance_m = 0.5 * world.course.goal_tolerance_m;

@@ -1,4 +1,4 @@
-#include "perception/appearance_histograms.h"
+#include "perception/learner/appearance_histograms.h"
 
 #include <gtest/gtest.h>
 

@@ -9,10 +9,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "perception/appearance_histograms.h"
-#include "perception/perception_options.h"
-#include "perception/range_image.h"
-#include "perception/traversability_learner.h"
+#include "perception/learner/appearance_histograms.h"
+#include "perception/learner/perception_options.h"
+#include "perception/stereo/range_image.h"
+#include "perception/learner/traversability_learner.h"
 #include "vehicle/interface/sensor_msgs.h"
 
 namespace lagr::perception::testing {

@@ -1,4 +1,4 @@
-#include "perception/model_library.h"
+#include "perception/learner/model_library.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "perception/obstacle_detector.h"
+#include "perception/obstacles/obstacle_detector.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "perception/perception_options.h"
+#include "perception/learner/perception_options.h"
 
 #include <fstream>
 #include <sstream>
@@ -6,7 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "vehicle/interface/config_error.h"
+#include "tools/common/config_error.h"
 
 namespace lagr::perception {
 namespace {

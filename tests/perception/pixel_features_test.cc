@@ -1,4 +1,4 @@
-#include "perception/pixel_features.h"
+#include "perception/learner/pixel_features.h"
 
 #include <gtest/gtest.h>
 

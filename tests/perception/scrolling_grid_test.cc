@@ -1,4 +1,4 @@
-#include "perception/scrolling_grid.h"
+#include "perception/learner/scrolling_grid.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "perception/stereo_range.h"
+#include "perception/stereo/stereo_range.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "vehicle/interface/config_error.h"
-#include "vehicle/interface/yaml_map.h"
+#include "tools/common/config_error.h"
+#include "tools/common/yaml_map.h"
 
 namespace lagr::perception {
 namespace {

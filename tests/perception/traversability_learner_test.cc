@@ -1,4 +1,4 @@
-#include "perception/traversability_learner.h"
+#include "perception/learner/traversability_learner.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/perception/learner_test_helpers.h"
-#include "vehicle/interface/config_error.h"
+#include "tools/common/config_error.h"
 
 namespace lagr::perception {
 namespace {

@@ -1,4 +1,4 @@
-#include "perception/window_classifier.h"
+#include "perception/learner/window_classifier.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "planner/cost_map_image.h"
+#include "planner/planning/cost_map_image.h"
 
 #include <filesystem>
 

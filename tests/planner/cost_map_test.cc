@@ -1,8 +1,8 @@
-#include "planner/cost_map.h"
+#include "planner/planning/cost_map.h"
 
 #include <gtest/gtest.h>
 
-#include "planner/path.h"
+#include "planner/planning/path.h"
 #include "tests/planner/planner_test_helpers.h"
 
 namespace lagr::planner {

@@ -1,4 +1,4 @@
-#include "planner/grid_planner.h"
+#include "planner/planning/grid_planner.h"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
-#include "planner/memory_file.h"
+#include "planner/world_model/memory_file.h"
 
 #include <filesystem>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "vehicle/interface/atomic_file.h"
-#include "vehicle/interface/config_error.h"
+#include "tools/common/atomic_file.h"
+#include "tools/common/config_error.h"
 
 namespace lagr::planner {
 namespace {
@@ -71,7 +71,6 @@ TEST_F(MemoryFileTest, CorruptionAndForeignFilesAreClearErrors) {
   EXPECT_THAT(ErrorLoading(""), HasSubstr("truncated"));
 }
 
-TEST(Crc32Test, MatchesTheStandardCheckValue) { EXPECT_EQ(Crc32("123456789"), 0xCBF43926u); }
 
 }  // namespace
 }  // namespace lagr::planner

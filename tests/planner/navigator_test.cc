@@ -1,4 +1,4 @@
-#include "planner/navigator.h"
+#include "planner/driving/navigator.h"
 
 #include <optional>
 
@@ -75,7 +75,7 @@ class NavigatorLoop : public ::testing::Test {
   bool ir_sees_wall_ = false;
 };
 
-// Learn mode's probing (planner/cost_map.h): a wall known only from sensing
+// Learn mode's probing (planner/planning/cost_map.h): a wall known only from sensing
 // (unfelt model evidence) spanning the whole course is driven into when the
 // way round is long; at the odds of a probe paying off (the learner's
 // estimate, TraversabilityEvidence) the probe cost rises, and with

@@ -1,10 +1,10 @@
-#include "planner/ompl_planner.h"
+#include "planner/planning/ompl_planner.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "planner/grid_planner.h"
+#include "planner/planning/grid_planner.h"
 #include "tests/planner/planner_test_helpers.h"
 
 namespace lagr::planner {

@@ -1,4 +1,4 @@
-#include "planner/path_follower.h"
+#include "planner/driving/path_follower.h"
 
 #include <cmath>
 

@@ -6,7 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "vehicle/interface/config_error.h"
+#include "tools/common/config_error.h"
 
 namespace lagr::planner {
 namespace {

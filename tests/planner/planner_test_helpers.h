@@ -9,8 +9,8 @@
 
 #include <Eigen/Core>
 
-#include "planner/cost_map.h"
-#include "planner/grid_geometry.h"
+#include "planner/planning/cost_map.h"
+#include "planner/world_model/grid_geometry.h"
 #include "planner/planner_options.h"
 #include "vehicle/interface/command_msgs.h"
 

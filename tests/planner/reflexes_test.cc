@@ -1,4 +1,4 @@
-#include "planner/reflexes.h"
+#include "planner/driving/reflexes.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "planner/replanner.h"
+#include "planner/planning/replanner.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-#include "planner/world_model.h"
+#include "planner/world_model/world_model.h"
 
 #include <gtest/gtest.h>
 
-#include "planner/cost_map.h"
+#include "planner/planning/cost_map.h"
 
 namespace lagr::planner {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/gl_context.h"
+#include "sim/render/gl_context.h"
 
 #include <cstdlib>
 

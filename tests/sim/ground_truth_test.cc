@@ -1,4 +1,4 @@
-#include "sim/ground_truth.h"
+#include "sim/truth/ground_truth.h"
 
 #include <cmath>
 
@@ -6,8 +6,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "sim/polygon.h"
-#include "sim/world_loader.h"
+#include "sim/world/polygon.h"
+#include "sim/world/world_loader.h"
 
 namespace lagr::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/heightfield.h"
+#include "sim/world/heightfield.h"
 
 #include <cmath>
 #include <filesystem>
@@ -8,8 +8,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "sim/terrain_noise.h"
-#include "vehicle/interface/config_error.h"
+#include "sim/world/terrain_noise.h"
+#include "tools/common/config_error.h"
 
 namespace lagr::sim {
 namespace {

@@ -1,7 +1,7 @@
 // ParallelStereoRenderer draws the same pixels as RenderStereoFrame on one
 // renderer, whatever its thread count (each renderer drawing its eyes before
 // reading them back), and reads back truth only when asked.
-#include "sim/parallel_stereo_renderer.h"
+#include "sim/render/parallel_stereo_renderer.h"
 
 #include <array>
 #include <cmath>
@@ -10,10 +10,10 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/heightfield.h"
-#include "sim/render_stereo.h"
-#include "sim/renderer.h"
-#include "sim/world_loader.h"
+#include "sim/world/heightfield.h"
+#include "sim/render/render_stereo.h"
+#include "sim/render/renderer.h"
+#include "sim/world/world_loader.h"
 
 namespace lagr::sim {
 namespace {

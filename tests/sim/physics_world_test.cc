@@ -1,7 +1,7 @@
 // The Bullet world of a course: terrain matches the heightfield, solids stand
 // where the world says, brush is a collision body and grass is not, grass drag
 // grows with density and speed, and a NaN ends the run with an error value.
-#include "sim/physics_world.h"
+#include "sim/physics/physics_world.h"
 
 #include <cmath>
 #include <limits>
@@ -11,9 +11,9 @@
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
-#include "sim/heightfield.h"
-#include "sim/world.h"
-#include "vehicle/interface/config_error.h"
+#include "sim/world/heightfield.h"
+#include "sim/world/world.h"
+#include "tools/common/config_error.h"
 
 namespace lagr::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/polygon.h"
+#include "sim/world/polygon.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "sim/procedural_texture.h"
+#include "sim/render/procedural_texture.h"
 
 #include <cmath>
 #include <random>

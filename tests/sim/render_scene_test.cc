@@ -1,7 +1,7 @@
-// Vegetation cores (sim/render_scene.h): the opacity rule, the band/core
+// Vegetation cores (sim/render/render_scene.h): the opacity rule, the band/core
 // selection of blades, the core's footprint, and that a cored brush wall looks
 // to the cameras as the full one does (labels, colour statistics, depth).
-#include "sim/render_scene.h"
+#include "sim/render/render_scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,9 +12,9 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/heightfield.h"
-#include "sim/polygon.h"
-#include "sim/renderer.h"
+#include "sim/world/heightfield.h"
+#include "sim/world/polygon.h"
+#include "sim/render/renderer.h"
 #include "tests/sim/render_test_helpers.h"
 
 namespace lagr::sim {

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "sim/world.h"
+#include "sim/world/world.h"
 
 namespace lagr::sim::testing {
 

@@ -1,4 +1,4 @@
-#include "sim/renderer.h"
+#include "sim/render/renderer.h"
 
 #include <array>
 #include <chrono>
@@ -13,10 +13,10 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/gl_context.h"
-#include "sim/heightfield.h"
-#include "sim/render_scene.h"
-#include "sim/world_loader.h"
+#include "sim/render/gl_context.h"
+#include "sim/world/heightfield.h"
+#include "sim/render/render_scene.h"
+#include "sim/world/world_loader.h"
 #include "tests/sim/render_test_helpers.h"
 
 namespace lagr::sim {
@@ -279,7 +279,7 @@ TEST_F(RendererTest, VegetationIsCulledOutsideTheView) {
   EXPECT_GT(toward, 1000);
   EXPECT_EQ(renderer_->last_stats().blades_drawn, 0);
   // Every stem is placed at the file's density; the brush patch's interior
-  // ones stand on its opaque core and are not drawn (sim/render_scene.h).
+  // ones stand on its opaque core and are not drawn (sim/render/render_scene.h).
   EXPECT_GT(renderer_->blades_dropped_for_cores(), 0);
   EXPECT_NEAR(static_cast<double>(renderer_->blade_count() + renderer_->blades_dropped_for_cores()), 2 * 9 * 300,
               0.1 * 2 * 9 * 300);

@@ -1,4 +1,4 @@
-#include "sim/world_loader.h"
+#include "sim/world/world_loader.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,9 +10,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "sim/heightfield.h"
-#include "sim/polygon.h"
-#include "vehicle/interface/config_error.h"
+#include "sim/world/heightfield.h"
+#include "sim/world/polygon.h"
+#include "tools/common/config_error.h"
+#include "tools/common/data_dir.h"
 
 namespace lagr::sim {
 namespace {
@@ -178,14 +179,18 @@ terrain:
 course: {start: [-5, 0], goal: [5, 0]}
 )", "hm.yaml");
   EXPECT_TRUE(hm.terrain.has_heightmap);
-  EXPECT_EQ(hm.terrain.heightmap.png_path, std::string(LAGR_SOURCE_DIR) + "/assets/heightmaps/rolling_hills.png");
+  // The data folder's assets/ (in a build tree it links to the source's).
+  EXPECT_EQ(hm.terrain.heightmap.png_path, DataPath("assets/heightmaps/rolling_hills.png"));
+  EXPECT_TRUE(std::filesystem::equivalent(hm.terrain.heightmap.png_path,
+                                          std::string(LAGR_SOURCE_DIR) + "/assets/heightmaps/rolling_hills.png"));
   const Heightfield hf = Heightfield::Build(hm);
   EXPECT_GT(hf.max_height_m() - hf.min_height_m(), 0.5) << "the PNG's relief reaches the grid";
   EXPECT_LE(hf.max_height_m() - hf.min_height_m(), 1.5 + 1e-5);
 }
 
 TEST(WorldLoaderTest, ResolveWorldPathMapsBareNamesToTheWorldsFolder) {
-  EXPECT_EQ(ResolveWorldPath("barrier"), std::string(LAGR_SOURCE_DIR) + "/worlds/barrier.yaml");
+  EXPECT_EQ(ResolveWorldPath("barrier"), DataPath("worlds/barrier.yaml"));
+  EXPECT_TRUE(std::filesystem::equivalent(ResolveWorldPath("barrier"), std::string(LAGR_SOURCE_DIR) + "/worlds/barrier.yaml"));
   EXPECT_EQ(ResolveWorldPath("some/dir/x.yaml"), "some/dir/x.yaml");
   const std::string flat = WorldFile("flat");
   EXPECT_EQ(ResolveWorldPath(flat), flat);

@@ -11,9 +11,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "sim/heightfield.h"
-#include "sim/world_loader.h"
-#include "vehicle/interface/config_error.h"
+#include "sim/world/heightfield.h"
+#include "sim/world/world_loader.h"
+#include "tools/common/config_error.h"
 
 namespace lagr::sim {
 namespace {

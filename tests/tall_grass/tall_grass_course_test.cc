@@ -6,7 +6,7 @@
 // should find out by driving into it (Shneier et al. §2, §3.1 step 4: "by
 // interacting with it, either by driving over it or generating a bumper hit"),
 // here through learn mode's probing of sensed-only obstacles
-// (planner/cost_map.h), and take the shortcut in later runs:
+// (planner/planning/cost_map.h), and take the shortcut in later runs:
 //  - every run reaches the goal;
 //  - runs 2 and 3 drive through the grass (path under 75 m);
 //  - run 3 takes at most half of run 1's time.
@@ -14,7 +14,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "tools/course_runner.h"
+#include "tools/course/course_runner.h"
 
 namespace lagr::tools {
 namespace {
@@ -29,7 +29,7 @@ class TallGrassCourseTest : public ::testing::Test {
   static void SetUpTestSuite() {
     CourseRunOptions o;
     o.world = "tall-grass";
-    o.mode = OnboardMode::kLearn;
+    o.mode = onboard::OnboardMode::kLearn;
     o.runs = 3;
     o.out_dir = ::testing::TempDir() + "/tall_grass_learn";
     o.progress = false;

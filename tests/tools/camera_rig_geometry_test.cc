@@ -6,15 +6,15 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "perception/stereo_options.h"
-#include "sim/heightfield.h"
-#include "sim/render_stereo.h"
-#include "sim/renderer.h"
-#include "sim/world_loader.h"
-#include "vehicle/camera_rig_config.h"
-#include "vehicle/interface/atomic_file.h"
-#include "vehicle/interface/config_error.h"
-#include "vehicle/interface/yaml_map.h"
+#include "perception/stereo/stereo_options.h"
+#include "sim/world/heightfield.h"
+#include "sim/render/render_stereo.h"
+#include "sim/render/renderer.h"
+#include "sim/world/world_loader.h"
+#include "vehicle/model/camera_rig_config.h"
+#include "tools/common/atomic_file.h"
+#include "tools/common/config_error.h"
+#include "tools/common/yaml_map.h"
 
 namespace lagr {
 namespace {

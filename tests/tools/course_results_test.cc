@@ -1,5 +1,5 @@
-#include "tools/course_report.h"
-#include "tools/course_results.h"
+#include "tools/course/course_report.h"
+#include "tools/course/course_results.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

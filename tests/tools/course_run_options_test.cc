@@ -5,8 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "tools/course_runner.h"
-#include "vehicle/interface/config_error.h"
+#include "tools/course/course_runner.h"
+#include "tools/common/config_error.h"
 
 namespace lagr::tools {
 namespace {

@@ -17,9 +17,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "sim/physics_world.h"
-#include "vehicle/interface/atomic_file.h"
-#include "vehicle/sensor_config.h"
+#include "sim/physics/physics_world.h"
+#include "tools/common/atomic_file.h"
+#include "vehicle/model/sensor_config.h"
 
 namespace lagr::tools {
 namespace {

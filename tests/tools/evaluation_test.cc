@@ -1,13 +1,13 @@
-// Scoring against true labels (tools/evaluation.h) on synthetic label, class,
+// Scoring against true labels (tools/eval/evaluation.h) on synthetic label, class,
 // range and stereo-label images: counts, the error split, sky and NONE never
 // scored, within/beyond stereo, and seeded sampling.
-#include "tools/evaluation.h"
+#include "tools/eval/evaluation.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "sim/render_scene.h"
-#include "vehicle/interface/config_error.h"
+#include "sim/render/render_scene.h"
+#include "tools/common/config_error.h"
 
 namespace lagr::tools {
 namespace {

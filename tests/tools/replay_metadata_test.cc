@@ -1,8 +1,8 @@
-// A corrupt or hand-edited robot log's metadata (tools/replay.cc): every
+// A corrupt or hand-edited robot log's metadata (tools/log/robot_log.h): every
 // number and name the replay reads back is checked, and a bad one is a
 // ConfigError naming the log file, the key and the value, which `lagr replay`
 // prints with exit status 2. Each test writes a small well-formed log with the
-// metadata the course runner writes (tools/course_runner.cc), then edits one
+// metadata the course runner writes (tools/course/log_recorder.cc), then edits one
 // value in the database as a person with sqlite3 would.
 #include <sys/wait.h>
 
@@ -16,10 +16,10 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
-#include "tools/replay.h"
-#include "tools/robot_log.h"
-#include "vehicle/interface/atomic_file.h"
-#include "vehicle/interface/config_error.h"
+#include "tools/replay/replay.h"
+#include "tools/log/robot_log.h"
+#include "tools/common/atomic_file.h"
+#include "tools/common/config_error.h"
 
 namespace lagr::tools {
 namespace {
@@ -27,7 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-// start_pose as the course runner writes it: 12 hex floats, 3x4 X_WV row by row.
+// task.start_pose as the writer stores it: 12 hex floats, 3x4 X_WV row by row.
 std::string StartPoseText(int numbers = 12) {
   const double m[12] = {1.0, 0.0, 0.0, -20.5, 0.0, 1.0, 0.0, 3.25, 0.0, 0.0, 1.0, 0.4};
   std::string text;
@@ -46,18 +46,23 @@ class ReplayMetadataTest : public ::testing::Test {
     const std::string src = LAGR_SOURCE_DIR;
     RobotLogWriter w(log_path_);
     w.SetMetadata("world", "quick");
-    w.SetMetadata("world_path", src + "/worlds/quick.yaml");
-    w.SetMetadata("seed", "7");
     w.SetMetadata("mode", "learn");
+    CourseTask task;
+    task.X_WV_start.translation() = Eigen::Vector3d(-20.5, 3.25, 0.4);
+    task.goal_W_m = {20, 0};
+    task.area_min_W_m = {-30, -15};
+    task.area_max_W_m = {30, 15};
+    task.seed = 7;
+    w.SetCourseTask(task);
     w.SetMetadata("vehicle_yaml", ReadFileToString(src + "/vehicle/lagr.yaml"));
     w.SetMetadata("planner_yaml", ReadFileToString(src + "/planner/planner.yaml"));
     w.SetMetadata("stereo_mode", "sgbm");
-    w.SetMetadata("no_stereo_runs", "2");
-    w.SetMetadata("start_pose", StartPoseText());
-    w.SetMetadata("run_1_start_t_s", fmt::format("{:a}", 0.0));
-    w.SetMetadata("run_2_start_t_s", fmt::format("{:a}", 61.25));
-    w.Write(1, GpsFix{0.2, true, 39.1, -77.2, -20.5, 3.25, 0.7});
-    w.Write(2, GpsFix{61.45, true, 39.1, -77.2, -20.5, 3.25, 0.7});
+    w.Write(1, RobotInput{RunStart{0.0, 1, true}});
+    w.Write(1, RobotInput{GpsFix{0.2, true, 39.1, -77.2, -20.5, 3.25, 0.7}});
+    w.Write(1, RobotInput{RunEnd{61.0, 1}});
+    w.Write(2, RobotInput{RunStart{61.25, 2, false}});
+    w.Write(2, RobotInput{GpsFix{61.45, true, 39.1, -77.2, -20.5, 3.25, 0.7}});
+    w.Write(2, RobotInput{RunEnd{70.0, 2}});
     w.Close();
   }
 
@@ -89,7 +94,7 @@ class ReplayMetadataTest : public ::testing::Test {
 // The base log is valid, so the errors below come from the one edited value.
 TEST_F(ReplayMetadataTest, TheUneditedLogReplays) {
   const ReplayReport r = ReplayLog(Options());
-  EXPECT_EQ(r.messages, 2);
+  EXPECT_EQ(r.messages, 6);
   EXPECT_EQ(r.runs, 2);
   EXPECT_FALSE(r.digest.empty());
   EXPECT_TRUE(fs::exists(dir_ + "/replay/replay.json"));
@@ -105,18 +110,18 @@ TEST_F(ReplayMetadataTest, EachBadValueIsAConfigErrorNamingFileKeyAndValue) {
   const std::string pose = StartPoseText();
   const std::string pose_with_word = pose.substr(0, pose.rfind(',')) + ",zz";
   const std::vector<BadValue> cases = {
-      {"run_2_start_t_s", "x", "metadata run_2_start_t_s ('x') is not a number"},
-      {"run_1_start_t_s", "", "metadata run_1_start_t_s ('') is not a number"},
-      {"run_1_start_t_s", "0x1p+0s", "metadata run_1_start_t_s ('0x1p+0s') is not a number"},
-      {"run_1_start_t_s", "nan", "metadata run_1_start_t_s ('nan') is not a finite number"},
-      {"start_pose", pose_with_word, "metadata start_pose ('" + pose_with_word + "'): 'zz' is not a number"},
-      {"start_pose", StartPoseText(11), "metadata start_pose ('" + StartPoseText(11) + "') has 11 numbers, expected 12"},
-      {"no_stereo_runs", "2,x", "metadata no_stereo_runs ('2,x'): 'x' is not a whole number"},
-      {"no_stereo_runs", "2,", "metadata no_stereo_runs ('2,'): '' is not a whole number"},
-      {"no_stereo_runs", "2.5", "metadata no_stereo_runs ('2.5') is not a whole number"},
-      {"no_stereo_runs", "99999999999", "metadata no_stereo_runs ('99999999999') is not a whole number"},
-      {"seed", "12abc", "metadata seed ('12abc') is not a whole number"},
-      {"seed", "-1", "metadata seed ('-1') is not a whole number"},
+      {"task.time_limit_s", "x", "metadata task.time_limit_s ('x') is not a number"},
+      {"task.goal_tolerance_m", "", "metadata task.goal_tolerance_m ('') is not a number"},
+      {"task.goal_tolerance_m", "0x1p+0s", "metadata task.goal_tolerance_m ('0x1p+0s') is not a number"},
+      {"task.geofence_m", "nan", "metadata task.geofence_m ('nan') is not a finite number"},
+      {"task.start_pose", pose_with_word, "metadata task.start_pose ('" + pose_with_word + "'): 'zz' is not a number"},
+      {"task.start_pose", StartPoseText(11),
+       "metadata task.start_pose ('" + StartPoseText(11) + "') has 11 numbers, expected 12"},
+      {"task.goal_W_m", "0x1p+0,x", "metadata task.goal_W_m ('0x1p+0,x'): 'x' is not a number"},
+      {"task.goal_W_m", "0x1p+0,", "metadata task.goal_W_m ('0x1p+0,'): '' is not a number"},
+      {"task.seed", "12abc", "metadata task.seed ('12abc') is not a whole number"},
+      {"task.seed", "-1", "metadata task.seed ('-1') is not a whole number"},
+      {"task.goal_tolerance_m", "-0x1p+0", "metadata task.*: the course task is not valid"},
       {"mode", "learner", "metadata mode ('learner') is not one of learn, geometry, oracle"},
       {"stereo_mode", "idea", "metadata stereo_mode ('idea') is not one of sgbm, ideal"},
   };
@@ -136,7 +141,7 @@ TEST_F(ReplayMetadataTest, EachBadValueIsAConfigErrorNamingFileKeyAndValue) {
 
 // `lagr replay` on such a log: the message on stderr and exit status 2, not a crash.
 TEST_F(ReplayMetadataTest, LagrReplayExitsTwoWithTheMessage) {
-  EditMetadata("run_2_start_t_s", "x");
+  EditMetadata("task.time_limit_s", "x");
   const std::string err_path = dir_ + "/stderr.txt";
   const std::string command = fmt::format("'{}/bin/lagr' replay '{}' --out '{}/replay' >/dev/null 2>'{}'",
                                           LAGR_BINARY_DIR, log_path_, dir_, err_path);
@@ -144,7 +149,7 @@ TEST_F(ReplayMetadataTest, LagrReplayExitsTwoWithTheMessage) {
   const std::string err = fs::exists(err_path) ? ReadFileToString(err_path) : "";
   ASSERT_TRUE(WIFEXITED(raw)) << "lagr replay did not exit normally; stderr:\n" << err;
   EXPECT_EQ(WEXITSTATUS(raw), 2) << "stderr:\n" << err;
-  EXPECT_EQ(err, "lagr: " + log_path_ + ": metadata run_2_start_t_s ('x') is not a number\n");
+  EXPECT_EQ(err, "lagr: " + log_path_ + ": metadata task.time_limit_s ('x') is not a number\n");
 }
 
 }  // namespace

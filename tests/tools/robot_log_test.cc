@@ -1,4 +1,4 @@
-#include "tools/robot_log.h"
+#include "tools/log/robot_log.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
-#include "vehicle/interface/config_error.h"
+#include "tools/common/config_error.h"
 
 namespace lagr::tools {
 namespace {
@@ -59,53 +59,88 @@ TEST_F(RobotLogTest, RoundTripsEveryMessageTypeBitExactly) {
   pose.t_s = 0.4;
   pose.X_WV.translation() = Eigen::Vector3d(3.0, 4.0, 0.0);
   pose.yaw_rad = 0.5;
+  const CameraTick tick{1.2, {MakeFrame(0), MakeFrame(1)}};
   {
     RobotLogWriter w(path);
     w.SetMetadata("world", "flat");
-    for (const LogPayload& p : std::vector<LogPayload>{imu, enc, ir, gps, bump, motor, MakeFrame(0), MakeFrame(1),
-                                                        cmd, pose}) {
-      w.Write(1, p);
+    for (const RobotInput& m : std::vector<RobotInput>{RunStart{0.0, 1, false}, imu, enc, ir, gps, bump, motor, tick,
+                                                        ControlTick{0.4}}) {
+      w.Write(1, m);
     }
-    w.Write(2, gps);
+    w.Write(1, RobotOutput{cmd});
+    w.Write(1, RobotOutput{pose});
+    w.Write(1, RobotInput{RunEnd{0.45, 1}});
+    w.Write(2, RobotInput{gps});
     w.Close();
-    EXPECT_EQ(w.message_count(), 11);
+    EXPECT_EQ(w.message_count(), 13);
   }
   RobotLogReader r(path);
   EXPECT_EQ(r.metadata("world"), "flat");
   std::vector<LogMessage> all;
   while (auto m = r.Next()) all.push_back(*m);
-  ASSERT_EQ(all.size(), 11u);
-  // Ordered by run, then time.
-  EXPECT_EQ(all[0].topic, "/imu");
+  ASSERT_EQ(all.size(), 13u);
+  // In the order written.
+  EXPECT_EQ(all[0].topic, "/run_start");
+  EXPECT_FALSE(std::get<RunStart>(std::get<RobotInput>(all[0].payload)).stereo_enabled);
+  EXPECT_EQ(all[1].topic, "/imu");
+  EXPECT_EQ(all[8].topic, "/control_tick");
+  EXPECT_EQ(all[9].topic, "/cmd_wheels");
+  EXPECT_EQ(all[10].topic, "/pose_estimate");
+  EXPECT_EQ(all[11].topic, "/run_end");
   EXPECT_EQ(all.back().run, 2);
-  const auto& g = std::get<GpsFix>(all.back().payload);
+  const auto& g = std::get<GpsFix>(std::get<RobotInput>(all.back().payload));
   EXPECT_EQ(g.east_m, 1.0 / 3.0);
   EXPECT_EQ(g.latitude_deg, 39.1);
-  bool saw_frame = false;
-  for (const auto& m : all) {
-    if (const auto* f = std::get_if<StereoFrame>(&m.payload)) {
-      const StereoFrame expected = MakeFrame(f->pair_index);
-      EXPECT_EQ(f->left.data, expected.left.data) << "image bytes differ after PNG round trip";
-      EXPECT_EQ(f->right.data, expected.right.data);
-      EXPECT_EQ(f->model.X_VC.translation(), expected.model.X_VC.translation());
-      EXPECT_EQ(m.topic, "/stereo/" + std::to_string(f->pair_index));
-      saw_frame = true;
-    }
-    if (const auto* i = std::get_if<ImuSample>(&m.payload)) {
-      EXPECT_EQ(i->accel_mps2, imu.accel_mps2);
-      EXPECT_EQ(i->yaw_rad, imu.yaw_rad);
-    }
-    if (const auto* e = std::get_if<WheelEncoders>(&m.payload)) {
-      EXPECT_EQ(e->right_ticks, -56);
-    }
+  const auto& c = std::get<WheelCommand>(std::get<RobotOutput>(all[9].payload));
+  EXPECT_EQ(c.right_mps, -1.0);
+  EXPECT_EQ(std::get<PoseEstimate>(std::get<RobotOutput>(all[10].payload)).X_WV.translation(), pose.X_WV.translation());
+  const auto& t = std::get<CameraTick>(std::get<RobotInput>(all[7].payload));
+  EXPECT_EQ(all[7].topic, "/cameras");
+  ASSERT_EQ(t.frames.size(), 2u);
+  for (const StereoFrame& f : t.frames) {
+    const StereoFrame expected = MakeFrame(f.pair_index);
+    EXPECT_EQ(f.left.data, expected.left.data) << "image bytes differ after PNG round trip";
+    EXPECT_EQ(f.right.data, expected.right.data);
+    EXPECT_EQ(f.model.X_VC.translation(), expected.model.X_VC.translation());
   }
-  EXPECT_TRUE(saw_frame);
+  const auto& i = std::get<ImuSample>(std::get<RobotInput>(all[1].payload));
+  EXPECT_EQ(i.accel_mps2, imu.accel_mps2);
+  EXPECT_EQ(i.yaw_rad, imu.yaw_rad);
+  EXPECT_EQ(std::get<WheelEncoders>(std::get<RobotInput>(all[2].payload)).right_ticks, -56);
+}
+
+TEST_F(RobotLogTest, CourseTaskRoundTripsExactly) {
+  const std::string path = PathFor("task.db");
+  CourseTask task;
+  task.X_WV_start.translation() = Eigen::Vector3d(-20.5, 1.0 / 3.0, 0.4);
+  task.X_WV_start.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  task.goal_W_m = {12.25, -0.1};
+  task.goal_tolerance_m = 1.5;
+  task.time_limit_s = 450.0;
+  task.seed = 18446744073709551557ULL;
+  task.area_min_W_m = {-30, -20};
+  task.area_max_W_m = {40, 25.5};
+  task.geofence_m = 0.75;
+  {
+    RobotLogWriter w(path);
+    w.SetCourseTask(task);
+    w.Close();
+  }
+  const CourseTask back = RobotLogReader(path).ReadCourseTask();
+  EXPECT_EQ(back.X_WV_start.matrix(), task.X_WV_start.matrix());
+  EXPECT_EQ(back.goal_W_m, task.goal_W_m);
+  EXPECT_EQ(back.goal_tolerance_m, task.goal_tolerance_m);
+  EXPECT_EQ(back.time_limit_s, task.time_limit_s);
+  EXPECT_EQ(back.seed, task.seed);
+  EXPECT_EQ(back.area_min_W_m, task.area_min_W_m);
+  EXPECT_EQ(back.area_max_W_m, task.area_max_W_m);
+  EXPECT_EQ(back.geofence_m, task.geofence_m);
 }
 
 TEST_F(RobotLogTest, UnfinishedLogIsNeverAtThePath) {
   const std::string path = PathFor("unfinished.db");
   auto w = std::make_unique<RobotLogWriter>(path);
-  w->Write(1, BumperState{0.1, false});
+  w->Write(1, RobotInput{BumperState{0.1, false}});
   EXPECT_FALSE(std::filesystem::exists(path)) << "the log appeared before it was closed";
   w->Close();
   EXPECT_TRUE(std::filesystem::exists(path));
@@ -146,7 +181,7 @@ TEST_F(RobotLogTest, CorruptMessageIsAClearError) {
   const std::string path = PathFor("corrupt.db");
   {
     RobotLogWriter w(path);
-    w.Write(1, GpsFix{0.2, true, 1, 2, 3, 4, 5});
+    w.Write(1, RobotInput{GpsFix{0.2, true, 1, 2, 3, 4, 5}});
     w.Close();
   }
   sqlite3* db = nullptr;

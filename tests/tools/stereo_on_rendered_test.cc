@@ -8,13 +8,13 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "perception/stereo_range.h"
-#include "sim/heightfield.h"
-#include "sim/procedural_texture.h"
-#include "sim/render_stereo.h"
-#include "sim/renderer.h"
-#include "sim/world_loader.h"
-#include "vehicle/camera_rig_config.h"
+#include "perception/stereo/stereo_range.h"
+#include "sim/world/heightfield.h"
+#include "sim/render/procedural_texture.h"
+#include "sim/render/render_stereo.h"
+#include "sim/render/renderer.h"
+#include "sim/world/world_loader.h"
+#include "vehicle/model/camera_rig_config.h"
 
 namespace lagr {
 namespace {

@@ -1,7 +1,7 @@
 // The pose filter: in the loop over a 100 m drive with default noise (error
 // under 1 m throughout), and on synthetic data (heading recovered from GPS over
 // motion; dead reckoning through a GPS dropout).
-#include "vehicle/pose_filter.h"
+#include "perception/pose/pose_filter.h"
 
 #include <cmath>
 #include <numbers>
@@ -9,9 +9,12 @@
 #include <gtest/gtest.h>
 
 #include "tests/vehicle/vehicle_test_helpers.h"
-#include "vehicle/scripted_drive.h"
+#include "tools/drive/scripted_drive.h"
 
 namespace lagr::vehicle {
+using perception::PoseFilter;
+using tools::ScriptedDriveResult;
+using tools::RunScriptedDrive;
 namespace {
 
 TEST(PoseFilterTest, PositionErrorStaysUnderOneMetreOverA100MetreDrive) {

@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "vehicle/gps_sensor.h"
-#include "vehicle/imu_sensor.h"
-#include "vehicle/local_tangent_plane.h"
+#include "vehicle/model/gps_sensor.h"
+#include "vehicle/model/imu_sensor.h"
+#include "vehicle/model/local_tangent_plane.h"
 
 namespace lagr::vehicle {
 namespace {

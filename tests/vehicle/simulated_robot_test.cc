@@ -1,7 +1,7 @@
 // The SimulatedRobot facade: sensor rates on the simulation clock, encoders
 // against true distance, bumper and IR against a barrier, sensor noise in the
 // loop, divergence as an error value, Reset, and byte-identical trajectories.
-#include "vehicle/simulated_robot.h"
+#include "vehicle/model/simulated_robot.h"
 
 #include <cmath>
 #include <numbers>
@@ -9,10 +9,13 @@
 #include <gtest/gtest.h>
 
 #include "tests/vehicle/vehicle_test_helpers.h"
-#include "sim/world_loader.h"
-#include "vehicle/scripted_drive.h"
+#include "sim/world/world_loader.h"
+#include "tools/drive/scripted_drive.h"
 
 namespace lagr::vehicle {
+using tools::ScriptedDriveResult;
+using tools::RunScriptedDrive;
+using tools::WheelCommandScript;
 namespace {
 
 using testing::RobotWorld;

@@ -1,6 +1,6 @@
 // The vehicle's behaviour in minimal worlds: straight drive, turning in place,
 // barrier, grass, brush, slopes (issue 2's vehicle tests).
-#include "vehicle/skid_steer_vehicle.h"
+#include "vehicle/model/skid_steer_vehicle.h"
 
 #include <cmath>
 #include <numbers>

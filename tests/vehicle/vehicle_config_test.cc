@@ -1,7 +1,7 @@
 // Decoding of vehicle/lagr.yaml's body, drive, sensors and pose_filter
 // sections: the shipped file, every example in docs/vehicle.md, and bad input
 // failing with file:line:col and the dotted key.
-#include "vehicle/vehicle_config.h"
+#include "vehicle/model/vehicle_config.h"
 
 #include <regex>
 #include <string>
@@ -10,13 +10,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "vehicle/interface/atomic_file.h"
-#include "vehicle/interface/config_error.h"
-#include "vehicle/pose_filter.h"
-#include "vehicle/sensor_config.h"
-#include "vehicle/wheel_command_script.h"
+#include "tools/common/atomic_file.h"
+#include "tools/common/config_error.h"
+#include "perception/pose/pose_filter.h"
+#include "vehicle/model/sensor_config.h"
+#include "tools/drive/wheel_command_script.h"
 
 namespace lagr::vehicle {
+using perception::PoseFilterOptions;
+using tools::WheelCommandScript;
 namespace {
 
 using ::testing::HasSubstr;

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 namespace lagr::vehicle::testing {
+using perception::PoseFilterOptions;
+using tools::WheelCommandScript;
 
 sim::World FlatWorld(double half_extent_m) {
   sim::World w;

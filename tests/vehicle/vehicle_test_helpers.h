@@ -5,15 +5,15 @@
 #include <functional>
 #include <memory>
 
-#include "sim/heightfield.h"
-#include "sim/physics_world.h"
-#include "sim/world.h"
-#include "vehicle/pose_filter.h"
-#include "vehicle/sensor_config.h"
-#include "vehicle/simulated_robot.h"
-#include "vehicle/skid_steer_vehicle.h"
-#include "vehicle/vehicle_config.h"
-#include "vehicle/wheel_command_script.h"
+#include "sim/world/heightfield.h"
+#include "sim/physics/physics_world.h"
+#include "sim/world/world.h"
+#include "perception/pose/pose_filter.h"
+#include "vehicle/model/sensor_config.h"
+#include "vehicle/model/simulated_robot.h"
+#include "vehicle/model/skid_steer_vehicle.h"
+#include "vehicle/model/vehicle_config.h"
+#include "tools/drive/wheel_command_script.h"
 
 namespace lagr::vehicle::testing {
 
@@ -31,10 +31,10 @@ void AddRamp(sim::World& world, double x0, double slope_deg);
 // The configs of vehicle/lagr.yaml.
 VehicleConfig DefaultVehicleConfig();
 SensorConfig DefaultSensorConfig();
-PoseFilterOptions DefaultPoseFilterOptions();
+perception::PoseFilterOptions DefaultPoseFilterOptions();
 
 // A script from rows of (t_s, left, right) given in code.
-WheelCommandScript Script(const std::string& csv_rows);
+tools::WheelCommandScript Script(const std::string& csv_rows);
 
 // A world and its heightfield kept together for a SimulatedRobot.
 struct RobotWorld {

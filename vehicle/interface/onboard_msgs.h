@@ -11,7 +11,7 @@
 namespace lagr {
 
 // Where a piece of traversability evidence came from. The world model weighs
-// each source differently (planner/world_model.h documents the rule).
+// each source differently (planner/world_model/world_model.h documents the rule).
 enum class EvidenceSource : uint8_t {
   kStereoGeometry = 0,  // obstacle detection from stereo range (§3.1 opening)
   kLearnedNear = 1,     // the learner's model traversability, within stereo range (§3.1 step 5)
@@ -32,7 +32,7 @@ struct CellEvidence {
   // press, a stall or a stuck push there, or a learned model whose experience
   // (§3.1 step 4) says obstacle. A sensed-only obstacle (stereo, or a model
   // never felt as one) is not felt; learn mode's planner may probe it
-  // (planner/cost_map.h).
+  // (planner/planning/cost_map.h).
   bool felt = false;
 };
 
@@ -45,10 +45,10 @@ struct TraversabilityEvidence {
   // kStereoGeometry cell is the sender's current estimate of that cell (the
   // learner's cumulative label ratio, §3.1 steps 4-5), which replaces the one
   // it sent before; cells of other sources are observations either way
-  // (planner/world_model.h).
+  // (planner/world_model/world_model.h).
   bool cell_estimates = false;
   // The sender's estimate that an obstacle it only senses is passable, learned
-  // from the obstacles it has probed (perception/traversability_learner.h);
+  // from the obstacles it has probed (perception/learner/traversability_learner.h);
   // < 0: the sender makes none (the geometry baseline).
   double sensed_obstacle_passable_probability = -1.0;
 };

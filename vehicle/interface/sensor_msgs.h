@@ -2,7 +2,7 @@
 //
 // Plain, time-stamped value types with no Bullet or OpenGL in them, so that
 // perception/ and planner/ can run from a log without the simulator. Ground truth
-// is never in here (see sim/ground_truth.h); nothing onboard can learn by peeking.
+// is never in here (see sim/truth/ground_truth.h); nothing onboard can learn by peeking.
 //
 // Conventions, everywhere in lagr:
 //   W  world frame: east-north-up metres, origin at the world file's lat/lon.

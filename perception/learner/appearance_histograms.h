@@ -1,0 +1,62 @@
+// AppearanceHistograms: the summary shared by occupancy-grid cells and models
+// (§3.1 step 2: "models have exactly the same structure as cells"): four 8-bin
+// histograms (R/G, G/B, intensity, LBP) kept as point counts, the summed
+// contrast, and the GROUND / OBSTACLE label counts. Counts make merging exact:
+// summing counts is the paper's "summation of histograms, each normalized by
+// its number of points", weighted by point counts, and the merged contrast is
+// the point-weighted average. Normalization happens at match time
+// (NormalizedAppearance), where Dist(c, m) = sum_i w_i f_i with f the sum of
+// squared bin differences of each normalized histogram and |contrast_m -
+// contrast_c| (§3.1 step 3).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "perception/learner/perception_options.h"
+#include "perception/learner/pixel_features.h"
+
+namespace lagr::perception {
+
+enum class PointLabel : uint8_t { kNone = 0, kGround = 1, kObstacle = 2 };
+
+struct AppearanceHistograms {
+  std::array<std::array<uint32_t, kNumBins>, kNumHistograms> bins{};
+  double contrast_sum = 0.0;  // of the 0..1 contrasts
+  uint32_t points = 0;        // points with features (each also counted in one label)
+  uint32_t ground = 0;
+  uint32_t obstacle = 0;
+
+  void Add(const PixelFeature& f) {
+    for (int h = 0; h < kNumHistograms; ++h) ++bins[h][f.bin[h]];
+    contrast_sum += f.contrast;
+    ++points;
+  }
+  void AddLabelled(const PixelFeature& f, PointLabel label) {
+    Add(f);
+    if (label == PointLabel::kGround) ++ground;
+    else if (label == PointLabel::kObstacle) ++obstacle;
+  }
+  // Point-count-weighted merge.
+  void Merge(const AppearanceHistograms& o);
+  void Clear() { *this = AppearanceHistograms{}; }
+  bool empty() const { return points == 0; }
+
+  // numOBSTACLE / (numOBSTACLE + numGROUND) (§3.1 step 4); 0.5 without labels.
+  double LabelObstacleProbability() const {
+    const double n = static_cast<double>(ground) + obstacle;
+    return n > 0 ? obstacle / n : 0.5;
+  }
+};
+
+struct NormalizedAppearance {
+  std::array<std::array<float, kNumBins>, kNumHistograms> h{};
+  float contrast = 0.0f;  // mean, 0..1
+};
+
+NormalizedAppearance Normalize(const AppearanceHistograms& a);
+
+// Dist(c, m) of §3.1 step 3; symmetric, 0 for identical appearance.
+double Dist(const NormalizedAppearance& a, const NormalizedAppearance& b, const FeatureWeights& w);
+
+}  // namespace lagr::perception

@@ -1,0 +1,176 @@
+// Serialization of the learner's whole state (TraversabilityLearner::SaveState
+// and LoadState): the model library, the occupancy grid's non-empty cells and
+// the clocks, so that a course runner can keep what was learned between runs
+// in its memory file and a restored learner continues bit-identically.
+//
+// Format (little-endian, values bit-exact via lagr::ByteWriter):
+//   8 bytes  magic "LAGRLRN\0"
+//   u32      version (kLearnerStateVersion)
+//   u64      payload size in bytes
+//   payload  grid side, cell size, centre, clocks, ModelLibrary::Save, cells
+//   u64      FNV-1a 64 checksum of the payload
+// A short blob, a wrong magic or version, a bad checksum, or a grid that does
+// not match the options is a ConfigError naming what is wrong.
+#include <array>
+#include <cstring>
+#include <string_view>
+
+#include <fmt/format.h>
+
+#include "perception/learner/traversability_learner.h"
+#include "tools/common/byte_codec.h"
+#include "tools/common/config_error.h"
+#include "tools/common/hash.h"
+
+namespace lagr::perception {
+namespace {
+
+constexpr std::array<uint8_t, 8> kMagic = {'L', 'A', 'G', 'R', 'L', 'R', 'N', 0};
+constexpr uint32_t kLearnerStateVersion = 3;  // 2: cells keep sent_felt; 3: failed probes
+constexpr std::size_t kHeaderBytes = 8 + 4 + 8;
+
+void PutCell(ByteWriter& w, const LearnerCell& c) {
+  for (const auto& h : c.acc.bins)
+    for (uint32_t b : h) w.Put(b);
+  w.Put(c.acc.contrast_sum);
+  w.Put(c.acc.points);
+  w.Put(c.acc.ground);
+  w.Put(c.acc.obstacle);
+  w.Put(c.ground_total);
+  w.Put(c.obstacle_total);
+  w.Put<int32_t>(c.model_id);
+  w.Put(c.experience);
+  w.Put(c.experience_probability);
+  w.Put(c.sent_probability);
+  w.Put(c.sent_source);
+  w.Put<uint8_t>(c.sent_felt ? 1 : 0);
+}
+
+LearnerCell GetCell(ByteReader& r) {
+  LearnerCell c;
+  for (auto& h : c.acc.bins)
+    for (uint32_t& b : h) b = r.Get<uint32_t>();
+  c.acc.contrast_sum = r.Get<double>();
+  c.acc.points = r.Get<uint32_t>();
+  c.acc.ground = r.Get<uint32_t>();
+  c.acc.obstacle = r.Get<uint32_t>();
+  c.ground_total = r.Get<uint32_t>();
+  c.obstacle_total = r.Get<uint32_t>();
+  c.model_id = r.Get<int32_t>();
+  c.experience = r.Get<CellExperience>();
+  if (static_cast<uint8_t>(c.experience) > 2) throw ConfigError("a cell has an unknown experience kind");
+  c.experience_probability = r.Get<float>();
+  c.sent_probability = r.Get<float>();
+  c.sent_source = r.Get<EvidenceSource>();
+  if (static_cast<uint8_t>(c.sent_source) > 6) throw ConfigError("a cell has an unknown evidence source");
+  c.sent_felt = r.Get<uint8_t>() != 0;
+  return c;
+}
+
+}  // namespace
+
+// GCC 12 misreports vector::insert into a fresh ByteWriter as an overflow
+// (-Wstringop-overflow false positive, GCC bug 106199); the code is correct.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wstringop-overflow"
+std::vector<uint8_t> TraversabilityLearner::SaveState() const {
+  ByteWriter p;
+  p.Put<int32_t>(grid_.cells_per_side());
+  p.Put(grid_.cell_size_m());
+  p.Put<int32_t>(grid_.center().ix);
+  p.Put<int32_t>(grid_.center().iy);
+  p.Put<uint8_t>(have_swept_ ? 1 : 0);
+  p.Put(last_sweep_t_s_);
+  p.Put<uint8_t>(bumper_was_pressed_ ? 1 : 0);
+  p.Put(failed_probes_);
+  library_.Save(p);
+  uint32_t count = 0;
+  for (std::size_t s = 0; s < grid_.size(); ++s) count += grid_.slot(s).has_data() || !grid_.slot(s).acc.empty();
+  p.Put(count);
+  for (std::size_t s = 0; s < grid_.size(); ++s) {
+    const LearnerCell& c = grid_.slot(s);
+    if (!c.has_data() && c.acc.empty()) continue;
+    p.Put<uint32_t>(static_cast<uint32_t>(s));
+    PutCell(p, c);
+  }
+
+  ByteWriter out;
+  for (uint8_t b : kMagic) out.Put(b);
+  out.Put(kLearnerStateVersion);
+  out.PutBytes(p.bytes());  // the u64 payload size, then the payload
+  out.Put(Fnv1a64::Of(p.bytes()));
+  std::vector<uint8_t> bytes = out.TakeBytes();
+  return bytes;
+}
+#pragma GCC diagnostic pop
+
+void TraversabilityLearner::LoadState(std::span<const uint8_t> bytes) {
+  const auto fail = [](const std::string& what) { throw ConfigError("learner state: " + what); };
+  if (bytes.size() < kHeaderBytes)
+    fail(fmt::format("truncated: {} bytes, shorter than the {}-byte header", bytes.size(), kHeaderBytes));
+  if (std::memcmp(bytes.data(), kMagic.data(), kMagic.size()) != 0) fail("not a learner state (bad magic)");
+  ByteReader header(bytes.subspan(8));
+  const uint32_t version = header.Get<uint32_t>();
+  if (version != kLearnerStateVersion)
+    fail(fmt::format("version {} is not supported (this build reads version {})", version, kLearnerStateVersion));
+  const uint64_t payload_size = header.Get<uint64_t>();
+  if (payload_size > bytes.size() - kHeaderBytes || bytes.size() - kHeaderBytes - payload_size < 8)
+    fail(fmt::format("truncated: {} bytes, the header announces {}", bytes.size(), kHeaderBytes + payload_size + 8));
+  if (bytes.size() != kHeaderBytes + payload_size + 8)
+    fail(fmt::format("{} trailing bytes after the checksum", bytes.size() - kHeaderBytes - payload_size - 8));
+  const auto payload = bytes.subspan(kHeaderBytes, payload_size);
+  uint64_t stored = 0;
+  std::memcpy(&stored, bytes.data() + kHeaderBytes + payload_size, 8);
+  if (stored != Fnv1a64::Of(payload)) fail("checksum mismatch (corrupt data)");
+
+  // Decode into fresh objects; commit only when everything parsed.
+  try {
+    ByteReader r(payload);
+    const int n = r.Get<int32_t>();
+    const double size = r.Get<double>();
+    if (n != options_.grid_cells || size != options_.cell_size_m)
+      fail(fmt::format("saved with a {} x {} grid of {} m cells; the options say {} x {} of {} m", n, n, size,
+                       options_.grid_cells, options_.grid_cells, options_.cell_size_m));
+    ScrollingGrid<LearnerCell> grid(n, size);
+    CellIndex centre;
+    centre.ix = r.Get<int32_t>();
+    centre.iy = r.Get<int32_t>();
+    grid.SetCenterForRestore(centre);
+    const bool have_swept = r.Get<uint8_t>() != 0;
+    const double last_sweep = r.Get<double>();
+    const bool bumper = r.Get<uint8_t>() != 0;
+    const uint32_t failed_probes = r.Get<uint32_t>();
+    ModelLibrary library(options_);
+    library.Load(r);
+    const uint32_t count = r.Get<uint32_t>();
+    if (count > grid.size()) fail(fmt::format("{} cells in a grid of {}", count, grid.size()));
+    for (uint32_t k = 0; k < count; ++k) {
+      const uint32_t s = r.Get<uint32_t>();
+      if (s >= grid.size()) fail(fmt::format("cell slot {} outside the grid", s));
+      grid.slot(s) = GetCell(r);
+      const int id = grid.slot(s).model_id;
+      if (id >= library.next_id()) fail(fmt::format("a cell links to model {}, which never existed", id));
+    }
+    if (!r.at_end()) fail(fmt::format("{} unread bytes in the payload", r.remaining()));
+    grid_ = std::move(grid);
+    library_.swap(library);
+    active_slots_.clear();
+    for (std::size_t s = 0; s < grid_.size(); ++s) {
+      LearnerCell& c = grid_.slot(s);
+      c.listed = c.has_data();
+      if (c.listed) active_slots_.push_back(static_cast<uint32_t>(s));
+    }
+    have_swept_ = have_swept;
+    last_sweep_t_s_ = last_sweep;
+    bumper_was_pressed_ = bumper;
+    failed_probes_ = failed_probes;
+  } catch (const std::out_of_range&) {
+    fail("truncated payload");
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    if (what.rfind("learner state: ", 0) == 0) throw;
+    fail(what);
+  }
+}
+
+}  // namespace lagr::perception

@@ -1,0 +1,80 @@
+// PerceptionOptions: the `perception:` section of vehicle/lagr.yaml, every
+// parameter of obstacle detection (§3.1 opening), model building (§3.1 steps
+// 1-6) and scene classification (§3.2). Every key, its unit, default and range
+// is documented in docs/learner.md. Traversability is stored as an obstacle
+// probability everywhere (0 = traversable, 1 = obstacle).
+#pragma once
+
+#include <string>
+
+#include "tools/common/yaml_map.h"
+
+namespace lagr::perception {
+
+// w_i of Dist(c, m) = sum_i w_i f_i (§3.1 step 3). The paper used all 1; the
+// ablations of Table 7 set some to 0.
+struct FeatureWeights {
+  double rg = 1.0;         // R/G histogram
+  double gb = 1.0;         // G/B histogram
+  double intensity = 1.0;  // intensity histogram
+  double lbp = 1.0;        // LBP texture histogram
+  double contrast = 1.0;   // |contrast_m - contrast_c|
+};
+
+struct PerceptionOptions {
+  // --- Obstacle detection from range (§3.1 opening).
+  double max_step_m = 0.15;               // d: the largest step the vehicle can negotiate
+  double max_ground_slope = 0.5;          // rise over run; steeper than this is "abrupt"
+  double front_wheel_contact_x_m = 0.225; // V-frame x where the front wheels touch (wheelbase / 2)
+
+  // --- Occupancy grid (§3.1 step 2).
+  int grid_cells = 201;                   // cells per side (odd, the vehicle in the centre one)
+  double cell_size_m = 0.2;
+
+  // --- Model building (§3.1 step 3, step 6).
+  int min_cell_points = 510;              // sample size for 95 % confidence (Chakravarty 1999)
+  double min_label_fraction = 0.95;       // share of one label a candidate cell needs
+  double merge_threshold = 0.10;          // Dist under which a cell merges into a model
+  int model_limit = 40;                   // prime models; past it the two most similar merge
+  int model_freeze_points = 10000;        // a model stops absorbing points at this count
+  double sweep_period_s = 2.0;            // period of the all-pairs model sweep (step 6)
+  FeatureWeights weights;
+  double traversable_below = 0.5;         // obstacle probability under which a cell/model is traversable
+
+  // --- Traversability from experience (§3.1 step 4).
+  double footprint_length_m = 1.2;        // the vehicle's footprint, centred on V's origin
+  double footprint_width_m = 0.7;
+  double bumper_ahead_m = 0.1;            // the bumper cell lies this far ahead of the footprint
+  double drive_over_model_points = 20.0;  // GROUND evidence a model gains per driven cell per frame
+  double bumper_model_points = 2000.0;    // OBSTACLE evidence a model gains per bumper press
+  double driven_obstacle_probability = 0.0;  // a driven cell, without slip or strain
+  double bumper_obstacle_probability = 1.0;  // the cell at the bumper when it triggers
+  // Beyond the paper (its authors' plan): wheel slip and motor current lower
+  // the traversability of the cells being driven.
+  double slip_threshold = 0.3;            // slip (0..1) below which driving is effortless
+  double motor_current_threshold_a = 15.0;  // mean motor current below which driving is effortless
+  double motor_current_full_a = 20.0;     // mean current of the full penalty
+  double strain_max_obstacle_probability = 0.8;  // driven-cell probability at full slip/current
+
+  // --- Output (§3.1 step 5).
+  double change_epsilon = 0.01;           // a cell is re-sent when its value moved by more than this
+
+  // --- Classification (§3.2).
+  int window_px = 16;                     // square window side
+  double accept_threshold = 0.35;         // Dist under which a window's best match is accepted (measured: docs/evaluation.md)
+  double beyond_stereo_near_fraction = 0.5;  // a window with fewer near-range pixels is beyond stereo
+  double max_projection_range_m = 60.0;   // flat-ground points farther than this are dropped
+
+  // Throws ConfigError naming the field and value ("window_px (0) must be positive").
+  void Validate() const;
+};
+
+// Decodes a `perception:` mapping (unknown keys and bad values throw
+// ConfigError with file:line:col: key), then Validate()s.
+PerceptionOptions DecodePerceptionOptions(YamlMap& map);
+
+// Reads the `perception:` section of a vehicle file such as vehicle/lagr.yaml
+// (the other sections belong to other modules and are not checked here).
+PerceptionOptions LoadPerceptionOptions(const std::string& vehicle_yaml_path);
+
+}  // namespace lagr::perception

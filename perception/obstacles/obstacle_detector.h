@@ -1,0 +1,58 @@
+// ObstacleDetector: GROUND / OBSTACLE labels from stereo range (§3.1 opening,
+// after Chang et al. 1999).
+//
+// Each image column is scanned bottom-up (near to far), carrying a ground
+// reference point that starts where the front wheels touch the ground: in the
+// vehicle frame V (origin on the ground, z up, from the estimated pose) the
+// point (front_wheel_contact_x_m, 0, 0). For each pixel with near range, with
+// dz its height above (or below) the reference and run its horizontal distance
+// from it:
+//   OBSTACLE  if |dz| > d (max_step_m) and |dz| > max_ground_slope * run:
+//             it rises or falls more than d, and abruptly enough;
+//   GROUND    otherwise. The reference moves to the pixel only when it is
+//             reachable along a drivable slope (|dz| <= max_ground_slope * run),
+//             so the foot of a wall or the lip of a low step cannot drag the
+//             reference up it, while gentle hills are followed.
+// A second pass relabels the foot of each obstacle: steep GROUND pixels that
+// lead, with no drivable ground between, up to OBSTACLE pixels are part of the
+// same rising surface patch and become OBSTACLE (so a barrier's cells are not
+// diluted by its lowest d metres); a low step stays GROUND.
+// Pixels with no range (kNone) and far pixels (kFar) get no label.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "perception/learner/appearance_histograms.h"
+#include "perception/learner/perception_options.h"
+#include "perception/stereo/range_image.h"
+
+namespace lagr::perception {
+
+struct ObstacleLabels {
+  int width = 0;
+  int height = 0;
+  std::vector<PointLabel> label;  // row-major, rows top-down, like the RangeImage
+
+  PointLabel at(int u, int v) const { return label[static_cast<std::size_t>(v) * width + u]; }
+  int Count(PointLabel l) const;
+};
+
+class ObstacleDetector {
+ public:
+  explicit ObstacleDetector(const PerceptionOptions& options) : options_(options) {}
+
+  // Labels every pixel of `range`; reuses `out`'s buffer.
+  void Detect(const RangeImage& range, ObstacleLabels* out);
+
+ private:
+  const PerceptionOptions options_;
+  // Scratch, reused across frames.
+  enum : uint8_t { kUnlabelled = 0, kGentle = 1, kSteepGround = 2, kSteepObstacle = 3 };
+  std::vector<Eigen::Vector3f> refs_;  // per-column ground reference
+  std::vector<uint8_t> steep_;         // per pixel, how it was labelled
+  std::vector<uint8_t> in_obstacle_;   // per column, during the second pass
+};
+
+}  // namespace lagr::perception

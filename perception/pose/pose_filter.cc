@@ -1,0 +1,178 @@
+#include "perception/pose/pose_filter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "tools/common/config_error.h"
+
+namespace lagr::perception {
+namespace {
+
+constexpr int kX = 0, kY = 1, kYaw = 2, kV = 3, kW = 4;
+
+double WrapAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+}  // namespace
+
+void PoseFilterOptions::Validate() const {
+  auto positive = [](const char* name, double v) {
+    if (!(v > 0.0)) throw ConfigError(fmt::format("pose_filter.{} ({}) must be positive", name, v));
+  };
+  positive("accel_sigma_mps2", accel_sigma_mps2);
+  positive("yaw_accel_sigma_radps2", yaw_accel_sigma_radps2);
+  positive("position_sigma_mps", position_sigma_mps);
+  positive("yaw_sigma_radps", yaw_sigma_radps);
+  positive("encoder_speed_sigma_mps", encoder_speed_sigma_mps);
+  positive("gyro_rate_sigma_radps", gyro_rate_sigma_radps);
+  positive("gps_sigma_floor_m", gps_sigma_floor_m);
+  positive("initial_position_sigma_m", initial_position_sigma_m);
+  positive("initial_yaw_sigma_deg", initial_yaw_sigma_deg);
+}
+
+PoseFilterOptions PoseFilterOptions::FromYaml(YamlMap& root) {
+  PoseFilterOptions o;
+  if (auto m = root.GetMap("pose_filter")) {
+    o.accel_sigma_mps2 = m->Get("accel_sigma_mps2", o.accel_sigma_mps2, Range::LeftOpen(0, 100));
+    o.yaw_accel_sigma_radps2 = m->Get("yaw_accel_sigma_radps2", o.yaw_accel_sigma_radps2, Range::LeftOpen(0, 100));
+    o.position_sigma_mps = m->Get("position_sigma_mps", o.position_sigma_mps, Range::LeftOpen(0, 10));
+    o.yaw_sigma_radps = m->Get("yaw_sigma_radps", o.yaw_sigma_radps, Range::LeftOpen(0, 10));
+    o.encoder_speed_sigma_mps = m->Get("encoder_speed_sigma_mps", o.encoder_speed_sigma_mps, Range::LeftOpen(0, 10));
+    o.gyro_rate_sigma_radps = m->Get("gyro_rate_sigma_radps", o.gyro_rate_sigma_radps, Range::LeftOpen(0, 10));
+    o.gps_sigma_floor_m = m->Get("gps_sigma_floor_m", o.gps_sigma_floor_m, Range::LeftOpen(0, 100));
+    o.initial_position_sigma_m =
+        m->Get("initial_position_sigma_m", o.initial_position_sigma_m, Range::LeftOpen(0, 1000));
+    o.initial_yaw_sigma_deg = m->Get("initial_yaw_sigma_deg", o.initial_yaw_sigma_deg, Range::LeftOpen(0, 180));
+    m->Finish();
+  }
+  o.Validate();
+  return o;
+}
+
+PoseFilterOptions PoseFilterOptions::LoadFile(const std::string& path) {
+  YamlMap root = YamlMap::LoadFile(path);
+  return FromYaml(root);
+}
+
+PoseFilter::PoseFilter(const PoseFilterOptions& options) : options_(options) { options_.Validate(); }
+
+void PoseFilter::Initialize(double t_s, const Eigen::Isometry3d& X_WV) {
+  const Eigen::Matrix3d R = X_WV.linear();
+  t_s_ = t_s;
+  x_ << X_WV.translation().x(), X_WV.translation().y(), std::atan2(R(1, 0), R(0, 0)), 0.0, 0.0;
+  z_m_ = X_WV.translation().z();
+  pitch_rad_ = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  roll_rad_ = std::atan2(R(2, 1), R(2, 2));
+  const double sp = options_.initial_position_sigma_m;
+  const double sy = options_.initial_yaw_sigma_deg * std::numbers::pi / 180.0;
+  P_.setZero();
+  P_.diagonal() << sp * sp, sp * sp, sy * sy, 0.01, 0.01;
+  last_encoders_.reset();
+  initialized_ = true;
+}
+
+void PoseFilter::PredictTo(double t_s) {
+  if (!initialized_) throw std::logic_error("PoseFilter used before Initialize()");
+  const double dt = t_s - t_s_;
+  if (dt <= 0.0) return;  // same stamp (several sensors on one step) or stale
+  const double yaw = x_[kYaw], v = x_[kV], w = x_[kW];
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  // Height and the vertical component follow from the INS pitch and roll.
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(pitch_rad_, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(roll_rad_, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  const double horizontal = std::hypot(R(0, 0), R(1, 0));
+  x_[kX] += v * horizontal * c * dt;
+  x_[kY] += v * horizontal * s * dt;
+  z_m_ += v * R(2, 0) * dt;
+  x_[kYaw] = WrapAngle(yaw + w * dt);
+  Covariance F = Covariance::Identity();
+  F(kX, kYaw) = -v * horizontal * s * dt;
+  F(kX, kV) = horizontal * c * dt;
+  F(kY, kYaw) = v * horizontal * c * dt;
+  F(kY, kV) = horizontal * s * dt;
+  F(kYaw, kW) = dt;
+  Covariance Q = Covariance::Zero();
+  const double qp = options_.position_sigma_mps * options_.position_sigma_mps * dt;
+  Q(kX, kX) = qp;
+  Q(kY, kY) = qp;
+  Q(kYaw, kYaw) = options_.yaw_sigma_radps * options_.yaw_sigma_radps * dt;
+  Q(kV, kV) = options_.accel_sigma_mps2 * options_.accel_sigma_mps2 * dt;
+  Q(kW, kW) = options_.yaw_accel_sigma_radps2 * options_.yaw_accel_sigma_radps2 * dt;
+  P_ = F * P_ * F.transpose() + Q;
+  t_s_ = t_s;
+}
+
+template <int M>
+void PoseFilter::Update(const Eigen::Matrix<double, M, 1>& innovation, const Eigen::Matrix<double, M, 5>& H,
+                        const Eigen::Matrix<double, M, M>& R) {
+  const Eigen::Matrix<double, M, M> S = H * P_ * H.transpose() + R;
+  const Eigen::Matrix<double, 5, M> K = P_ * H.transpose() * S.inverse();
+  x_ += K * innovation;
+  x_[kYaw] = WrapAngle(x_[kYaw]);
+  // Joseph form: stays symmetric positive definite in long runs.
+  const Covariance I_KH = Covariance::Identity() - K * H;
+  P_ = I_KH * P_ * I_KH.transpose() + K * R * K.transpose();
+}
+
+void PoseFilter::AddGps(const GpsFix& fix) {
+  PredictTo(fix.t_s);
+  if (!fix.valid) return;
+  const double sigma = std::max(fix.sigma_m, options_.gps_sigma_floor_m);
+  Eigen::Matrix<double, 2, 5> H = Eigen::Matrix<double, 2, 5>::Zero();
+  H(0, kX) = 1.0;
+  H(1, kY) = 1.0;
+  const Eigen::Vector2d innovation(fix.east_m - x_[kX], fix.north_m - x_[kY]);
+  Update<2>(innovation, H, Eigen::Matrix2d::Identity() * sigma * sigma);
+}
+
+void PoseFilter::AddImu(const ImuSample& imu) {
+  PredictTo(imu.t_s);
+  roll_rad_ = imu.roll_rad;
+  pitch_rad_ = imu.pitch_rad;
+  // World-vertical yaw rate: the gyro vector rotated by the INS's roll and pitch.
+  const Eigen::Matrix3d R_tilt = (Eigen::AngleAxisd(imu.pitch_rad, Eigen::Vector3d::UnitY()) *
+                                  Eigen::AngleAxisd(imu.roll_rad, Eigen::Vector3d::UnitX()))
+                                     .toRotationMatrix();
+  const double yaw_rate = (R_tilt * imu.gyro_radps).z();
+  Eigen::Matrix<double, 1, 5> H = Eigen::Matrix<double, 1, 5>::Zero();
+  H(0, kW) = 1.0;
+  const double s = options_.gyro_rate_sigma_radps;
+  Update<1>(Eigen::Matrix<double, 1, 1>(yaw_rate - x_[kW]), H, Eigen::Matrix<double, 1, 1>(s * s));
+}
+
+void PoseFilter::AddEncoders(const WheelEncoders& enc) {
+  PredictTo(enc.t_s);
+  if (last_encoders_ && enc.t_s > last_encoders_->t_s && enc.ticks_per_rev > 0) {
+    const double dt = enc.t_s - last_encoders_->t_s;
+    const double ticks = 0.5 * static_cast<double>((enc.left_ticks - last_encoders_->left_ticks) +
+                                                   (enc.right_ticks - last_encoders_->right_ticks));
+    const double speed = ticks * 2.0 * std::numbers::pi * enc.wheel_radius_m / enc.ticks_per_rev / dt;
+    Eigen::Matrix<double, 1, 5> H = Eigen::Matrix<double, 1, 5>::Zero();
+    H(0, kV) = 1.0;
+    const double s = options_.encoder_speed_sigma_mps;
+    Update<1>(Eigen::Matrix<double, 1, 1>(speed - x_[kV]), H, Eigen::Matrix<double, 1, 1>(s * s));
+  }
+  last_encoders_ = enc;
+}
+
+PoseEstimate PoseFilter::Estimate() const {
+  PoseEstimate e;
+  e.t_s = t_s_;
+  e.X_WV.linear() = (Eigen::AngleAxisd(x_[kYaw], Eigen::Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(pitch_rad_, Eigen::Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(roll_rad_, Eigen::Vector3d::UnitX()))
+                        .toRotationMatrix();
+  e.X_WV.translation() = Eigen::Vector3d(x_[kX], x_[kY], z_m_);
+  e.yaw_rad = x_[kYaw];
+  e.speed_mps = x_[kV];
+  e.yaw_rate_radps = x_[kW];
+  e.covariance_xy_yaw = P_.topLeftCorner<3, 3>();
+  return e;
+}
+
+}  // namespace lagr::perception

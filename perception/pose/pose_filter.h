@@ -1,0 +1,89 @@
+// PoseFilter: the robot's own pose estimate, fusing GPS, INS and wheel
+// encoders with an extended Kalman filter over the planar state
+// (east, north, yaw, forward speed v, yaw rate w). It uses only the robot's
+// interface types (vehicle/interface) and nothing from sim/: it never sees
+// ground truth, and runs as well from a log.
+//
+//  - predict: a unicycle with constant v and w between measurements,
+//    x += v cos(yaw) dt, y += v sin(yaw) dt, yaw += w dt, with white random
+//    acceleration and yaw acceleration as process noise (plus a little position
+//    and yaw noise for skid and slip the model does not capture);
+//  - GPS: east/north, variance from the fix's reported sigma (floored);
+//    invalid fixes (dropouts) are skipped;
+//  - INS gyro: the world-vertical yaw rate (gyro rotated by the INS roll and
+//    pitch), a direct measurement of w;
+//  - encoders: forward speed from the tick increments, a measurement of v.
+// Heading is observable through GPS over motion (the speed couples yaw to
+// position); the INS's own integrated yaw drifts with gyro bias and is not used.
+// Roll and pitch of the 3-D pose come from the INS; height is dead-reckoned from
+// speed and pitch (GPS here gives no altitude).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "vehicle/interface/command_msgs.h"
+#include "vehicle/interface/sensor_msgs.h"
+#include "tools/common/yaml_map.h"
+
+namespace lagr::perception {
+
+struct PoseFilterOptions {
+  double accel_sigma_mps2 = 0.5;          // process: random forward acceleration
+  double yaw_accel_sigma_radps2 = 1.0;    // process: random yaw acceleration
+  double position_sigma_mps = 0.05;       // process: position random walk, m / sqrt(s)
+  double yaw_sigma_radps = 0.01;          // process: heading random walk, rad / sqrt(s)
+  double encoder_speed_sigma_mps = 0.05;  // encoder speed measurement
+  double gyro_rate_sigma_radps = 0.01;    // gyro yaw-rate measurement
+  double gps_sigma_floor_m = 0.1;         // GPS variance is at least this squared
+  double initial_position_sigma_m = 0.5;
+  double initial_yaw_sigma_deg = 2.0;
+
+  void Validate() const;
+  // Decodes the `pose_filter` section of a lagr.yaml-like root mapping.
+  static PoseFilterOptions FromYaml(YamlMap& root);
+  static PoseFilterOptions LoadFile(const std::string& path);
+};
+
+class PoseFilter {
+ public:
+  explicit PoseFilter(const PoseFilterOptions& options = {});
+  const PoseFilterOptions& options() const { return options_; }
+
+  // Starts at a known pose (the course start) at rest.
+  void Initialize(double t_s, const Eigen::Isometry3d& X_WV);
+  bool initialized() const { return initialized_; }
+
+  // Measurements, in time order; each first predicts to its time stamp.
+  void AddGps(const GpsFix& fix);
+  void AddImu(const ImuSample& imu);
+  void AddEncoders(const WheelEncoders& encoders);
+
+  // The estimate at the time of the last measurement.
+  PoseEstimate Estimate() const;
+  using State = Eigen::Matrix<double, 5, 1>;
+  using Covariance = Eigen::Matrix<double, 5, 5>;
+  const State& state() const { return x_; }
+  const Covariance& covariance() const { return P_; }
+
+ private:
+  void PredictTo(double t_s);
+  template <int M>
+  void Update(const Eigen::Matrix<double, M, 1>& innovation, const Eigen::Matrix<double, M, 5>& H,
+              const Eigen::Matrix<double, M, M>& R);
+
+  const PoseFilterOptions options_;
+  bool initialized_ = false;
+  double t_s_ = 0.0;
+  State x_ = State::Zero();
+  Covariance P_ = Covariance::Identity();
+  double z_m_ = 0.0;
+  double roll_rad_ = 0.0;
+  double pitch_rad_ = 0.0;
+  std::optional<WheelEncoders> last_encoders_;
+};
+
+}  // namespace lagr::perception

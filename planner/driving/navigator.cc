@@ -1,0 +1,131 @@
+#include "planner/driving/navigator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lagr::planner {
+
+const char* ToString(NavigatorStatus s) {
+  switch (s) {
+    case NavigatorStatus::kDriving: return "driving";
+    case NavigatorStatus::kBackingUp: return "backing_up";
+    case NavigatorStatus::kNoPath: return "no_path";
+    case NavigatorStatus::kReachedGoal: return "reached_goal";
+    case NavigatorStatus::kTimedOut: return "timed_out";
+  }
+  return "?";
+}
+
+PlannerOptions Navigator::WithSeed(PlannerOptions options, uint64_t seed) {
+  options.ompl.seed = static_cast<int>(seed % 2000000000ull);
+  options.Validate();
+  return options;
+}
+
+Navigator::Navigator(const PlannerOptions& options, WorldModel* world_model, const Eigen::Vector2d& goal_W_m,
+                     uint64_t seed, double start_t_s)
+    : options_(WithSeed(options, seed)),
+      world_model_(world_model),
+      goal_W_m_(goal_W_m),
+      start_t_s_(start_t_s),
+      replanner_(options_.replanner, options_.ompl),
+      follower_(options_.follower),
+      reflexes_(options_.reflexes, options_.follower.max_speed_mps) {
+  if (world_model_ == nullptr) throw std::invalid_argument("Navigator: null world model");
+}
+
+NavigatorOutput Navigator::Step(const NavigatorInput& in) {
+  NavigatorOutput out;
+  const double t = in.pose.t_s;
+  out.command.t_s = t;
+  const Eigen::Vector2d p = in.pose.X_WV.translation().head<2>();
+  const double yaw = in.pose.yaw_rad;
+  if (status_ == NavigatorStatus::kReachedGoal || status_ == NavigatorStatus::kTimedOut) {
+    out.status = status_;
+    return out;
+  }
+  if ((p - goal_W_m_).norm() <= options_.navigator.goal_tolerance_m) {
+    status_ = out.status = NavigatorStatus::kReachedGoal;
+    return out;
+  }
+  if (t - start_t_s_ >= options_.navigator.time_limit_s) {
+    status_ = out.status = NavigatorStatus::kTimedOut;
+    return out;
+  }
+
+  // 2. Evidence into the world model.
+  for (const auto& e : in.evidence) {
+    world_model_->AddEvidence(e, p);
+    if (e.sensed_obstacle_passable_probability >= 0.0)
+      sensed_passable_p_ = std::clamp(e.sensed_obstacle_passable_probability, 1e-3, 1.0 - 1e-3);
+  }
+  if (driven_.points_W_m.empty() ||
+      (p - driven_.points_W_m.back()).norm() >= options_.navigator.driven_mark_every_m) {
+    driven_.points_W_m.push_back(p);
+    world_model_->MarkDrivenOver(p, yaw, options_.cost_map.vehicle_length_m, options_.cost_map.vehicle_width_m);
+  }
+  // The two IR sensors (side +1 left, -1 right), looking along the heading.
+  const Eigen::Vector2d fwd(std::cos(yaw), std::sin(yaw)), left(-fwd.y(), fwd.x());
+  const auto ir_sensor_W = [&](double side) {
+    return Eigen::Vector2d(p + options_.world_model.ir_forward_m * fwd + side * options_.world_model.ir_lateral_m * left);
+  };
+  if (in.ir.max_range_m > 0.0) {
+    world_model_->AddInfraredRay(ir_sensor_W(1.0), yaw, in.ir.left_range_m, in.ir.max_range_m);
+    world_model_->AddInfraredRay(ir_sensor_W(-1.0), yaw, in.ir.right_range_m, in.ir.max_range_m);
+  }
+
+  // 3. Reflexes.
+  ReflexOutput reflex = reflexes_.Update(in.pose, in.bumper, in.ir, in.motor, driving_forward_);
+  out.reflex_event = reflex.event;
+  if (reflex.event != ReflexEvent::kNone) {
+    ++hit_count_;
+    for (const CellEvidence& c : reflex.hit_cells) world_model_->MarkHit(c.position_W_m, c.source);
+    if (reflex.event != ReflexEvent::kStuck) {
+      out.learner_feedback = reflex.hit_cells;
+    } else {
+      // Stuck: what held the vehicle is known only where the IR holding it
+      // returned (a solid: the IR sees through passable grass); held by
+      // nothing the IR sees (drag), the learner is told nothing.
+      for (const auto& [side, range_m] : {std::pair{1.0, in.ir.left_range_m}, std::pair{-1.0, in.ir.right_range_m}}) {
+        if (!(in.ir.max_range_m > 0.0) || !(range_m < options_.reflexes.ir_slow_m)) continue;
+        out.learner_feedback.push_back({ir_sensor_W(side) + range_m * fwd, 1.0f, EvidenceSource::kStall});
+      }
+    }
+  }
+  if (reflex.backup_finished) force_replan_ = true;
+
+  // 4. Cost map and replanning.
+  const bool map_due = t >= next_cost_map_t_s_ || force_replan_;
+  if (!cost_map_ || (map_due && (world_model_->revision() != cost_map_revision_ ||
+                                  sensed_passable_p_ != cost_map_passable_p_))) {
+    CostMapOptions cost_options = options_.cost_map;
+    cost_options.probe_cost *= (1.0 - sensed_passable_p_) / sensed_passable_p_;
+    cost_map_ = std::make_unique<CostMap>(CostMap::FromWorldModel(*world_model_, cost_options));
+    cost_map_revision_ = world_model_->revision();
+    cost_map_passable_p_ = sensed_passable_p_;
+    next_cost_map_t_s_ = t + options_.replanner.cycle_period_s;
+  }
+  if (!reflex.backing_up) {
+    out.replan = replanner_.Update(t, *cost_map_, p, goal_W_m_, force_replan_);
+    force_replan_ = false;
+  }
+
+  // 5. Drive.
+  if (reflex.override_command) {
+    out.command = *reflex.override_command;
+    out.status = NavigatorStatus::kBackingUp;
+    driving_forward_ = false;
+  } else if (!replanner_.has_path()) {
+    out.status = NavigatorStatus::kNoPath;
+    driving_forward_ = false;
+  } else {
+    const FollowerOutput f = follower_.Update(in.pose, replanner_.path(), cost_map_.get(), reflex.speed_limit_mps);
+    out.command = f.command;
+    out.status = NavigatorStatus::kDriving;
+    driving_forward_ = !f.turning_in_place;
+  }
+  status_ = out.status;
+  return out;
+}
+
+}  // namespace lagr::planner

@@ -1,0 +1,100 @@
+// Navigator: the onboard driving loop of one run, on the simulation clock.
+// Pure: it takes the robot-interface readings (PoseEstimate, BumperState,
+// IrRanges, MotorState) and the learner's TraversabilityEvidence, and returns
+// WheelCommands; it never sees the simulator. Each Step:
+//   1. ends the run at the goal (within goal_tolerance_m) or at time_limit_s;
+//   2. fuses the evidence, the footprint (driven over) and the IR rays into
+//      the world model (owned by the caller, so it outlives the run);
+//   3. runs the reflexes; a hit is marked in the world model and returned in
+//      `learner_feedback` for the learner (Shneier et al. §3.1 step 4): the
+//      hit cells of a bumper press or stall, and for a stuck event the points
+//      where the IR holding the vehicle returned (none if no IR held it);
+//   4. rebuilds the cost map on the replanner's cycle when the world model
+//      changed, and lets the replanner validate / replan (forced after a backup);
+//   5. drives: the reflex's command while it acts, otherwise pure pursuit on
+//      the current path, or stops when there is no valid path.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planner/planning/cost_map.h"
+#include "planner/planning/path.h"
+#include "planner/driving/path_follower.h"
+#include "planner/planner_options.h"
+#include "planner/driving/reflexes.h"
+#include "planner/planning/replanner.h"
+#include "planner/world_model/world_model.h"
+#include "vehicle/interface/command_msgs.h"
+#include "vehicle/interface/onboard_msgs.h"
+#include "vehicle/interface/sensor_msgs.h"
+
+namespace lagr::planner {
+
+struct NavigatorInput {
+  PoseEstimate pose;
+  BumperState bumper;
+  IrRanges ir;
+  MotorState motor;
+  std::vector<TraversabilityEvidence> evidence;  // since the previous step
+};
+
+enum class NavigatorStatus { kDriving, kBackingUp, kNoPath, kReachedGoal, kTimedOut };
+const char* ToString(NavigatorStatus status);
+
+struct NavigatorOutput {
+  WheelCommand command;
+  NavigatorStatus status = NavigatorStatus::kDriving;
+  ReflexEvent reflex_event = ReflexEvent::kNone;
+  std::vector<CellEvidence> learner_feedback;  // bumper/stall cells to tell the learner
+  ReplanStatus replan;
+};
+
+class Navigator {
+ public:
+  // `world_model` is borrowed and must outlive the navigator. `seed` (the
+  // world's) replaces options.ompl.seed. The run's clock starts at start_t_s.
+  Navigator(const PlannerOptions& options, WorldModel* world_model, const Eigen::Vector2d& goal_W_m,
+            uint64_t seed, double start_t_s);
+
+  NavigatorOutput Step(const NavigatorInput& input);
+
+  NavigatorStatus status() const { return status_; }
+  const Path& planned_path() const { return replanner_.path(); }
+  const Path& driven_path() const { return driven_; }
+  // The latest cost map (null before the first step).
+  const CostMap* cost_map() const { return cost_map_.get(); }
+  const Replanner& replanner() const { return replanner_; }
+  int hit_count() const { return hit_count_; }
+
+ private:
+  static PlannerOptions WithSeed(PlannerOptions options, uint64_t seed);
+
+  const PlannerOptions options_;
+  WorldModel* world_model_;  // not owned
+  const Eigen::Vector2d goal_W_m_;
+  const double start_t_s_;
+  Replanner replanner_;
+  PathFollower follower_;
+  Reflexes reflexes_;
+  std::unique_ptr<CostMap> cost_map_;
+  uint64_t cost_map_revision_ = 0;
+  // The learner's latest estimate that a sensed-only obstacle is passable
+  // (TraversabilityEvidence), and the one the cost map was built with: the
+  // probe cost per metre is cost_map.probe_cost x (1 - p) / p, the odds
+  // against a probe paying off (1 at p = 1/2, before any probe).
+  double sensed_passable_p_ = 0.5;
+  double cost_map_passable_p_ = -1.0;
+  double next_cost_map_t_s_ = -1e300;
+  Path driven_;
+  bool driving_forward_ = false;
+  bool force_replan_ = false;
+  int hit_count_ = 0;
+  NavigatorStatus status_ = NavigatorStatus::kDriving;
+};
+
+}  // namespace lagr::planner

@@ -1,0 +1,80 @@
+#include "planner/driving/path_follower.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lagr::planner {
+
+PathFollower::PathFollower(const PathFollowerOptions& options) : options_(options) { options_.Validate(); }
+
+WheelCommand PathFollower::ToWheels(double t_s, double v, double w) const {
+  WheelCommand c;
+  c.t_s = t_s;
+  c.left_mps = v - 0.5 * w * options_.track_width_m;
+  c.right_mps = v + 0.5 * w * options_.track_width_m;
+  const double m = std::max(std::abs(c.left_mps), std::abs(c.right_mps));
+  if (m > options_.max_speed_mps) {
+    c.left_mps *= options_.max_speed_mps / m;
+    c.right_mps *= options_.max_speed_mps / m;
+  }
+  return c;
+}
+
+FollowerOutput PathFollower::Update(const PoseEstimate& pose, const Path& path, const CostMap* map,
+                                    double speed_limit_mps) {
+  FollowerOutput out;
+  out.command.t_s = pose.t_s;
+  if (path.empty()) return out;
+  const Eigen::Vector2d p = pose.X_WV.translation().head<2>();
+  const double s = path.ClosestArcLength(p);
+  const double length = path.Length();
+  out.remaining_m = std::max(0.0, length - s);
+  // The lookahead shrinks (to a fifth at most) while the chord to its point
+  // would cross a lethal cell: where the path bends round a corner the arc
+  // then follows the bend instead of cutting it, and the 1.2 m body no longer
+  // swings into the wall it was planned to pass. Skipped when the vehicle
+  // itself stands in a lethal (inflated) cell, where every chord is blocked.
+  double lookahead_m = options_.lookahead_m;
+  if (map != nullptr && !map->IsLethalAt(p)) {
+    while (lookahead_m > 0.2 * options_.lookahead_m &&
+           !map->SegmentIsFree(p, path.PointAt(std::min(length, s + lookahead_m))))
+      lookahead_m -= 0.1 * options_.lookahead_m;
+  }
+  const Eigen::Vector2d target = path.PointAt(std::min(length, s + lookahead_m));
+  const Eigen::Vector2d d = target - p;
+  const double dist = d.norm();
+  if (dist < 1e-6) return out;
+  const double alpha = std::remainder(std::atan2(d.y(), d.x()) - pose.yaw_rad, 2.0 * M_PI);
+  out.heading_error_rad = alpha;
+  if (std::abs(alpha) > options_.turn_in_place_rad) turning_ = true;
+  if (turning_ && std::abs(alpha) < 0.5 * options_.turn_in_place_rad) turning_ = false;
+  if (turning_) {
+    out.turning_in_place = true;
+    // Slow the turn as the error closes, so it does not overshoot.
+    const double w = std::copysign(std::min(options_.turn_in_place_rate_radps, 2.0 * std::abs(alpha)), alpha);
+    out.yaw_rate_radps = w;
+    out.command = ToWheels(pose.t_s, 0.0, w);
+    return out;
+  }
+  double v = std::min(options_.max_speed_mps, speed_limit_mps);
+  if (map != nullptr && options_.slow_window_m > 0.0) {
+    double worst = 0.0;
+    for (double a = s; a <= std::min(length, s + options_.slow_window_m); a += 0.5 * map->geometry().resolution_m) {
+      const double c = map->CostAt(path.PointAt(a));
+      if (std::isfinite(c)) worst = std::max(worst, c);
+    }
+    v /= 1.0 + worst / options_.slow_cost;
+  }
+  if (options_.goal_slow_distance_m > 0.0)
+    v = std::min(v, std::max(options_.min_speed_mps,
+                             options_.max_speed_mps * out.remaining_m / options_.goal_slow_distance_m));
+  v = std::max(0.0, std::min(v, speed_limit_mps));
+  const double curvature = 2.0 * std::sin(alpha) / dist;
+  if (std::abs(curvature) * v > options_.max_yaw_rate_radps) v = options_.max_yaw_rate_radps / std::abs(curvature);
+  out.speed_mps = v;
+  out.yaw_rate_radps = v * curvature;
+  out.command = ToWheels(pose.t_s, v, out.yaw_rate_radps);
+  return out;
+}
+
+}  // namespace lagr::planner

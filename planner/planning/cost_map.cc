@@ -1,0 +1,187 @@
+#include "planner/planning/cost_map.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "planner/world_model/world_model.h"
+
+namespace lagr::planner {
+
+CostMap CostMap::FromRawCosts(const GridGeometry& geometry, std::vector<float> raw_cost,
+                              const CostMapOptions& options, std::vector<uint8_t> unknown,
+                              const std::vector<uint8_t>& sensed) {
+  options.Validate();
+  if (static_cast<int64_t>(raw_cost.size()) != geometry.cell_count())
+    throw std::invalid_argument("CostMap: raw cost size does not match the grid");
+  if (!unknown.empty() && unknown.size() != raw_cost.size())
+    throw std::invalid_argument("CostMap: unknown mask size does not match the grid");
+  if (!sensed.empty() && sensed.size() != raw_cost.size())
+    throw std::invalid_argument("CostMap: sensed-obstacle mask size does not match the grid");
+  CostMap m;
+  m.geometry_ = geometry;
+  m.unknown_ = std::move(unknown);
+  const int w = geometry.width, h = geometry.height;
+  m.lethal_.assign(raw_cost.size(), 0);
+  for (size_t i = 0; i < raw_cost.size(); ++i) {
+    if (!std::isfinite(raw_cost[i])) {
+      m.lethal_[i] = 1;
+      raw_cost[i] = 0.0f;
+    } else if (raw_cost[i] < 0.0f) {
+      throw std::invalid_argument("CostMap: negative cell cost");
+    }
+  }
+  // Stamp a disc around every lethal cell on a boundary (interior cells add
+  // nothing): lethal within lethal_inflation_m, decaying cost out to cost_inflation_m.
+  const double res = geometry.resolution_m;
+  const double r_lethal = options.lethal_inflation_m, r_cost = std::max(options.cost_inflation_m, r_lethal);
+  const int reach = static_cast<int>(std::floor(r_cost / res + 1e-9));
+  struct Offset { int dx, dy; bool lethal; float cost; };
+  std::vector<Offset> offsets;
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      const double d = res * std::hypot(dx, dy);
+      if (d <= r_lethal + 1e-9) {
+        offsets.push_back({dx, dy, true, 0.0f});
+      } else if (d <= r_cost + 1e-9 && r_cost > r_lethal) {
+        const double f = 1.0 - (d - r_lethal) / (r_cost - r_lethal);
+        offsets.push_back({dx, dy, false, static_cast<float>(options.inflation_cost * f)});
+      }
+    }
+  }
+  // Sensed-only obstacles grow the same way, into probe cost instead of lethal.
+  const auto grow = [&](const std::vector<uint8_t>& mask, std::vector<uint8_t>& grown, std::vector<float>& extra) {
+    for (int iy = 0; iy < h; ++iy) {
+      for (int ix = 0; ix < w; ++ix) {
+        if (!mask[geometry.Flat(ix, iy)]) continue;
+        bool boundary = false;
+        for (int k = 0; k < 4 && !boundary; ++k) {
+          const int nx = ix + (k == 0) - (k == 1), ny = iy + (k == 2) - (k == 3);
+          boundary = geometry.Contains(nx, ny) && !mask[geometry.Flat(nx, ny)];
+        }
+        if (!boundary) continue;
+        for (const Offset& o : offsets) {
+          const int nx = ix + o.dx, ny = iy + o.dy;
+          if (!geometry.Contains(nx, ny)) continue;
+          const int64_t f = geometry.Flat(nx, ny);
+          if (o.lethal) grown[f] = 1;
+          else extra[f] = std::max(extra[f], o.cost);
+        }
+      }
+    }
+  };
+  std::vector<uint8_t> grown = m.lethal_;
+  std::vector<float> extra(raw_cost.size(), 0.0f);
+  grow(m.lethal_, grown, extra);
+  m.lethal_ = std::move(grown);
+  std::vector<uint8_t> probed;
+  std::vector<float> probe_extra;
+  if (!sensed.empty()) {
+    probed = sensed;
+    probe_extra.assign(raw_cost.size(), 0.0f);
+    grow(sensed, probed, probe_extra);
+  }
+  m.cost_.resize(raw_cost.size());
+  const float probe = static_cast<float>(options.probe_cost);
+  for (size_t i = 0; i < raw_cost.size(); ++i) {
+    if (m.lethal_[i]) {
+      m.cost_[i] = 0.0f;
+    } else if (!probed.empty() && probed[i]) {
+      m.cost_[i] = std::max(probe, raw_cost[i]) + extra[i];  // its own ramp is inside the probe cost
+    } else {
+      m.cost_[i] = raw_cost[i] + std::max(extra[i], probed.empty() ? 0.0f : probe_extra[i]);
+    }
+  }
+  return m;
+}
+
+CostMap CostMap::FromWorldModel(const WorldModel& wm, const CostMapOptions& options) {
+  const GridGeometry& g = wm.geometry();
+  std::vector<float> raw(g.cell_count());
+  std::vector<uint8_t> unknown(g.cell_count(), 0);
+  std::vector<uint8_t> sensed;
+  if (options.probe_cost > 0.0) sensed.assign(g.cell_count(), 0);
+  for (int iy = 0; iy < g.height; ++iy) {
+    for (int ix = 0; ix < g.width; ++ix) {
+      const int64_t f = g.Flat(ix, iy);
+      const auto p = wm.ObstacleProbability(ix, iy);
+      if (!p) {
+        raw[f] = static_cast<float>(options.unknown_cost);
+        unknown[f] = 1;
+      } else if (*p >= options.lethal_probability && !sensed.empty() && !wm.ObstacleIsFelt(ix, iy)) {
+        raw[f] = static_cast<float>(options.probe_cost);
+        sensed[f] = 1;
+      } else if (*p >= options.lethal_probability) {
+        raw[f] = std::numeric_limits<float>::infinity();
+      } else {
+        raw[f] = static_cast<float>(options.cost_per_probability * std::max(0.0, *p - options.free_probability));
+      }
+    }
+  }
+  return FromRawCosts(g, std::move(raw), options, std::move(unknown), sensed);
+}
+
+bool CostMap::IsLethalAt(const Eigen::Vector2d& p) const {
+  const auto c = geometry_.CellOf(p);
+  return !c || IsLethal(c->ix, c->iy);
+}
+
+double CostMap::CostAt(const Eigen::Vector2d& p) const {
+  const auto c = geometry_.CellOf(p);
+  if (!c || IsLethal(c->ix, c->iy)) return std::numeric_limits<double>::infinity();
+  return Cost(c->ix, c->iy);
+}
+
+int64_t CostMap::lethal_count() const { return std::count(lethal_.begin(), lethal_.end(), 1); }
+
+std::optional<double> CostMap::SegmentCost(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+  // Amanatides-Woo traversal in cell units; each cell contributes the length of
+  // the segment inside it times (1 + cost). Touching a cell for zero length (a
+  // diagonal through a corner) does not count as entering it.
+  const double res = geometry_.resolution_m;
+  const double ax = (a.x() - geometry_.origin_W_m.x()) / res, ay = (a.y() - geometry_.origin_W_m.y()) / res;
+  const double bx = (b.x() - geometry_.origin_W_m.x()) / res, by = (b.y() - geometry_.origin_W_m.y()) / res;
+  const double w = geometry_.width, h = geometry_.height;
+  if (!(ax >= 0 && ay >= 0 && ax <= w && ay <= h && bx >= 0 && by >= 0 && bx <= w && by <= h))
+    return std::nullopt;
+  const double length_m = (b - a).norm();
+  int ix = std::min(static_cast<int>(ax), geometry_.width - 1);
+  int iy = std::min(static_cast<int>(ay), geometry_.height - 1);
+  const int ex = std::min(static_cast<int>(bx), geometry_.width - 1);
+  const int ey = std::min(static_cast<int>(by), geometry_.height - 1);
+  const double dx = bx - ax, dy = by - ay;
+  const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double tdx = dx != 0 ? std::abs(1.0 / dx) : kInf;
+  const double tdy = dy != 0 ? std::abs(1.0 / dy) : kInf;
+  double tmx = dx != 0 ? ((dx > 0 ? (ix + 1 - ax) : (ax - ix)) * tdx) : kInf;
+  double tmy = dy != 0 ? ((dy > 0 ? (iy + 1 - ay) : (ay - iy)) * tdy) : kInf;
+  double t = 0.0, total = 0.0;
+  constexpr double kMinPiece = 1e-9;
+  for (int guard = 0; guard < 4 * (geometry_.width + geometry_.height) + 8; ++guard) {
+    const bool last = (ix == ex && iy == ey);
+    const double t_next = last ? 1.0 : std::min({tmx, tmy, 1.0});
+    const double piece = (t_next - t) * length_m;
+    if (piece > kMinPiece) {
+      if (!geometry_.Contains(ix, iy)) return std::nullopt;
+      const int64_t f = geometry_.Flat(ix, iy);
+      if (lethal_[f]) return std::nullopt;
+      total += piece * (1.0 + cost_[f]);
+    }
+    t = t_next;
+    if (last || t >= 1.0) break;
+    if (tmx < tmy) {
+      ix += sx;
+      tmx += tdx;
+    } else {
+      iy += sy;
+      tmy += tdy;
+    }
+  }
+  return total;
+}
+
+}  // namespace lagr::planner

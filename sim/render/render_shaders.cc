@@ -1,0 +1,253 @@
+#include "sim/render/render_shaders.h"
+
+#include <stdexcept>
+#include <string>
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+namespace lagr::sim {
+
+// Shared lighting: Lambert sun plus ambient, as a function in every fragment shader.
+#define LAGR_LIGHTING                                                   \
+  "uniform vec3 u_sun_dir;\n"                                           \
+  "uniform float u_ambient;\n"                                          \
+  "vec3 Shade(vec3 albedo, vec3 n) {\n"                                 \
+  "  float diffuse = max(dot(normalize(n), u_sun_dir), 0.0);\n"         \
+  "  return albedo * (u_ambient + (1.0 - u_ambient) * diffuse);\n"      \
+  "}\n"                                                                 \
+  "layout(location = 0) out vec4 o_color;\n"                            \
+  "layout(location = 1) out uvec2 o_label;\n"
+
+const ShaderSource kTerrainShader = {
+    "terrain",
+    R"(#version 330 core
+layout(location = 0) in vec3 a_pos;
+layout(location = 1) in vec3 a_normal;
+uniform mat4 u_view_proj;
+uniform sampler2D u_jitter_field;
+uniform float u_jitter_scale;
+out vec3 v_pos;
+out vec3 v_normal;
+out vec3 v_jitter;
+void main() {
+  v_pos = a_pos;
+  v_normal = a_normal;
+  // The colour variation is metres-long: sampled per vertex, not per pixel.
+  v_jitter = textureLod(u_jitter_field, a_pos.xy * u_jitter_scale, 0.0).rgb * 2.0 - 1.0;
+  gl_Position = u_view_proj * vec4(a_pos, 1.0);
+}
+)",
+    "#version 330 core\n" LAGR_LIGHTING R"(
+in vec3 v_pos;
+in vec3 v_normal;
+in vec3 v_jitter;
+uniform usampler2D u_ground_ids;   // per heightfield vertex: material id, true class, jitter x 1000
+uniform vec2 u_grid_min;
+uniform float u_grid_res;
+uniform sampler2DArray u_textures;
+uniform float u_tex_scale;
+void main() {
+  ivec2 size = textureSize(u_ground_ids, 0);
+  // Nearest vertex, exactly as Heightfield::MaterialAt.
+  ivec2 ij = clamp(ivec2(floor((v_pos.xy - u_grid_min) / u_grid_res + 0.5)), ivec2(0), size - 1);
+  uvec4 ground = texelFetch(u_ground_ids, ij, 0);
+  uint id = ground.r;
+  float jitter = float(ground.b) * 0.001;
+  vec3 albedo = texture(u_textures, vec3(v_pos.xy * u_tex_scale, float(id))).rgb;
+  vec3 j = v_jitter;
+  albedo *= max(vec3(0.1), 1.0 + jitter * (1.5 * j.r + 0.6 * (j - j.r)));
+  o_color = vec4(Shade(albedo, v_normal), 1.0);
+  o_label = ground.rg;
+}
+)"};
+
+const ShaderSource kBladeShader = {
+    "blade",
+    R"(#version 330 core
+layout(location = 0) in vec4 i_base;   // x, y, ground z, height
+layout(location = 1) in vec4 i_shape;  // yaw, lean, width, first t drawn
+layout(location = 2) in vec4 i_color;
+uniform mat4 u_view_proj;
+uniform float u_width_scale;
+out vec3 v_color;
+out vec2 v_uv;
+out float v_t;
+out vec3 v_normal;
+void main() {
+  // A tapered, bent strip of 5 vertices (3 triangles) made from gl_VertexID:
+  // two levels and a tip. Triangle setup dominates llvmpipe's cost for thin
+  // blades, so they are kept few.
+  int id = gl_VertexID;
+  float t = id >= 4 ? 1.0 : float(id / 2) * 0.5;
+  t = mix(i_shape.w, 1.0, t);  // interior blades over a core: only their top
+  float side = id >= 4 ? 0.0 : ((id % 2) == 0 ? -1.0 : 1.0);
+  float h = i_base.w;
+  float lean = i_shape.y;
+  vec2 dir = vec2(cos(i_shape.x), sin(i_shape.x));
+  vec3 across = vec3(-dir.y, dir.x, 0.0);
+  float half_width = 0.5 * i_shape.z * u_width_scale * (1.0 - 0.85 * t);
+  vec3 p = i_base.xyz + across * side * half_width +
+           vec3(dir * (lean * h * t * t), h * t * (1.0 - 0.3 * lean * lean * t));
+  v_color = i_color.rgb;
+  v_uv = vec2(0.5 + 0.5 * side + 7.0 * fract(i_shape.x), t * h);
+  v_t = t;
+  v_normal = vec3(dir * 0.5, 1.0);
+  gl_Position = u_view_proj * vec4(p, 1.0);
+}
+)",
+    "#version 330 core\n" LAGR_LIGHTING R"(
+in vec3 v_color;
+in vec2 v_uv;
+in float v_t;
+in vec3 v_normal;
+uniform sampler2DArray u_textures;
+uniform float u_layer;
+uniform uvec2 u_label;
+void main() {
+  vec3 albedo = texture(u_textures, vec3(v_uv * vec2(0.1, 1.0), u_layer)).rgb * v_color;
+  albedo *= 0.55 + 0.45 * v_t;  // self-shadowing toward the base of the stand
+  o_color = vec4(Shade(albedo, v_normal), 1.0);
+  o_label = u_label;
+}
+)"};
+
+const ShaderSource kSolidShader = {
+    "solid",
+    R"(#version 330 core
+layout(location = 0) in vec3 a_pos;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 i_center_yaw;
+layout(location = 3) in vec4 i_size_layer;
+layout(location = 4) in vec4 i_color;
+layout(location = 5) in uvec2 i_label;
+uniform mat4 u_view_proj;
+uniform float u_tex_scale;
+out vec3 v_normal;
+out vec2 v_uv;
+out vec3 v_color;
+out float v_t;
+flat out float v_layer;
+flat out float v_core;
+flat out uvec2 v_label;
+void main() {
+  vec3 local = a_pos * i_size_layer.xyz;
+  float c = cos(i_center_yaw.w), s = sin(i_center_yaw.w);
+  vec3 world = vec3(c * local.x - s * local.y, s * local.x + c * local.y, local.z) + i_center_yaw.xyz;
+  vec3 n = a_normal / i_size_layer.xyz;
+  v_normal = vec3(c * n.x - s * n.y, s * n.x + c * n.y, n.z);
+  // Planar mapping in metres on the face's dominant plane.
+  vec3 an = abs(a_normal);
+  vec2 uv = an.z > max(an.x, an.y) ? local.xy : (an.x > an.y ? local.yz : local.xz);
+  v_uv = uv * u_tex_scale;
+  v_color = i_color.rgb;
+  v_layer = i_size_layer.w;
+  v_label = i_label;
+  v_core = i_color.w;
+  if (i_color.w > 0.0) {
+    // A vegetation core (sim/render/render_scene.h): mapped like the blades, whose
+    // texture runs 2 units a metre across and 1 a metre up (world metres, so
+    // neighbouring core boxes join seamlessly), darkened toward the ground.
+    vec2 across = an.z > max(an.x, an.y) ? world.xy : vec2(an.x > an.y ? world.y : world.x, local.z);
+    v_uv = vec2(2.0 * across.x, across.y);
+    v_t = i_color.w * a_pos.z;
+  } else {
+    v_t = 1.0;
+  }
+  gl_Position = u_view_proj * vec4(world, 1.0);
+}
+)",
+    "#version 330 core\n" LAGR_LIGHTING R"(
+in vec3 v_normal;
+in vec2 v_uv;
+in vec3 v_color;
+in float v_t;
+flat in float v_layer;
+flat in float v_core;
+flat in uvec2 v_label;
+uniform sampler2DArray u_textures;
+void main() {
+  if (v_core > 0.0) {
+    // Lit like the blades: their normals (0.5 dir, 1) average to the sun's
+    // elevation term over random yaw; darkened toward the base like them.
+    vec3 albedo = texture(u_textures, vec3(v_uv, v_layer)).rgb * v_color * (0.55 + 0.45 * v_t);
+    float diffuse = max(u_sun_dir.z, 0.0) / 1.118034;
+    o_color = vec4(albedo * (u_ambient + (1.0 - u_ambient) * diffuse), 1.0);
+  } else {
+    vec3 albedo = texture(u_textures, vec3(v_uv, v_layer)).rgb * v_color;
+    o_color = vec4(Shade(albedo, v_normal), 1.0);
+  }
+  o_label = v_label;
+}
+)"};
+
+const ShaderSource kSkyShader = {
+    "sky",
+    R"(#version 330 core
+void main() {
+  // One triangle covering the screen at the far plane (depth 1).
+  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
+  gl_Position = vec4(p, 1.0, 1.0);
+}
+)",
+    R"(#version 330 core
+uniform mat3 u_R_WC;
+uniform vec4 u_intrinsics;  // fx, fy, cx, cy
+uniform float u_height_px;
+uniform vec3 u_sun_dir;
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out uvec2 o_label;
+void main() {
+  float u = gl_FragCoord.x - 0.5;
+  float v = u_height_px - gl_FragCoord.y - 0.5;
+  vec3 ray = normalize(u_R_WC * vec3((u - u_intrinsics.z) / u_intrinsics.x, (v - u_intrinsics.w) / u_intrinsics.y, 1.0));
+  float e = clamp(ray.z, 0.0, 1.0);
+  vec3 horizon = vec3(0.78, 0.84, 0.90);
+  vec3 zenith = vec3(0.32, 0.50, 0.80);
+  vec3 sky = mix(horizon, zenith, sqrt(e));
+  sky += vec3(0.25, 0.22, 0.15) * pow(max(dot(ray, u_sun_dir), 0.0), 48.0);
+  o_color = vec4(min(sky, vec3(1.0)), 1.0);
+  o_label = uvec2(65535u, 0u);
+}
+)"};
+
+namespace {
+
+GLuint CompileStage(GLenum stage, const char* text, const char* name) {
+  GLuint s = glCreateShader(stage);
+  glShaderSource(s, 1, &text, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetShaderInfoLog(s, sizeof(log), nullptr, log);
+    glDeleteShader(s);
+    throw std::runtime_error(std::string("shader '") + name + "' failed to compile: " + log);
+  }
+  return s;
+}
+
+}  // namespace
+
+unsigned int CompileProgram(const ShaderSource& source) {
+  GLuint vs = CompileStage(GL_VERTEX_SHADER, source.vertex, source.name);
+  GLuint fs = CompileStage(GL_FRAGMENT_SHADER, source.fragment, source.name);
+  GLuint p = glCreateProgram();
+  glAttachShader(p, vs);
+  glAttachShader(p, fs);
+  glLinkProgram(p);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetProgramInfoLog(p, sizeof(log), nullptr, log);
+    glDeleteProgram(p);
+    throw std::runtime_error(std::string("program '") + source.name + "' failed to link: " + log);
+  }
+  return p;
+}
+
+}  // namespace lagr::sim

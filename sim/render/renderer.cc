@@ -1,0 +1,602 @@
+#include "sim/render/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <fmt/format.h>
+
+#include "sim/render/gl_context.h"
+#include "sim/render/procedural_texture.h"
+#include "sim/render/render_scene.h"
+#include "sim/render/render_shaders.h"
+
+namespace lagr::sim {
+namespace {
+
+#ifndef GL_TEXTURE_MAX_ANISOTROPY
+#define GL_TEXTURE_MAX_ANISOTROPY 0x84FE
+#endif
+
+void Require(bool ok, const std::string& field, double value, const char* what) {
+  if (!ok) throw std::invalid_argument(fmt::format("renderer.{} ({}) {}", field, value, what));
+}
+
+const void* Offset(size_t bytes) { return reinterpret_cast<const void*>(bytes); }
+
+// Projection of the OpenCV pinhole camera into GL clip space, with pixel centres
+// at integer (u, v) and rows top-down in the image (so GL's bottom-up rows flip
+// on read-back). Acts on camera-frame points (x right, y down, z forward).
+Eigen::Matrix4d PinholeProjection(const PinholeIntrinsics& K, double n, double f) {
+  Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+  const double W = K.width, H = K.height;
+  P(0, 0) = 2 * K.fx_px / W;
+  P(0, 2) = (2 * K.cx_px + 1) / W - 1;
+  P(1, 1) = -2 * K.fy_px / H;
+  P(1, 2) = 1 - (2 * K.cy_px + 1) / H;
+  P(2, 2) = (f + n) / (f - n);
+  P(2, 3) = -2 * f * n / (f - n);
+  P(3, 2) = 1;
+  return P;
+}
+
+// The six frustum planes (a, b, c, d) with a*x + b*y + c*z + d >= 0 inside.
+std::array<Eigen::Vector4d, 6> FrustumPlanes(const Eigen::Matrix4d& M) {
+  std::array<Eigen::Vector4d, 6> planes;
+  for (int k = 0; k < 3; ++k) {
+    planes[2 * k] = (M.row(3) + M.row(k)).transpose();
+    planes[2 * k + 1] = (M.row(3) - M.row(k)).transpose();
+  }
+  return planes;
+}
+
+bool BoxVisible(const std::array<Eigen::Vector4d, 6>& planes, const Eigen::AlignedBox3f& box) {
+  for (const auto& p : planes) {
+    const Eigen::Vector3d far_corner(p.x() >= 0 ? box.max().x() : box.min().x(), p.y() >= 0 ? box.max().y() : box.min().y(),
+                                     p.z() >= 0 ? box.max().z() : box.min().z());
+    if (p.head<3>().dot(far_corner) + p.w() < 0) return false;
+  }
+  return true;
+}
+
+double HorizontalDistance(const Eigen::AlignedBox3f& box, const Eigen::Vector3d& p) {
+  const double dx = std::max({0.0, box.min().x() - p.x(), p.x() - box.max().x()});
+  const double dy = std::max({0.0, box.min().y() - p.y(), p.y() - box.max().y()});
+  return std::hypot(dx, dy);
+}
+
+GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type, const void* data, GLint filter, GLint wrap) {
+  GLuint t;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal), w, h, 0, format, type, data);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter == GL_LINEAR_MIPMAP_LINEAR ? GL_LINEAR : filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
+  if (filter == GL_LINEAR_MIPMAP_LINEAR) glGenerateMipmap(GL_TEXTURE_2D);
+  return t;
+}
+
+}  // namespace
+
+void RendererOptions::Validate() const {
+  Require(near_m > 0, "near_m", near_m, "must be positive");
+  Require(far_m > near_m, "far_m", far_m, "must exceed near_m");
+  Require(texture_size_px >= 16 && texture_size_px <= 2048 && (texture_size_px & (texture_size_px - 1)) == 0,
+          "texture_size_px", texture_size_px, "must be a power of two in [16, 2048]");
+  Require(ground_texture_m > 0, "ground_texture_m", ground_texture_m, "must be positive");
+  Require(solid_texture_m > 0, "solid_texture_m", solid_texture_m, "must be positive");
+  Require(ground_jitter_wavelength_m > 0, "ground_jitter_wavelength_m", ground_jitter_wavelength_m, "must be positive");
+  Require(ambient >= 0 && ambient <= 1, "ambient", ambient, "must be in [0, 1]");
+  Require(terrain_chunk_cells >= 1 && terrain_chunk_cells <= 256 && (terrain_chunk_cells & (terrain_chunk_cells - 1)) == 0,
+          "terrain_chunk_cells", terrain_chunk_cells, "must be a power of two in [1, 256]");
+  Require(terrain_lod_pixel_edge > 0, "terrain_lod_pixel_edge", terrain_lod_pixel_edge, "must be positive");
+  Require(vegetation_tile_m > 0, "vegetation_tile_m", vegetation_tile_m, "must be positive");
+  Require(grass_full_detail_m > 0, "grass_full_detail_m", grass_full_detail_m, "must be positive");
+  Require(cored_full_detail_m > 0, "cored_full_detail_m", cored_full_detail_m, "must be positive");
+  Require(grass_min_fraction > 0 && grass_min_fraction <= 1, "grass_min_fraction", grass_min_fraction, "must be in (0, 1]");
+  Require(max_blades > 0, "max_blades", static_cast<double>(max_blades), "must be positive");
+  vegetation_cores.Validate();
+}
+
+struct Renderer::Gpu {
+  // Programs and their uniform locations.
+  GLuint terrain_program = 0, blade_program = 0, solid_program = 0, sky_program = 0;
+  // Geometry.
+  GLuint terrain_vao = 0, terrain_vbo = 0, terrain_ibo = 0;
+  GLuint blade_vao = 0, blade_vbo = 0;
+  GLuint solid_vao = 0, solid_vbo = 0, solid_ibo = 0, solid_instances = 0;
+  GLuint sky_vao = 0;
+  // Textures.
+  GLuint texture_array = 0, ground_ids = 0, jitter_field = 0;
+  // Draw targets (one framebuffer each), made and resized on demand, with
+  // what was drawn into each and not yet read back.
+  struct Target {
+    GLuint fbo = 0, color_rb = 0, label_rb = 0, depth_rb = 0;
+    int width = 0, height = 0;
+    bool drawn = false;
+    RenderOutputs outputs;
+  };
+  std::vector<Target> targets;
+  bool AnyInFlight() const {
+    return std::any_of(targets.begin(), targets.end(), [](const Target& t) { return t.drawn; });
+  }
+
+  TerrainMesh terrain;
+  VegetationScene vegetation;
+  UnitMeshes unit_meshes;
+  SolidScene solids;
+  std::vector<uint32_t> patch_layer;     // texture layer per vegetation patch
+  std::vector<uint32_t> patch_material;  // material id per vegetation patch
+  std::vector<uint32_t> patch_class;     // TrueClass per vegetation patch
+  Eigen::Vector3f sun_dir_W = Eigen::Vector3f::UnitZ();
+  Eigen::Vector2f grid_min = Eigen::Vector2f::Zero();
+  float grid_res = 0.2f;
+  std::vector<uint8_t> rgba, depth_scratch;
+  std::vector<uint16_t> label_scratch;
+  std::vector<float> depth_buffer;
+  std::vector<std::pair<double, size_t>> draw_order;
+  int core_boxes = 0;
+
+  Target& EnsureTarget(int slot, int w, int h) {
+    if (slot >= static_cast<int>(targets.size())) targets.resize(static_cast<std::size_t>(slot) + 1);
+    Target& t = targets[static_cast<std::size_t>(slot)];
+    if (w == t.width && h == t.height) return t;
+    if (t.fbo == 0) {
+      glGenFramebuffers(1, &t.fbo);
+      glGenRenderbuffers(1, &t.color_rb);
+      glGenRenderbuffers(1, &t.label_rb);
+      glGenRenderbuffers(1, &t.depth_rb);
+    }
+    glBindRenderbuffer(GL_RENDERBUFFER, t.color_rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glBindRenderbuffer(GL_RENDERBUFFER, t.label_rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RG16UI, w, h);
+    glBindRenderbuffer(GL_RENDERBUFFER, t.depth_rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, w, h);
+    glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.color_rb);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, t.label_rb);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth_rb);
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) throw std::runtime_error(fmt::format("framebuffer incomplete: 0x{:x}", status));
+    t.width = w;
+    t.height = h;
+    return t;
+  }
+};
+
+Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOptions& options)
+    : options_(options), context_(std::make_unique<GlContext>()), gpu_(std::make_unique<Gpu>()) {
+  options_.Validate();
+  Gpu& g = *gpu_;
+  const auto gl = LockGl();
+  context_->MakeCurrent();
+
+  g.terrain_program = CompileProgram(kTerrainShader);
+  g.blade_program = CompileProgram(kBladeShader);
+  g.solid_program = CompileProgram(kSolidShader);
+  g.sky_program = CompileProgram(kSkyShader);
+
+  // Textures: one layer per material, then the canopy layer.
+  const int n_materials = static_cast<int>(world.materials.size());
+  // Canopies look and label as the world's "canopy" material when it has one.
+  std::optional<uint16_t> canopy_material;
+  for (const Material& m : world.materials) {
+    if (m.name == "canopy") canopy_material = m.id;
+  }
+  const int canopy_layer = canopy_material ? *canopy_material : n_materials;
+  const int layers = n_materials + 1;
+  const int ts = options_.texture_size_px;
+  glGenTextures(1, &g.texture_array);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, g.texture_array);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGB8, ts, ts, layers, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
+  for (int m = 0; m < layers; ++m) {
+    std::string kind = "canopy";
+    Eigen::Vector3d color(0.22, 0.36, 0.14);
+    if (m < n_materials) {
+      kind = world.materials[m].texture.empty() ? "road" : world.materials[m].texture;
+      color = world.materials[m].color_rgb;
+    }
+    const ImageRgb8 tex = GenerateTexture(kind, color, MixSeed(world.course.seed, 0x7E40 + m), ts);
+    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, m, ts, ts, 1, GL_RGB, GL_UNSIGNED_BYTE, tex.data.data());
+  }
+  glGenerateMipmap(GL_TEXTURE_2D_ARRAY);
+  // Bilinear within the nearest mip level: half the texel reads of trilinear.
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_REPEAT);
+
+  // Per heightfield vertex: (material id, true class, colour jitter x 1000, 0),
+  // one integer fetch per terrain fragment.
+  std::vector<uint16_t> ground(static_cast<size_t>(hf.nx()) * hf.ny() * 4, 0);
+  for (size_t i = 0; i < hf.vertex_materials().size(); ++i) {
+    const Material& m = world.materials.at(hf.vertex_materials()[i]);
+    ground[i * 4 + 0] = m.id;
+    ground[i * 4 + 1] = static_cast<uint16_t>(m.true_class);
+    ground[i * 4 + 2] = static_cast<uint16_t>(std::lround(std::clamp(m.color_jitter, 0.0, 1.0) * 1000));
+  }
+  const ImageRgb8 jitter = GenerateJitterField(MixSeed(world.course.seed, 0x717), 64);
+  g.jitter_field = MakeTexture2D(GL_RGB8, 64, 64, GL_RGB, GL_UNSIGNED_BYTE, jitter.data.data(), GL_LINEAR, GL_REPEAT);
+  g.ground_ids = MakeTexture2D(GL_RGBA16UI, hf.nx(), hf.ny(), GL_RGBA_INTEGER, GL_UNSIGNED_SHORT, ground.data(),
+                               GL_NEAREST, GL_CLAMP_TO_EDGE);
+  g.grid_min = hf.min_m().cast<float>();
+  g.grid_res = static_cast<float>(hf.resolution_m());
+
+  // Terrain.
+  g.terrain = BuildTerrainMesh(hf, options_.terrain_chunk_cells, 0.3);
+  glGenVertexArrays(1, &g.terrain_vao);
+  glBindVertexArray(g.terrain_vao);
+  glGenBuffers(1, &g.terrain_vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, g.terrain_vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.terrain.vertices.size() * sizeof(float)), g.terrain.vertices.data(), GL_STATIC_DRAW);
+  glGenBuffers(1, &g.terrain_ibo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.terrain_ibo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.terrain.indices.size() * sizeof(uint32_t)), g.terrain.indices.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), Offset(0));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), Offset(3 * sizeof(float)));
+  g.terrain.vertices = {};  // uploaded; keep only the chunk table
+  g.terrain.indices = {};
+
+  // Vegetation.
+  if (options_.draw_vegetation) {
+    g.vegetation = BuildVegetation(world, hf, options_.vegetation_tile_m, options_.max_blades, options_.vegetation_cores);
+  }
+  for (const VegetationPatch& p : world.vegetation) {
+    g.patch_layer.push_back(p.material_id);
+    g.patch_material.push_back(p.material_id);
+    g.patch_class.push_back(static_cast<uint32_t>(p.passable ? TrueClass::kGround : TrueClass::kObstacle));
+  }
+  glGenVertexArrays(1, &g.blade_vao);
+  glBindVertexArray(g.blade_vao);
+  glGenBuffers(1, &g.blade_vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, g.blade_vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.vegetation.blades.size() * sizeof(BladeInstance)),
+               g.vegetation.blades.empty() ? nullptr : g.vegetation.blades.data(), GL_STATIC_DRAW);
+  for (GLuint a = 0; a < 3; ++a) {
+    glEnableVertexAttribArray(a);
+    glVertexAttribPointer(a, 4, GL_FLOAT, GL_FALSE, sizeof(BladeInstance), Offset(a * 4 * sizeof(float)));
+    glVertexAttribDivisor(a, 1);
+  }
+  g.vegetation.blades = {};
+
+  // Solids.
+  g.unit_meshes = BuildUnitMeshes(world.course.seed);
+  g.solids = BuildSolids(world, hf, canopy_layer, canopy_material);
+  AppendVegetationCores(world, g.vegetation, g.solids);
+  g.core_boxes = static_cast<int>(g.vegetation.cores.size());
+  g.vegetation.cores = {};
+  glGenVertexArrays(1, &g.solid_vao);
+  glBindVertexArray(g.solid_vao);
+  glGenBuffers(1, &g.solid_vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, g.solid_vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.unit_meshes.vertices.size() * sizeof(float)), g.unit_meshes.vertices.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), Offset(0));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), Offset(3 * sizeof(float)));
+  glGenBuffers(1, &g.solid_ibo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.solid_ibo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.unit_meshes.indices.size() * sizeof(uint32_t)), g.unit_meshes.indices.data(), GL_STATIC_DRAW);
+  glGenBuffers(1, &g.solid_instances);
+  glBindBuffer(GL_ARRAY_BUFFER, g.solid_instances);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.solids.instances.size() * sizeof(SolidInstance)),
+               g.solids.instances.empty() ? nullptr : g.solids.instances.data(), GL_STATIC_DRAW);
+  for (GLuint a = 2; a < 5; ++a) {
+    glEnableVertexAttribArray(a);
+    glVertexAttribPointer(a, 4, GL_FLOAT, GL_FALSE, sizeof(SolidInstance), Offset((a - 2) * 4 * sizeof(float)));
+    glVertexAttribDivisor(a, 1);
+  }
+  glEnableVertexAttribArray(5);
+  glVertexAttribIPointer(5, 2, GL_UNSIGNED_INT, sizeof(SolidInstance), Offset(12 * sizeof(float)));
+  glVertexAttribDivisor(5, 1);
+
+  glGenVertexArrays(1, &g.sky_vao);  // a core profile needs a bound VAO even for gl_VertexID draws
+  glBindVertexArray(0);
+
+  const double az = world.course.sun_azimuth_rad, el = world.course.sun_elevation_rad;
+  g.sun_dir_W = Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)).cast<float>();
+
+  // Constant uniforms.
+  auto common = [&](GLuint p) {
+    glUseProgram(p);
+    glUniform3fv(glGetUniformLocation(p, "u_sun_dir"), 1, g.sun_dir_W.data());
+    glUniform1f(glGetUniformLocation(p, "u_ambient"), static_cast<float>(options_.ambient));
+    glUniform1i(glGetUniformLocation(p, "u_textures"), 0);
+  };
+  common(g.terrain_program);
+  glUniform1i(glGetUniformLocation(g.terrain_program, "u_ground_ids"), 1);
+  glUniform1i(glGetUniformLocation(g.terrain_program, "u_jitter_field"), 3);
+  glUniform2fv(glGetUniformLocation(g.terrain_program, "u_grid_min"), 1, g.grid_min.data());
+  glUniform1f(glGetUniformLocation(g.terrain_program, "u_grid_res"), g.grid_res);
+  glUniform1f(glGetUniformLocation(g.terrain_program, "u_tex_scale"), static_cast<float>(1.0 / options_.ground_texture_m));
+  glUniform1f(glGetUniformLocation(g.terrain_program, "u_jitter_scale"),
+              static_cast<float>(1.0 / (4.0 * options_.ground_jitter_wavelength_m)));
+  common(g.blade_program);
+  common(g.solid_program);
+  glUniform1f(glGetUniformLocation(g.solid_program, "u_tex_scale"), static_cast<float>(1.0 / options_.solid_texture_m));
+  glUseProgram(g.sky_program);
+  glUniform3fv(glGetUniformLocation(g.sky_program, "u_sun_dir"), 1, g.sun_dir_W.data());
+  glUseProgram(0);
+
+  const GLenum err = glGetError();
+  if (err != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x} while building the renderer", err));
+}
+
+void Renderer::HoldGlForDraw() {
+  if (!gl_.owns_lock()) {
+    gl_ = LockGl();
+    gl_holder_ = std::this_thread::get_id();
+  } else if (std::this_thread::get_id() != gl_holder_) {
+    throw std::logic_error("Draw: a renderer's views are drawn and read back on one thread");
+  }
+}
+
+Renderer::~Renderer() {
+  if (!gpu_) return;
+  const auto gl = gl_.owns_lock() ? std::move(gl_) : LockGl();  // views left in flight are dropped
+  context_->MakeCurrent();
+  Gpu& g = *gpu_;
+  for (GLuint p : {g.terrain_program, g.blade_program, g.solid_program, g.sky_program}) glDeleteProgram(p);
+  GLuint vaos[] = {g.terrain_vao, g.blade_vao, g.solid_vao, g.sky_vao};
+  glDeleteVertexArrays(4, vaos);
+  GLuint buffers[] = {g.terrain_vbo, g.terrain_ibo, g.blade_vbo, g.solid_vbo, g.solid_ibo, g.solid_instances};
+  glDeleteBuffers(6, buffers);
+  GLuint textures[] = {g.texture_array, g.ground_ids, g.jitter_field};
+  glDeleteTextures(3, textures);
+  for (const Gpu::Target& t : g.targets) {
+    if (t.fbo == 0) continue;
+    GLuint rbs[] = {t.color_rb, t.label_rb, t.depth_rb};
+    glDeleteRenderbuffers(3, rbs);
+    glDeleteFramebuffers(1, &t.fbo);
+  }
+}
+
+int64_t Renderer::blade_count() const {
+  int64_t n = 0;
+  for (const VegetationTile& t : gpu_->vegetation.tiles) n += t.count;
+  return n;
+}
+
+double Renderer::vegetation_thinning() const { return gpu_->vegetation.thinning; }
+
+int64_t Renderer::blades_dropped_for_cores() const { return gpu_->vegetation.blades_dropped; }
+
+int Renderer::vegetation_core_boxes() const { return gpu_->core_boxes; }
+
+RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrinsics& K,
+                              const std::optional<Eigen::Vector3d>& lod_origin_W, const RenderOutputs& outputs) {
+  Draw(0, X_WC, K, lod_origin_W, outputs);
+  return ReadBack(0);
+}
+
+void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrinsics& K,
+                    const std::optional<Eigen::Vector3d>& lod_origin_W, const RenderOutputs& outputs) {
+  if (K.width <= 0 || K.height <= 0 || K.fx_px <= 0 || K.fy_px <= 0) {
+    throw std::invalid_argument(fmt::format("Render: bad intrinsics {}x{} fx {} fy {}", K.width, K.height, K.fx_px, K.fy_px));
+  }
+  if (slot < 0 || slot >= kMaxDrawSlots) {
+    throw std::invalid_argument(fmt::format("Draw: slot {} (0 to {})", slot, kMaxDrawSlots - 1));
+  }
+  HoldGlForDraw();
+  // A draw that fails leaves no view in flight, and gives the lock back if no
+  // other view is.
+  struct ReleaseIfIdle {
+    Renderer& r;
+    ~ReleaseIfIdle() {
+      if (!r.gpu_->AnyInFlight()) r.gl_.unlock();
+    }
+  } release_if_idle{*this};
+  context_->MakeCurrent();
+  Gpu& g = *gpu_;
+  if (slot < static_cast<int>(g.targets.size()) && g.targets[static_cast<std::size_t>(slot)].drawn) {
+    throw std::logic_error(fmt::format("Draw: slot {} was drawn and not read back", slot));
+  }
+  Gpu::Target& target = g.EnsureTarget(slot, K.width, K.height);
+  stats_ = {};
+
+  const Eigen::Matrix4d view = X_WC.inverse().matrix();
+  const Eigen::Matrix4d view_proj_d = PinholeProjection(K, options_.near_m, options_.far_m) * view;
+  const Eigen::Matrix4f view_proj = view_proj_d.cast<float>();
+  const auto planes = FrustumPlanes(view_proj_d);
+  const Eigen::Vector3d eye = lod_origin_W.value_or(X_WC.translation());
+
+  glBindFramebuffer(GL_FRAMEBUFFER, target.fbo);
+  glViewport(0, 0, K.width, K.height);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_CULL_FACE);
+  const GLfloat clear_color[4] = {0, 0, 0, 1};
+  const GLuint clear_label[4] = {kSkyMaterialId, static_cast<GLuint>(TrueClass::kNone), 0, 0};
+  const GLfloat clear_depth = 1.0f;
+  const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, outputs.labels ? GLenum{GL_COLOR_ATTACHMENT1} : GLenum{GL_NONE}};
+  glDrawBuffers(2, buffers);
+  glClearBufferfv(GL_COLOR, 0, clear_color);
+  if (outputs.labels) glClearBufferuiv(GL_COLOR, 1, clear_label);
+  glClearBufferfv(GL_DEPTH, 0, &clear_depth);
+
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, g.texture_array);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, g.ground_ids);
+  glActiveTexture(GL_TEXTURE3);
+  glBindTexture(GL_TEXTURE_2D, g.jitter_field);
+
+  // Solids first: they occlude the most, and early depth rejects what is behind.
+  if (!g.solids.batches.empty()) {
+    glUseProgram(g.solid_program);
+    glUniformMatrix4fv(glGetUniformLocation(g.solid_program, "u_view_proj"), 1, GL_FALSE, view_proj.data());
+    glBindVertexArray(g.solid_vao);
+    for (const SolidBatch& b : g.solids.batches) {
+      const UnitMeshes::Range& r = g.unit_meshes.ranges[static_cast<int>(b.mesh)];
+      glDrawElementsInstancedBaseVertexBaseInstance(GL_TRIANGLES, static_cast<GLsizei>(r.index_count), GL_UNSIGNED_INT,
+                                                    Offset(r.first_index * sizeof(uint32_t)), static_cast<GLsizei>(b.count),
+                                                    r.base_vertex, b.first);
+      stats_.solid_instances += static_cast<int>(b.count);
+    }
+  }
+
+  // Vegetation tiles: culled, thinned with distance.
+  if (!g.vegetation.tiles.empty()) {
+    glUseProgram(g.blade_program);
+    glUniformMatrix4fv(glGetUniformLocation(g.blade_program, "u_view_proj"), 1, GL_FALSE, view_proj.data());
+    const GLint loc_width = glGetUniformLocation(g.blade_program, "u_width_scale");
+    const GLint loc_layer = glGetUniformLocation(g.blade_program, "u_layer");
+    const GLint loc_label = glGetUniformLocation(g.blade_program, "u_label");
+    glBindVertexArray(g.blade_vao);
+    // Near to far (ties by index, so the order is deterministic).
+    g.draw_order.clear();
+    for (size_t k = 0; k < g.vegetation.tiles.size(); ++k) {
+      const VegetationTile& t = g.vegetation.tiles[k];
+      if (BoxVisible(planes, t.box)) g.draw_order.emplace_back(HorizontalDistance(t.box, eye), k);
+    }
+    std::sort(g.draw_order.begin(), g.draw_order.end());
+    for (const auto& [d, k] : g.draw_order) {
+      const VegetationTile& t = g.vegetation.tiles[k];
+      const double full_m = t.cored ? options_.cored_full_detail_m : options_.grass_full_detail_m;
+      const double ratio = full_m / std::max(d, 1e-3);
+      const double fraction = std::clamp(ratio * ratio, options_.grass_min_fraction, 1.0);
+      const GLsizei count = static_cast<GLsizei>(std::ceil(fraction * t.count));
+      glUniform1f(loc_width, static_cast<float>(std::pow(fraction, -0.75)));
+      glUniform1f(loc_layer, static_cast<float>(g.patch_layer[t.patch]));
+      glUniform2ui(loc_label, g.patch_material[t.patch], g.patch_class[t.patch]);
+      glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 5, count, t.first);
+      ++stats_.vegetation_tiles_drawn;
+      stats_.blades_drawn += count;
+    }
+  }
+
+  // Terrain chunks: culled, level of detail from the distance.
+  glUseProgram(g.terrain_program);
+  glUniformMatrix4fv(glGetUniformLocation(g.terrain_program, "u_view_proj"), 1, GL_FALSE, view_proj.data());
+  glBindVertexArray(g.terrain_vao);
+  // Near to far, so early depth rejection spares shading what is hidden.
+  g.draw_order.clear();
+  for (size_t k = 0; k < g.terrain.chunks.size(); ++k) {
+    const TerrainMesh::Chunk& c = g.terrain.chunks[k];
+    if (BoxVisible(planes, c.box)) g.draw_order.emplace_back(HorizontalDistance(c.box, eye), k);
+  }
+  std::sort(g.draw_order.begin(), g.draw_order.end());
+  for (const auto& [d, k] : g.draw_order) {
+    const TerrainMesh::Chunk& c = g.terrain.chunks[k];
+    const double edge_m = d * options_.terrain_lod_pixel_edge / K.fx_px;
+    int lod = 0;
+    while (lod + 1 < g.terrain.lod_count && (1 << (lod + 1)) * g.grid_res <= edge_m) ++lod;
+    glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(c.count[lod]), GL_UNSIGNED_INT,
+                             Offset(c.first[lod] * sizeof(uint32_t)), c.base_vertex[lod]);
+    ++stats_.terrain_chunks_drawn;
+  }
+
+  // Sky where nothing was drawn.
+  glUseProgram(g.sky_program);
+  const Eigen::Matrix3f R_WC = X_WC.rotation().cast<float>();
+  glUniformMatrix3fv(glGetUniformLocation(g.sky_program, "u_R_WC"), 1, GL_FALSE, R_WC.data());
+  glUniform4f(glGetUniformLocation(g.sky_program, "u_intrinsics"), static_cast<float>(K.fx_px), static_cast<float>(K.fy_px),
+              static_cast<float>(K.cx_px), static_cast<float>(K.cy_px));
+  glUniform1f(glGetUniformLocation(g.sky_program, "u_height_px"), static_cast<float>(K.height));
+  glBindVertexArray(g.sky_vao);
+  glDepthMask(GL_FALSE);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
+  glBindVertexArray(0);
+  glFlush();  // hands the frame to llvmpipe's rasterizer threads; this thread goes on
+  const GLenum err = glGetError();
+  if (err != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x} while drawing", err));
+  target.drawn = true;  // in flight only once drawn without error
+  target.outputs = outputs;
+}
+
+RenderedView Renderer::ReadBack(int slot) {
+  Gpu& g = *gpu_;
+  if (slot < 0 || slot >= static_cast<int>(g.targets.size()) || !g.targets[static_cast<std::size_t>(slot)].drawn) {
+    throw std::logic_error(fmt::format("ReadBack: nothing drawn in slot {}", slot));
+  }
+  if (std::this_thread::get_id() != gl_holder_) {
+    throw std::logic_error("ReadBack: a renderer's views are drawn and read back on one thread");
+  }
+  Gpu::Target& target = g.targets[static_cast<std::size_t>(slot)];
+  target.drawn = false;
+  const RenderOutputs outputs = target.outputs;
+  context_->MakeCurrent();
+  glBindFramebuffer(GL_FRAMEBUFFER, target.fbo);
+  // Read back and flip rows (GL's are bottom-up).
+  const int w = target.width, h = target.height;
+  const size_t n = static_cast<size_t>(w) * h;
+  g.rgba.resize(n * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, g.rgba.data());
+  if (outputs.labels) {
+    g.label_scratch.resize(n * 2);
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(0, 0, w, h, GL_RG_INTEGER, GL_UNSIGNED_SHORT, g.label_scratch.data());
+  }
+  if (outputs.depth) {
+    g.depth_buffer.resize(n);
+    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, g.depth_buffer.data());
+  }
+  const GLenum err = glGetError();
+  // The GL lock goes with the last view in flight, before the CPU-only conversion.
+  if (!g.AnyInFlight()) gl_.unlock();
+  if (err != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x} while rendering", err));
+
+  RenderedView out;
+  out.rgb.width = w;
+  out.rgb.height = h;
+  out.rgb.data.resize(n * 3);
+  for (int v = 0; v < h; ++v) {
+    const uint8_t* src = g.rgba.data() + static_cast<size_t>(h - 1 - v) * w * 4;
+    uint8_t* dst = out.rgb.data.data() + static_cast<size_t>(v) * w * 3;
+    for (int u = 0; u < w; ++u, src += 4, dst += 3) {
+      dst[0] = src[0];
+      dst[1] = src[1];
+      dst[2] = src[2];
+    }
+  }
+  if (outputs.labels) {
+    out.labels.width = w;
+    out.labels.height = h;
+    out.labels.material_id.resize(n);
+    out.labels.true_class.resize(n);
+    for (int v = 0; v < h; ++v) {
+      const size_t src_row = static_cast<size_t>(h - 1 - v) * w, dst_row = static_cast<size_t>(v) * w;
+      for (int u = 0; u < w; ++u) {
+        out.labels.material_id[dst_row + u] = g.label_scratch[(src_row + u) * 2 + 0];
+        out.labels.true_class[dst_row + u] = static_cast<TrueClass>(g.label_scratch[(src_row + u) * 2 + 1]);
+      }
+    }
+  }
+  if (outputs.depth) {
+    out.depth_m.width = w;
+    out.depth_m.height = h;
+    out.depth_m.data.resize(n);
+    const double f = options_.far_m, ne = options_.near_m;
+    const float inf = std::numeric_limits<float>::infinity();
+    for (int v = 0; v < h; ++v) {
+      const size_t src_row = static_cast<size_t>(h - 1 - v) * w, dst_row = static_cast<size_t>(v) * w;
+      for (int u = 0; u < w; ++u) {
+        const double depth = g.depth_buffer[src_row + u];
+        if (depth >= 1.0) {
+          out.depth_m.data[dst_row + u] = inf;
+        } else {
+          const double z_ndc = 2.0 * depth - 1.0;
+          out.depth_m.data[dst_row + u] = static_cast<float>(2.0 * f * ne / ((f + ne) - z_ndc * (f - ne)));
+        }
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace lagr::sim

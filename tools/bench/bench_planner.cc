@@ -1,0 +1,235 @@
+// `lagr bench planner --out FILE.json`: plan quality and speed of the OMPL
+// planners against the exact 8-connected grid optimum (planner/planning/grid_planner.h).
+//
+// A fixed set of seeded cost maps (half 40 m, half 100 m across, 0.2 m cells)
+// with graded costs (a sum of Gaussian bumps) and lethal blobs (discs and
+// wall segments), start and goal in opposite corners. Every planner
+// configuration plans every map once (plans are deterministic); every path and
+// the grid optimum are scored with the same exact measure, J = integral of
+// (1 + cost) ds, and every path is sampled at 5 mm steps to count samples in
+// lethal cells (violations). Reported per planner and budget: median and worst
+// ratio J / J_grid, median wall time per plan, failures, violations; under
+// `default`, the default planner's figures on the 100 m maps.
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "planner/planning/cost_map.h"
+#include "planner/planning/grid_planner.h"
+#include "planner/planning/ompl_planner.h"
+#include "planner/planning/path.h"
+#include "planner/planner_options.h"
+#include "tools/bench/bench_registry.h"
+
+namespace lagr::tools {
+namespace {
+
+using planner::CostMap;
+using planner::GridGeometry;
+
+struct BenchMap {
+  std::string name;
+  double size_m = 0.0;
+  CostMap map;
+  Eigen::Vector2d start, goal;
+  double grid_cost = 0.0;
+  double grid_ms = 0.0;
+};
+
+CostMap MakeCostMap(double size_m, uint64_t seed, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
+  GridGeometry g;
+  g.resolution_m = 0.2;
+  g.width = g.height = static_cast<int>(std::lround(size_m / g.resolution_m));
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<float> raw(g.cell_count(), 0.0f);
+  // Graded costs: Gaussian bumps, clipped to [0, 5] per metre.
+  const int bumps = static_cast<int>(size_m / 2.5);
+  struct Bump { Eigen::Vector2d c; double a, s; };
+  std::vector<Bump> bs;
+  for (int i = 0; i < bumps; ++i)
+    bs.push_back({Eigen::Vector2d(u(rng), u(rng)) * size_m, 0.5 + 3.5 * u(rng), 1.5 + (size_m / 12.0) * u(rng)});
+  for (int iy = 0; iy < g.height; ++iy)
+    for (int ix = 0; ix < g.width; ++ix) {
+      const Eigen::Vector2d p = g.CenterOf(ix, iy);
+      double c = 0.0;
+      for (const auto& b : bs) {
+        const double d2 = (p - b.c).squaredNorm() / (b.s * b.s);
+        if (d2 < 9.0) c += b.a * std::exp(-0.5 * d2);
+      }
+      raw[g.Flat(ix, iy)] = static_cast<float>(std::min(c, 5.0));
+    }
+  // Lethal blobs: discs and wall segments.
+  const int discs = static_cast<int>(size_m * size_m / 90.0);
+  for (int i = 0; i < discs; ++i) {
+    const Eigen::Vector2d c = Eigen::Vector2d(u(rng), u(rng)) * size_m;
+    const double r = 0.4 + 2.2 * u(rng);
+    for (int iy = 0; iy < g.height; ++iy)
+      for (int ix = 0; ix < g.width; ++ix)
+        if ((g.CenterOf(ix, iy) - c).norm() <= r) raw[g.Flat(ix, iy)] = std::numeric_limits<float>::infinity();
+  }
+  const int walls = static_cast<int>(size_m / 8.0);
+  for (int i = 0; i < walls; ++i) {
+    const Eigen::Vector2d a = Eigen::Vector2d(u(rng), u(rng)) * size_m;
+    const double ang = 2.0 * M_PI * u(rng), len = 3.0 + 0.12 * size_m * u(rng);
+    const Eigen::Vector2d d(std::cos(ang), std::sin(ang));
+    for (double s = 0.0; s <= len; s += 0.05) {
+      if (auto c = g.CellOf(a + s * d)) raw[g.Flat(c->ix, c->iy)] = std::numeric_limits<float>::infinity();
+    }
+  }
+  // Keep start and goal clear.
+  for (const Eigen::Vector2d& q : {start, goal})
+    for (int iy = 0; iy < g.height; ++iy)
+      for (int ix = 0; ix < g.width; ++ix)
+        if ((g.CenterOf(ix, iy) - q).norm() <= 2.5) raw[g.Flat(ix, iy)] = 0.0f;
+  return CostMap::FromRawCosts(g, std::move(raw), planner::CostMapOptions{});
+}
+
+double MsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::vector<BenchMap> MakeMaps(bool quick) {
+  std::vector<BenchMap> maps;
+  const int per_size = quick ? 1 : 5;
+  for (double size : {40.0, 100.0}) {
+    if (quick && size > 40.0) break;
+    for (int i = 0; i < per_size; ++i) {
+      for (uint64_t attempt = 0;; ++attempt) {
+        const uint64_t seed = 1000 * static_cast<uint64_t>(size) + 17 * i + 100000 * attempt;
+        const Eigen::Vector2d start(2.0, 2.0 + 0.3 * i), goal(size - 2.0, size - 2.5 - 0.2 * i);
+        BenchMap m{fmt::format("{}m_{}", static_cast<int>(size), i), size,
+                   MakeCostMap(size, seed, start, goal), start, goal};
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto plan = planner::PlanOnGrid(m.map, start, goal);
+        m.grid_ms = MsSince(t0);
+        if (!plan) continue;  // blocked: next attempt
+        m.grid_cost = plan->cost;
+        maps.push_back(std::move(m));
+        break;
+      }
+    }
+  }
+  while (quick && maps.size() > 2) maps.pop_back();
+  if (quick && maps.size() < 2) {
+    // A second small map: the first 40 m map's seed shifted.
+    const Eigen::Vector2d start(2.0, 2.0), goal(38.0, 37.0);
+    BenchMap m{"40m_q", 40.0, MakeCostMap(40.0, 777, start, goal), start, goal};
+    if (auto plan = planner::PlanOnGrid(m.map, start, goal)) {
+      m.grid_cost = plan->cost;
+      maps.push_back(std::move(m));
+    }
+  }
+  return maps;
+}
+
+struct Config {
+  std::string label;
+  planner::OmplPlannerOptions options;
+};
+
+nlohmann::json Summarize(const std::vector<double>& ratios, const std::vector<double>& walls, int failures,
+                         int64_t violations, int plans) {
+  nlohmann::json j;
+  j["plans"] = plans;
+  j["failures"] = failures;
+  j["lethal_violations"] = violations;
+  if (!ratios.empty()) {
+    j["median_ratio"] = Median(ratios);
+    j["worst_ratio"] = *std::max_element(ratios.begin(), ratios.end());
+  } else {
+    j["median_ratio"] = nullptr;
+    j["worst_ratio"] = nullptr;
+  }
+  j["median_wall_ms"] = walls.empty() ? 0.0 : Median(walls);
+  return j;
+}
+
+nlohmann::json RunPlannerBench(const BenchOptions& bench) {
+  const auto maps = MakeMaps(bench.quick);
+  const planner::OmplPlannerOptions defaults;
+  planner::SeedOmplOnce(static_cast<uint64_t>(defaults.seed));
+  std::vector<Config> configs;
+  auto add = [&](const std::string& planner_name, int budget, const std::string& heuristic, bool refine,
+                 double corridor = -1.0) {
+    Config c;
+    c.options = defaults;
+    if (corridor >= 0.0) c.options.corridor_fraction = corridor;
+    c.options.planner = planner_name;
+    c.options.budget_iterations = budget;
+    c.options.heuristic = heuristic;
+    c.options.refine = refine;
+    c.label = fmt::format("{}/{}{}/{}/{}", planner_name, heuristic,
+                          heuristic == "coarse_grid" ? fmt::format("+corridor{}", c.options.corridor_fraction) : "",
+                          refine ? "refine" : "raw", budget);
+    configs.push_back(c);
+  };
+  add(defaults.planner, defaults.budget_iterations, defaults.heuristic, defaults.refine);  // the default first
+  if (!bench.quick) {
+    for (int b : {1000, 3000, 10000}) add("bitstar", b, "euclidean", false);  // plain BIT*
+    for (int b : {3000, 10000}) add("bitstar", b, "euclidean", true);
+    for (int b : {1000, 3000, 10000}) add("bitstar", b, "coarse_grid", false);
+    for (int b : {1000, 3000, 10000, 20000}) add("bitstar", b, "coarse_grid", true);
+    for (int b : {3000, 10000}) add("bitstar", b, "coarse_grid", true, 0.0);  // heuristic, no corridor
+    for (int b : {3000, 10000}) add("abitstar", b, "coarse_grid", true);
+    for (int b : {3000, 10000}) add("rrtstar", b, "euclidean", true);
+    for (int b : {3000, 10000}) add("informed_rrtstar", b, "coarse_grid", true);
+    add("grid", 1, "euclidean", true);  // the grid path itself, refined (not OMPL)
+  }
+  nlohmann::json out;
+  out["maps"] = nlohmann::json::array();
+  std::vector<double> grid_ms_100;
+  for (const auto& m : maps) {
+    out["maps"].push_back({{"name", m.name}, {"size_m", m.size_m}, {"grid_cost", m.grid_cost},
+                           {"grid_wall_ms", m.grid_ms}, {"lethal_cells", m.map.lethal_count()}});
+    if (m.size_m > 50.0) grid_ms_100.push_back(m.grid_ms);
+  }
+  if (!grid_ms_100.empty()) out["grid_reference_median_wall_ms_100m"] = Median(grid_ms_100);
+  out["planners"] = nlohmann::json::array();
+  for (size_t ci = 0; ci < configs.size(); ++ci) {
+    const Config& c = configs[ci];
+    const planner::OmplPlanner p(c.options);
+    nlohmann::json entry{{"label", c.label}, {"planner", c.options.planner},
+                         {"budget_iterations", c.options.budget_iterations},
+                         {"heuristic", c.options.heuristic}, {"refine", c.options.refine}};
+    for (double size : {40.0, 100.0}) {
+      std::vector<double> ratios, walls;
+      int failures = 0, plans = 0;
+      int64_t violations = 0;
+      for (const auto& m : maps) {
+        if (m.size_m != size) continue;
+        ++plans;
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto r = p.Plan(m.map, m.start, m.goal, 0);
+        walls.push_back(MsSince(t0));
+        if (!r.solved) {
+          ++failures;
+          fmt::print(stderr, "  {} failed on {}: {}\n", c.label, m.name, r.message);
+          continue;
+        }
+        const auto sampled = planner::SamplePathCost(m.map, r.path, 0.005);
+        violations += sampled.lethal_samples;
+        ratios.push_back(r.cost / m.grid_cost);
+      }
+      if (plans == 0) continue;
+      entry[fmt::format("{}m", static_cast<int>(size))] = Summarize(ratios, walls, failures, violations, plans);
+    }
+    fmt::print(stderr, "{}: {}\n", c.label, entry.dump());
+    if (ci == 0) {
+      out["default"] = entry.contains("100m") ? entry["100m"] : entry["40m"];
+      out["default"]["planner"] = c.label;
+    }
+    out["planners"].push_back(entry);
+  }
+  return out;
+}
+
+const bool kRegistered = RegisterBench(
+    {"planner", "OMPL planners vs the exact grid optimum on seeded 40 m and 100 m cost maps", &RunPlannerBench});
+
+}  // namespace
+}  // namespace lagr::tools

@@ -1,0 +1,51 @@
+// CourseResults: the numbers a three-run course produces, and their files:
+// DIR/results.json (schema in docs/course.md) and DIR/results.csv (one row a run).
+// Times are simulation seconds; wall_s is the only wall-clock figure.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+namespace lagr::tools {
+
+struct RunResult {
+  int run = 1;
+  bool reached_goal = false;
+  double time_s = 0.0;              // simulation time to the goal, or to the time limit
+  double path_length_m = 0.0;       // driven, from the true pose
+  int bumper_hits = 0;              // rising edges of the bumper
+  int stalls = 0;                   // stuck events handled by the reflexes
+  double time_in_untraversable_s = 0.0;  // time the footprint centre spent in truly OBSTACLE cells
+  double wall_s = 0.0;
+  double realtime_factor = 0.0;     // time_s / wall_s
+  int plans = 0;                    // planner calls
+  int plan_failures = 0;            // planner calls that found no path in budget
+  int models = 0;                   // learner models at the end of the run
+  std::vector<Eigen::Vector2d> driven_path_W_m;  // true positions, subsampled (for reports)
+};
+
+struct CourseResults {
+  std::string world;
+  std::string world_path;
+  std::string mode;                 // learn | geometry | oracle
+  uint64_t seed = 0;
+  std::vector<int> no_stereo_runs;
+  std::vector<RunResult> runs;
+  double straight_line_m = 0.0;     // start to goal
+  std::string output_digest;        // hex FNV-1a of the onboard output (onboard::OnboardStack::output_digest)
+
+  // run k time / run 1 time, when both runs exist; nullopt otherwise.
+  std::optional<double> RatioToRun1(int run) const;
+};
+
+nlohmann::json ToJson(const CourseResults& results);
+std::string ToCsv(const CourseResults& results);
+
+// Writes DIR/results.json and DIR/results.csv whole.
+void WriteCourseResults(const CourseResults& results, const std::string& dir);
+
+}  // namespace lagr::tools

@@ -1,0 +1,71 @@
+// CourseRunner: `lagr course`. Runs a course several times (three by default)
+// from the same start, headless, on the simulation clock. The loop is three
+// parts that never reach into each other:
+//   - the simulation (tools/course/course_simulation.h) steps the physics and
+//     renders the cameras, producing the robot's input stream;
+//   - the onboard stack (vehicle/onboard/onboard_stack.h) consumes the stream
+//     and returns wheel commands at control ticks;
+//   - the referee (tools/course/referee.h) judges each run from the truth, and
+//     observers (tools/course/course_observer.h) record, trace, snapshot,
+//     print progress and build the report beside it.
+// What the robot learned (the learner's models, the world model, the driven
+// paths) carries from run to run, so the per-run times show the learning.
+// Ground truth is used only by the referee, the observers and, in oracle mode,
+// to give the world model the true map.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tools/course/course_observer.h"
+#include "tools/course/course_results.h"
+#include "vehicle/onboard/onboard_stack.h"
+
+namespace lagr::tools {
+
+struct CourseRunOptions {
+  std::string world = "barrier";       // a path, or a name in worlds/
+  int runs = 3;
+  std::string out_dir;                 // default: out/<world name>-<mode>
+  std::optional<uint64_t> seed;        // default: the world's course.seed
+  onboard::OnboardMode mode = onboard::OnboardMode::kLearn;
+  std::string memory_path;             // load it if it exists, save after every run
+  std::vector<int> no_stereo_runs;     // runs that navigate on learned models and memory alone
+  bool record = false;                 // write DIR/robot_log.db
+  bool trace = false;                  // write DIR/trace.csv: one row per control tick (docs/course.md)
+  double snapshot_period_s = 0.0;      // > 0: DIR/snapshots/ every this many simulated seconds (docs/course.md)
+  std::string vehicle_yaml;            // default: vehicle/lagr.yaml
+  std::string planner_yaml;            // default: planner/planner.yaml
+  std::optional<std::string> stereo_mode;  // "sgbm" or "ideal": overrides the vehicle file
+  double control_period_s = 0.05;      // navigator rate
+  double progress_period_s = 10.0;     // a progress line every this many simulated seconds
+  // Renderer threads, each with its own GL context, sharing a tick's four eyes
+  // (sim/render/parallel_stereo_renderer.h; one context draws at a time, and one
+  // keeps llvmpipe busiest, since it draws all four eyes before reading any
+  // back). Results do not depend on it.
+  int render_threads = 1;
+  bool progress = true;
+  bool write_report = true;
+  int operator_views_per_run = 2;      // frames of each run kept for the report
+  // Observers besides the ones the options above turn on (evaluation hooks),
+  // called after them; not owned, and must outlive RunCourse.
+  std::vector<CourseObserver*> observers;
+  // The learner's options, replacing the vehicle file's (ablations); may be empty.
+  std::function<void(perception::PerceptionOptions&)> adjust_perception;
+
+  void Validate() const;  // throws ConfigError naming the option
+};
+
+struct CourseRunOutput {
+  CourseResults results;
+  std::string out_dir;
+};
+
+// Runs the course and writes DIR/results.json, results.csv, report.html (and
+// the log with `record`). Throws ConfigError for bad input files, and
+// std::runtime_error when the physics diverges.
+CourseRunOutput RunCourse(const CourseRunOptions& options);
+
+}  // namespace lagr::tools

@@ -1,0 +1,78 @@
+#include "tools/course/course_simulation.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tools/common/seed_stream.h"
+
+namespace lagr::tools {
+namespace {
+
+std::vector<StereoPairModel> PairModels(const vehicle::CameraRigConfig& rig) {
+  std::vector<StereoPairModel> models;
+  for (std::size_t p = 0; p < rig.pairs.size(); ++p) models.push_back(rig.PairModel(static_cast<int>(p)));
+  return models;
+}
+
+}  // namespace
+
+int StepsPer(double period_s, double step_s) {
+  return std::max(1, static_cast<int>(std::lround(period_s / step_s)));
+}
+
+CourseSimulation::CourseSimulation(const sim::World& world, const sim::Heightfield& heightfield,
+                                   const vehicle::VehicleConfig& vehicle, const vehicle::SensorConfig& sensors,
+                                   const vehicle::CameraRigConfig& rig, uint64_t seed,
+                                   const CourseSimulationOptions& options)
+    : robot_(world, heightfield, vehicle, sensors, seed),
+      noise_{rig.noise_sigma, rig.exposure_gain},
+      pair_models_(PairModels(rig)),
+      seed_(seed),
+      ideal_depth_(options.ideal_depth),
+      camera_steps_(StepsPer(rig.period_s(), robot_.step_s())) {
+  if (options.cameras) {
+    renderer_ = std::make_unique<sim::ParallelStereoRenderer>(world, heightfield, options.render_threads);
+  }
+}
+
+void CourseSimulation::StartRun(int run, const Eigen::Isometry3d& X_WV_start) {
+  if (run > 1) robot_.Reset(X_WV_start);
+  run_ = run;
+  run_step_ = 0;
+}
+
+SimulationStep CourseSimulation::Step(const WheelCommand& command, bool with_truth, std::vector<RobotInput>& stream) {
+  const vehicle::RobotStepResult s = robot_.Step(command);
+  ++run_step_;
+  SimulationStep out;
+  out.t_s = s.t_s;
+  out.ok = s.ok;
+  out.error = s.error;
+  if (!s.ok) return out;
+  if (s.imu) stream.emplace_back(*s.imu);
+  if (s.encoders) stream.emplace_back(*s.encoders);
+  if (s.gps) stream.emplace_back(*s.gps);
+  if (s.ir) stream.emplace_back(*s.ir);
+  if (s.bumper) stream.emplace_back(*s.bumper);
+  if (s.motors) stream.emplace_back(*s.motors);
+  if (renderer_ && run_step_ % camera_steps_ == 0) {
+    const std::size_t n = pair_models_.size();
+    std::vector<uint64_t> noise_seeds(n);
+    for (std::size_t p = 0; p < n; ++p) {
+      noise_seeds[p] = MixSeed(seed_, (static_cast<uint64_t>(run_) << 40) + static_cast<uint64_t>(tick_) * n + p);
+    }
+    std::vector<sim::StereoRenderResult> rendered =
+        renderer_->Render(robot_.true_pose(), pair_models_, s.t_s, noise_, noise_seeds, with_truth, ideal_depth_);
+    CameraTick tick{s.t_s, {}};
+    for (sim::StereoRenderResult& r : rendered) {
+      tick.frames.push_back(std::move(r.frame));
+      if (with_truth) out.left_truth.push_back(std::move(r.left_truth));
+    }
+    ++tick_;
+    stream.emplace_back(std::move(tick));
+    out.camera_tick = true;
+  }
+  return out;
+}
+
+}  // namespace lagr::tools

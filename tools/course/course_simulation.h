@@ -1,0 +1,85 @@
+// CourseSimulation: the simulator's side of a course. It steps the Bullet world
+// and the vehicle's sensors, renders the cameras when a camera tick falls due,
+// and writes what the robot receives, in order, into the robot's input stream
+// (vehicle/interface/robot_stream.h). It decides nothing about the robot: the
+// course runner feeds the stream to the onboard software and the observers.
+//
+// Cadence on the physics clock (SimulatedRobot::step_s): each sensor at its own
+// rate (vehicle/model/sample_clock.h), the cameras every round(camera period /
+// step) steps of a run; a tick's four images get their pixel noise from a
+// stream of (seed, run, tick, pair) of their own.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "sim/render/parallel_stereo_renderer.h"
+#include "sim/render/renderer.h"
+#include "sim/world/heightfield.h"
+#include "sim/world/world.h"
+#include "vehicle/interface/robot_stream.h"
+#include "vehicle/model/camera_rig_config.h"
+#include "vehicle/model/sensor_config.h"
+#include "vehicle/model/simulated_robot.h"
+#include "vehicle/model/vehicle_config.h"
+
+namespace lagr::tools {
+
+// Steps per period on a clock of step_s (at least 1).
+int StepsPer(double period_s, double step_s);
+
+struct CourseSimulationOptions {
+  bool cameras = true;         // false: no renderer (the oracle plans on the true map)
+  int render_threads = 1;      // sim/render/parallel_stereo_renderer.h; results do not depend on it
+  bool ideal_depth = false;    // render depth into each frame (`stereo: ideal`)
+};
+
+// What one physics step produced besides the stream.
+struct SimulationStep {
+  double t_s = 0.0;
+  bool ok = true;               // false once the physics diverged
+  std::string error;
+  bool camera_tick = false;     // a CameraTick was appended
+  // With truth requested, per pair the left eye's truth (depth, labels) of this tick.
+  std::vector<sim::RenderedView> left_truth;
+};
+
+class CourseSimulation {
+ public:
+  // `world` and `heightfield` must outlive the simulation.
+  CourseSimulation(const sim::World& world, const sim::Heightfield& heightfield,
+                   const vehicle::VehicleConfig& vehicle, const vehicle::SensorConfig& sensors,
+                   const vehicle::CameraRigConfig& rig, uint64_t seed, const CourseSimulationOptions& options);
+
+  // A new run from X_WV_start (run 1 starts where the robot was built).
+  void StartRun(int run, const Eigen::Isometry3d& X_WV_start);
+  // Holds `command` for one physics step and appends, in order, the readings
+  // that fell due and the camera tick if one did. Truth for the tick's left
+  // eyes is read back only `with_truth`.
+  SimulationStep Step(const WheelCommand& command, bool with_truth, std::vector<RobotInput>& stream);
+
+  Eigen::Isometry3d CourseStartPose() const { return robot_.CourseStartPose(); }
+  Eigen::Isometry3d true_pose() const { return robot_.true_pose(); }
+  double time_s() const { return robot_.time_s(); }
+  double step_s() const { return robot_.step_s(); }
+  std::size_t pair_count() const { return pair_models_.size(); }
+
+ private:
+  vehicle::SimulatedRobot robot_;
+  std::unique_ptr<sim::ParallelStereoRenderer> renderer_;
+  const sim::CameraNoise noise_;
+  const std::vector<StereoPairModel> pair_models_;
+  const uint64_t seed_;
+  const bool ideal_depth_;
+  const int camera_steps_;
+  int run_ = 1;
+  int64_t run_step_ = 0;   // physics steps since the run started
+  int64_t tick_ = 0;       // camera ticks since the course started
+};
+
+}  // namespace lagr::tools

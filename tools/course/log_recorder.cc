@@ -1,0 +1,20 @@
+#include "tools/course/log_recorder.h"
+
+namespace lagr::tools {
+
+LogRecorder::LogRecorder(const std::string& path, const LogRecorderSetup& setup) : writer_(path) {
+  writer_.SetMetadata("world", setup.world_name);
+  writer_.SetMetadata("mode", ToString(setup.mode));
+  writer_.SetCourseTask(setup.task);
+  writer_.SetMetadata("vehicle_yaml", setup.vehicle_yaml_text);
+  writer_.SetMetadata("planner_yaml", setup.planner_yaml_text);
+  writer_.SetMetadata("stereo_mode", setup.ideal_stereo ? "ideal" : "sgbm");
+}
+
+void LogRecorder::OnCourseEnd(const CourseResults& results, const onboard::OnboardStack& /*stack*/) {
+  writer_.SetMetadata("runs", std::to_string(results.runs.size()));
+  writer_.SetMetadata("learner_output_digest", results.output_digest);
+  writer_.Close();
+}
+
+}  // namespace lagr::tools

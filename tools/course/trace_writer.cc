@@ -1,0 +1,35 @@
+#include "tools/course/trace_writer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "tools/common/atomic_file.h"
+
+namespace lagr::tools {
+
+TraceWriter::TraceWriter(std::string path)
+    : path_(std::move(path)),
+      csv_("run,t_s,x_m,y_m,yaw_deg,est_x_m,est_y_m,est_yaw_deg,left_mps,right_mps,status,reflex,replanned,reason\n") {}
+
+void TraceWriter::OnControlTick(const ControlTickView& v) {
+  static constexpr const char* kReflex[] = {"", "bumper", "stall", "stuck"};
+  const planner::NavigatorOutput& out = *v.output;
+  const PoseEstimate estimate = v.stack->pose_estimate();
+  const Eigen::Vector3d p = v.X_WV_true.translation();
+  const Eigen::Vector3d e = estimate.X_WV.translation();
+  const double yaw_deg = std::atan2(v.X_WV_true.linear()(1, 0), v.X_WV_true.linear()(0, 0)) * 180.0 / M_PI;
+  std::string reason = out.replan.planned ? out.replan.reason : "";
+  std::replace(reason.begin(), reason.end(), ',', ';');
+  csv_ += fmt::format("{},{:.3f},{:.3f},{:.3f},{:.1f},{:.3f},{:.3f},{:.1f},{:.3f},{:.3f},{},{},{},{}\n", v.run, v.t_run_s,
+                      p.x(), p.y(), yaw_deg, e.x(), e.y(), estimate.yaw_rad * 180.0 / M_PI, out.command.left_mps,
+                      out.command.right_mps, planner::ToString(out.status),
+                      kReflex[static_cast<int>(out.reflex_event)], out.replan.path_changed ? 1 : 0, reason);
+}
+
+void TraceWriter::OnRunEnd(const RunResult& /*result*/, const onboard::OnboardStack& /*stack*/) {
+  WriteFileAtomically(path_, std::string_view(csv_));
+}
+
+}  // namespace lagr::tools

@@ -1,0 +1,145 @@
+// `lagr eval WORLD --out DIR [--points-per-frame N|all] [--features all|no-texture|no-color|only-color|ablation]
+//             [--seed N] [--vehicle FILE]`
+// Evaluation against true labels (§5): the course driven once by the learner
+// from an empty start, N random scorable pixels of every left image compared
+// with the truth (tools/eval/evaluation.h). Writes DIR/eval.json and DIR/eval.md
+// (the paper's Tables 1-6; with --features ablation all four settings, each in
+// DIR/<setting>/, and Table 7).
+#include <chrono>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "tools/lagr/command_registry.h"
+#include "tools/eval/evaluation.h"
+#include "tools/common/atomic_file.h"
+#include "tools/common/config_error.h"
+
+namespace lagr::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ScoringNote(const EvaluationOptions& o) {
+  return o.all_pixels ? std::string("every scorable pixel of each left image")
+                      : fmt::format("{} random scorable pixel(s) of each left image per frame (seed {})",
+                                    o.points_per_frame, o.seed);
+}
+
+std::string TablesMarkdown(const std::string& world, FeatureSetting features, const EvaluationOptions& scoring,
+                           const CourseEvaluation& e) {
+  const EvaluationScores& s = e.scores;
+  std::string md = fmt::format("# Evaluation against true labels: {} (features: {})\n\n", world, ToString(features));
+  md += fmt::format(
+      "One run in learn mode from an empty start; {} views scored; {}. Sky and pixels whose truth is NONE are not "
+      "scored. Run: reached goal {}, {:.1f} s simulated.\n\n",
+      s.frames, ScoringNote(scoring), e.reached_goal ? "yes" : "no", e.time_s);
+  md += TallyTableMarkdown("Learned classification, all points (cf. Tables 1-5)", s.all);
+  md += TallyTableMarkdown("Learned classification within stereo range", s.within_stereo);
+  md += TallyTableMarkdown("Learned classification beyond stereo range", s.beyond_stereo);
+  md += TallyTableMarkdown("Stereo obstacle detection alone, within its range (cf. Table 6)",
+                           s.stereo_obstacle_detection);
+  return md;
+}
+
+void WriteOne(const std::string& dir, const std::string& world, FeatureSetting features,
+              const EvaluationOptions& scoring, const CourseEvaluation& e) {
+  nlohmann::json j = ScoresToJson(e.scores);
+  j["world"] = world;
+  j["features"] = ToString(features);
+  j["points_per_frame"] = scoring.all_pixels ? nlohmann::json("all") : nlohmann::json(scoring.points_per_frame);
+  j["seed"] = scoring.seed;
+  j["reached_goal"] = e.reached_goal;
+  j["time_s"] = e.time_s;
+  WriteFileAtomically(dir + "/eval.json", j.dump(2) + "\n");
+  WriteFileAtomically(dir + "/eval.md", TablesMarkdown(world, features, scoring, e));
+}
+
+CommandRun SetUpEval(CLI::App& app) {
+  struct Args {
+    std::string world;
+    std::string out;
+    std::string points = "3";
+    std::string features = "all";
+    uint64_t seed = 1;
+    std::string vehicle;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<Args>();
+  app.add_option("world", args->world, "World file or name in worlds/")->required();
+  app.add_option("--out", args->out, "Output folder for eval.json and eval.md")->required();
+  app.add_option("--points-per-frame", args->points, "Random pixels scored per left image and frame, or 'all' (default 3)");
+  app.add_option("--features", args->features, "all, no-texture, no-color, only-color, or ablation (all four: Table 7)")
+      ->check(CLI::IsMember({"all", "no-texture", "no-color", "only-color", "ablation"}));
+  app.add_option("--seed", args->seed, "Seed of the pixel sampling (default 1)");
+  app.add_option("--vehicle", args->vehicle, "Vehicle file (default vehicle/lagr.yaml): the learner's perception: keys");
+  app.add_flag("--quiet", args->quiet, "No progress lines");
+  return [args]() {
+    EvaluationOptions scoring;
+    scoring.seed = args->seed;
+    if (args->points == "all") {
+      scoring.all_pixels = true;
+    } else {
+      try {
+        std::size_t used = 0;
+        scoring.points_per_frame = std::stoi(args->points, &used);
+        if (used != args->points.size()) throw std::invalid_argument(args->points);
+      } catch (const std::exception&) {
+        throw ConfigError(fmt::format("--points-per-frame: '{}' is not a count or 'all'", args->points));
+      }
+    }
+    scoring.Validate();
+    std::vector<FeatureSetting> settings;
+    const bool ablation = args->features == "ablation";
+    if (ablation) {
+      settings = {FeatureSetting::kAll, FeatureSetting::kNoTexture, FeatureSetting::kNoColor,
+                  FeatureSetting::kOnlyColor};
+    } else {
+      settings = {ParseFeatureSetting(args->features)};
+    }
+    fs::create_directories(args->out);
+    std::string table7 =
+        "# Feature ablation (cf. Table 7)\n\n| Features | Points | Percent correct | Within stereo | Beyond stereo "
+        "| Unknown (% of errors) | Obstacle for Ground | Ground for Obstacle |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    nlohmann::json ablation_json;
+    for (FeatureSetting f : settings) {
+      CourseEvaluationOptions o;
+      o.world = args->world;
+      o.out_dir = ablation ? args->out + "/" + ToString(f) : args->out;
+      fs::create_directories(o.out_dir);
+      o.features = f;
+      o.vehicle_yaml = args->vehicle;
+      o.scoring = scoring;
+      o.progress = !args->quiet;
+      const CourseEvaluation e = EvaluateCourse(o);
+      WriteOne(o.out_dir, args->world, f, scoring, e);
+      const EvaluationScores& s = e.scores;
+      fmt::print("{} ({}): {} points, {:.1f} % correct (within stereo {:.1f} %, beyond {:.1f} %); stereo obstacle "
+                 "detection {:.1f} % of {}; wall {:.0f} s\n",
+                 args->world, ToString(f), s.all.points, s.all.percent_correct(), s.within_stereo.percent_correct(),
+                 s.beyond_stereo.percent_correct(), s.stereo_obstacle_detection.percent_correct(),
+                 s.stereo_obstacle_detection.points, e.wall_s);
+      table7 += fmt::format("| {} | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {:.1f} |\n", ToString(f),
+                            s.all.points, s.all.percent_correct(), s.within_stereo.percent_correct(),
+                            s.beyond_stereo.percent_correct(), s.all.PercentOfErrors(s.all.unknown),
+                            s.all.PercentOfErrors(s.all.obstacle_for_ground),
+                            s.all.PercentOfErrors(s.all.ground_for_obstacle));
+      ablation_json[ToString(f)] = ScoresToJson(s);
+    }
+    if (ablation) {
+      // The top-level eval.json is the all-features run; the ablation beside it.
+      WriteFileAtomically(args->out + "/eval.json", ReadFileToString(args->out + "/all/eval.json"));
+      std::string md = ReadFileToString(args->out + "/all/eval.md");
+      WriteFileAtomically(args->out + "/eval.md", md + "\n" + table7);
+      WriteFileAtomically(args->out + "/ablation.json", ablation_json.dump(2) + "\n");
+    }
+    fmt::print("wrote {0}/eval.json, {0}/eval.md\n", args->out);
+    return 0;
+  };
+}
+
+const bool kRegistered =
+    RegisterCommand({"eval", "Score the learner against the true labels along a course (paper §5)", &SetUpEval});
+
+}  // namespace
+}  // namespace lagr::tools

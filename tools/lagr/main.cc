@@ -1,0 +1,38 @@
+// lagr: the command-line front end. Subcommands register themselves
+// (tools/lagr/command_registry.h); `lagr --help` lists them.
+#include <cstdio>
+#include <exception>
+#include <map>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "tools/lagr/command_registry.h"
+#include "tools/common/config_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"lagr: a physics-simulated LAGR robot testbed with the learner in the loop"};
+  app.require_subcommand(1);
+  std::map<CLI::App*, lagr::tools::CommandRun> runs;
+  for (const auto& spec : lagr::tools::RegisteredCommands()) {
+    CLI::App* sub = app.add_subcommand(spec.name, spec.help);
+    runs[sub] = spec.set_up(*sub);
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    for (auto& [sub, run] : runs) {
+      if (sub->parsed()) return run();
+    }
+  } catch (const lagr::ConfigError& e) {
+    std::fprintf(stderr, "lagr: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lagr: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,60 @@
+// CameraRigConfig: the `cameras` section of vehicle/lagr.yaml, the LAGR robot's
+// two stereo pairs on the sensor mast (docs/cameras.md lists every key).
+//
+// Each pair is a rectified pinhole pair; the right camera sits baseline_m along
+// the left camera's +x. As on the robot, the LEFT pair is yawed to the RIGHT and
+// the RIGHT pair to the LEFT, so their views cross and overlap ahead; both are
+// pitched down so the ground from about 1 m to the horizon is in view. Images
+// are rendered at rate_hz of simulation time, with Gaussian pixel noise and an
+// exposure gain applied to both images of a pair.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "vehicle/interface/sensor_msgs.h"
+#include "tools/common/yaml_map.h"
+
+namespace lagr::vehicle {
+
+struct StereoPairMount {
+  std::string name;
+  // The pair's left camera in the vehicle frame (x forward, y left, z up from
+  // the ground under the footprint centre), metres.
+  Eigen::Vector3d position_m = Eigen::Vector3d(0.3, 0.1, 1.05);
+  double yaw_deg = 0.0;    // + turns the view to the left (CCW seen from above)
+  double pitch_deg = 22.0; // + tilts the view down
+  double roll_deg = 0.0;   // + rotates the image clockwise as seen by the camera
+};
+
+struct CameraRigConfig {
+  int width_px = 320;
+  int height_px = 240;
+  double rate_hz = 5.0;
+  double hfov_deg = 65.0;
+  double baseline_m = 0.12;
+  double noise_sigma = 2.0;    // Gaussian pixel noise, in 8-bit grey levels
+  double exposure_gain = 1.0;  // multiplies every channel before noise and clamping
+  // pairs[0]: the left pair (looks right); pairs[1]: the right pair (looks left).
+  std::array<StereoPairMount, 2> pairs = DefaultPairs();
+
+  static std::array<StereoPairMount, 2> DefaultPairs();
+
+  // Throws ConfigError naming the field and value ("cameras.rate_hz (0) must be positive").
+  void Validate() const;
+  // Decodes the `cameras` section of a lagr.yaml-like root mapping (absent = defaults), then validates.
+  static CameraRigConfig FromYaml(YamlMap& root);
+  static CameraRigConfig LoadFile(const std::string& path);
+
+  // The rectified pinhole intrinsics shared by all four cameras.
+  PinholeIntrinsics Intrinsics() const;
+  // Pose of pair i's left camera (OpenCV optical frame) in the vehicle frame.
+  Eigen::Isometry3d X_VC(int pair_index) const;
+  StereoPairModel PairModel(int pair_index) const;
+  double period_s() const { return 1.0 / rate_hz; }
+};
+
+}  // namespace lagr::vehicle

@@ -1,0 +1,249 @@
+#include "vehicle/onboard/onboard_stack.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <type_traits>
+#include <variant>
+
+#include <fmt/format.h>
+
+#include "tools/common/concurrent_for_each.h"
+#include "tools/common/yaml_map.h"
+
+namespace lagr::onboard {
+namespace {
+
+constexpr const char* kLearnerSection = "perception/learner_state";
+
+// A range image with no range anywhere (a run with stereo turned off): the
+// learner then classifies every window as beyond stereo (§3.2).
+perception::RangeImage EmptyRange(const StereoFrame& frame, const Eigen::Isometry3d& X_WV) {
+  perception::RangeImage r;
+  r.t_s = frame.t_s;
+  r.pair_index = frame.pair_index;
+  r.width = frame.left.width;
+  r.height = frame.left.height;
+  r.X_WV = X_WV;
+  r.X_VC = frame.model.X_VC;
+  const std::size_t n = static_cast<std::size_t>(r.width) * r.height;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  r.points_V.assign(n, Eigen::Vector3f(nan, nan, nan));
+  r.points_W.assign(n, Eigen::Vector3f(nan, nan, nan));
+  r.state.assign(n, perception::RangeState::kNone);
+  r.range_m.assign(n, nan);
+  return r;
+}
+
+planner::GridGeometry MapGeometry(const CourseTask& task, const planner::WorldModelOptions& options) {
+  return planner::GridGeometry::Covering(task.area_min_W_m, task.area_max_W_m, 0.0, options.resolution_m);
+}
+
+}  // namespace
+
+const char* ToString(OnboardMode mode) {
+  switch (mode) {
+    case OnboardMode::kLearn: return "learn";
+    case OnboardMode::kGeometry: return "geometry";
+    case OnboardMode::kOracle: return "oracle";
+  }
+  return "?";
+}
+
+OnboardMode ParseOnboardMode(const std::string& name) {
+  if (name == "learn") return OnboardMode::kLearn;
+  if (name == "geometry") return OnboardMode::kGeometry;
+  if (name == "oracle") return OnboardMode::kOracle;
+  throw std::invalid_argument("mode '" + name + "' is not one of learn, geometry, oracle");
+}
+
+OnboardConfig OnboardConfig::Load(const std::string& vehicle_yaml, const std::string& planner_yaml) {
+  OnboardConfig c;
+  c.pose_filter = perception::PoseFilterOptions::LoadFile(vehicle_yaml);
+  c.perception = perception::LoadPerceptionOptions(vehicle_yaml);
+  YamlMap root = YamlMap::LoadFile(vehicle_yaml);
+  if (auto section = root.GetMap("perception")) c.stereo = perception::StereoOptions::FromYaml(*section);
+  c.planner = planner::PlannerOptions::LoadFile(planner_yaml);
+  return c;
+}
+
+OnboardStack::OnboardStack(const OnboardConfig& config, const CourseTask& task, OnboardMode mode)
+    : config_(config),
+      task_(task),
+      mode_(mode),
+      map_geometry_(MapGeometry(task, config.planner.world_model)),
+      filter_(std::make_unique<perception::PoseFilter>(config.pose_filter)),
+      learner_(std::make_unique<perception::TraversabilityLearner>(config.perception)),
+      geometry_mapper_(std::make_unique<perception::StereoObstacleMapper>(config.perception)),
+      world_model_(std::make_unique<planner::WorldModel>(config.planner.world_model, map_geometry_)) {
+  MarkGeofence();
+}
+
+void OnboardStack::MarkGeofence() {
+  const planner::GridGeometry& g = world_model_->geometry();
+  for (int iy = 0; iy < g.height; ++iy) {
+    for (int ix = 0; ix < g.width; ++ix) {
+      const Eigen::Vector2d c = g.CenterOf(ix, iy);
+      const bool inside = c.x() >= task_.area_min_W_m.x() + task_.geofence_m &&
+                          c.y() >= task_.area_min_W_m.y() + task_.geofence_m &&
+                          c.x() <= task_.area_max_W_m.x() - task_.geofence_m &&
+                          c.y() <= task_.area_max_W_m.y() - task_.geofence_m;
+      if (!inside) world_model_->AddObservation(c, 1.0f, EvidenceSource::kBumper);
+    }
+  }
+}
+
+std::optional<planner::NavigatorOutput> OnboardStack::Receive(const RobotInput& input) {
+  std::optional<planner::NavigatorOutput> out;
+  std::visit(
+      [&](const auto& m) {
+        using T = std::decay_t<decltype(m)>;
+        if constexpr (std::is_same_v<T, RunStart>) {
+          BeginRun(m);
+        } else if constexpr (std::is_same_v<T, GpsFix>) {
+          filter_->AddGps(m);
+        } else if constexpr (std::is_same_v<T, ImuSample>) {
+          filter_->AddImu(m);
+        } else if constexpr (std::is_same_v<T, WheelEncoders>) {
+          filter_->AddEncoders(m);
+        } else if constexpr (std::is_same_v<T, IrRanges>) {
+          ir_ = m;
+        } else if constexpr (std::is_same_v<T, BumperState>) {
+          bumper_ = m;
+        } else if constexpr (std::is_same_v<T, MotorState>) {
+          motor_ = m;
+        } else if constexpr (std::is_same_v<T, CameraTick>) {
+          OnStereoFrames(m.frames);
+        } else if constexpr (std::is_same_v<T, ControlTick>) {
+          out = StepNavigator(m.t_s);
+        } else if constexpr (std::is_same_v<T, RunEnd>) {
+          EndRun();
+        }
+      },
+      input);
+  return out;
+}
+
+void OnboardStack::BeginRun(const RunStart& start) {
+  const int run = start.run;
+  const double t_s = start.t_s;
+  run_ = run;
+  stereo_enabled_ = start.stereo_enabled;
+  if (mode_ == OnboardMode::kGeometry && run > 1) {
+    // The baseline keeps no memory between runs.
+    world_model_ = std::make_unique<planner::WorldModel>(config_.planner.world_model, map_geometry_);
+    MarkGeofence();
+  }
+  filter_ = std::make_unique<perception::PoseFilter>(config_.pose_filter);
+  filter_->Initialize(t_s, task_.X_WV_start);
+  planner::PlannerOptions options = config_.planner;
+  // The robot aims well inside the goal circle: its estimate is off by a few
+  // decimetres, and the referee judges the true position against the tolerance.
+  options.navigator.goal_tolerance_m = 0.5 * task_.goal_tolerance_m;
+  options.navigator.time_limit_s = task_.time_limit_s;
+  // The baseline treats every stereo obstacle as lethal; only a learning
+  // system can find out that one is not (planner/planning/cost_map.h).
+  if (mode_ != OnboardMode::kLearn) options.cost_map.probe_cost = 0.0;
+  navigator_ = std::make_unique<planner::Navigator>(options, world_model_.get(), task_.goal_W_m, task_.seed, t_s);
+  pending_.clear();
+  felt_hits_W_m_.clear();
+  ir_ = IrRanges{};
+  bumper_ = BumperState{};
+  motor_ = MotorState{};
+}
+
+void OnboardStack::OnStereoFrames(std::span<const StereoFrame> frames) {
+  if (mode_ == OnboardMode::kOracle) return;  // the oracle plans on the true map alone
+  const PoseEstimate pose = filter_->Estimate();
+  // Each pair has its own matcher, so the pairs are matched side by side.
+  for (std::size_t a = 0; a < frames.size(); ++a)
+    for (std::size_t b = a + 1; b < frames.size(); ++b)
+      if (frames[a].pair_index == frames[b].pair_index)
+        throw std::invalid_argument(fmt::format("OnStereoFrames: two frames of stereo pair {}", frames[a].pair_index));
+  for (const StereoFrame& f : frames) {
+    if (f.pair_index < 0) throw std::invalid_argument(fmt::format("OnStereoFrames: stereo pair {}", f.pair_index));
+    const auto k = static_cast<std::size_t>(f.pair_index);
+    if (stereo_.size() <= k) stereo_.resize(k + 1);
+    if (!stereo_[k]) stereo_[k] = std::make_unique<perception::StereoRange>(config_.stereo);
+  }
+  ranges_.assign(frames.size(), {});
+  perception::ForEachIndexConcurrently(frames.size(), [&](std::size_t k) {
+    const StereoFrame& f = frames[k];
+    ranges_[k] = stereo_enabled_ ? stereo_.at(static_cast<std::size_t>(f.pair_index))->ComputeRange(f, pose.X_WV)
+                                 : EmptyRange(f, pose.X_WV);
+  });
+  ++frames_processed_;
+  const double t_s = frames.empty() ? pose.t_s : frames.front().t_s;
+  if (mode_ == OnboardMode::kGeometry) {
+    std::vector<const perception::RangeImage*> views;
+    for (const auto& r : ranges_) views.push_back(&r);
+    pending_.push_back(geometry_mapper_->ProcessFrame(t_s, views));
+  } else {
+    std::vector<perception::CameraView> views;
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      views.push_back({&frames[k].left, &ranges_[k], frames[k].model.intrinsics});
+    }
+    perception::VehicleState state{pose, bumper_, motor_, std::move(felt_hits_W_m_)};
+    felt_hits_W_m_.clear();
+    pending_.push_back(learner_->ProcessFrame(state, views));
+    for (const auto& wc : learner_->last_classifications()) {
+      for (const auto& w : wc.windows) digest_.AddValue(w.cls);
+    }
+  }
+  for (const CellEvidence& c : pending_.back().cells) {
+    digest_.AddValue(c.position_W_m.x());
+    digest_.AddValue(c.position_W_m.y());
+    digest_.AddValue(c.obstacle_probability);
+    digest_.AddValue(c.source);
+    digest_.AddValue(c.felt);
+  }
+}
+
+planner::NavigatorOutput OnboardStack::StepNavigator(double t_s) {
+  planner::NavigatorInput in;
+  in.pose = filter_->Estimate();
+  in.pose.t_s = t_s;
+  in.bumper = bumper_;
+  in.ir = ir_;
+  in.motor = motor_;
+  in.evidence = std::move(pending_);
+  pending_.clear();
+  planner::NavigatorOutput out = navigator_->Step(in);
+  // Stalls and stuck pushes reach the learner at its next frame, like a
+  // bumper press (which it sees itself, in the bumper state); for a stuck
+  // event the navigator names only the IR returns that held the vehicle.
+  if (out.reflex_event != planner::ReflexEvent::kBumper)
+    for (const CellEvidence& c : out.learner_feedback) felt_hits_W_m_.push_back(c.position_W_m);
+  digest_.AddValue(out.command.left_mps);
+  digest_.AddValue(out.command.right_mps);
+  return out;
+}
+
+void OnboardStack::EndRun() {
+  if (navigator_) driven_paths_.push_back(navigator_->driven_path());
+}
+
+planner::CourseMemory OnboardStack::SaveMemory() const {
+  planner::CourseMemory m;
+  m.world_model.emplace(*world_model_);
+  m.driven_paths = driven_paths_;
+  const std::vector<uint8_t> learner = learner_->SaveState();
+  m.sections[kLearnerSection] = std::string(learner.begin(), learner.end());
+  return m;
+}
+
+void OnboardStack::LoadMemory(const planner::CourseMemory& memory) {
+  if (memory.world_model) {
+    if (!(memory.world_model->geometry() == map_geometry_)) {
+      throw std::invalid_argument("the memory's world model covers another area than this course");
+    }
+    world_model_ = std::make_unique<planner::WorldModel>(*memory.world_model);
+  }
+  driven_paths_ = memory.driven_paths;
+  if (auto it = memory.sections.find(kLearnerSection); it != memory.sections.end()) {
+    const auto* p = reinterpret_cast<const uint8_t*>(it->second.data());
+    learner_->LoadState({p, it->second.size()});
+  }
+}
+
+}  // namespace lagr::onboard

@@ -1,0 +1,115 @@
+// OnboardStack: the robot's own software for a course, wired: the pose filter,
+// stereo range, the paper's learner (or the geometry baseline), the world
+// model and the navigator. It is fed one thing only, the robot's input stream
+// (vehicle/interface/robot_stream.h), through Receive(); the live course
+// runner and `lagr replay` feed it the same stream, which is what makes a
+// replay reproduce a live run exactly.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "perception/learner/perception_options.h"
+#include "perception/stereo/range_image.h"
+#include "perception/obstacles/stereo_obstacle_mapper.h"
+#include "perception/stereo/stereo_options.h"
+#include "perception/stereo/stereo_range.h"
+#include "perception/learner/traversability_learner.h"
+#include "planner/world_model/memory_file.h"
+#include "planner/driving/navigator.h"
+#include "planner/planner_options.h"
+#include "planner/world_model/world_model.h"
+#include "tools/common/hash.h"
+#include "vehicle/interface/command_msgs.h"
+#include "vehicle/interface/course_task.h"
+#include "vehicle/interface/robot_stream.h"
+#include "vehicle/interface/sensor_msgs.h"
+#include "perception/pose/pose_filter.h"
+
+namespace lagr::onboard {
+
+enum class OnboardMode {
+  kLearn,     // the full system: the paper's learner, memory across runs
+  kGeometry,  // baseline: stereo obstacle detection only, no memory between runs
+  kOracle,    // the world model is given the true map (by the caller); no perception
+};
+const char* ToString(OnboardMode mode);
+OnboardMode ParseOnboardMode(const std::string& name);  // throws std::invalid_argument
+
+struct OnboardConfig {
+  perception::PoseFilterOptions pose_filter;
+  perception::StereoOptions stereo;
+  perception::PerceptionOptions perception;
+  planner::PlannerOptions planner;
+
+  // pose_filter, perception (and its stereo keys) from the vehicle file,
+  // planner from the planner file.
+  static OnboardConfig Load(const std::string& vehicle_yaml, const std::string& planner_yaml);
+};
+
+class OnboardStack {
+ public:
+  OnboardStack(const OnboardConfig& config, const CourseTask& task, OnboardMode mode);
+
+  // Consumes the next message of the input stream. A ControlTick returns the
+  // navigator's output (the wheel command among it); other messages return
+  // nothing. RunStart begins a run with a fresh pose filter and navigator; the
+  // world model and the learner keep what they learned, except in geometry
+  // mode, which forgets between runs. RunEnd closes the run's driven path.
+  std::optional<planner::NavigatorOutput> Receive(const RobotInput& input);
+
+  PoseEstimate pose_estimate() const { return filter_->Estimate(); }
+  OnboardMode mode() const { return mode_; }
+  planner::WorldModel& world_model() { return *world_model_; }
+  const planner::WorldModel& world_model() const { return *world_model_; }
+  const perception::TraversabilityLearner& learner() const { return *learner_; }
+  const planner::Navigator* navigator() const { return navigator_.get(); }
+  // Last camera tick's range images and, in learn mode, classifications.
+  const std::vector<perception::RangeImage>& last_ranges() const { return ranges_; }
+  const std::vector<planner::Path>& driven_paths() const { return driven_paths_; }
+  int frames_processed() const { return frames_processed_; }
+  // FNV-1a digest of everything the stack produced so far: each frame's
+  // evidence cells and window classes, each navigator command. Equal digests
+  // mean a replay reproduced the live run's learner output exactly.
+  uint64_t output_digest() const { return digest_.value(); }
+
+  // The memory of the course (world model, driven paths, learner state).
+  planner::CourseMemory SaveMemory() const;
+  void LoadMemory(const planner::CourseMemory& memory);
+ private:
+  void BeginRun(const RunStart& start);
+  void EndRun();
+  void OnStereoFrames(std::span<const StereoFrame> frames);
+  planner::NavigatorOutput StepNavigator(double t_s);
+  void MarkGeofence();  // see CourseTask::geofence_m
+
+  const OnboardConfig config_;
+  const CourseTask task_;
+  const OnboardMode mode_;
+  const planner::GridGeometry map_geometry_;
+  std::unique_ptr<perception::PoseFilter> filter_;
+  std::vector<std::unique_ptr<perception::StereoRange>> stereo_;  // one matcher per pair, made on its first frame
+  std::unique_ptr<perception::TraversabilityLearner> learner_;
+  std::unique_ptr<perception::StereoObstacleMapper> geometry_mapper_;
+  std::unique_ptr<planner::WorldModel> world_model_;
+  std::unique_ptr<planner::Navigator> navigator_;
+  std::vector<planner::Path> driven_paths_;
+  std::vector<TraversabilityEvidence> pending_;
+  std::vector<Eigen::Vector2d> felt_hits_W_m_;  // stall and stuck points for the learner's next frame
+  std::vector<perception::RangeImage> ranges_;
+  bool stereo_enabled_ = true;
+  int run_ = 0;
+  int frames_processed_ = 0;
+  Fnv1a64 digest_;
+  IrRanges ir_;
+  BumperState bumper_;
+  MotorState motor_;
+};
+
+}  // namespace lagr::onboard
