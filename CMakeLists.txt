@@ -98,6 +98,17 @@ endfunction()
 # Plumbing with no robot in it: strict YAML, config errors, whole-file writes,
 # byte codec, hashes, seeded streams, data files.
 lagr_library(lagr_common tools/common PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt)
+# The version and commit the binary was built from (tools/common/build_info.h),
+# regenerated at every build, rewritten only when it changes.
+set(LAGR_BUILD_INFO_CC ${CMAKE_BINARY_DIR}/generated/build_info.cc)
+add_custom_target(lagr_build_info_source
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${LAGR_BUILD_INFO_CC}
+                          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/tools/cmake/build_info.cmake
+                  BYPRODUCTS ${LAGR_BUILD_INFO_CC}
+                  COMMENT "lagr build info")
+add_library(lagr_build_info STATIC ${LAGR_BUILD_INFO_CC})
+add_dependencies(lagr_build_info lagr_build_info_source)
+target_link_libraries(lagr_build_info PUBLIC lagr_common)
 # The robot interface: what the onboard software receives and sends.
 lagr_library(lagr_interface vehicle/interface PUBLIC Eigen3::Eigen)
 
@@ -124,7 +135,7 @@ lagr_library(lagr_log tools/log PUBLIC lagr_interface lagr_common
              PRIVATE SQLite::SQLite3 opencv_core opencv_imgproc opencv_imgcodecs)
 lagr_library(lagr_replay tools/replay PUBLIC lagr_onboard lagr_log PRIVATE nlohmann_json::nlohmann_json)
 lagr_library(lagr_course tools/course
-             PUBLIC lagr_onboard lagr_vehicle lagr_log nlohmann_json::nlohmann_json
+             PUBLIC lagr_onboard lagr_vehicle lagr_log lagr_build_info nlohmann_json::nlohmann_json
              PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 lagr_library(lagr_eval tools/eval PUBLIC lagr_course)
 lagr_library(lagr_drive tools/drive PUBLIC lagr_vehicle lagr_perception)

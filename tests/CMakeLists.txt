@@ -134,3 +134,10 @@ add_test(NAME architecture.OnboardLinksNoBulletNorOsMesa
          COMMAND sh -c "${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target probe_OnboardWithoutSimulator_allowed >/dev/null && \
 readelf -d ${CMAKE_BINARY_DIR}/bin/probe_OnboardWithoutSimulator_allowed | tee /dev/stderr | grep -Ei 'NEEDED.*(Bullet|LinearMath|OSMesa)' && exit 1 || exit 0")
 set_tests_properties(architecture.OnboardLinksNoBulletNorOsMesa PROPERTIES RESOURCE_LOCK lagr_build_tree LABELS architecture)
+
+# The installed program runs a course with the source and build trees out of
+# reach, with the build tree's results (tests/install/installed_lagr_test.sh).
+add_test(NAME install.InstalledLagrRunsWithoutTheSourceTree
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_lagr_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(install.InstalledLagrRunsWithoutTheSourceTree PROPERTIES
+                     PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 600 LABELS install)

@@ -33,7 +33,9 @@ nlohmann::json ToJson(const CourseResults& r) {
   };
   nlohmann::json ratios = nlohmann::json::array();
   for (int k = 1; k <= static_cast<int>(r.runs.size()); ++k) ratios.push_back(ratio(k));
-  return {{"world", r.world},
+  return {{"lagr_version", r.lagr_version},
+          {"lagr_commit", r.lagr_commit},
+          {"world", r.world},
           {"world_path", r.world_path},
           {"mode", r.mode},
           {"seed", r.seed},

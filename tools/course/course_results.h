@@ -29,6 +29,8 @@ struct RunResult {
 };
 
 struct CourseResults {
+  std::string lagr_version;         // of the program that ran the course (tools/common/build_info.h)
+  std::string lagr_commit;
   std::string world;
   std::string world_path;
   std::string mode;                 // learn | geometry | oracle

@@ -14,6 +14,7 @@
 #include "sim/world/heightfield.h"
 #include "sim/world/world_loader.h"
 #include "tools/common/atomic_file.h"
+#include "tools/common/build_info.h"
 #include "tools/common/config_error.h"
 #include "tools/common/data_dir.h"
 #include "tools/course/course_simulation.h"
@@ -132,6 +133,8 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   CourseRunOutput output;
   output.out_dir = out_dir;
   CourseResults& results = output.results;
+  results.lagr_version = BuildVersion();
+  results.lagr_commit = BuildCommit();
   results.world = world.name;
   results.world_path = world_path;
   results.mode = ToString(options.mode);

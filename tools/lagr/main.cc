@@ -7,11 +7,14 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "tools/common/build_info.h"
 #include "tools/lagr/command_registry.h"
 #include "tools/common/config_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"lagr: a physics-simulated LAGR robot testbed with the learner in the loop"};
+  app.set_version_flag("--version", fmt::format("lagr {} (commit {})", lagr::BuildVersion(), lagr::BuildCommit()),
+                       "Print the version and the commit lagr was built from");
   app.require_subcommand(1);
   std::map<CLI::App*, lagr::tools::CommandRun> runs;
   for (const auto& spec : lagr::tools::RegisteredCommands()) {
