@@ -10,7 +10,7 @@
 #include <future>
 #include <vector>
 
-namespace lagr::perception {
+namespace lagr {
 
 template <typename Fn>
 void ForEachIndexConcurrently(std::size_t n, Fn&& fn) {
@@ -34,4 +34,4 @@ void ForEachIndexConcurrently(std::size_t n, Fn&& fn) {
   if (first) std::rethrow_exception(first);
 }
 
-}  // namespace lagr::perception
+}  // namespace lagr

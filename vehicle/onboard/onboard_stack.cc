@@ -167,7 +167,7 @@ void OnboardStack::OnStereoFrames(std::span<const StereoFrame> frames) {
     if (!stereo_[k]) stereo_[k] = std::make_unique<perception::StereoRange>(config_.stereo);
   }
   ranges_.assign(frames.size(), {});
-  perception::ForEachIndexConcurrently(frames.size(), [&](std::size_t k) {
+  ForEachIndexConcurrently(frames.size(), [&](std::size_t k) {
     const StereoFrame& f = frames[k];
     ranges_[k] = stereo_enabled_ ? stereo_.at(static_cast<std::size_t>(f.pair_index))->ComputeRange(f, pose.X_WV)
                                  : EmptyRange(f, pose.X_WV);
