@@ -50,6 +50,7 @@ struct PlanContext {
   double goal_bias = 0.0;  // RRT*-family: share of samples that are the goal itself
   std::mt19937_64 rng;
   Eigen::Vector2d lo, hi;
+  int64_t sample_tries = 0;  // informed rejection-sampling tries, for PlanResult
 
   double CostToGo(const Eigen::Vector2d& p) const {
     return coarse ? coarse->Estimate(p) : (p - goal).norm();
@@ -112,6 +113,11 @@ class CellCostObjective : public ob::OptimizationObjective {
 
 // Rejection sampling of the informed set {x : |start - x| + h(x) < c_best},
 // with h the cost-to-go heuristic, drawing from our seeded RNG.
+// Rejection tries for one informed sample. On every course of the suite a
+// sample took at most about 300; a slice of the informed set so thin that 1000
+// find nothing counts as empty.
+constexpr unsigned int kMaxTriesPerSample = 1000;
+
 class SeededInformedSampler : public ob::InformedSampler {
  public:
   SeededInformedSampler(const ob::ProblemDefinitionPtr& pdef, unsigned int max_calls, PlanContext* ctx)
@@ -121,6 +127,10 @@ class SeededInformedSampler : public ob::InformedSampler {
   }
   bool sampleUniform(ob::State* s, const ob::Cost& min_cost, const ob::Cost& max_cost) override {
     const bool bounded = std::isfinite(max_cost.value());
+    // A slice inside one found empty is empty: BIT* asks for the same slice
+    // again at every iteration, and without this each request repeated the
+    // full rejection loop (a plan near the goal in a wood took minutes).
+    if (bounded && min_cost.value() >= empty_min_ && max_cost.value() <= empty_max_) return false;
     // A share of the samples is drawn from the corridor around the coarse
     // optimum (coarse cost through the point within corridor_limit), the rest
     // from the whole informed set, which keeps BIT*'s asymptotic guarantee.
@@ -139,7 +149,9 @@ class SeededInformedSampler : public ob::InformedSampler {
       box_hi = box_hi.cwiseMin(centre + half);
       if (!(box_lo.array() < box_hi.array()).all()) return false;
     }
-    for (unsigned int tries = 0; tries < numIters_; ++tries) {
+    const unsigned int max_tries = std::min(numIters_, kMaxTriesPerSample);
+    for (unsigned int tries = 0; tries < max_tries; ++tries) {
+      ++ctx_->sample_tries;
       const Eigen::Vector2d p = ctx_->UniformPointIn(box_lo, box_hi);
       auto* v = s->as<ob::RealVectorStateSpace::StateType>();
       v->values[0] = p.x();
@@ -150,6 +162,12 @@ class SeededInformedSampler : public ob::InformedSampler {
       const double h = (p - ctx_->start).norm() + ctx_->CostToGo(p);
       if (h < max_cost.value() && h >= min_cost.value()) return true;
     }
+    // Only a slice of the whole informed set counts as empty: a corridor
+    // sample's failure says nothing about the rest of the set.
+    if (bounded && !corridor) {
+      empty_min_ = min_cost.value();
+      empty_max_ = max_cost.value();
+    }
     return false;
   }
   bool hasInformedMeasure() const override { return false; }
@@ -157,6 +175,9 @@ class SeededInformedSampler : public ob::InformedSampler {
 
  private:
   PlanContext* ctx_;
+  // The last slice [empty_min_, empty_max_) of the informed set found empty.
+  double empty_min_ = std::numeric_limits<double>::infinity();
+  double empty_max_ = -std::numeric_limits<double>::infinity();
 };
 
 ob::InformedSamplerPtr CellCostObjective::allocInformedStateSampler(const ob::ProblemDefinitionPtr& pdef,
@@ -317,6 +338,7 @@ PlanResult OmplPlanner::Plan(const CostMap& map, const Eigen::Vector2d& start, c
   const ob::PlannerTerminationCondition ptc([&checks, budget] { return ++checks > budget; });
   const ob::PlannerStatus status = planner->solve(ptc);
   result.iterations = std::min(checks, budget);
+  result.sample_tries = ctx.sample_tries;
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
     result.message = fmt::format("{}: no exact solution in {} iterations ({})", options_.planner, budget,
                                  status.asString());

@@ -45,6 +45,10 @@ struct PlanResult {
   double cost = 0.0;         // exact J of `path` when solved
   double raw_cost = 0.0;     // J before refinement
   int iterations = 0;        // termination checks used
+  // Rejection-sampling tries of the informed sampler: at most 1000 a sample,
+  // and a slice found empty is not sampled again, so the work of a plan stays
+  // within a bound set by its iteration budget whatever the map.
+  int64_t sample_tries = 0;
   std::string message;       // why it failed
 };
 

@@ -1,5 +1,7 @@
 #include "planner/planning/ompl_planner.h"
 
+#include <random>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <ompl/util/RandomNumbers.h>
@@ -113,6 +115,32 @@ TEST(OmplPlannerTest, PlanDoesNotDependOnOmplsProcessWideRandomState) {
     const PlanResult b = OmplPlanner(o).Plan(m, {2, 2}, {38, 38}, 7);
     ASSERT_TRUE(a.solved && b.solved);
     EXPECT_EQ(a.path, b.path) << "refine " << refine << ": the same plan differed after other OMPL use";
+  }
+}
+
+// A wood: trunks on a jittered 3 m lattice, grown by the default inflation,
+// and a plan from 3.5 m before the goal, the replan that once took minutes:
+// BIT* kept asking the informed sampler for a slice of the informed set that
+// was empty, and each request ran 100000 rejection tries. The work now stays
+// bounded (the count is deterministic, so this is not a timing test).
+TEST(OmplPlannerTest, APlanInAWoodStaysWithinItsSamplingBound) {
+  RawMap raw(54, 36);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> jitter(-0.6, 0.6), radius(0.15, 0.4);
+  for (double x = 6.0; x <= 48.0; x += 3.0)
+    for (double y = 3.0; y <= 33.0; y += 3.0) {
+      const Eigen::Vector2d c(x + jitter(rng), y + jitter(rng));
+      const double r = radius(rng);
+      for (int iy = 0; iy < raw.geometry.height; ++iy)
+        for (int ix = 0; ix < raw.geometry.width; ++ix)
+          if ((raw.geometry.CenterOf(ix, iy) - c).norm() <= r) raw.cost[raw.geometry.Flat(ix, iy)] = kLethal;
+    }
+  const CostMap m = raw.Build(CostMapOptions{});
+  const OmplPlannerOptions o = Options();
+  for (const double start_x : {49.0, 2.0}) {
+    const PlanResult r = PlanChecked(m, {start_x, 19.5}, {52.5, 19.5}, o);
+    EXPECT_LE(r.sample_tries, 1000 * o.budget_iterations / 10)
+        << "from x = " << start_x << ": " << r.sample_tries << " rejection tries in " << r.iterations << " iterations";
   }
 }
 

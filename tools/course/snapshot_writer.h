@@ -17,7 +17,7 @@ class SnapshotWriter : public CourseObserver {
   // `camera_period_s`: the camera tick's period; snapshots fall on ticks.
   SnapshotWriter(std::string out_dir, double period_s, double camera_period_s, planner::CostMapOptions cost_options);
   void OnCameraTick(const CameraTickView& view) override;
-  void OnRunEnd(const RunResult& result, const onboard::OnboardStack& stack) override { run_ticks_ = 0; }
+  void OnRunEnd(const RunResult& /*result*/, const onboard::OnboardStack& /*stack*/) override { run_ticks_ = 0; }
 
  private:
   const std::string dir_;
