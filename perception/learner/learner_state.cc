@@ -9,8 +9,11 @@
 //   u64      payload size in bytes
 //   payload  grid side, cell size, centre, clocks, ModelLibrary::Save, cells
 //   u64      FNV-1a 64 checksum of the payload
-// A short blob, a wrong magic or version, a bad checksum, or a grid that does
-// not match the options is a ConfigError naming what is wrong.
+// A short blob, a wrong magic or version, a bad checksum, or (for LoadState) a
+// grid that does not match the options is a ConfigError naming what is wrong.
+// LoadModels reads the same blob and keeps only the library and the failed
+// probes: the cells and the grid centre are world positions of the course the
+// state was saved on, and the clocks its simulation times.
 #include <array>
 #include <cstring>
 #include <string_view>
@@ -104,7 +107,17 @@ std::vector<uint8_t> TraversabilityLearner::SaveState() const {
 }
 #pragma GCC diagnostic pop
 
-void TraversabilityLearner::LoadState(std::span<const uint8_t> bytes) {
+// A saved state, decoded and checked, not yet committed.
+struct TraversabilityLearner::DecodedState {
+  ScrollingGrid<LearnerCell> grid;
+  ModelLibrary library;
+  bool have_swept = false;
+  double last_sweep_t_s = 0.0;
+  bool bumper_was_pressed = false;
+  uint32_t failed_probes = 0;
+};
+
+TraversabilityLearner::DecodedState TraversabilityLearner::DecodeState(std::span<const uint8_t> bytes) const {
   const auto fail = [](const std::string& what) { throw ConfigError("learner state: " + what); };
   if (bytes.size() < kHeaderBytes)
     fail(fmt::format("truncated: {} bytes, shorter than the {}-byte header", bytes.size(), kHeaderBytes));
@@ -123,14 +136,12 @@ void TraversabilityLearner::LoadState(std::span<const uint8_t> bytes) {
   std::memcpy(&stored, bytes.data() + kHeaderBytes + payload_size, 8);
   if (stored != Fnv1a64::Of(payload)) fail("checksum mismatch (corrupt data)");
 
-  // Decode into fresh objects; commit only when everything parsed.
   try {
     ByteReader r(payload);
     const int n = r.Get<int32_t>();
     const double size = r.Get<double>();
-    if (n != options_.grid_cells || size != options_.cell_size_m)
-      fail(fmt::format("saved with a {} x {} grid of {} m cells; the options say {} x {} of {} m", n, n, size,
-                       options_.grid_cells, options_.grid_cells, options_.cell_size_m));
+    if (n < 1 || n % 2 == 0 || !(size > 0.0))
+      fail(fmt::format("a {} x {} grid of {} m cells is not a grid", n, n, size));
     ScrollingGrid<LearnerCell> grid(n, size);
     CellIndex centre;
     centre.ix = r.Get<int32_t>();
@@ -152,18 +163,7 @@ void TraversabilityLearner::LoadState(std::span<const uint8_t> bytes) {
       if (id >= library.next_id()) fail(fmt::format("a cell links to model {}, which never existed", id));
     }
     if (!r.at_end()) fail(fmt::format("{} unread bytes in the payload", r.remaining()));
-    grid_ = std::move(grid);
-    library_.swap(library);
-    active_slots_.clear();
-    for (std::size_t s = 0; s < grid_.size(); ++s) {
-      LearnerCell& c = grid_.slot(s);
-      c.listed = c.has_data();
-      if (c.listed) active_slots_.push_back(static_cast<uint32_t>(s));
-    }
-    have_swept_ = have_swept;
-    last_sweep_t_s_ = last_sweep;
-    bumper_was_pressed_ = bumper;
-    failed_probes_ = failed_probes;
+    return DecodedState{std::move(grid), std::move(library), have_swept, last_sweep, bumper, failed_probes};
   } catch (const std::out_of_range&) {
     fail("truncated payload");
   } catch (const ConfigError& e) {
@@ -171,6 +171,35 @@ void TraversabilityLearner::LoadState(std::span<const uint8_t> bytes) {
     if (what.rfind("learner state: ", 0) == 0) throw;
     fail(what);
   }
+  throw std::logic_error("unreachable");
+}
+
+void TraversabilityLearner::LoadState(std::span<const uint8_t> bytes) {
+  DecodedState state = DecodeState(bytes);
+  if (state.grid.cells_per_side() != options_.grid_cells || state.grid.cell_size_m() != options_.cell_size_m)
+    throw ConfigError(fmt::format("learner state: saved with a {0} x {0} grid of {1} m cells; the options say "
+                                  "{2} x {2} of {3} m",
+                                  state.grid.cells_per_side(), state.grid.cell_size_m(), options_.grid_cells,
+                                  options_.cell_size_m));
+  grid_ = std::move(state.grid);
+  library_.swap(state.library);
+  active_slots_.clear();
+  for (std::size_t s = 0; s < grid_.size(); ++s) {
+    LearnerCell& c = grid_.slot(s);
+    c.listed = c.has_data();
+    if (c.listed) active_slots_.push_back(static_cast<uint32_t>(s));
+  }
+  have_swept_ = state.have_swept;
+  last_sweep_t_s_ = state.last_sweep_t_s;
+  bumper_was_pressed_ = state.bumper_was_pressed;
+  failed_probes_ = state.failed_probes;
+}
+
+void TraversabilityLearner::LoadModels(std::span<const uint8_t> bytes) {
+  DecodedState state = DecodeState(bytes);
+  library_.swap(state.library);
+  failed_probes_ = state.failed_probes;
+  ForgetMap();
 }
 
 }  // namespace lagr::perception

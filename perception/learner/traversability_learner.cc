@@ -46,7 +46,7 @@ TraversabilityEvidence TraversabilityLearner::ProcessFrame(const VehicleState& s
   });
   for (std::size_t k = 0; k < views.size(); ++k) BinPoints(views[k], features_[k], labels_[k]);  // steps 1 and 2
   BuildModels();              // step 3
-  ApplyExperience(state);     // step 4
+  if (state.experience) ApplyExperience(state);  // step 4
   if (!have_swept_ || state.pose.t_s - last_sweep_t_s_ >= options_.sweep_period_s) {
     if (have_swept_) {  // step 6 (the first frame only starts the clock)
       stats_.swept = true;
@@ -196,6 +196,11 @@ LearnerCell& TraversabilityLearner::MarkBumped(const CellIndex& idx) {
   cell.experience = CellExperience::kBumped;
   cell.experience_probability = static_cast<float>(options_.bumper_obstacle_probability);
   return cell;
+}
+
+void TraversabilityLearner::ForgetMap() {
+  grid_ = ScrollingGrid<LearnerCell>(options_.grid_cells, options_.cell_size_m);
+  active_slots_.clear();
 }
 
 bool TraversabilityLearner::HeldToBeObstacle(const LearnerCell& cell) const {

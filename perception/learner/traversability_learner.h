@@ -81,6 +81,9 @@ struct VehicleState {
   // frame (a stall, or stuck pushing against something the IR sees): each is
   // treated like a bumper press there. Bumper presses come in `bumper`.
   std::vector<Eigen::Vector2d> felt_hits_W_m;
+  // false: none of the above teaches the learner this frame (step 4 skipped,
+  // the learn-no-experience ablation: cells and models learn from labels only).
+  bool experience = true;
 };
 
 // One stereo pair's left image with its range (non-owning views).
@@ -103,6 +106,16 @@ class TraversabilityLearner {
   // one saved with a different grid, leaving this learner unchanged.
   std::vector<uint8_t> SaveState() const;
   void LoadState(std::span<const uint8_t> bytes);
+  // Only what belongs to the models, from a saved state of any course: the
+  // model library and the tally of failed probes (the odds a sensed obstacle
+  // is passable, which the models' own experience balances). The saved grid
+  // (cells at world positions of the course it came from) and clocks (its
+  // simulation times) are dropped, and this learner's grid is cleared. Same
+  // errors as LoadState, except that the saved grid's size need not match.
+  void LoadModels(std::span<const uint8_t> bytes);
+  // Forgets the occupancy grid (every cell, its links to models and what it
+  // sent), keeping the models: a run that starts without map memory.
+  void ForgetMap();
 
   const ModelLibrary& library() const { return library_; }
   const ScrollingGrid<LearnerCell>& grid() const { return grid_; }
@@ -136,6 +149,8 @@ class TraversabilityLearner {
   void ApplyExperience(const VehicleState& state);
   // The cell at idx is known obstacle by experience (a press, stall or stuck push there).
   LearnerCell& MarkBumped(const CellIndex& idx);
+  struct DecodedState;
+  DecodedState DecodeState(std::span<const uint8_t> bytes) const;  // learner_state.cc
   void EmitChangedCells(std::vector<CellEvidence>* out);
 
   const PerceptionOptions options_;

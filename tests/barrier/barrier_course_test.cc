@@ -24,14 +24,13 @@ namespace {
 class BarrierCourseTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    results_ = new std::map<onboard::OnboardMode, CourseResults>;
-    for (const auto& [mode, runs] : {std::pair{onboard::OnboardMode::kOracle, 1}, std::pair{onboard::OnboardMode::kLearn, 3},
-                                     std::pair{onboard::OnboardMode::kGeometry, 2}}) {
+    results_ = new std::map<std::string, CourseResults>;
+    for (const auto& [mode, runs] : {std::pair{"oracle", 1}, std::pair{"learn", 3}, std::pair{"geometry", 2}}) {
       CourseRunOptions o;
       o.world = "barrier";
-      o.mode = mode;
+      o.mode = onboard::ParseOnboardMode(mode);
       o.runs = runs;
-      o.out_dir = ::testing::TempDir() + "/barrier_" + ToString(mode);
+      o.out_dir = ::testing::TempDir() + "/barrier_" + mode;
       o.progress = false;
       o.write_report = false;
       (*results_)[mode] = RunCourse(o).results;
@@ -39,7 +38,7 @@ class BarrierCourseTest : public ::testing::Test {
   }
   static void TearDownTestSuite() { delete results_; }
 
-  static const CourseResults& Of(onboard::OnboardMode mode) { return results_->at(mode); }
+  static const CourseResults& Of(const std::string& mode) { return results_->at(mode); }
   static std::string Times(const CourseResults& r) {
     std::string s;
     for (const RunResult& run : r.runs) {
@@ -49,33 +48,33 @@ class BarrierCourseTest : public ::testing::Test {
     return r.mode + s;
   }
 
-  static std::map<onboard::OnboardMode, CourseResults>* results_;
+  static std::map<std::string, CourseResults>* results_;
 };
-std::map<onboard::OnboardMode, CourseResults>* BarrierCourseTest::results_ = nullptr;
+std::map<std::string, CourseResults>* BarrierCourseTest::results_ = nullptr;
 
 TEST_F(BarrierCourseTest, LearnModeReachesTheGoalInEveryRun) {
-  const CourseResults& learn = Of(onboard::OnboardMode::kLearn);
+  const CourseResults& learn = Of("learn");
   ASSERT_EQ(learn.runs.size(), 3u);
   for (const RunResult& run : learn.runs) EXPECT_TRUE(run.reached_goal) << Times(learn);
 }
 
 TEST_F(BarrierCourseTest, LearnRunThreeTakesAtMostHalfOfRunOne) {
-  const CourseResults& learn = Of(onboard::OnboardMode::kLearn);
+  const CourseResults& learn = Of("learn");
   ASSERT_EQ(learn.runs.size(), 3u);
   EXPECT_LE(learn.runs[2].time_s, 0.5 * learn.runs[0].time_s) << Times(learn);
 }
 
 TEST_F(BarrierCourseTest, LearnRunThreeIsWithinAQuarterOfTheOracle) {
-  const CourseResults& learn = Of(onboard::OnboardMode::kLearn);
-  const CourseResults& oracle = Of(onboard::OnboardMode::kOracle);
+  const CourseResults& learn = Of("learn");
+  const CourseResults& oracle = Of("oracle");
   ASSERT_EQ(learn.runs.size(), 3u);
   ASSERT_TRUE(oracle.runs.at(0).reached_goal) << Times(oracle);
   EXPECT_LE(learn.runs[2].time_s, 1.25 * oracle.runs[0].time_s) << Times(learn) << "\n" << Times(oracle);
 }
 
 TEST_F(BarrierCourseTest, GeometryModeShowsNoSuchImprovement) {
-  const CourseResults& geometry = Of(onboard::OnboardMode::kGeometry);
-  const CourseResults& learn = Of(onboard::OnboardMode::kLearn);
+  const CourseResults& geometry = Of("geometry");
+  const CourseResults& learn = Of("learn");
   ASSERT_EQ(geometry.runs.size(), 2u);
   EXPECT_GT(geometry.runs[1].time_s, 0.5 * geometry.runs[0].time_s) << Times(geometry);
   // And the learner's run 3 is at least twice as fast as the baseline's last run.
@@ -83,8 +82,8 @@ TEST_F(BarrierCourseTest, GeometryModeShowsNoSuchImprovement) {
 }
 
 TEST_F(BarrierCourseTest, OracleIsFastest) {
-  const double oracle_s = Of(onboard::OnboardMode::kOracle).runs.at(0).time_s;
-  for (onboard::OnboardMode mode : {onboard::OnboardMode::kLearn, onboard::OnboardMode::kGeometry}) {
+  const double oracle_s = Of("oracle").runs.at(0).time_s;
+  for (const char* mode : {"learn", "geometry"}) {
     for (const RunResult& run : Of(mode).runs) {
       EXPECT_LE(oracle_s, run.time_s) << "oracle " << oracle_s << " s vs " << Times(Of(mode));
     }

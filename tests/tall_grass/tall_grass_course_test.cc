@@ -29,7 +29,7 @@ class TallGrassCourseTest : public ::testing::Test {
   static void SetUpTestSuite() {
     CourseRunOptions o;
     o.world = "tall-grass";
-    o.mode = onboard::OnboardMode::kLearn;
+    o.mode = onboard::LearnMode();
     o.runs = 3;
     o.out_dir = ::testing::TempDir() + "/tall_grass_learn";
     o.progress = false;

@@ -122,7 +122,9 @@ TEST_F(ReplayMetadataTest, EachBadValueIsAConfigErrorNamingFileKeyAndValue) {
       {"task.seed", "12abc", "metadata task.seed ('12abc') is not a whole number"},
       {"task.seed", "-1", "metadata task.seed ('-1') is not a whole number"},
       {"task.goal_tolerance_m", "-0x1p+0", "metadata task.*: the course task is not valid"},
-      {"mode", "learner", "metadata mode ('learner') is not one of learn, geometry, oracle"},
+      {"mode", "learner",
+       "metadata mode ('learner') is not one of geometry, memory, learn, learn-no-memory, learn-no-appearance, "
+       "learn-no-far, learn-no-probing, learn-no-experience, oracle, custom"},
       {"stereo_mode", "idea", "metadata stereo_mode ('idea') is not one of sgbm, ideal"},
   };
   for (const BadValue& c : cases) {

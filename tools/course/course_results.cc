@@ -1,5 +1,7 @@
 #include "tools/course/course_results.h"
 
+#include <array>
+
 #include <fmt/format.h>
 
 #include "tools/common/atomic_file.h"
@@ -24,6 +26,7 @@ nlohmann::json ToJson(const CourseResults& r) {
                     {"plans", run.plans},
                     {"plan_failures", run.plan_failures},
                     {"models", run.models},
+                    {"output_digest", run.output_digest},
                     {"wall_s", run.wall_s},
                     {"realtime_factor", run.realtime_factor}});
   }
@@ -31,11 +34,17 @@ nlohmann::json ToJson(const CourseResults& r) {
     auto v = r.RatioToRun1(k);
     return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
   };
+  nlohmann::json components = nlohmann::json::object();
+  const std::array<bool, 5> on = r.components.Switches();
+  for (std::size_t k = 0; k < onboard::ComponentNames().size(); ++k) components[onboard::ComponentNames()[k]] = on[k];
   nlohmann::json ratios = nlohmann::json::array();
   for (int k = 1; k <= static_cast<int>(r.runs.size()); ++k) ratios.push_back(ratio(k));
   return {{"world", r.world},
           {"world_path", r.world_path},
           {"mode", r.mode},
+          {"components", components},
+          {"models_file", r.models_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.models_path)},
+          {"start_models", r.start_models},
           {"seed", r.seed},
           {"no_stereo_runs", r.no_stereo_runs},
           {"straight_line_m", r.straight_line_m},
@@ -49,12 +58,12 @@ nlohmann::json ToJson(const CourseResults& r) {
 std::string ToCsv(const CourseResults& r) {
   std::string out =
       "run,reached_goal,time_s,path_length_m,bumper_hits,stalls,time_in_untraversable_s,plans,plan_failures,"
-      "models,wall_s,realtime_factor\n";
+      "models,wall_s,realtime_factor,output_digest\n";
   for (const RunResult& run : r.runs) {
-    out += fmt::format("{},{},{:.3f},{:.3f},{},{},{:.3f},{},{},{},{:.3f},{:.2f}\n", run.run,
+    out += fmt::format("{},{},{:.3f},{:.3f},{},{},{:.3f},{},{},{},{:.3f},{:.2f},{}\n", run.run,
                        run.reached_goal ? 1 : 0, run.time_s, run.path_length_m, run.bumper_hits, run.stalls,
                        run.time_in_untraversable_s, run.plans, run.plan_failures, run.models, run.wall_s,
-                       run.realtime_factor);
+                       run.realtime_factor, run.output_digest);
   }
   return out;
 }

@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "vehicle/onboard/learning_components.h"
+
 namespace lagr::tools {
 
 struct RunResult {
@@ -25,13 +27,17 @@ struct RunResult {
   int plans = 0;                    // planner calls
   int plan_failures = 0;            // planner calls that found no path in budget
   int models = 0;                   // learner models at the end of the run
+  std::string output_digest;        // the course's output digest so far, at the end of this run
   std::vector<Eigen::Vector2d> driven_path_W_m;  // true positions, subsampled (for reports)
 };
 
 struct CourseResults {
   std::string world;
   std::string world_path;
-  std::string mode;                 // learn | geometry | oracle
+  std::string mode;                 // a preset name (vehicle/onboard/learning_components.h) or custom
+  onboard::LearningComponents components = onboard::LearningComponents::All();  // in force
+  std::string models_path;          // --models: run 1 started with this file's learner models
+  int start_models = 0;             // learner models at the start of run 1 (from --models or --memory)
   uint64_t seed = 0;
   std::vector<int> no_stereo_runs;
   std::vector<RunResult> runs;

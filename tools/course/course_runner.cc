@@ -59,6 +59,14 @@ void CourseRunOptions::Validate() const {
   if (render_threads < 1 || render_threads > 16)
     throw ConfigError(fmt::format("--render-threads ({}) must be in [1, 16]", render_threads));
   if (!(control_period_s > 0.0)) throw ConfigError(fmt::format("control period ({}) must be positive", control_period_s));
+  if (!models_path.empty()) {
+    if (!mode.components.learner_runs())
+      throw ConfigError(fmt::format("--models: mode {} ({}) runs no learner to take the models", mode.name,
+                                    mode.components.ToString()));
+    if (!memory_path.empty() && std::filesystem::exists(memory_path))
+      throw ConfigError(fmt::format("--models {} and an existing --memory {}: start from one of them", models_path,
+                                    memory_path));
+  }
   if (stereo_mode && *stereo_mode != "sgbm" && *stereo_mode != "ideal") {
     throw ConfigError(fmt::format("--stereo '{}' is not one of sgbm, ideal", *stereo_mode));
   }
@@ -94,20 +102,25 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
 
   // The oracle needs no cameras: it plans on the true map.
   CourseSimulation simulation(world, heightfield, vehicle_config, sensor_config, rig, seed,
-                              {options.mode != onboard::OnboardMode::kOracle, options.render_threads, ideal_depth});
+                              {!options.mode.oracle, options.render_threads, ideal_depth});
   const CourseTask task = CourseTaskFromWorld(world, simulation.CourseStartPose(), seed);
   onboard::OnboardStack stack(onboard_config, task, options.mode);
   if (!options.memory_path.empty() && std::filesystem::exists(options.memory_path)) {
     stack.LoadMemory(planner::LoadMemoryFile(options.memory_path, onboard_config.planner.world_model));
   }
-  if (options.mode == onboard::OnboardMode::kOracle) FillWorldModelFromTruth(stack.world_model(), truth);
+  if (!options.models_path.empty()) {
+    stack.LoadModels(planner::LoadMemoryFile(options.models_path, onboard_config.planner.world_model),
+                     options.models_path);
+  }
+  if (options.mode.oracle) FillWorldModelFromTruth(stack.world_model(), truth);
 
   // The observers, in the order they are called.
   std::vector<std::unique_ptr<CourseObserver>> owned;
   if (options.record) {
     owned.push_back(std::make_unique<LogRecorder>(
-        out_dir + "/robot_log.db", LogRecorderSetup{world.name, options.mode, task, ReadFileToString(vehicle_yaml),
-                                                    ReadFileToString(planner_yaml), ideal_depth}));
+        out_dir + "/robot_log.db",
+        LogRecorderSetup{world.name, options.mode, options.models_path.empty() ? "" : fmt::format("{:016x}", stack.LearnerStateDigest()), task,
+                         ReadFileToString(vehicle_yaml), ReadFileToString(planner_yaml), ideal_depth}));
   }
   if (options.trace) owned.push_back(std::make_unique<TraceWriter>(out_dir + "/trace.csv"));
   if (options.snapshot_period_s > 0.0) {
@@ -121,7 +134,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
     owned.push_back(std::make_unique<ReportWriter>(
         world, truth,
         ReportWriterSetup{out_dir, options.operator_views_per_run, 5.0, rig.period_s(),
-                          options.mode == onboard::OnboardMode::kLearn, onboard_config.planner.cost_map}));
+                          options.mode.components.learner_runs(), onboard_config.planner.cost_map}));
   }
   std::vector<CourseObserver*> observers;
   for (const auto& o : owned) observers.push_back(o.get());
@@ -135,6 +148,9 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   results.world = world.name;
   results.world_path = world_path;
   results.mode = ToString(options.mode);
+  results.components = options.mode.components;
+  results.models_path = options.models_path;
+  results.start_models = stack.learner().library().prime_count();
   results.seed = seed;
   results.no_stereo_runs = options.no_stereo_runs;
   results.straight_line_m = (world.course.goal_m - world.course.start_m).norm();
@@ -204,6 +220,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
       rr.plan_failures = nav->replanner().failure_count();
     }
     rr.models = stack.learner().library().prime_count();
+    rr.output_digest = fmt::format("{:016x}", stack.output_digest());
     for (CourseObserver* o : observers) o->OnRunEnd(rr, stack);
     results.runs.push_back(rr);
     if (!options.memory_path.empty()) planner::SaveMemoryFile(options.memory_path, stack.SaveMemory());

@@ -30,8 +30,11 @@ struct CourseRunOptions {
   int runs = 3;
   std::string out_dir;                 // default: out/<world name>-<mode>
   std::optional<uint64_t> seed;        // default: the world's course.seed
-  onboard::OnboardMode mode = onboard::OnboardMode::kLearn;
+  onboard::OnboardMode mode = onboard::LearnMode();  // a preset or custom components (learning_components.h)
   std::string memory_path;             // load it if it exists, save after every run
+  // Start run 1 with only the learner's models from this memory file (of any
+  // course), an empty world model and no driven paths: learn here, drive there.
+  std::string models_path;
   std::vector<int> no_stereo_runs;     // runs that navigate on learned models and memory alone
   bool record = false;                 // write DIR/robot_log.db
   bool trace = false;                  // write DIR/trace.csv: one row per control tick (docs/course.md)

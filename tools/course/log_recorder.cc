@@ -5,6 +5,8 @@ namespace lagr::tools {
 LogRecorder::LogRecorder(const std::string& path, const LogRecorderSetup& setup) : writer_(path) {
   writer_.SetMetadata("world", setup.world_name);
   writer_.SetMetadata("mode", ToString(setup.mode));
+  writer_.SetMetadata("components", setup.mode.components.ToString());
+  if (!setup.models_digest.empty()) writer_.SetMetadata("models_digest", setup.models_digest);
   writer_.SetCourseTask(setup.task);
   writer_.SetMetadata("vehicle_yaml", setup.vehicle_yaml_text);
   writer_.SetMetadata("planner_yaml", setup.planner_yaml_text);

@@ -14,7 +14,8 @@ namespace lagr::tools {
 
 struct LogRecorderSetup {
   std::string world_name;
-  onboard::OnboardMode mode = onboard::OnboardMode::kLearn;
+  onboard::OnboardMode mode = onboard::LearnMode();
+  std::string models_digest;       // of the learner state run 1 started from (--models); empty: none
   CourseTask task;
   std::string vehicle_yaml_text;   // the configuration files' text, as the stack loaded them
   std::string planner_yaml_text;

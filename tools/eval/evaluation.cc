@@ -182,7 +182,7 @@ CourseEvaluation EvaluateCourse(const CourseEvaluationOptions& options) {
   run.out_dir = options.out_dir;
   run.seed = options.course_seed;
   run.vehicle_yaml = options.vehicle_yaml;
-  run.mode = onboard::OnboardMode::kLearn;  // the learner from an empty start: no memory file
+  run.mode = onboard::LearnMode();  // the learner from an empty start: no memory file
   run.progress = options.progress;
   run.write_report = false;
   run.operator_views_per_run = 0;

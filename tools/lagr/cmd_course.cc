@@ -1,5 +1,6 @@
-// `lagr course [WORLD] [--runs 3] [--out DIR] [--seed N] [--mode learn|geometry|oracle]
-//              [--memory FILE] [--no-stereo RUNS] [--record] [--trace] [--snapshots PERIOD_S] [--stereo sgbm|ideal]`
+// `lagr course [WORLD] [--runs 3] [--out DIR] [--seed N] [--mode PRESET | --components LIST]
+//              [--memory FILE] [--models FILE] [--no-stereo RUNS] [--record] [--trace] [--snapshots PERIOD_S]
+//              [--stereo sgbm|ideal]`
 // The main job: a course run three times from the same start, learning carried
 // from run to run (tools/course/course_runner.h).
 #include <fmt/format.h>
@@ -14,6 +15,7 @@ CommandRun SetUpCourse(CLI::App& app) {
   struct Args {
     CourseRunOptions options;
     std::string mode = "learn";
+    std::string components;
     std::string stereo;
     uint64_t seed = 0;
   };
@@ -22,8 +24,16 @@ CommandRun SetUpCourse(CLI::App& app) {
   app.add_option("--runs", args->options.runs, "Runs from the same start (default 3)");
   app.add_option("--out", args->options.out_dir, "Output folder (default out/WORLD-MODE)");
   auto* seed = app.add_option("--seed", args->seed, "Random seed (default: the world's course.seed)");
-  app.add_option("--mode", args->mode, "learn (full system), geometry (baseline), oracle (true map)")
-      ->check(CLI::IsMember({"learn", "geometry", "oracle"}));
+  std::string modes_help = "The learning components in force, by preset (default learn):";
+  for (const onboard::OnboardPreset& p : onboard::OnboardPresets()) modes_help += fmt::format("\n  {}: {}", p.name, p.what);
+  auto* mode = app.add_option("--mode", args->mode, modes_help)->check(CLI::IsMember(onboard::OnboardPresetNames()));
+  app.add_option("--components", args->components,
+                 "Exactly these components, comma-separated, instead of a preset: memory, appearance, far, probing, "
+                 "experience, or none (the mode is named after the preset with these, or custom)")
+      ->excludes(mode);
+  app.add_option("--models", args->options.models_path,
+                 "Start run 1 with this memory file's learner models (from any course), an empty world model and no "
+                 "driven paths");
   app.add_option("--memory", args->options.memory_path,
                  "Memory file: loaded if it exists, saved after every run (world model, models, paths)");
   // One argument per --no-stereo, split at commas: "--no-stereo 2,3 WORLD" leaves WORLD to the positional.
@@ -48,12 +58,16 @@ CommandRun SetUpCourse(CLI::App& app) {
   app.add_flag("--quiet", [args](int64_t) { args->options.progress = false; }, "No progress lines");
   return [args, seed]() {
     CourseRunOptions o = args->options;
-    o.mode = onboard::ParseOnboardMode(args->mode);
+    o.mode = args->components.empty()
+                 ? onboard::ParseOnboardMode(args->mode)
+                 : onboard::OnboardMode::WithComponents(onboard::LearningComponents::Parse(args->components));
     if (seed->count() > 0) o.seed = args->seed;
     if (!args->stereo.empty()) o.stereo_mode = args->stereo;
     const CourseRunOutput out = RunCourse(o);
     const CourseResults& r = out.results;
     fmt::print("course {} ({} mode, seed {}): straight line {:.1f} m\n", r.world, r.mode, r.seed, r.straight_line_m);
+    fmt::print("components: {}\n", r.components.ToString());
+    if (!r.models_path.empty()) fmt::print("run 1 starts with {} learner models from {}\n", r.start_models, r.models_path);
     fmt::print("{:>4} {:>8} {:>9} {:>9} {:>7} {:>7} {:>9} {:>7}\n", "run", "reached", "time_s", "path_m", "bumper",
                "stalls", "wall_s", "RTF");
     for (const RunResult& run : r.runs) {

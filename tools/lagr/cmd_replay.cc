@@ -1,4 +1,4 @@
-// `lagr replay LOG [--out DIR] [--memory FILE]`: runs the onboard software on a
+// `lagr replay LOG [--out DIR] [--memory FILE] [--models FILE]`: runs the onboard software on a
 // recorded course without the simulator (tools/replay/replay.h) and says whether it
 // reproduced the live run exactly. Exit 0 when identical, 3 when not.
 #include <fmt/format.h>
@@ -14,6 +14,8 @@ CommandRun SetUpReplay(CLI::App& app) {
   app.add_option("log", options->log_path, "A robot log written by lagr course --record")->required();
   app.add_option("--out", options->out_dir, "Output folder (default: LOG's folder/replay)");
   app.add_option("--memory", options->memory_path, "Start from this memory file (if the live run did)");
+  app.add_option("--models", options->models_path,
+                 "Start from this memory file's learner models (if the live run did, with lagr course --models)");
   return [options]() {
     const ReplayReport r = ReplayLog(*options);
     fmt::print("replayed {} messages: {} runs, {} camera ticks, {} commands ({} differ), {} pose estimates ({} differ)\n",

@@ -29,6 +29,32 @@ std::string WriteConfig(const std::string& dir, const std::string& name, const s
   return path;
 }
 
+// The mode and the components the live run had in force. A log without
+// "components" (written before they were switches) ran its preset's.
+onboard::OnboardMode ReadMode(const RobotLogReader& log) {
+  std::vector<std::string> names = onboard::OnboardPresetNames();
+  names.push_back("custom");
+  const std::string name = log.MetadataChoice("mode", names);
+  const onboard::OnboardPreset* preset = onboard::FindOnboardPreset(name);
+  const std::optional<std::string> text = log.metadata("components");
+  if (!text) {
+    if (!preset) throw ConfigError(fmt::format("{}: metadata mode custom needs metadata components", log.path()));
+    return onboard::ParseOnboardMode(name);
+  }
+  onboard::LearningComponents components;
+  try {
+    components = onboard::LearningComponents::Parse(*text);
+  } catch (const ConfigError& e) {
+    throw ConfigError(fmt::format("{}: metadata {}", log.path(), e.what()));
+  }
+  onboard::OnboardMode mode = onboard::OnboardMode::WithComponents(components);
+  if (preset && preset->oracle) mode = onboard::ParseOnboardMode(name);
+  if (mode.name != name)
+    throw ConfigError(fmt::format("{}: metadata components ('{}') do not match metadata mode ('{}'): they are mode {}'s",
+                                  log.path(), *text, name, mode.name));
+  return mode;
+}
+
 }  // namespace
 
 ReplayReport ReplayLog(const ReplayOptions& options) {
@@ -38,8 +64,8 @@ ReplayReport ReplayLog(const ReplayOptions& options) {
                                   : options.out_dir;
   // What the robot was told and how it was configured, all from the log: the
   // metadata is checked before anything is built.
-  const onboard::OnboardMode mode = onboard::ParseOnboardMode(log.MetadataChoice("mode", {"learn", "geometry", "oracle"}));
-  if (mode == onboard::OnboardMode::kOracle) {
+  const onboard::OnboardMode mode = ReadMode(log);
+  if (mode.oracle) {
     throw ConfigError(fmt::format("{}: an oracle run plans on the true map and cannot be replayed onboard", log.path()));
   }
   const std::string stereo_mode = log.MetadataChoice("stereo_mode", {"sgbm", "ideal"});
@@ -53,6 +79,23 @@ ReplayReport ReplayLog(const ReplayOptions& options) {
   onboard::OnboardStack stack(config, task, mode);
   if (!options.memory_path.empty()) {
     stack.LoadMemory(planner::LoadMemoryFile(options.memory_path, config.planner.world_model));
+  }
+  // A run started from --models is replayed from the same models, or not at all.
+  const std::optional<std::string> models_digest = log.metadata("models_digest");
+  if (!options.models_path.empty()) {
+    if (!models_digest)
+      throw ConfigError(fmt::format("--models {}: the live run of {} started from no models", options.models_path,
+                                    log.path()));
+    stack.LoadModels(planner::LoadMemoryFile(options.models_path, config.planner.world_model), options.models_path);
+    const std::string digest = fmt::format("{:016x}", stack.LearnerStateDigest());
+    if (digest != *models_digest)
+      throw ConfigError(fmt::format("--models {}: its models (digest {}) are not those the live run of {} started "
+                                    "from (metadata models_digest {})",
+                                    options.models_path, digest, log.path(), *models_digest));
+  } else if (models_digest) {
+    throw ConfigError(fmt::format("{}: the live run started from learner models (metadata models_digest {}); "
+                                  "pass the same file with --models",
+                                  log.path(), *models_digest));
   }
   ReplayReport report;
   report.live_digest = log.metadata("learner_output_digest").value_or("");
@@ -82,6 +125,8 @@ ReplayReport ReplayLog(const ReplayOptions& options) {
   report.digest = fmt::format("{:016x}", stack.output_digest());
   planner::SaveMemoryFile(out_dir + "/memory.lagrmem", stack.SaveMemory());
   const nlohmann::json j = {{"log", options.log_path},
+                            {"mode", mode.name},
+                            {"components", mode.components.ToString()},
                             {"messages", report.messages},
                             {"runs", report.runs},
                             {"frames", report.frames},

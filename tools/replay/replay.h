@@ -16,6 +16,7 @@ struct ReplayOptions {
   std::string log_path;
   std::string out_dir;       // replay.json and memory.lagrmem go here (default: beside the log)
   std::string memory_path;   // start from this memory file (when the live run did)
+  std::string models_path;   // start from this file's learner models (when the live run did, --models)
 };
 
 struct ReplayReport {

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "tools/common/concurrent_for_each.h"
+#include "tools/common/config_error.h"
 #include "tools/common/yaml_map.h"
 
 namespace lagr::onboard {
@@ -41,22 +42,6 @@ planner::GridGeometry MapGeometry(const CourseTask& task, const planner::WorldMo
 
 }  // namespace
 
-const char* ToString(OnboardMode mode) {
-  switch (mode) {
-    case OnboardMode::kLearn: return "learn";
-    case OnboardMode::kGeometry: return "geometry";
-    case OnboardMode::kOracle: return "oracle";
-  }
-  return "?";
-}
-
-OnboardMode ParseOnboardMode(const std::string& name) {
-  if (name == "learn") return OnboardMode::kLearn;
-  if (name == "geometry") return OnboardMode::kGeometry;
-  if (name == "oracle") return OnboardMode::kOracle;
-  throw std::invalid_argument("mode '" + name + "' is not one of learn, geometry, oracle");
-}
-
 OnboardConfig OnboardConfig::Load(const std::string& vehicle_yaml, const std::string& planner_yaml) {
   OnboardConfig c;
   c.pose_filter = perception::PoseFilterOptions::LoadFile(vehicle_yaml);
@@ -67,7 +52,7 @@ OnboardConfig OnboardConfig::Load(const std::string& vehicle_yaml, const std::st
   return c;
 }
 
-OnboardStack::OnboardStack(const OnboardConfig& config, const CourseTask& task, OnboardMode mode)
+OnboardStack::OnboardStack(const OnboardConfig& config, const CourseTask& task, const OnboardMode& mode)
     : config_(config),
       task_(task),
       mode_(mode),
@@ -129,10 +114,13 @@ void OnboardStack::BeginRun(const RunStart& start) {
   const double t_s = start.t_s;
   run_ = run;
   stereo_enabled_ = start.stereo_enabled;
-  if (mode_ == OnboardMode::kGeometry && run > 1) {
-    // The baseline keeps no memory between runs.
+  if (!mode_.components.memory && run > 1) {
+    // No map memory between runs (the baseline's way); the learner keeps its
+    // models, which are appearance, not places.
     world_model_ = std::make_unique<planner::WorldModel>(config_.planner.world_model, map_geometry_);
     MarkGeofence();
+    driven_paths_.clear();
+    if (mode_.components.learner_runs()) learner_->ForgetMap();
   }
   filter_ = std::make_unique<perception::PoseFilter>(config_.pose_filter);
   filter_->Initialize(t_s, task_.X_WV_start);
@@ -141,9 +129,10 @@ void OnboardStack::BeginRun(const RunStart& start) {
   // decimetres, and the referee judges the true position against the tolerance.
   options.navigator.goal_tolerance_m = 0.5 * task_.goal_tolerance_m;
   options.navigator.time_limit_s = task_.time_limit_s;
-  // The baseline treats every stereo obstacle as lethal; only a learning
-  // system can find out that one is not (planner/planning/cost_map.h).
-  if (mode_ != OnboardMode::kLearn) options.cost_map.probe_cost = 0.0;
+  // Without probing every stereo obstacle is lethal, as the baseline treats
+  // it; only a learning system can find out that one is not
+  // (planner/planning/cost_map.h).
+  if (!mode_.components.probing) options.cost_map.probe_cost = 0.0;
   navigator_ = std::make_unique<planner::Navigator>(options, world_model_.get(), task_.goal_W_m, task_.seed, t_s);
   pending_.clear();
   felt_hits_W_m_.clear();
@@ -153,7 +142,7 @@ void OnboardStack::BeginRun(const RunStart& start) {
 }
 
 void OnboardStack::OnStereoFrames(std::span<const StereoFrame> frames) {
-  if (mode_ == OnboardMode::kOracle) return;  // the oracle plans on the true map alone
+  if (mode_.oracle) return;  // the oracle plans on the true map alone
   const PoseEstimate pose = filter_->Estimate();
   // Each pair has its own matcher, so the pairs are matched side by side.
   for (std::size_t a = 0; a < frames.size(); ++a)
@@ -174,28 +163,41 @@ void OnboardStack::OnStereoFrames(std::span<const StereoFrame> frames) {
   });
   ++frames_processed_;
   const double t_s = frames.empty() ? pose.t_s : frames.front().t_s;
-  if (mode_ == OnboardMode::kGeometry) {
+  const LearningComponents& c = mode_.components;
+  const std::size_t first = pending_.size();
+  if (!c.appearance) {  // near range: the baseline's per-frame stereo votes
     std::vector<const perception::RangeImage*> views;
     for (const auto& r : ranges_) views.push_back(&r);
     pending_.push_back(geometry_mapper_->ProcessFrame(t_s, views));
-  } else {
+  }
+  if (c.learner_runs()) {
     std::vector<perception::CameraView> views;
     for (std::size_t k = 0; k < frames.size(); ++k) {
       views.push_back({&frames[k].left, &ranges_[k], frames[k].model.intrinsics});
     }
-    perception::VehicleState state{pose, bumper_, motor_, std::move(felt_hits_W_m_)};
+    perception::VehicleState state{pose, bumper_, motor_, std::move(felt_hits_W_m_), c.experience};
     felt_hits_W_m_.clear();
-    pending_.push_back(learner_->ProcessFrame(state, views));
+    TraversabilityEvidence evidence = learner_->ProcessFrame(state, views);
     for (const auto& wc : learner_->last_classifications()) {
       for (const auto& w : wc.windows) digest_.AddValue(w.cls);
     }
+    // Only the components in force speak: the cells near range (appearance),
+    // the windows beyond it (far). The learner itself learns the same either way.
+    if (!c.appearance || !c.far) {
+      std::erase_if(evidence.cells, [&](const CellEvidence& e) {
+        return (e.source == EvidenceSource::kLearnedFar) ? !c.far : !c.appearance;
+      });
+    }
+    pending_.push_back(std::move(evidence));
   }
-  for (const CellEvidence& c : pending_.back().cells) {
-    digest_.AddValue(c.position_W_m.x());
-    digest_.AddValue(c.position_W_m.y());
-    digest_.AddValue(c.obstacle_probability);
-    digest_.AddValue(c.source);
-    digest_.AddValue(c.felt);
+  for (std::size_t k = first; k < pending_.size(); ++k) {
+    for (const CellEvidence& e : pending_[k].cells) {
+      digest_.AddValue(e.position_W_m.x());
+      digest_.AddValue(e.position_W_m.y());
+      digest_.AddValue(e.obstacle_probability);
+      digest_.AddValue(e.source);
+      digest_.AddValue(e.felt);
+    }
   }
 }
 
@@ -212,7 +214,8 @@ planner::NavigatorOutput OnboardStack::StepNavigator(double t_s) {
   // Stalls and stuck pushes reach the learner at its next frame, like a
   // bumper press (which it sees itself, in the bumper state); for a stuck
   // event the navigator names only the IR returns that held the vehicle.
-  if (out.reflex_event != planner::ReflexEvent::kBumper)
+  const bool learner_feels = mode_.components.learner_runs() && mode_.components.experience;
+  if (learner_feels && out.reflex_event != planner::ReflexEvent::kBumper)
     for (const CellEvidence& c : out.learner_feedback) felt_hits_W_m_.push_back(c.position_W_m);
   digest_.AddValue(out.command.left_mps);
   digest_.AddValue(out.command.right_mps);
@@ -227,8 +230,10 @@ planner::CourseMemory OnboardStack::SaveMemory() const {
   planner::CourseMemory m;
   m.world_model.emplace(*world_model_);
   m.driven_paths = driven_paths_;
-  const std::vector<uint8_t> learner = learner_->SaveState();
-  m.sections[kLearnerSection] = std::string(learner.begin(), learner.end());
+  if (mode_.components.learner_runs()) {
+    const std::vector<uint8_t> learner = learner_->SaveState();
+    m.sections[kLearnerSection] = std::string(learner.begin(), learner.end());
+  }
   return m;
 }
 
@@ -243,6 +248,21 @@ void OnboardStack::LoadMemory(const planner::CourseMemory& memory) {
   if (auto it = memory.sections.find(kLearnerSection); it != memory.sections.end()) {
     const auto* p = reinterpret_cast<const uint8_t*>(it->second.data());
     learner_->LoadState({p, it->second.size()});
+  }
+}
+
+void OnboardStack::LoadModels(const planner::CourseMemory& memory, const std::string& source_name) {
+  if (!mode_.components.learner_runs())
+    throw ConfigError(fmt::format("{}: mode {} runs no learner to take its models", source_name, mode_.name));
+  const auto it = memory.sections.find(kLearnerSection);
+  if (it == memory.sections.end())
+    throw ConfigError(fmt::format("{}: holds no learner models (no section {}; a run without the learner saved it)",
+                                  source_name, kLearnerSection));
+  const auto* p = reinterpret_cast<const uint8_t*>(it->second.data());
+  try {
+    learner_->LoadModels({p, it->second.size()});
+  } catch (const ConfigError& e) {
+    throw ConfigError(fmt::format("{}: {}", source_name, e.what()));
   }
 }
 

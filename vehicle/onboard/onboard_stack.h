@@ -1,6 +1,7 @@
 // OnboardStack: the robot's own software for a course, wired: the pose filter,
 // stereo range, the paper's learner (or the geometry baseline), the world
-// model and the navigator. It is fed one thing only, the robot's input stream
+// model and the navigator. Which learning components are in force is its
+// OnboardMode (vehicle/onboard/learning_components.h). It is fed one thing only, the robot's input stream
 // (vehicle/interface/robot_stream.h), through Receive(); the live course
 // runner and `lagr replay` feed it the same stream, which is what makes a
 // replay reproduce a live run exactly.
@@ -30,17 +31,10 @@
 #include "vehicle/interface/course_task.h"
 #include "vehicle/interface/robot_stream.h"
 #include "vehicle/interface/sensor_msgs.h"
+#include "vehicle/onboard/learning_components.h"
 #include "perception/pose/pose_filter.h"
 
 namespace lagr::onboard {
-
-enum class OnboardMode {
-  kLearn,     // the full system: the paper's learner, memory across runs
-  kGeometry,  // baseline: stereo obstacle detection only, no memory between runs
-  kOracle,    // the world model is given the true map (by the caller); no perception
-};
-const char* ToString(OnboardMode mode);
-OnboardMode ParseOnboardMode(const std::string& name);  // throws std::invalid_argument
 
 struct OnboardConfig {
   perception::PoseFilterOptions pose_filter;
@@ -55,17 +49,19 @@ struct OnboardConfig {
 
 class OnboardStack {
  public:
-  OnboardStack(const OnboardConfig& config, const CourseTask& task, OnboardMode mode);
+  OnboardStack(const OnboardConfig& config, const CourseTask& task, const OnboardMode& mode);
 
   // Consumes the next message of the input stream. A ControlTick returns the
   // navigator's output (the wheel command among it); other messages return
   // nothing. RunStart begins a run with a fresh pose filter and navigator; the
-  // world model and the learner keep what they learned, except in geometry
-  // mode, which forgets between runs. RunEnd closes the run's driven path.
+  // learner keeps its models, and with the memory component the world model,
+  // the driven paths and the learner's grid are kept too (without it they are
+  // forgotten from run 2 on). RunEnd closes the run's driven path.
   std::optional<planner::NavigatorOutput> Receive(const RobotInput& input);
 
   PoseEstimate pose_estimate() const { return filter_->Estimate(); }
-  OnboardMode mode() const { return mode_; }
+  const OnboardMode& mode() const { return mode_; }
+  const LearningComponents& components() const { return mode_.components; }
   planner::WorldModel& world_model() { return *world_model_; }
   const planner::WorldModel& world_model() const { return *world_model_; }
   const perception::TraversabilityLearner& learner() const { return *learner_; }
@@ -73,15 +69,27 @@ class OnboardStack {
   // Last camera tick's range images and, in learn mode, classifications.
   const std::vector<perception::RangeImage>& last_ranges() const { return ranges_; }
   const std::vector<planner::Path>& driven_paths() const { return driven_paths_; }
+  // The evidence produced since the last control tick, in order: what the
+  // navigator fuses into the world model at the next one.
+  const std::vector<TraversabilityEvidence>& pending_evidence() const { return pending_; }
   int frames_processed() const { return frames_processed_; }
   // FNV-1a digest of everything the stack produced so far: each frame's
   // evidence cells and window classes, each navigator command. Equal digests
   // mean a replay reproduced the live run's learner output exactly.
   uint64_t output_digest() const { return digest_.value(); }
 
-  // The memory of the course (world model, driven paths, learner state).
+  // The memory of the course (world model, driven paths, and the learner
+  // state when the learner runs).
   planner::CourseMemory SaveMemory() const;
   void LoadMemory(const planner::CourseMemory& memory);
+  // Only the learner's models from a memory of any course (`lagr course
+  // --models`; TraversabilityLearner::LoadModels); the world model and driven
+  // paths stay empty. Throws ConfigError naming `source_name` when the memory
+  // holds no learner state or a bad one, or when this mode runs no learner.
+  void LoadModels(const planner::CourseMemory& memory, const std::string& source_name);
+  // FNV-1a 64 of the learner's saved state: a log of a run started from
+  // --models records it, so a replay can check it starts from the same models.
+  uint64_t LearnerStateDigest() const { return Fnv1a64::Of(learner_->SaveState()); }
  private:
   void BeginRun(const RunStart& start);
   void EndRun();
