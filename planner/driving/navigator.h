@@ -64,6 +64,7 @@ class Navigator {
   NavigatorOutput Step(const NavigatorInput& input);
 
   NavigatorStatus status() const { return status_; }
+  const PlannerOptions& options() const { return options_; }
   const Path& planned_path() const { return replanner_.path(); }
   const Path& driven_path() const { return driven_; }
   // The latest cost map (null before the first step).

@@ -349,6 +349,97 @@ TEST_F(TraversabilityLearnerTest, EveryTruncationOfAStateIsAConfigErrorNeverACra
   EXPECT_EQ(other.library().models().size(), learner_.library().models().size());
 }
 
+// `lagr course --models`: the models and the probe tally carry to another
+// course; the grid (world positions of the course they came from) and the
+// clocks (its simulation times) do not.
+TEST_F(TraversabilityLearnerTest, LoadModelsTakesTheModelsAndProbesButNotTheGridOrClocks) {
+  const PerceptionOptions o;
+  const Eigen::Vector2d bumper(0.5 * o.footprint_length_m + o.bumper_ahead_m, 0.0);
+  Step(learner_, CellFrame(bumper, 0, 600), StateAt(100.0, {-10.0, 0.0}));  // an obstacle model
+  Step(learner_, CellFrame(kCell, 600, 0, {150, 60, 40}, 2), StateAt(100.1));  // a ground model
+  VehicleState s = StateAt(100.2);
+  s.bumper.pressed = true;  // a failed probe
+  const auto e = Step(learner_, CellFrame({-8.0, -8.0}, 10, 0), s);
+  ASSERT_DOUBLE_EQ(e.sensed_obstacle_passable_probability, 1.0 / 3.0);
+  ASSERT_EQ(learner_.library().prime_count(), 2);
+
+  TraversabilityLearner other{PerceptionOptions{}};
+  other.LoadModels(learner_.SaveState());
+  ASSERT_EQ(other.library().models().size(), learner_.library().models().size());
+  for (std::size_t k = 0; k < other.library().models().size(); ++k) {
+    const Model& a = learner_.library().models()[k];
+    const Model& b = other.library().models()[k];
+    EXPECT_EQ(a.id, b.id);
+    EXPECT_EQ(a.associated_points, b.associated_points);
+    EXPECT_EQ(a.experience_obstacle, b.experience_obstacle);
+  }
+  for (std::size_t slot = 0; slot < other.grid().size(); ++slot)
+    ASSERT_FALSE(other.grid().slot(slot).has_data()) << "slot " << slot << " came with the models";
+  // A frame on the new course, at its own clock's start: the odds carried,
+  // no sweep due (a carried sweep clock at 100 s would hold it off for 100 s,
+  // a fresh one starts at the first frame).
+  const auto first = Step(other, CellFrame({3.0, 3.0}, 10, 0), StateAt(0.0, {50.0, 50.0}));
+  EXPECT_DOUBLE_EQ(first.sensed_obstacle_passable_probability, 1.0 / 3.0);
+  Step(other, CellFrame({3.0, 3.0}, 10, 0), StateAt(o.sweep_period_s, {50.0, 50.0}));
+  EXPECT_TRUE(other.last_stats().swept) << "the sweep clock came from the other course";
+}
+
+TEST_F(TraversabilityLearnerTest, LoadModelsAcceptsAnotherGridSizeAndRejectsBadStatesClearly) {
+  Step(learner_, CellFrame(kCell, 600, 0), StateAt(0.0));
+  const std::vector<uint8_t> bytes = learner_.SaveState();
+  PerceptionOptions small;
+  small.grid_cells = 101;
+  TraversabilityLearner different{small};
+  different.LoadModels(bytes);  // the grid is not carried, so its size does not matter
+  EXPECT_EQ(different.library().prime_count(), 1);
+  auto version = bytes;
+  version[8] = 99;
+  TraversabilityLearner other{PerceptionOptions{}};
+  try {
+    other.LoadModels(version);
+    ADD_FAILURE() << "a version-99 state loaded";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(std::string(e.what()), ::testing::HasSubstr("learner state: version 99"));
+  }
+  EXPECT_EQ(other.library().models().size(), 0u);
+}
+
+TEST_F(TraversabilityLearnerTest, ForgetMapClearsEveryCellAndKeepsTheModels) {
+  Step(learner_, CellFrame(kCell, 600, 0), StateAt(0.0));
+  ASSERT_GE(CellAt(kCell).model_id, 0);
+  learner_.ForgetMap();
+  for (std::size_t slot = 0; slot < learner_.grid().size(); ++slot)
+    ASSERT_FALSE(learner_.grid().slot(slot).has_data()) << "slot " << slot;
+  EXPECT_EQ(learner_.library().prime_count(), 1);
+  // The same cell seen again is sent again (nothing is remembered as sent).
+  const auto e = Step(learner_, CellFrame(kCell, 600, 0), StateAt(0.1));
+  const CellEvidence* c = EvidenceAt(e, kCell);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->source, EvidenceSource::kLearnedNear);
+}
+
+// VehicleState::experience = false (learn-no-experience): neither the
+// footprint nor the bumper teaches the cells or the models.
+TEST_F(TraversabilityLearnerTest, WithoutExperienceDrivingAndTheBumperTeachNothing) {
+  const PerceptionOptions o;
+  const Eigen::Vector2d bumper(0.5 * o.footprint_length_m + o.bumper_ahead_m, 0.0);
+  Step(learner_, CellFrame(bumper, 0, 600), StateAt(0.0, {-10.0, 0.0}));
+  const int model = CellAt(bumper).model_id;
+  ASSERT_GE(model, 0);
+  VehicleState s = StateAt(0.1, {bumper.x(), 0.0});  // standing on the obstacle model's cell ...
+  s.bumper.pressed = true;                            // ... and pressing the bumper
+  s.felt_hits_W_m = {bumper};
+  s.experience = false;
+  const auto e = Step(learner_, CellFrame(kCell, 10, 0), s);
+  for (const CellEvidence& c : e.cells) {
+    EXPECT_NE(c.source, EvidenceSource::kDrivenOver) << c.position_W_m.transpose();
+    EXPECT_NE(c.source, EvidenceSource::kBumper) << c.position_W_m.transpose();
+  }
+  EXPECT_EQ(learner_.library().Find(model)->experience_ground, 0.0);
+  EXPECT_EQ(learner_.library().Find(model)->experience_obstacle, 0.0);
+  EXPECT_DOUBLE_EQ(e.sensed_obstacle_passable_probability, 0.5) << "no probe counted";
+}
+
 TEST_F(TraversabilityLearnerTest, SameInputsGiveBitIdenticalState) {
   TraversabilityLearner other{PerceptionOptions{}};
   for (int k = 0; k < 3; ++k) {

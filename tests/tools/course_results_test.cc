@@ -42,6 +42,22 @@ TEST(CourseResultsTest, JsonHasTheDocumentedKeysAndRatios) {
   EXPECT_THAT(j["ratio_run3_run1"].get<double>(), DoubleNear(0.4, 1e-12));
 }
 
+TEST(CourseResultsTest, JsonRecordsTheComponentsInForce) {
+  CourseResults r = ThreeRuns(100.0, 60.0, 40.0);
+  r.mode = "learn-no-far";
+  r.components = onboard::ParseOnboardMode("learn-no-far").components;
+  r.models_path = "other.lagrmem";
+  r.start_models = 12;
+  const nlohmann::json j = ToJson(r);
+  EXPECT_EQ(j["mode"], "learn-no-far");
+  const nlohmann::json expected = {{"memory", true}, {"appearance", true}, {"far", false},
+                                   {"probing", true}, {"experience", true}};
+  EXPECT_EQ(j["components"], expected);
+  EXPECT_EQ(j["models_file"], "other.lagrmem");
+  EXPECT_EQ(j["start_models"], 12);
+  EXPECT_TRUE(ToJson(ThreeRuns(1, 1, 1))["models_file"].is_null());
+}
+
 TEST(CourseResultsTest, RatioIsNullWithOneRun) {
   CourseResults r = ThreeRuns(100.0, 60.0, 40.0);
   r.runs.resize(1);

@@ -52,5 +52,31 @@ TEST(CourseRunOptionsTest, UnknownStereoMode) {
   EXPECT_THAT(ErrorOf(With([](CourseRunOptions& o) { o.stereo_mode = "lidar"; })), HasSubstr("--stereo 'lidar'"));
 }
 
+TEST(CourseRunOptionsTest, ModelsNeedAModeThatRunsTheLearner) {
+  EXPECT_THAT(ErrorOf(With([](CourseRunOptions& o) {
+                o.models_path = "a.lagrmem";
+                o.mode = onboard::ParseOnboardMode("memory");
+              })),
+              HasSubstr("--models: mode memory (memory) runs no learner"));
+  EXPECT_EQ(ErrorOf(With([](CourseRunOptions& o) {
+              o.models_path = "a.lagrmem";
+              o.mode = onboard::ParseOnboardMode("learn-no-appearance");
+            })),
+            "")
+      << "far classification runs the learner";
+}
+TEST(CourseRunOptionsTest, ModelsAndAnExistingMemoryFileExcludeEachOther) {
+  EXPECT_THAT(ErrorOf(With([](CourseRunOptions& o) {
+                o.models_path = "a.lagrmem";
+                o.memory_path = LAGR_SOURCE_DIR "/planner/planner.yaml";  // any file that exists
+              })),
+              HasSubstr("--models a.lagrmem and an existing --memory"));
+  EXPECT_EQ(ErrorOf(With([](CourseRunOptions& o) {
+              o.models_path = "a.lagrmem";
+              o.memory_path = "/nonexistent/new.lagrmem";  // written after every run, never read
+            })),
+            "");
+}
+
 }  // namespace
 }  // namespace lagr::tools

@@ -47,6 +47,7 @@ class ReplayMetadataTest : public ::testing::Test {
     RobotLogWriter w(log_path_);
     w.SetMetadata("world", "quick");
     w.SetMetadata("mode", "learn");
+    w.SetMetadata("components", "memory,appearance,far,probing,experience");
     CourseTask task;
     task.X_WV_start.translation() = Eigen::Vector3d(-20.5, 3.25, 0.4);
     task.goal_W_m = {20, 0};
@@ -80,6 +81,14 @@ class ReplayMetadataTest : public ::testing::Test {
     sqlite3_close(db);
   }
 
+  // Runs one SQL statement on the closed log.
+  void Sql(const std::string& statement) {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(log_path_.c_str(), &db), SQLITE_OK);
+    EXPECT_EQ(sqlite3_exec(db, statement.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << statement;
+    sqlite3_close(db);
+  }
+
   ReplayOptions Options() const {
     ReplayOptions o;
     o.log_path = log_path_;
@@ -98,6 +107,39 @@ TEST_F(ReplayMetadataTest, TheUneditedLogReplays) {
   EXPECT_EQ(r.runs, 2);
   EXPECT_FALSE(r.digest.empty());
   EXPECT_TRUE(fs::exists(dir_ + "/replay/replay.json"));
+}
+
+// A log written before the components were switches has only the mode: the
+// replay runs that preset's components.
+TEST_F(ReplayMetadataTest, ALogWithoutComponentsRunsItsPresets) {
+  Sql("DELETE FROM metadata WHERE key = 'components'");
+  EditMetadata("mode", "learn-no-far");
+  ReplayLog(Options());
+  const std::string json = ReadFileToString(dir_ + "/replay/replay.json");
+  EXPECT_THAT(json, HasSubstr("\"components\": \"memory,appearance,probing,experience\"")) << json;
+  EditMetadata("mode", "custom");
+  EXPECT_THROW(ReplayLog(Options()), ConfigError) << "a custom mode names its components";
+}
+
+TEST_F(ReplayMetadataTest, AnAblatedLogReplaysWithItsComponents) {
+  EditMetadata("mode", "custom");
+  EditMetadata("components", "memory,far");
+  ReplayLog(Options());
+  const std::string json = ReadFileToString(dir_ + "/replay/replay.json");
+  EXPECT_THAT(json, HasSubstr("\"mode\": \"custom\"")) << json;
+  EXPECT_THAT(json, HasSubstr("\"components\": \"memory,far\"")) << json;
+}
+
+// A run started from `lagr course --models` is replayed from the same models or not at all.
+TEST_F(ReplayMetadataTest, ALogOfARunStartedFromModelsNeedsThem) {
+  Sql("INSERT INTO metadata(key, value) VALUES ('models_digest', '0123456789abcdef')");
+  try {
+    ReplayLog(Options());
+    ADD_FAILURE() << "replayed without the models";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("the live run started from learner models (metadata models_digest "
+                                    "0123456789abcdef); pass the same file with --models"));
+  }
 }
 
 struct BadValue {
@@ -126,6 +168,9 @@ TEST_F(ReplayMetadataTest, EachBadValueIsAConfigErrorNamingFileKeyAndValue) {
        "metadata mode ('learner') is not one of geometry, memory, learn, learn-no-memory, learn-no-appearance, "
        "learn-no-far, learn-no-probing, learn-no-experience, oracle, custom"},
       {"stereo_mode", "idea", "metadata stereo_mode ('idea') is not one of sgbm, ideal"},
+      {"components", "memory,fast", "metadata components 'memory,fast': 'fast' is not one of memory"},
+      {"components", "memory,far", "metadata components ('memory,far') do not match metadata mode ('learn'): "
+                                   "they are mode custom's"},
   };
   for (const BadValue& c : cases) {
     SetUp();
