@@ -41,7 +41,7 @@ lagr_add_test_suite(planner lagr_planner opencv_core opencv_imgcodecs)
 lagr_add_test_suite(onboard lagr_onboard)
 lagr_add_test_suite(tools lagr_course lagr_eval lagr_replay lagr_drive)
 # Whole courses through the whole stack: minutes, not seconds.
-lagr_add_test_suite(course WHOLE COST_S 110 lagr_course lagr_eval lagr_replay LABELS long)
+lagr_add_test_suite(course WHOLE COST_S 230 lagr_course lagr_eval lagr_replay LABELS long)
 # The default course in all three modes (tests/barrier/barrier_course_test.cc):
 # its own CTest test, so that `ctest -j2` runs it beside the course suite.
 lagr_add_test_suite(barrier WHOLE COST_S 400 lagr_course LABELS long)
