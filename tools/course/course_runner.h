@@ -8,8 +8,9 @@
 //   - the referee (tools/course/referee.h) judges each run from the truth, and
 //     observers (tools/course/course_observer.h) record, trace, snapshot,
 //     print progress and build the report beside it.
-// What the robot learned (the learner's models, the world model, the driven
-// paths) carries from run to run, so the per-run times show the learning.
+// What the robot learned (the learner's models, and with the memory component
+// the world model and the driven paths) carries from run to run, so the
+// per-run times show the learning.
 // Ground truth is used only by the referee, the observers and, in oracle mode,
 // to give the world model the true map.
 #pragma once

@@ -20,7 +20,7 @@ ReportWriter::ReportWriter(const sim::World& world, const sim::TrueMap& truth, R
 
 void ReportWriter::OnCameraTick(const CameraTickView& v) {
   ++run_ticks_;
-  if (!setup_.learn_mode || setup_.views_per_run <= 0 || run_ticks_ % view_every_ticks_ != 0) return;
+  if (!setup_.learner_runs || setup_.views_per_run <= 0 || run_ticks_ % view_every_ticks_ != 0) return;
   run_views_.push_back(
       {fmt::format("run {}, t = {:.1f} s", v.run, v.t_run_s),
        "left pair (looks right) | right pair (looks left); below: green = learned GROUND, red = OBSTACLE, "

@@ -1,7 +1,7 @@
 // ReportWriter: the observer that builds DIR/report.html (tools/course/
 // course_report.h): a few operator views of every run, evenly spread over the
 // run however long it turns out (candidates every view_period_s of a run's
-// camera ticks, learn mode only: they show the learner's classes), and at the
+// camera ticks, only when the learner runs: they show its classes), and at the
 // end the runs' paths over the true map, the learned world model (also written
 // as DIR/world_model.png) and the learned models.
 #pragma once
@@ -22,7 +22,7 @@ struct ReportWriterSetup {
   int views_per_run = 2;
   double view_period_s = 5.0;
   double camera_period_s = 0.2;
-  bool learn_mode = true;
+  bool learner_runs = true;  // the mode's learner runs (appearance or far): operator views
   planner::CostMapOptions cost_options;
 };
 
