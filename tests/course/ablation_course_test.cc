@@ -129,11 +129,11 @@ TEST_F(AblationCourseTest, AnAblatedRunReplaysExactlyWithItsComponents) {
   o.log_path = *dir_ + "/no_probing/robot_log.db";
   o.out_dir = *dir_ + "/no_probing/replay";
   const ReplayReport r = ReplayLog(o);
+  EXPECT_TRUE(r.identical() && r.digest == no_probing_->output_digest)
+      << r.command_mismatches << " of " << r.commands_compared << " commands and " << r.pose_mismatches
+      << " poses differ; digest " << r.digest << ", live " << no_probing_->output_digest;
   EXPECT_EQ(r.runs, 1);
   EXPECT_GT(r.commands_compared, 500);
-  EXPECT_EQ(r.command_mismatches, 0);
-  EXPECT_EQ(r.pose_mismatches, 0);
-  EXPECT_EQ(r.digest, no_probing_->output_digest);
   const nlohmann::json j = nlohmann::json::parse(ReadFileToString(o.out_dir + "/replay.json"));
   EXPECT_EQ(j["mode"], "learn-no-probing");
   EXPECT_EQ(j["components"], "memory,appearance,far,experience");

@@ -8,7 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "tools/common/config_error.h"
+#include "tests/onboard/onboard_test_helpers.h"
 
 namespace lagr::onboard {
 namespace {
@@ -87,14 +87,7 @@ TEST(LearningComponentsTest, ListsRoundTripInAnyOrderAndNameTheirPreset) {
 }
 
 TEST(LearningComponentsTest, BadNamesAreConfigErrorsNamingThem) {
-  const auto error = [](auto f) -> std::string {
-    try {
-      f();
-    } catch (const ConfigError& e) {
-      return e.what();
-    }
-    return "no error";
-  };
+  const auto error = [](auto f) { return testing::ConfigErrorOf(f); };
   EXPECT_THAT(error([] { LearningComponents::Parse("memory,fast"); }), HasSubstr("'fast' is not one of memory"));
   EXPECT_THAT(error([] { LearningComponents::Parse("far,far"); }), HasSubstr("'far' is named twice"));
   EXPECT_THAT(error([] { LearningComponents::Parse(""); }), HasSubstr("'' is not one of"));

@@ -19,7 +19,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "tools/common/config_error.h"
+#include "tests/onboard/onboard_test_helpers.h"
 
 namespace lagr::onboard {
 namespace {
@@ -179,14 +179,7 @@ TEST(OnboardStackTest, ModelsFromAnotherCourseLoadWithoutItsMap) {
   OnboardStack geometry(IdealStereoConfig(), here, GeometryMode());
   geometry.Receive(RunStart{0.0, 1, true});
   geometry.Receive(RunEnd{1.0, 1});
-  const auto error = [](auto f) -> std::string {
-    try {
-      f();
-    } catch (const ConfigError& e) {
-      return e.what();
-    }
-    return "no error";
-  };
+  const auto error = [](auto f) { return testing::ConfigErrorOf(f); };
   EXPECT_THAT(error([&] { stack.LoadModels(geometry.SaveMemory(), "geometry.lagrmem"); }),
               HasSubstr("geometry.lagrmem: holds no learner models"));
   EXPECT_THAT(error([&] { geometry.LoadModels(memory, "here.lagrmem"); }),
