@@ -32,6 +32,8 @@ struct RunResult {
 };
 
 struct CourseResults {
+  std::string lagr_version;         // of the program that ran the course (tools/common/build_info.h)
+  std::string lagr_commit;
   std::string world;
   std::string world_path;
   std::string mode;                 // a preset name (vehicle/onboard/learning_components.h) or custom
