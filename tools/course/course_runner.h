@@ -8,8 +8,9 @@
 //   - the referee (tools/course/referee.h) judges each run from the truth, and
 //     observers (tools/course/course_observer.h) record, trace, snapshot,
 //     print progress and build the report beside it.
-// What the robot learned (the learner's models, the world model, the driven
-// paths) carries from run to run, so the per-run times show the learning.
+// What the robot learned (the learner's models, and with the memory component
+// the world model and the driven paths) carries from run to run, so the
+// per-run times show the learning.
 // Ground truth is used only by the referee, the observers and, in oracle mode,
 // to give the world model the true map.
 #pragma once
@@ -30,8 +31,11 @@ struct CourseRunOptions {
   int runs = 3;
   std::string out_dir;                 // default: out/<world name>-<mode>
   std::optional<uint64_t> seed;        // default: the world's course.seed
-  onboard::OnboardMode mode = onboard::OnboardMode::kLearn;
+  onboard::OnboardMode mode = onboard::LearnMode();  // a preset or custom components (learning_components.h)
   std::string memory_path;             // load it if it exists, save after every run
+  // Start run 1 with only the learner's models from this memory file (of any
+  // course), an empty world model and no driven paths: learn here, drive there.
+  std::string models_path;
   std::vector<int> no_stereo_runs;     // runs that navigate on learned models and memory alone
   bool record = false;                 // write DIR/robot_log.db
   bool trace = false;                  // write DIR/trace.csv: one row per control tick (docs/course.md)
