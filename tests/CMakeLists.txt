@@ -2,14 +2,15 @@
 # Tests that take minutes carry the label `long` (still run by the README command).
 include(GoogleTest)
 
-# lagr_add_test_suite(NAME [WHOLE] [COST_S S] libs... [LABELS l1 l2]): tests/NAME/*_test.cc
-# as one executable. Each gtest case is its own CTest test, except with WHOLE: then the
-# executable is one CTest test, so a suite-wide fixture (a whole course run that
-# several cases inspect) runs once. COST_S, its rough duration in seconds, makes a
+# lagr_add_test_suite(NAME [WHOLE] [COST_S S] [LAUNCHER program] libs... [LABELS l1 l2]):
+# tests/NAME/*_test.cc as one executable. Each gtest case is its own CTest test, except with
+# WHOLE: then the executable is one CTest test, so a suite-wide fixture (a whole course run
+# that several cases inspect) runs once; LAUNCHER (WHOLE only) runs it under a program
+# that sets up what it needs (tools/slurm/local_cluster.sh). COST_S, its rough duration in seconds, makes a
 # parallel ctest start it first even on a fresh clone (no timings recorded yet), so
 # the long suites do not end up running last, side by side.
 function(lagr_add_test_suite name)
-  cmake_parse_arguments(PARSE_ARGV 1 SUITE "WHOLE" "COST_S" "LABELS")
+  cmake_parse_arguments(PARSE_ARGV 1 SUITE "WHOLE" "COST_S;LAUNCHER" "LABELS")
   set(ARGN ${SUITE_UNPARSED_ARGUMENTS})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*_test.cc
                                       ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*_helpers.cc)
@@ -22,7 +23,7 @@ function(lagr_add_test_suite name)
   target_compile_definitions(${name}_tests PRIVATE LAGR_SOURCE_DIR="${LAGR_SOURCE_DIR}"
                              LAGR_BINARY_DIR="${CMAKE_BINARY_DIR}")
   if(SUITE_WHOLE)
-    add_test(NAME ${name} COMMAND ${name}_tests WORKING_DIRECTORY ${LAGR_SOURCE_DIR})
+    add_test(NAME ${name} COMMAND ${SUITE_LAUNCHER} $<TARGET_FILE:${name}_tests> WORKING_DIRECTORY ${LAGR_SOURCE_DIR})
     set_tests_properties(${name} PROPERTIES TIMEOUT 1800 LABELS "${name};${SUITE_LABELS}")
     if(SUITE_COST_S)
       set_tests_properties(${name} PROPERTIES COST ${SUITE_COST_S})
@@ -32,6 +33,13 @@ function(lagr_add_test_suite name)
                          DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS "${name};${SUITE_LABELS}")
   endif()
 endfunction()
+
+# Running programs from tests (tests/support/program_run.h), for the suites that run `lagr`.
+add_library(lagr_test_support STATIC support/program_run.cc)
+target_link_libraries(lagr_test_support PUBLIC GTest::gtest)
+lagr_include_root(lagr_test_support PUBLIC tests/support)
+target_compile_definitions(lagr_test_support PRIVATE LAGR_SOURCE_DIR="${LAGR_SOURCE_DIR}"
+                           LAGR_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
 lagr_add_test_suite(common lagr_common)
 lagr_add_test_suite(sim lagr_sim opencv_core opencv_imgcodecs)
@@ -46,6 +54,23 @@ lagr_add_test_suite(course WHOLE COST_S 110 lagr_course lagr_eval lagr_replay LA
 lagr_add_test_suite(barrier WHOLE COST_S 400 lagr_course LABELS long)
 # Learn mode finding out that tall grass is passable (tests/tall_grass/).
 lagr_add_test_suite(tall_grass WHOLE COST_S 300 lagr_course LABELS long)
+# Sweeps: the statistics (tests/stats/), the experiment files, cells and
+# summary (tests/sweep/, seconds; it runs `lagr` for refused and timed-out cells).
+lagr_add_test_suite(stats lagr_stats)
+lagr_add_test_suite(sweep lagr_sweep lagr_test_support)
+add_dependencies(sweep_tests lagr)
+# experiments/smoke.yaml swept locally (tests/sweep_smoke/), then the same
+# cells as a Slurm job array on a one-node cluster (tests/slurm/, under
+# tools/slurm/local_cluster.sh, which exits 77 -- skipped -- where it cannot
+# run a cluster, i.e. not as root; under CI=true that is a failure instead).
+# The Slurm test compares its cells with the local sweep's, so it requires it.
+lagr_add_test_suite(sweep_smoke WHOLE COST_S 150 lagr_sweep lagr_test_support LABELS sweep long)
+add_dependencies(sweep_smoke_tests lagr)
+set_tests_properties(sweep_smoke PROPERTIES FIXTURES_SETUP smoke_sweep)
+lagr_add_test_suite(slurm WHOLE COST_S 150 LAUNCHER ${LAGR_SOURCE_DIR}/tools/slurm/local_cluster.sh
+                    lagr_sweep lagr_test_support LABELS sweep long)
+add_dependencies(slurm_tests lagr)
+set_tests_properties(slurm PROPERTIES FIXTURES_REQUIRED smoke_sweep SKIP_RETURN_CODE 77)
 
 # The tools suite runs the `lagr` program itself (tests/tools/drive_command_test.cc).
 add_dependencies(tools_tests lagr)

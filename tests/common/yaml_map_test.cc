@@ -75,6 +75,34 @@ TEST(YamlMapTest, SyntaxErrorNamesLine) {
   EXPECT_THAT(ErrorOf("a: [1, 2\nb: 3\n", [](YamlMap&) {}), HasSubstr("test.yaml:"));
 }
 
+TEST(YamlMapTest, ReadsListsOfScalarsAndMixedLists) {
+  YamlMap m = YamlMap::LoadString("w: [a, b]\nn: [1, 2, 3]\nm: [x, {name: y}]\nr: {from: 1}\n", "t.yaml");
+  EXPECT_EQ(m.GetStringList("w"), (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(m.GetIntList("n", Range::Positive()), (std::vector<int>{1, 2, 3}));
+  EXPECT_TRUE(m.IsMap("r"));
+  EXPECT_FALSE(m.IsMap("n"));
+  EXPECT_FALSE(m.IsMap("absent"));
+  m.GetMap("r");
+  const auto items = m.GetScalarOrMapList("m");
+  ASSERT_EQ(items.size(), 2u);
+  EXPECT_EQ(items[0].scalar, "x");
+  ASSERT_TRUE(items[1].map.has_value());
+  EXPECT_EQ(items[1].name, "m[1]");
+  EXPECT_EQ(items[1].location, "t.yaml:3:8");
+  EXPECT_TRUE(m.GetStringList("absent").empty());
+  EXPECT_NO_THROW(m.Finish());
+}
+
+TEST(YamlMapTest, ListItemErrorsNameTheItem) {
+  EXPECT_EQ(ErrorOf("n: [1, 2.5]\n", [](YamlMap& m) { m.GetIntList("n"); }),
+            "test.yaml:1:8: n[1]: expected a whole number, got '2.5'");
+  EXPECT_EQ(ErrorOf("n: [1, 0]\n", [](YamlMap& m) { m.GetIntList("n", Range::Positive()); }),
+            "test.yaml:1:8: n[1]: 0 is out of range: must be greater than 0");
+  EXPECT_EQ(ErrorOf("w: [a, {b: 1}]\n", [](YamlMap& m) { m.GetStringList("w"); }),
+            "test.yaml:1:8: w[1]: expected a string, got a mapping");
+  EXPECT_EQ(ErrorOf("w: a\n", [](YamlMap& m) { m.GetStringList("w"); }), "test.yaml:1:1: w: expected a list, got 'a'");
+}
+
 TEST(AtomicFileTest, WritesWholeFileAndLeavesNoTemporary) {
   const std::string dir = ::testing::TempDir() + "/atomic_file_test";
   const std::string path = dir + "/out.txt";

@@ -259,6 +259,66 @@ std::vector<YamlMap> YamlMap::GetMapList(const std::string& key) {
   return out;
 }
 
+bool YamlMap::IsMap(const std::string& key) const {
+  const YAML::Node& c = node_;
+  const YAML::Node n = c[key];
+  return n && n.IsMap();
+}
+
+std::vector<YamlListItem> YamlMap::GetScalarOrMapList(const std::string& key) {
+  YAML::Node n = Lookup(key);
+  std::vector<YamlListItem> out;
+  if (!n) return out;
+  if (!n.IsSequence()) Fail(key, fmt::format("expected a list, got {}", ShortValue(n)));
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    YAML::Node item = n[i];
+    YamlListItem li;
+    li.name = fmt::format("{}[{}]", KeyName(key), i);
+    li.location = MarkString(file_, item.Mark());
+    if (item.IsScalar()) {
+      li.scalar = item.Scalar();
+    } else if (item.IsMap()) {
+      li.map.emplace(item, file_, li.name);
+    } else {
+      throw ConfigError(fmt::format("{}: {}: expected a string or a mapping, got {}", li.location, li.name,
+                                    ShortValue(item)));
+    }
+    out.push_back(std::move(li));
+  }
+  return out;
+}
+
+std::vector<std::string> YamlMap::GetStringList(const std::string& key) {
+  std::vector<std::string> out;
+  for (const YamlListItem& item : GetScalarOrMapList(key)) {
+    if (!item.scalar) throw ConfigError(fmt::format("{}: {}: expected a string, got a mapping", item.location, item.name));
+    out.push_back(*item.scalar);
+  }
+  return out;
+}
+
+std::vector<int> YamlMap::GetIntList(const std::string& key, Range each) {
+  std::vector<int> out;
+  for (const YamlListItem& item : GetScalarOrMapList(key)) {
+    const auto fail = [&](const std::string& what) {
+      throw ConfigError(fmt::format("{}: {}: {}", item.location, item.name, what));
+    };
+    if (!item.scalar) fail("expected a whole number, got a mapping");
+    double v = 0.0;
+    try {
+      v = YAML::Node(*item.scalar).as<double>();
+    } catch (const YAML::Exception&) {
+      fail(fmt::format("expected a whole number, got '{}'", *item.scalar));
+    }
+    if (!std::isfinite(v) || v != std::floor(v) || std::abs(v) > 2e9) {
+      fail(fmt::format("expected a whole number, got '{}'", *item.scalar));
+    }
+    if (!each.Contains(v)) fail(fmt::format("{} is out of range: must be {}", v, each.ToString()));
+    out.push_back(static_cast<int>(v));
+  }
+  return out;
+}
+
 void YamlMap::Finish() const {
   const YAML::Node& c = node_;
   for (auto it = c.begin(); it != c.end(); ++it) {

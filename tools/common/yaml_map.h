@@ -39,6 +39,8 @@ struct Range {
   std::string ToString() const;
 };
 
+struct YamlListItem;
+
 class YamlMap {
  public:
   // Parses a file; a syntax error or a top level that is not a mapping throws.
@@ -78,6 +80,16 @@ class YamlMap {
   YamlMap RequireMap(const std::string& key);
   std::optional<YamlMap> GetMap(const std::string& key);
   std::vector<YamlMap> GetMapList(const std::string& key);  // absent -> empty
+  // Present and a mapping (to choose between two spellings of one key, e.g.
+  // "seeds: [1, 2]" and "seeds: {from: 1, to: 8}"); reads nothing.
+  bool IsMap(const std::string& key) const;
+
+  // Lists of scalars: absent -> empty; a scalar where a list belongs, or an
+  // item of the wrong type, throws naming the item ("modes[2]").
+  std::vector<std::string> GetStringList(const std::string& key);
+  std::vector<int> GetIntList(const std::string& key, Range each = Range::Any());
+  // A list whose items are strings or mappings ("modes: [learn, {name: x, seeds: [1]}]").
+  std::vector<YamlListItem> GetScalarOrMapList(const std::string& key);
 
   // Throws if the mapping has keys that were never read.
   void Finish() const;
@@ -105,6 +117,14 @@ class YamlMap {
   std::string file_;
   std::string key_path_;
   std::vector<std::string> read_keys_;
+};
+
+// An item of YamlMap::GetScalarOrMapList: exactly one of `scalar` and `map` is set.
+struct YamlListItem {
+  std::optional<std::string> scalar;
+  std::optional<YamlMap> map;
+  std::string name;      // "modes[3]"
+  std::string location;  // "file:line:col"
 };
 
 }  // namespace lagr

@@ -7,22 +7,12 @@
 
 #include <fmt/format.h>
 
+#include "tools/common/markup_escape.h"
+
 namespace lagr::tools {
 namespace {
 
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string Escape(const std::string& s) { return EscapeMarkup(s); }
 
 std::string Figure(const ReportImage& img, int max_width_px) {
   return fmt::format(

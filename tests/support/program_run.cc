@@ -1,0 +1,50 @@
+#include "tests/support/program_run.h"
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+namespace lagr::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadIfThere(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+std::string SourceDir() { return LAGR_SOURCE_DIR; }
+std::string BinaryDir() { return LAGR_BINARY_DIR; }
+std::string LagrProgram() { return std::string("'") + LAGR_BINARY_DIR + "/bin/lagr'"; }
+
+ProgramRun RunCommand(const std::string& command, const std::string& capture_dir) {
+  fs::create_directories(capture_dir);
+  const std::string out_path = capture_dir + "/stdout.txt";
+  const std::string err_path = capture_dir + "/stderr.txt";
+  const std::string line = "cd '" + SourceDir() + "' && " + command + " >'" + out_path + "' 2>'" + err_path + "'";
+  const int raw = std::system(line.c_str());
+  ProgramRun r;
+  r.exit_status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = ReadIfThere(out_path);
+  r.err = ReadIfThere(err_path);
+  return r;
+}
+
+std::string FreshDir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/lagr_tests/" + name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+}  // namespace lagr::testing

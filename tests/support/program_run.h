@@ -1,0 +1,27 @@
+// Running the built `lagr` (or any command) from a test: through /bin/sh from
+// the source tree, stdout and stderr captured in files of a folder the test
+// names, so a failing assertion can print what the program said.
+#pragma once
+
+#include <string>
+
+namespace lagr::testing {
+
+struct ProgramRun {
+  int exit_status = -1;  // -1 when it did not exit normally
+  std::string out;
+  std::string err;
+};
+
+// `command` is a shell command line run in the source folder.
+ProgramRun RunCommand(const std::string& command, const std::string& capture_dir);
+
+// The built lagr program, quoted for a command line.
+std::string LagrProgram();
+std::string SourceDir();
+std::string BinaryDir();
+
+// A fresh empty folder under the test's temporary folder.
+std::string FreshDir(const std::string& name);
+
+}  // namespace lagr::testing

@@ -1,0 +1,154 @@
+// Running cells with the real `lagr` program: a cell whose course refuses its
+// arguments, and one that runs past its timeout, are recorded as failed with
+// the course's stderr and no partial output, and tried again on the next
+// sweep; complete cells are skipped; results made with other arguments are
+// refused; a success replaces a failed attempt whole. And the `lagr sweep`
+// and `lagr sweep-cell` commands on bad input (exit status 2).
+#include "tools/sweep/cell_scheduler.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/program_run.h"
+#include "tools/common/atomic_file.h"
+#include "tools/common/config_error.h"
+#include "tools/sweep/cell_folder.h"
+
+namespace lagr::tools {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+Experiment OneCell(const std::string& mode, int runs) {
+  Experiment x;
+  x.name = "one";
+  x.worlds = {{"quick", "quick"}};
+  x.modes = {{mode, {1}}};
+  x.runs = runs;
+  return x;
+}
+
+CellRunOptions Options(double timeout_s) {
+  CellRunOptions o;
+  o.lagr_program = lagr::testing::BinaryDir() + "/bin/lagr";
+  o.timeout_s = timeout_s;
+  o.progress = false;
+  return o;
+}
+
+// Entries of the cell's parent folder: the cell's own and no temporary left.
+std::vector<std::string> Siblings(const std::string& dir, const SweepCell& cell) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(fs::path(dir) / cell.dir / "..")) names.push_back(e.path().filename());
+  return names;
+}
+
+nlohmann::json FailedJson(const std::string& dir, const SweepCell& cell) {
+  return nlohmann::json::parse(ReadFileToString(dir + "/" + cell.dir + "/failed.json"));
+}
+
+TEST(CellSchedulerTest, ACellTheCourseRefusesIsRecordedAndRetried) {
+  const std::string dir = lagr::testing::FreshDir("scheduler_refused");
+  const std::vector<SweepCell> cells = ExpandCells(OneCell("no-such-mode", 1));
+  CellRunReport r = RunCells(dir, cells, Options(120));
+  EXPECT_EQ(r.failed, 1);
+  EXPECT_EQ(ReadCellState(dir, cells[0]), CellState::kFailed);
+  const nlohmann::json f = FailedJson(dir, cells[0]);
+  EXPECT_NE(f["exit_status"].get<int>(), 0);
+  EXPECT_FALSE(f["timed_out"].get<bool>());
+  EXPECT_THAT(f["stderr_tail"].get<std::string>(), HasSubstr("no-such-mode")) << f.dump(2);
+  EXPECT_EQ(f["args"], nlohmann::json(cells[0].course_args));
+  EXPECT_THAT(Siblings(dir, cells[0]), ::testing::ElementsAre("seed-1"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir + "/" + cells[0].dir), fs::directory_iterator()), 1);
+  r = RunCells(dir, cells, Options(120));  // failed cells are tried again
+  EXPECT_EQ(r.skipped, 0);
+  EXPECT_EQ(r.failed, 1);
+}
+
+TEST(CellSchedulerTest, ACellPastItsTimeoutIsKilledAndLeavesNoPartialOutput) {
+  const std::string dir = lagr::testing::FreshDir("scheduler_timeout");
+  const std::vector<SweepCell> cells = ExpandCells(OneCell("learn", 1));
+  const CellRunReport r = RunCells(dir, cells, Options(1.5));
+  EXPECT_EQ(r.failed, 1);
+  const nlohmann::json f = FailedJson(dir, cells[0]);
+  EXPECT_TRUE(f["timed_out"].get<bool>());
+  EXPECT_EQ(f["signal"].get<int>(), 9);
+  EXPECT_THAT(f["reason"].get<std::string>(), HasSubstr("timed out after"));
+  EXPECT_GE(f["wall_s"].get<double>(), 1.5);
+  EXPECT_LT(f["wall_s"].get<double>(), 20.0);
+  EXPECT_FALSE(fs::exists(dir + "/" + cells[0].dir + "/results.json"));
+  EXPECT_THAT(Siblings(dir, cells[0]), ::testing::ElementsAre("seed-1"));
+}
+
+TEST(CellSchedulerTest, CompleteCellsAreSkippedAndOtherArgumentsRefused) {
+  const std::string dir = lagr::testing::FreshDir("scheduler_skip");
+  const std::vector<SweepCell> cells = ExpandCells(OneCell("learn", 2));
+  // A failed attempt, then a success that replaces it whole.
+  CellFailure failure;
+  failure.reason = "exit status 1";
+  RecordCellFailure(dir, cells[0], failure, "");
+  const std::string tmp = MakeTemporaryCellFolder(dir, cells[0]);
+  WriteFileAtomically(tmp + "/results.json", std::string_view("{}"));
+  PublishCellFolder(dir, cells[0], tmp);
+  EXPECT_EQ(ReadCellState(dir, cells[0]), CellState::kComplete);
+  EXPECT_FALSE(fs::exists(dir + "/" + cells[0].dir + "/failed.json"));
+  EXPECT_THAT(Siblings(dir, cells[0]), ::testing::ElementsAre("seed-1"));
+
+  const CellRunReport r = RunCells(dir, cells, Options(1.0));  // would time out if it ran
+  EXPECT_EQ(r.skipped, 1);
+  EXPECT_EQ(r.done + r.failed, 0);
+
+  const std::vector<SweepCell> three_runs = ExpandCells(OneCell("learn", 3));
+  EXPECT_EQ(ReadCellState(dir, three_runs[0]), CellState::kStale);
+  try {
+    RunCells(dir, three_runs, Options(1.0));
+    FAIL() << "stale results were not refused";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("cells/quick/learn/seed-1: holds results made with other arguments"));
+  }
+}
+
+TEST(CellSchedulerTest, TailOfFileKeepsTheLastLines) {
+  const std::string dir = lagr::testing::FreshDir("scheduler_tail");
+  std::string text;
+  for (int i = 1; i <= 100; ++i) text += "line " + std::to_string(i) + "\n";
+  WriteFileAtomically(dir + "/t.txt", std::string_view(text));
+  EXPECT_EQ(TailOfFile(dir + "/t.txt", 2), "line 99\nline 100\n");
+  EXPECT_EQ(TailOfFile(dir + "/none.txt", 2), "");
+  EXPECT_EQ(LastLineOf("a\nb\n\n"), "b");
+}
+
+TEST(SweepCommandTest, BadExperimentExitsTwoNamingFileLineAndKey) {
+  const std::string dir = lagr::testing::FreshDir("sweep_bad");
+  std::ofstream(dir + "/bad.yaml") << "worlds: [quick]\nmodes: [learn]\nseeds: [1]\nruns: many\n";
+  const auto r = lagr::testing::RunCommand(lagr::testing::LagrProgram() + " sweep " + dir + "/bad.yaml --out " + dir +
+                                               "/out",
+                                           dir);
+  EXPECT_EQ(r.exit_status, 2) << r.err;
+  EXPECT_EQ(r.err, "lagr: " + dir + "/bad.yaml:4:1: runs: expected a number, got 'many'\n");
+}
+
+TEST(SweepCommandTest, SlurmWritesTheArrayAndCellList) {
+  const std::string dir = lagr::testing::FreshDir("sweep_slurm_files");
+  const auto r = lagr::testing::RunCommand(
+      lagr::testing::LagrProgram() + " sweep experiments/smoke.yaml --out " + dir + "/out --slurm --jobs 3", dir);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const std::string script = ReadFileToString(dir + "/out/sweep.sbatch");
+  EXPECT_THAT(script, HasSubstr("#SBATCH --array=0-3%3\n"));
+  EXPECT_THAT(script, HasSubstr("sweep-cell '" + fs::absolute(dir + "/out").lexically_normal().string() + "'"));
+  EXPECT_TRUE(fs::is_directory(dir + "/out/slurm"));
+  const std::string tsv = ReadFileToString(dir + "/out/cells.tsv");
+  EXPECT_THAT(tsv, HasSubstr("3\tquick\tgeometry\t2\tcells/quick/geometry/seed-2\tcourse\tquick\t--mode\tgeometry"));
+  // A task asking for a cell that is not there.
+  const auto c = lagr::testing::RunCommand(lagr::testing::LagrProgram() + " sweep-cell " + dir + "/out 4", dir);
+  EXPECT_EQ(c.exit_status, 2);
+  EXPECT_EQ(c.err, "lagr: " + dir + "/out/cells.tsv: no cell 4 (it lists 4)\n");
+}
+
+}  // namespace
+}  // namespace lagr::tools

@@ -1,0 +1,154 @@
+// Experiment files: a full file decodes to the cells' `lagr course` flags;
+// every kind of bad input is a ConfigError naming file:line:col and the key.
+#include "tools/sweep/experiment.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tests/support/program_run.h"
+#include "tools/common/config_error.h"
+
+namespace lagr::tools {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+std::string Write(const std::string& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string ErrorOf(const std::string& text) {
+  const std::string dir = lagr::testing::FreshDir("experiment_error");
+  const std::string path = Write(dir, "x.yaml", text);
+  try {
+    LoadExperiment(path);
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    return what.rfind(path, 0) == 0 ? "x.yaml" + what.substr(path.size()) : what;
+  }
+  return "";
+}
+
+TEST(ExperimentTest, DecodesWorldsModesSeedsAndCourseOptions) {
+  const std::string dir = lagr::testing::FreshDir("experiment_full");
+  Write(dir, "planner.yaml", "# a planner file\n");
+  std::filesystem::copy_file(lagr::testing::SourceDir() + "/worlds/flat.yaml", dir + "/my-world.yaml");
+  const std::string path = Write(dir, "exp.yaml", R"(
+name: full
+worlds: [quick, my-world.yaml]
+seeds: {from: 3, to: 5}
+runs: 2
+timeout_s: 120
+modes:
+  - learn
+  - {name: geometry, seeds: [9, 1]}
+course_options: {report: false, no_stereo: [2], planner: planner.yaml, stereo: ideal, render_threads: 2, trace: true}
+expect:
+  - {world: quick, mode: learn, metric: run2_over_run1, at_most: 0.9, on: ci_upper}
+  - {world: all, mode: learn, metric: time_ratio, baseline: geometry, run: 1, at_most: 1.5}
+)");
+  const Experiment x = LoadExperiment(path);
+  EXPECT_EQ(x.name, "full");
+  ASSERT_EQ(x.worlds.size(), 2u);
+  EXPECT_EQ(x.worlds[0].name, "quick");
+  EXPECT_EQ(x.worlds[0].argument, "quick");
+  EXPECT_EQ(x.worlds[1].name, "my-world");
+  EXPECT_EQ(x.worlds[1].argument, std::filesystem::absolute(dir + "/my-world.yaml").lexically_normal().string());
+  ASSERT_EQ(x.modes.size(), 2u);
+  EXPECT_THAT(x.modes[0].seeds, ElementsAre(3, 4, 5));
+  EXPECT_THAT(x.modes[1].seeds, ElementsAre(9, 1));
+  EXPECT_EQ(x.runs, 2);
+  EXPECT_DOUBLE_EQ(x.timeout_s, 120.0);
+  // A fixed order, whatever the file's.
+  const std::string planner = std::filesystem::absolute(dir + "/planner.yaml").lexically_normal().string();
+  EXPECT_THAT(x.course_flags, ElementsAre("--stereo", "ideal", "--no-stereo", "2", "--render-threads", "2",
+                                          "--planner", planner, "--trace", "--no-report"));
+  ASSERT_EQ(x.expectations.size(), 2u);
+  EXPECT_EQ(x.expectations[0].run, 2);
+  EXPECT_EQ(x.expectations[0].on, "ci_upper");
+  EXPECT_EQ(x.expectations[0].Describe(), "quick/learn: run2_over_run1 (ci_upper) <= 0.9");
+  EXPECT_EQ(x.expectations[1].on, "iqm");  // the default for ratios
+  EXPECT_EQ(x.expectations[1].Describe(), "all/learn: time_ratio run 1 vs geometry (iqm) <= 1.5");
+  EXPECT_THAT(x.expectations[1].location, StartsWith(path + ":13:5"));
+}
+
+TEST(ExperimentTest, ModeStringsAreNotCheckedHere) {
+  // The course validates modes (and its component presets); the sweep passes any plain name through.
+  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn-no-far, some-future-preset]\nseeds: [1]\n"), "");
+}
+
+TEST(ExperimentTest, BadInputNamesFileLineAndKey) {
+  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\nseeds: [1]\nrunz: 3\n"),
+            "x.yaml:4:1: runz: unknown key (expected one of: name, description, worlds, modes, seeds, runs, "
+            "timeout_s, course_options, expect)");
+  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\nseeds: {from: 5, to: 2}\n"),
+            "x.yaml:3:18: seeds.to: 2 is below from (5)");
+  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\nseeds: [1, 2, 1]\n"), "x.yaml:3:1: seeds: seed 1 appears twice");
+  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\nseeds: [1, -2]\n"),
+            "x.yaml:3:12: seeds[1]: -2 is out of range: must be at least 0");
+  EXPECT_EQ(ErrorOf("worlds: [nowhere]\nmodes: [learn]\nseeds: [1]\n").substr(0, 42),
+            "x.yaml:1:10: worlds[0]: no world 'nowhere'");
+  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn, learn]\nseeds: [1]\n"),
+            "x.yaml:2:16: modes[1]: mode 'learn' appears twice");
+  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\n"),
+            "x.yaml:2:9: modes[0]: no seeds: give the experiment 'seeds', or this mode {name: ..., seeds: ...}");
+  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [\"a b\"]\nseeds: [1]\n"),
+            "x.yaml:2:9: modes[0]: 'a b' cannot name a folder (letters, digits, . _ -)");
+  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\nseeds: [1]\ncourse_options: {stereo: fast}\n"),
+            "x.yaml:4:18: course_options.stereo: 'fast' is not one of: sgbm, ideal");
+  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\nseeds: [1]\nruns: 2\ncourse_options: {no_stereo: [3]}\n"),
+            "x.yaml:5:30: course_options.no_stereo[0]: 3 is out of range: must be [1, 2]");
+  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\nseeds: [1]\ncourse_options: {seed: 3}\n"),
+            "x.yaml:4:18: course_options.seed: unknown key (expected one of: stereo, no_stereo, render_threads, "
+            "vehicle, planner, trace, record, snapshots, report)");
+  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\nseeds: [1]\nruns: 0\n"),
+            "x.yaml:4:1: runs: 0 is out of range: must be [1, 20]");
+}
+
+TEST(ExperimentTest, BadExpectationsNameTheItem) {
+  const std::string head = "worlds: [quick]\nmodes: [learn, geometry]\nseeds: [1]\nruns: 3\nexpect:\n";
+  EXPECT_EQ(ErrorOf(head + "  - {world: quick, mode: learn, metric: speed, at_most: 1}\n"),
+            "x.yaml:6:33: expect[0].metric: 'speed' is not one of: reached_goal_rate, time_s, runK_over_run1 "
+            "(K = 2..3), time_ratio, probability_of_improvement");
+  EXPECT_EQ(ErrorOf(head + "  - {world: quick, mode: learn, metric: run4_over_run1, at_most: 1}\n"),
+            "x.yaml:6:33: expect[0].metric: run 4 is not in 2..3 (runs)");
+  EXPECT_EQ(ErrorOf(head + "  - {world: quick, mode: learn, metric: time_ratio, at_most: 1}\n"),
+            "x.yaml:6:5: expect[0]: missing required key 'baseline'");
+  EXPECT_EQ(ErrorOf(head + "  - {world: quick, mode: learn, metric: time_ratio, baseline: learn, at_most: 1}\n"),
+            "x.yaml:6:53: expect[0].baseline: must be another mode than 'mode'");
+  EXPECT_EQ(ErrorOf(head + "  - {world: quick, mode: learn, metric: time_s, at_most: 1, on: value}\n"),
+            "x.yaml:6:61: expect[0].on: 'value' is not one of: iqm, median, ci_lower, ci_upper");
+  EXPECT_EQ(ErrorOf(head + "  - {world: quick, mode: learn, metric: time_s}\n"),
+            "x.yaml:6:5: expect[0]: needs at_most or at_least (or both)");
+  EXPECT_EQ(ErrorOf(head + "  - {world: all, mode: learn, metric: time_s, at_most: 1}\n"),
+            "x.yaml:6:6: expect[0].world: time_s is taken per world (times of different worlds do not pool)");
+  EXPECT_EQ(ErrorOf(head + "  - {world: lane, mode: learn, metric: time_s, at_most: 1}\n"),
+            "x.yaml:6:6: expect[0].world: 'lane' is not a world of this experiment, nor 'all'");
+  EXPECT_EQ(ErrorOf(head + "  - {world: quick, mode: oracle, metric: time_s, at_most: 1}\n"),
+            "x.yaml:6:20: expect[0].mode: 'oracle' is not a mode of this experiment");
+  EXPECT_EQ(ErrorOf(head + "  - {world: quick, mode: learn, metric: time_s, run: 4, at_most: 1}\n"),
+            "x.yaml:6:49: expect[0].run: 4 is out of range: must be [1, 3]");
+}
+
+TEST(ExperimentTest, TheCommittedExperimentsDecode) {
+  for (const char* name : {"smoke", "attribution"}) {
+    const Experiment x = LoadExperiment(lagr::testing::SourceDir() + "/experiments/" + name + ".yaml");
+    EXPECT_EQ(x.name, name);
+  }
+  const Experiment a = LoadExperiment(lagr::testing::SourceDir() + "/experiments/attribution.yaml");
+  ASSERT_EQ(a.modes.size(), 6u);
+  EXPECT_EQ(a.modes[2].name, "learn");
+  EXPECT_EQ(a.modes[2].seeds.size(), 8u);
+  EXPECT_EQ(a.modes[5].name, "learn-no-probing");
+  EXPECT_EQ(a.modes[5].seeds.size(), 5u);
+}
+
+}  // namespace
+}  // namespace lagr::tools

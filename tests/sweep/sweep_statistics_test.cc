@@ -1,0 +1,254 @@
+// The sweep's statistics on cells written by hand, against values worked out
+// by hand: IQM and median of run times, per-seed ratios to run 1, paired time
+// ratios between modes (only seeds both ran), the probability of improvement,
+// reached-goal rates, pooling over worlds; the summary's bytes depend only on
+// the results and the bootstrap seed; expectations and their JUnit file.
+#include "tools/sweep/sweep_statistics.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/program_run.h"
+#include "tools/common/atomic_file.h"
+#include "tools/sweep/sweep_summary.h"
+#include "tools/sweep/sweep_report.h"
+
+namespace lagr::tools {
+namespace {
+
+using ::testing::HasSubstr;
+
+Experiment TwoWorlds() {
+  Experiment x;
+  x.name = "hand";
+  x.file = "hand.yaml";
+  x.worlds = {{"a", "a"}, {"b", "b"}};
+  x.modes = {{"learn", {1, 2, 3, 4, 5}}, {"geometry", {1, 2, 3, 4, 5}}};
+  x.runs = 3;
+  return x;
+}
+
+const SweepCell& CellOf(const std::vector<SweepCell>& cells, const std::string& world, const std::string& mode,
+                        int seed) {
+  for (const SweepCell& c : cells) {
+    if (c.world == world && c.mode == mode && c.seed == seed) return c;
+  }
+  throw std::runtime_error("no such cell");
+}
+
+void WriteComplete(const std::string& dir, const SweepCell& cell, const std::vector<double>& times,
+                   const std::vector<bool>& reached) {
+  const std::string tmp = MakeTemporaryCellFolder(dir, cell);
+  nlohmann::json runs = nlohmann::json::array();
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    runs.push_back({{"run", k + 1}, {"time_s", times[k]}, {"reached_goal", static_cast<bool>(reached[k])}});
+  }
+  const nlohmann::json results = {{"seed", cell.seed}, {"output_digest", "d" + std::to_string(cell.index)}, {"runs", runs}};
+  WriteFileAtomically(tmp + "/results.json", std::string_view(results.dump()));
+  PublishCellFolder(dir, cell, tmp);
+}
+
+class SweepStatisticsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = lagr::testing::FreshDir("sweep_statistics");
+    x_ = TwoWorlds();
+    cells_ = ExpandCells(x_);
+    // World a, learn: run 1 (90, 80, 130, 60, 300; seed 5 not reached), run 3 (45, 40, 26, 30, 60).
+    const double run1[] = {90, 80, 130, 60, 300};
+    const double run3[] = {45, 40, 26, 30, 60};
+    for (int s = 1; s <= 5; ++s) {
+      WriteComplete(dir_, CellOf(cells_, "a", "learn", s), {run1[s - 1], 50, run3[s - 1]}, {s != 5, true, true});
+    }
+    // World a, geometry: run 3 (90, 40, 52, 30); seed 5 failed.
+    const double geometry3[] = {90, 40, 52, 30};
+    for (int s = 1; s <= 4; ++s) WriteComplete(dir_, CellOf(cells_, "a", "geometry", s), {100, 100, geometry3[s - 1]}, {true, true, true});
+    CellFailure f;
+    f.reason = "exit status 2";
+    f.stderr_tail = "lagr: something\nlagr: the last line\n";
+    RecordCellFailure(dir_, CellOf(cells_, "a", "geometry", 5), f, "");
+    // World b, learn: two seeds, run 3 / run 1 = 0.25 and 1.0; the rest never ran.
+    WriteComplete(dir_, CellOf(cells_, "b", "learn", 1), {100, 50, 25}, {true, true, true});
+    WriteComplete(dir_, CellOf(cells_, "b", "learn", 2), {40, 40, 40}, {true, true, true});
+    WriteFileAtomically(dir_ + "/" + CellOf(cells_, "a", "learn", 1).dir + "/report.html", std::string_view("<html>"));
+  }
+
+  SweepStatistics Statistics(stats::BootstrapOptions options = {}) const {
+    return SweepStatistics(x_, ReadCellResults(dir_, cells_), options);
+  }
+
+  std::string dir_;
+  Experiment x_;
+  std::vector<SweepCell> cells_;
+};
+
+TEST_F(SweepStatisticsTest, ReadsCellStates) {
+  const std::vector<CellResult> r = ReadCellResults(dir_, cells_);
+  EXPECT_EQ(r[CellOf(cells_, "a", "learn", 1).index].state, CellState::kComplete);
+  EXPECT_TRUE(r[CellOf(cells_, "a", "learn", 1).index].has_report);
+  EXPECT_FALSE(r[CellOf(cells_, "a", "learn", 2).index].has_report);
+  EXPECT_EQ(r[CellOf(cells_, "a", "geometry", 5).index].state, CellState::kFailed);
+  EXPECT_EQ(r[CellOf(cells_, "a", "geometry", 5).index].failure, "exit status 2: lagr: the last line");
+  EXPECT_EQ(r[CellOf(cells_, "b", "geometry", 1).index].state, CellState::kMissing);
+}
+
+TEST_F(SweepStatisticsTest, TimesAreIqmAndMedianOverSeeds) {
+  const Estimate e = Statistics().TimeAt("a", "learn", 1);
+  EXPECT_EQ(e.n, 5);
+  EXPECT_DOUBLE_EQ(e.iqm, (80.0 + 90.0 + 130.0) / 3.0);  // the unreached 300 s and the best 60 s trimmed
+  EXPECT_DOUBLE_EQ(e.median, 90.0);
+  EXPECT_LE(e.ci_lower, e.iqm);
+  EXPECT_GE(e.ci_upper, e.iqm);
+  EXPECT_GE(e.ci_lower, 60.0);
+  EXPECT_LE(e.ci_upper, 300.0);
+}
+
+TEST_F(SweepStatisticsTest, RatiosToRunOneArePerSeed) {
+  // Per seed run 3 / run 1: 0.5, 0.5, 0.2, 0.5, 0.2.
+  const Estimate a = Statistics().RatioToRun1("a", "learn", 3);
+  EXPECT_EQ(a.n, 5);
+  EXPECT_NEAR(a.iqm, (0.2 + 0.5 + 0.5) / 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(a.median, 0.5);
+  EXPECT_GE(a.ci_lower, 0.2 - 1e-12);
+  EXPECT_LE(a.ci_upper, 0.5 + 1e-12);
+  // All worlds: b adds 0.25 and 1.0; seven values, one trimmed at each end.
+  const Estimate all = Statistics().RatioToRun1("all", "learn", 3);
+  EXPECT_EQ(all.n, 7);
+  EXPECT_NEAR(all.iqm, (0.2 + 0.25 + 0.5 + 0.5 + 0.5) / 5.0, 1e-12);
+  EXPECT_DOUBLE_EQ(all.median, 0.5);
+}
+
+TEST_F(SweepStatisticsTest, ModeComparisonsPairBySeed) {
+  const ModeComparison c = Statistics().Compare("a", "learn", "geometry", 3);
+  // Seeds 1-4 ran both: 45/90, 40/40, 26/52, 30/30 = 0.5, 1, 0.5, 1.
+  EXPECT_EQ(c.paired_seeds, 4);
+  EXPECT_EQ(c.time_ratio.n, 4);
+  EXPECT_DOUBLE_EQ(c.time_ratio.iqm, 0.75);
+  EXPECT_DOUBLE_EQ(c.time_ratio.median, 0.75);
+  // All pairs of learn's five run-3 times and geometry's four: 13 wins (ties half) of 20.
+  EXPECT_DOUBLE_EQ(c.probability_of_improvement.value, 0.65);
+  EXPECT_LE(c.probability_of_improvement.ci_lower, 0.65);
+  EXPECT_GE(c.probability_of_improvement.ci_upper, 0.65);
+  EXPECT_EQ(Statistics().IncompleteCells("a", "geometry"), 1);
+  EXPECT_EQ(Statistics().IncompleteCells("all", "geometry"), 6);
+}
+
+TEST_F(SweepStatisticsTest, ReachedGoalRates) {
+  EXPECT_DOUBLE_EQ(Statistics().ReachedGoalRate("a", "learn", 0).value, 14.0 / 15.0);
+  EXPECT_EQ(Statistics().ReachedGoalRate("a", "learn", 0).n, 15);
+  EXPECT_DOUBLE_EQ(Statistics().ReachedGoalRate("a", "learn", 1).value, 0.8);
+  EXPECT_DOUBLE_EQ(Statistics().ReachedGoalRate("a", "learn", 3).value, 1.0);
+  EXPECT_DOUBLE_EQ(Statistics().ReachedGoalRate("all", "learn", 1).value, 6.0 / 7.0);
+  EXPECT_EQ(Statistics().ReachedGoalRate("b", "geometry", 0).n, 0);
+}
+
+TEST_F(SweepStatisticsTest, SameResultsGiveTheSameSummaryBytes) {
+  const SweepSummary a = Summarize(Statistics());
+  const SweepSummary b = Summarize(Statistics());
+  EXPECT_EQ(ToJson(a).dump(2), ToJson(b).dump(2));
+  EXPECT_EQ(RenderSweepReportHtml(a), RenderSweepReportHtml(b));
+  EXPECT_EQ(ToCsv(a), ToCsv(b));
+  // Another bootstrap seed moves the intervals, not the point estimates.
+  const SweepSummary c = Summarize(Statistics({2000, 0.95, 2}));
+  EXPECT_NE(ToJson(a).dump(2), ToJson(c).dump(2));
+  EXPECT_EQ(a.groups[0].runs[0].time_s.iqm, c.groups[0].runs[0].time_s.iqm);
+  // Written files are those bytes.
+  WriteSweepSummary(a, dir_);
+  EXPECT_EQ(ReadFileToString(dir_ + "/summary.json"), ToJson(a).dump(2) + "\n");
+}
+
+TEST_F(SweepStatisticsTest, SummaryHoldsComparisonsAndLinksCells) {
+  const SweepSummary s = Summarize(Statistics());
+  EXPECT_EQ(s.cells, 20);
+  EXPECT_EQ(s.complete, 11);
+  EXPECT_EQ(s.failed, 1);
+  EXPECT_EQ(s.missing, 8);
+  ASSERT_EQ(s.groups.size(), 4u);
+  EXPECT_NEAR(s.groups[0].last_over_first.iqm, 0.4, 1e-12);
+  // learn vs geometry at runs 1..3, for a, b and all.
+  EXPECT_EQ(s.comparisons.size(), 9u);
+  EXPECT_EQ(s.all_worlds.size(), 2u);
+  EXPECT_TRUE(s.attribution.empty());
+  const std::string html = RenderSweepReportHtml(s);
+  EXPECT_THAT(html, HasSubstr("<a href=\"cells/a/learn/seed-1/report.html\">report</a>"));
+  EXPECT_THAT(html, HasSubstr("<a href=\"cells/a/geometry/seed-5/failed.json\">failed.json</a>"));
+  EXPECT_THAT(html, HasSubstr("<svg"));
+  EXPECT_THAT(html, ::testing::Not(HasSubstr("http://www.w3.org/2000/svg\" href")));
+  EXPECT_EQ(html.find("src=\"http"), std::string::npos);  // self-contained
+  const std::string csv = ToCsv(s);
+  EXPECT_THAT(csv, HasSubstr("a,learn,3,5,5,1,40,"));
+}
+
+TEST_F(SweepStatisticsTest, AttributionComparesLearnNoXWithLearn) {
+  x_.modes.push_back({"learn-no-far", {1, 2}});
+  cells_ = ExpandCells(x_);
+  // Cells of the earlier modes keep their folders (their arguments did not change).
+  WriteComplete(dir_, CellOf(cells_, "a", "learn-no-far", 1), {90, 90, 90}, {true, true, true});
+  WriteComplete(dir_, CellOf(cells_, "a", "learn-no-far", 2), {80, 80, 60}, {true, true, true});
+  const SweepSummary s = Summarize(Statistics());
+  ASSERT_EQ(s.attribution.size(), 3u);  // a, b, all
+  EXPECT_EQ(s.attribution[0].component, "far");
+  // Per seed, last run: 90/45 = 2, 60/40 = 1.5.
+  EXPECT_DOUBLE_EQ(s.attribution[0].comparison.time_ratio.iqm, 1.75);
+  EXPECT_EQ(s.attribution[0].comparison.baseline, "learn");
+  const nlohmann::json j = ToJson(s);
+  EXPECT_DOUBLE_EQ(j["attribution"][0]["rise_percent"]["iqm"].get<double>(), 75.0);
+}
+
+Expectation Expect(const std::string& metric, const std::string& on, std::optional<double> at_most,
+                   std::optional<double> at_least, int run = 0, const std::string& baseline = "") {
+  Expectation e;
+  e.world = "a";
+  e.mode = "learn";
+  e.metric = metric;
+  e.on = on;
+  e.at_most = at_most;
+  e.at_least = at_least;
+  e.run = run;
+  e.baseline = baseline;
+  e.location = "hand.yaml:1:1";
+  return e;
+}
+
+TEST_F(SweepStatisticsTest, ExpectationsPassFailOrErr) {
+  x_.expectations = {
+      Expect("run3_over_run1", "iqm", 0.45, std::nullopt, 3),     // 0.4: passes
+      Expect("run3_over_run1", "median", 0.45, std::nullopt, 3),  // 0.5: fails
+      Expect("time_ratio", "iqm", 1.0, std::nullopt, 0, "geometry"),  // geometry seed 5 failed: error
+      Expect("reached_goal_rate", "value", std::nullopt, 0.9),        // 14/15: passes
+      Expect("reached_goal_rate", "value", std::nullopt, 0.9, 1),     // 0.8: fails
+      Expect("time_s", "ci_upper", 400.0, 10.0, 1),                   // within: passes
+  };
+  const SweepSummary s = Summarize(Statistics());
+  ASSERT_EQ(s.expectations.size(), 6u);
+  EXPECT_TRUE(s.expectations[0].passed) << s.expectations[0].message;
+  EXPECT_FALSE(s.expectations[1].passed);
+  EXPECT_DOUBLE_EQ(s.expectations[1].measured, 0.5);
+  EXPECT_THAT(s.expectations[1].message,
+              HasSubstr("a/learn: run3_over_run1 (median) <= 0.45: measured 0.5 (IQM 0.4, 95 % CI ["));
+  EXPECT_THAT(s.expectations[1].message, HasSubstr("n = 5): FAILED"));
+  EXPECT_FALSE(s.expectations[2].passed);
+  EXPECT_EQ(s.expectations[2].incomplete_cells, 1);
+  EXPECT_THAT(s.expectations[2].message, HasSubstr("ERROR: 1 cells not complete"));
+  EXPECT_TRUE(s.expectations[3].passed) << s.expectations[3].message;
+  EXPECT_FALSE(s.expectations[4].passed);
+  EXPECT_DOUBLE_EQ(s.expectations[4].measured, 0.8);
+  EXPECT_TRUE(s.expectations[5].passed) << s.expectations[5].message;
+  EXPECT_EQ(SweepExitStatus(s), kSweepIncomplete);
+
+  const std::string xml = JUnitXml("hand", s.expectations);
+  EXPECT_THAT(xml, HasSubstr("<testsuite name=\"hand\" tests=\"6\" failures=\"2\" errors=\"1\" skipped=\"0\">"));
+  EXPECT_THAT(xml, HasSubstr("<testcase classname=\"lagr.sweep.hand\" name=\"a/learn: run3_over_run1 (iqm) &lt;= 0.45\"/>"));
+  EXPECT_THAT(xml, HasSubstr("<failure type=\"expectation\" message=\"a/learn: run3_over_run1 (median) &lt;= 0.45: measured 0.5"));
+  EXPECT_THAT(xml, HasSubstr("<error type=\"expectation\""));
+  std::size_t testcases = 0;
+  for (std::size_t p = xml.find("<testcase"); p != std::string::npos; p = xml.find("<testcase", p + 1)) ++testcases;
+  EXPECT_EQ(testcases, 6u);
+}
+
+}  // namespace
+}  // namespace lagr::tools

@@ -1,0 +1,157 @@
+// `lagr sweep EXPERIMENT.yaml --out DIR [--jobs N] [--timeout-s S] [--slurm [--cpus-per-task C]] [--collect]`
+// Many courses: every world x mode x seed of an experiment file as its own
+// `lagr course` process, resumable, then the summary with its statistics and
+// the experiment's expectations (docs/experiments.md). `--slurm` writes a job
+// array instead of running; `--collect` only summarizes what is there.
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "tools/common/atomic_file.h"
+#include "tools/common/config_error.h"
+#include "tools/lagr/command_registry.h"
+#include "tools/sweep/cell_process.h"
+#include "tools/sweep/cell_scheduler.h"
+#include "tools/sweep/experiment.h"
+#include "tools/sweep/slurm_script.h"
+#include "tools/sweep/sweep_summary.h"
+
+namespace lagr::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Interval(const Estimate& e, int digits) {
+  if (e.n == 0) return "-";
+  return fmt::format("{:.{}f} [{:.{}f}, {:.{}f}]", e.iqm, digits, e.ci_lower, digits, e.ci_upper, digits);
+}
+
+void PrintSummary(const SweepSummary& s, const std::string& out) {
+  fmt::print("sweep {}: {} cells, {} complete, {} failed, {} missing\n", s.experiment, s.cells, s.complete, s.failed,
+             s.missing);
+  fmt::print("{:<12} {:<18} {:>7} {:>8}", "world", "mode", "cells", "reached");
+  for (int k = 1; k <= s.runs; ++k) fmt::print("  {:>24}", fmt::format("run {} IQM [95% CI] s", k));
+  if (s.runs > 1) fmt::print("  {:>22}", fmt::format("run {} / run 1", s.runs));
+  fmt::print("\n");
+  for (const GroupSummary& g : s.groups) {
+    fmt::print("{:<12} {:<18} {:>7} {:>8}", g.world, g.mode, fmt::format("{}/{}", g.complete, g.cells),
+               g.reached_goal_rate.n ? fmt::format("{:.2f}", g.reached_goal_rate.value) : "-");
+    for (const RunSummary& r : g.runs) fmt::print("  {:>24}", Interval(r.time_s, 1));
+    if (s.runs > 1) fmt::print("  {:>22}", Interval(g.last_over_first, 2));
+    fmt::print("\n");
+  }
+  for (const ExpectationResult& r : s.expectations) fmt::print("expect {}\n", r.message);
+  fmt::print("summary: {0}/summary.html, {0}/summary.json, {0}/summary.csv{1}\n", out,
+             s.expectations.empty() ? "" : fmt::format(", {}/junit.xml", out));
+}
+
+CommandRun SetUpSweep(CLI::App& app) {
+  struct Args {
+    std::string experiment;
+    std::string out;
+    int jobs = 0;
+    double timeout_s = 0.0;
+    bool slurm = false;
+    bool collect = false;
+    bool quiet = false;
+    int cpus_per_task = 2;
+  };
+  auto args = std::make_shared<Args>();
+  app.add_option("experiment", args->experiment, "Experiment file (docs/experiments.md)")->required();
+  app.add_option("--out", args->out, "Sweep folder: cells/, cells.tsv, summary.*")->required();
+  app.add_option("--jobs", args->jobs,
+                 fmt::format("Cells at once (default {}: cores / 2, a course keeps about two busy); with --slurm, "
+                             "the job array's concurrency limit (default 16)",
+                             DefaultSweepJobs()))
+      ->check(CLI::Range(1, 1024));
+  app.add_option("--timeout-s", args->timeout_s, "Wall-clock limit per cell (default: the file's timeout_s, or 3600)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--slurm", args->slurm, "Write DIR/sweep.sbatch (a job array, one task a cell) instead of running");
+  app.add_option("--cpus-per-task", args->cpus_per_task, "With --slurm: CPUs per array task (default 2)")
+      ->check(CLI::Range(1, 256));
+  app.add_flag("--collect", args->collect, "Run nothing: summarize the cells in DIR (after a Slurm array)");
+  app.add_flag("--quiet", args->quiet, "No progress lines");
+  return [args]() {
+    if (args->slurm && args->collect) throw ConfigError("--slurm and --collect: choose one");
+    Experiment x = LoadExperiment(args->experiment);
+    if (args->timeout_s > 0) x.timeout_s = args->timeout_s;
+    const std::vector<SweepCell> cells = ExpandCells(x);
+    const std::string out = args->out;
+    fs::create_directories(out);
+    WriteFileAtomically(out + "/cells.tsv", std::string_view(CellsTsv(cells)));
+    WriteFileAtomically(out + "/experiment.yaml", std::string_view(ReadFileToString(args->experiment)));
+    RefuseStaleCells(out, cells);
+    if (args->slurm) {
+      SlurmScriptOptions o;
+      o.lagr_program = SelfExecutable();
+      o.sweep_dir = fs::absolute(out).lexically_normal().string();
+      if (o.sweep_dir.find_first_of(" \t\n'\"") != std::string::npos) {
+        throw ConfigError(fmt::format("--out {}: a Slurm sweep folder's path cannot hold spaces or quotes", out));
+      }
+      o.job_name = "lagr-sweep-" + x.name;
+      o.concurrency = args->jobs > 0 ? args->jobs : 16;
+      o.cpus_per_task = args->cpus_per_task;
+      o.timeout_s = x.timeout_s;
+      for (const SweepCell& c : cells) {
+        if (ReadCellState(out, c) != CellState::kComplete) o.cells.push_back(c.index);
+      }
+      if (o.cells.empty()) {
+        fmt::print("all {} cells are complete: collect with `lagr sweep {} --out {} --collect`\n", cells.size(),
+                   args->experiment, out);
+        return 0;
+      }
+      fs::create_directories(out + "/slurm");
+      WriteFileAtomically(out + "/sweep.sbatch", std::string_view(SlurmArrayScript(o)));
+      fmt::print("wrote {0}/sweep.sbatch: {1} of {2} cells, at most {3} at once ({0}/cells.tsv lists them).\n"
+                 "submit: sbatch {0}/sweep.sbatch\nthen:   lagr sweep {4} --out {0} --collect\n",
+                 out, o.cells.size(), cells.size(), o.concurrency, args->experiment);
+      return 0;
+    }
+    if (!args->collect) {
+      CellRunOptions o;
+      o.lagr_program = SelfExecutable();
+      o.jobs = args->jobs > 0 ? args->jobs : DefaultSweepJobs();
+      o.timeout_s = x.timeout_s;
+      o.progress = !args->quiet;
+      RunCells(out, cells, o);
+    }
+    const SweepSummary summary = Summarize(SweepStatistics(x, ReadCellResults(out, cells)));
+    WriteSweepSummary(summary, out);
+    PrintSummary(summary, out);
+    return SweepExitStatus(summary);
+  };
+}
+
+CommandRun SetUpSweepCell(CLI::App& app) {
+  struct Args {
+    std::string dir;
+    int index = 0;
+    double timeout_s = 3600.0;
+  };
+  auto args = std::make_shared<Args>();
+  app.add_option("dir", args->dir, "Sweep folder (holds cells.tsv)")->required();
+  app.add_option("index", args->index, "The cell's index in cells.tsv (a Slurm array task's SLURM_ARRAY_TASK_ID)")
+      ->required();
+  app.add_option("--timeout-s", args->timeout_s, "Wall-clock limit (default 3600)")->check(CLI::PositiveNumber);
+  return [args]() {
+    const std::string tsv = args->dir + "/cells.tsv";
+    const std::vector<SweepCell> cells = ParseCellsTsv(ReadFileToString(tsv), tsv);
+    if (args->index < 0 || args->index >= static_cast<int>(cells.size())) {
+      throw ConfigError(fmt::format("{}: no cell {} (it lists {})", tsv, args->index, cells.size()));
+    }
+    CellRunOptions o;
+    o.lagr_program = SelfExecutable();
+    o.timeout_s = args->timeout_s;
+    const CellRunReport r = RunCells(args->dir, {cells[args->index]}, o);
+    return r.failed > 0 ? 1 : 0;
+  };
+}
+
+const bool kRegistered = RegisterCommand(
+    {"sweep", "Run an experiment's courses (worlds x modes x seeds) in parallel or on Slurm; summarize and check",
+     &SetUpSweep});
+const bool kRegisteredCell = RegisterCommand(
+    {"sweep-cell", "Run one cell of a sweep folder's cells.tsv (what a Slurm array task runs)", &SetUpSweepCell});
+
+}  // namespace
+}  // namespace lagr::tools

@@ -1,0 +1,251 @@
+#include "tools/sweep/experiment.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <regex>
+
+#include <fmt/format.h>
+
+#include "tools/common/data_dir.h"
+#include "tools/common/yaml_map.h"
+
+namespace lagr::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A world, mode or experiment name becomes a folder name: keep it plain.
+bool IsPlainName(const std::string& s) {
+  static const std::regex kPlain("[A-Za-z0-9][A-Za-z0-9._-]*");
+  return std::regex_match(s, kPlain);
+}
+
+// A file named in the experiment: absolute, or relative to the experiment's folder.
+std::string ResolveBeside(const std::string& experiment_file, const std::string& path) {
+  const fs::path p(path);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return fs::absolute(fs::path(experiment_file).parent_path() / p).lexically_normal().string();
+}
+
+std::vector<int> DecodeSeeds(YamlMap& m, const std::string& key) {
+  std::vector<int> seeds;
+  if (m.IsMap(key)) {
+    YamlMap range = m.RequireMap(key);
+    range.RejectUnknownKeys({"from", "to"});
+    const int from = range.RequireInt("from", Range::NonNegative());
+    const int to = range.RequireInt("to", Range::NonNegative());
+    if (to < from) range.Fail("to", fmt::format("{} is below from ({})", to, from));
+    if (to - from >= 100000) range.Fail("to", "more than 100000 seeds");
+    range.Finish();
+    for (int s = from; s <= to; ++s) seeds.push_back(s);
+    return seeds;
+  }
+  seeds = m.GetIntList(key, Range::NonNegative());
+  if (seeds.empty()) m.Fail(key, "needs at least one seed: a list [1, 2] or a range {from: 1, to: 8}");
+  std::vector<int> sorted = seeds;
+  std::sort(sorted.begin(), sorted.end());
+  const auto dup = std::adjacent_find(sorted.begin(), sorted.end());
+  if (dup != sorted.end()) m.Fail(key, fmt::format("seed {} appears twice", *dup));
+  return seeds;
+}
+
+std::vector<ExperimentWorld> DecodeWorlds(YamlMap& root) {
+  if (!root.Has("worlds")) root.FailHere("missing required key 'worlds'");
+  std::vector<ExperimentWorld> worlds;
+  for (const YamlListItem& item : root.GetScalarOrMapList("worlds")) {
+    const auto fail = [&](const std::string& what) {
+      throw ConfigError(fmt::format("{}: {}: {}", item.location, item.name, what));
+    };
+    if (!item.scalar || item.scalar->empty()) fail("expected a world name or a world file");
+    const std::string& w = *item.scalar;
+    ExperimentWorld world;
+    const bool bare = w.find('/') == std::string::npos && fs::path(w).extension() != ".yaml";
+    if (bare) {
+      if (!fs::is_regular_file(DataPath("worlds/" + w + ".yaml"))) {
+        fail(fmt::format("no world '{}' in {}/worlds", w, DataDir()));
+      }
+      world.name = w;
+      world.argument = w;
+    } else {
+      world.argument = ResolveBeside(root.file(), w);
+      if (!fs::is_regular_file(world.argument)) fail(fmt::format("no world file {}", world.argument));
+      world.name = fs::path(w).stem().string();
+    }
+    if (!IsPlainName(world.name) || world.name == "all") {
+      fail(fmt::format("'{}' cannot name a folder (letters, digits, . _ -; not 'all')", world.name));
+    }
+    for (const ExperimentWorld& other : worlds) {
+      if (other.name == world.name) fail(fmt::format("a second world named '{}'", world.name));
+    }
+    worlds.push_back(std::move(world));
+  }
+  if (worlds.empty()) root.Fail("worlds", "needs at least one world");
+  return worlds;
+}
+
+std::vector<ExperimentMode> DecodeModes(YamlMap& root, const std::optional<std::vector<int>>& seeds) {
+  if (!root.Has("modes")) root.FailHere("missing required key 'modes'");
+  std::vector<ExperimentMode> modes;
+  for (YamlListItem& item : root.GetScalarOrMapList("modes")) {
+    const auto fail = [&](const std::string& what) {
+      throw ConfigError(fmt::format("{}: {}: {}", item.location, item.name, what));
+    };
+    ExperimentMode mode;
+    if (item.scalar) {
+      mode.name = *item.scalar;
+      if (!seeds) fail("no seeds: give the experiment 'seeds', or this mode {name: ..., seeds: ...}");
+      mode.seeds = *seeds;
+    } else {
+      YamlMap& m = *item.map;
+      m.RejectUnknownKeys({"name", "seeds"});
+      mode.name = m.RequireString("name");
+      if (m.Has("seeds")) {
+        mode.seeds = DecodeSeeds(m, "seeds");
+      } else if (seeds) {
+        mode.seeds = *seeds;
+      } else {
+        m.FailHere("no seeds: give the experiment 'seeds', or this mode its own");
+      }
+      m.Finish();
+    }
+    if (!IsPlainName(mode.name)) fail(fmt::format("'{}' cannot name a folder (letters, digits, . _ -)", mode.name));
+    for (const ExperimentMode& other : modes) {
+      if (other.name == mode.name) fail(fmt::format("mode '{}' appears twice", mode.name));
+    }
+    modes.push_back(std::move(mode));
+  }
+  if (modes.empty()) root.Fail("modes", "needs at least one mode");
+  return modes;
+}
+
+// course_options -> `lagr course` flags, in a fixed order whatever the file's.
+std::vector<std::string> DecodeCourseOptions(YamlMap& root, int runs) {
+  std::vector<std::string> flags;
+  std::optional<YamlMap> o = root.GetMap("course_options");
+  if (!o) return flags;
+  o->RejectUnknownKeys({"stereo", "no_stereo", "render_threads", "vehicle", "planner", "trace", "record",
+                        "snapshots", "report"});
+  if (o->Has("stereo")) flags.insert(flags.end(), {"--stereo", o->GetEnum("stereo", "sgbm", {"sgbm", "ideal"})});
+  if (o->Has("no_stereo")) {
+    const std::vector<int> r = o->GetIntList("no_stereo", Range::Closed(1, runs));
+    if (!r.empty()) flags.insert(flags.end(), {"--no-stereo", fmt::format("{}", fmt::join(r, ","))});
+  }
+  if (o->Has("render_threads")) {
+    flags.insert(flags.end(), {"--render-threads", std::to_string(o->GetInt("render_threads", 1, Range::Closed(1, 16)))});
+  }
+  for (const char* key : {"vehicle", "planner"}) {
+    if (!o->Has(key)) continue;
+    const std::string path = ResolveBeside(root.file(), o->GetString(key, ""));
+    if (!fs::is_regular_file(path)) o->Fail(key, fmt::format("no file {}", path));
+    flags.insert(flags.end(), {std::string("--") + key, path});
+  }
+  if (o->GetBool("trace", false)) flags.push_back("--trace");
+  if (o->GetBool("record", false)) flags.push_back("--record");
+  if (o->Has("snapshots")) flags.insert(flags.end(), {"--snapshots", fmt::format("{}", o->Get("snapshots", 0.0, Range::NonNegative()))});
+  if (!o->GetBool("report", true)) flags.push_back("--no-report");
+  o->Finish();
+  return flags;
+}
+
+Expectation DecodeExpectation(YamlMap& e, const Experiment& x) {
+  e.RejectUnknownKeys({"world", "mode", "metric", "run", "baseline", "on", "at_most", "at_least"});
+  Expectation out;
+  out.location = e.Location("");
+  out.world = e.RequireString("world");
+  if (out.world != "all" && !x.HasWorld(out.world)) {
+    e.Fail("world", fmt::format("'{}' is not a world of this experiment, nor 'all'", out.world));
+  }
+  out.mode = e.RequireString("mode");
+  if (!x.FindMode(out.mode)) e.Fail("mode", fmt::format("'{}' is not a mode of this experiment", out.mode));
+  out.metric = e.RequireString("metric");
+  static const std::regex kRunRatio("run([0-9]+)_over_run1");
+  std::smatch match;
+  std::vector<std::string> on_allowed;
+  bool takes_run = true, takes_baseline = false;
+  if (out.metric == "reached_goal_rate") {
+    on_allowed = {"value", "ci_lower", "ci_upper"};
+  } else if (out.metric == "time_s") {
+    on_allowed = {"iqm", "median", "ci_lower", "ci_upper"};
+    if (out.world == "all") e.Fail("world", "time_s is taken per world (times of different worlds do not pool)");
+  } else if (std::regex_match(out.metric, match, kRunRatio)) {
+    on_allowed = {"iqm", "median", "ci_lower", "ci_upper"};
+    takes_run = false;
+    const int k = std::stoi(match[1].str().substr(0, 6));
+    if (k < 2 || k > x.runs) e.Fail("metric", fmt::format("run {} is not in 2..{} (runs)", k, x.runs));
+    out.run = k;
+  } else if (out.metric == "time_ratio") {
+    on_allowed = {"iqm", "median", "ci_lower", "ci_upper"};
+    takes_baseline = true;
+  } else if (out.metric == "probability_of_improvement") {
+    on_allowed = {"value", "ci_lower", "ci_upper"};
+    takes_baseline = true;
+  } else {
+    e.Fail("metric", fmt::format("'{}' is not one of: reached_goal_rate, time_s, runK_over_run1 (K = 2..{}), "
+                                 "time_ratio, probability_of_improvement",
+                                 out.metric, x.runs));
+  }
+  if (e.Has("run")) {
+    if (!takes_run) e.Fail("run", "the run is in the metric's name");
+    out.run = e.GetInt("run", 0, Range::Closed(1, x.runs));
+  }
+  if (takes_baseline) {
+    out.baseline = e.RequireString("baseline");
+    if (!x.FindMode(out.baseline)) e.Fail("baseline", fmt::format("'{}' is not a mode of this experiment", out.baseline));
+    if (out.baseline == out.mode) e.Fail("baseline", "must be another mode than 'mode'");
+  } else if (e.Has("baseline")) {
+    e.Fail("baseline", fmt::format("{} compares no modes", out.metric));
+  }
+  out.on = e.GetEnum("on", on_allowed.front(), on_allowed);
+  if (e.Has("at_most")) out.at_most = e.Get("at_most", 0.0);
+  if (e.Has("at_least")) out.at_least = e.Get("at_least", 0.0);
+  if (!out.at_most && !out.at_least) e.FailHere("needs at_most or at_least (or both)");
+  e.Finish();
+  return out;
+}
+
+}  // namespace
+
+std::string Expectation::Describe() const {
+  std::string s = fmt::format("{}/{}: {}", world, mode, metric);
+  if (run > 0 && metric.find("_over_run1") == std::string::npos) s += fmt::format(" run {}", run);
+  if (!baseline.empty()) s += fmt::format(" vs {}", baseline);
+  s += fmt::format(" ({})", on);
+  if (at_least) s += fmt::format(" >= {}", *at_least);
+  if (at_least && at_most) s += " and";
+  if (at_most) s += fmt::format(" <= {}", *at_most);
+  return s;
+}
+
+const ExperimentMode* Experiment::FindMode(const std::string& mode_name) const {
+  for (const ExperimentMode& m : modes) {
+    if (m.name == mode_name) return &m;
+  }
+  return nullptr;
+}
+
+bool Experiment::HasWorld(const std::string& world_name) const {
+  return std::any_of(worlds.begin(), worlds.end(), [&](const ExperimentWorld& w) { return w.name == world_name; });
+}
+
+Experiment LoadExperiment(const std::string& path) {
+  YamlMap root = YamlMap::LoadFile(path);
+  root.RejectUnknownKeys({"name", "description", "worlds", "modes", "seeds", "runs", "timeout_s", "course_options",
+                          "expect"});
+  Experiment x;
+  x.file = path;
+  x.name = root.GetString("name", fs::path(path).stem().string());
+  if (!IsPlainName(x.name)) root.Fail("name", fmt::format("'{}' is not a plain name (letters, digits, . _ -)", x.name));
+  root.GetString("description", "");
+  x.runs = root.GetInt("runs", x.runs, Range::Closed(1, 20));
+  x.timeout_s = root.Get("timeout_s", x.timeout_s, Range::Positive());
+  std::optional<std::vector<int>> seeds;
+  if (root.Has("seeds")) seeds = DecodeSeeds(root, "seeds");
+  x.worlds = DecodeWorlds(root);
+  x.modes = DecodeModes(root, seeds);
+  x.course_flags = DecodeCourseOptions(root, x.runs);
+  for (YamlMap& e : root.GetMapList("expect")) x.expectations.push_back(DecodeExpectation(e, x));
+  root.Finish();
+  return x;
+}
+
+}  // namespace lagr::tools

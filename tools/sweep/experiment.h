@@ -1,0 +1,61 @@
+// Experiment: what `lagr sweep` runs and checks, decoded strictly from an
+// experiment file (docs/experiments.md, key by key): worlds x modes x seeds,
+// each cell one `lagr course` of `runs` runs with the same course options, and
+// expectations on the summary (course tests for users).
+//
+// Modes are strings handed to `lagr course --mode` unchecked: the course knows
+// which modes (and component presets) exist, and a cell with an unknown one
+// fails like any other (its failed.json holds the course's message).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lagr::tools {
+
+struct ExperimentMode {
+  std::string name;        // passed to `lagr course --mode`
+  std::vector<int> seeds;  // this mode's seeds (the experiment's, unless the mode names its own)
+};
+
+struct ExperimentWorld {
+  std::string name;      // the cell folder's name: the world's name, or its file's stem
+  std::string argument;  // what `lagr course` is given: a bare name, or an absolute path
+};
+
+// One expectation on the summary; see docs/experiments.md for the metrics.
+struct Expectation {
+  std::string world;     // a world's name, or "all" (every world together)
+  std::string mode;
+  std::string metric;    // reached_goal_rate | time_s | runK_over_run1 | time_ratio | probability_of_improvement
+  int run = 0;           // the run index the metric is taken at (0: see docs; time metrics default to the last)
+  std::string baseline;  // the other mode, for time_ratio and probability_of_improvement
+  std::string on;        // iqm | median | value | ci_lower | ci_upper
+  std::optional<double> at_most;
+  std::optional<double> at_least;
+  std::string location;  // "file:line:col" of the item, for messages
+
+  // "barrier/learn: run3_over_run1 (ci_upper) <= 0.5"
+  std::string Describe() const;
+};
+
+struct Experiment {
+  std::string name;  // default: the file's stem
+  std::string file;  // the experiment file as given
+  std::vector<ExperimentWorld> worlds;
+  std::vector<ExperimentMode> modes;
+  int runs = 3;
+  double timeout_s = 3600.0;              // per cell, wall clock
+  std::vector<std::string> course_flags;  // course_options as `lagr course` flags
+  std::vector<Expectation> expectations;
+
+  const ExperimentMode* FindMode(const std::string& name) const;
+  bool HasWorld(const std::string& name) const;
+};
+
+// Reads and validates an experiment file; throws ConfigError naming
+// file:line:col and the key.
+Experiment LoadExperiment(const std::string& path);
+
+}  // namespace lagr::tools

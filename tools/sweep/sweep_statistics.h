@@ -1,0 +1,107 @@
+// SweepStatistics: the statistics of a sweep's cells, by the recommendations
+// of Agarwal et al. (2021, "Deep reinforcement learning at the edge of the
+// statistical precipice") for few runs: interquartile means and medians with
+// stratified bootstrap 95 % intervals (tools/stats/), over the seeds of each
+// world x mode.
+//
+// Every quantity is a list of per-seed values, so that anything compared is
+// paired by seed: a run-k-over-run-1 ratio is t_k / t_1 of each seed; a time
+// ratio of mode A to B at run k is t_A / t_B of each seed that both ran. Over
+// all worlds ("all") the per-seed values of every world are pooled with each
+// world a stratum of the bootstrap; times are never pooled across worlds
+// (their scales differ), ratios and rates are. A run that did not reach the
+// goal counts with the time it was stopped at (the world's time limit): the
+// worst it can be, so a failure never makes a mode look faster.
+//
+// Each statistic's bootstrap draws from its own stream, seeded by a hash of
+// its name (seed_stream.h), so the same results give the same numbers, and
+// adding a statistic never shifts another.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "tools/stats/stratified_bootstrap.h"
+#include "tools/sweep/cell_folder.h"
+#include "tools/sweep/experiment.h"
+#include "tools/sweep/sweep_cell.h"
+
+namespace lagr::tools {
+
+// A cell as read back from its folder.
+struct CellResult {
+  SweepCell cell;
+  CellState state = CellState::kMissing;
+  std::string output_digest;    // complete cells
+  std::vector<double> times_s;  // per run
+  std::vector<bool> reached;    // per run
+  bool has_report = false;      // report.html is there
+  std::string failure;          // failed cells: reason and the last line of stderr
+};
+
+// Reads every cell's results.json or failed.json; throws std::runtime_error
+// naming a results.json that is not what `lagr course` writes.
+std::vector<CellResult> ReadCellResults(const std::string& sweep_dir, const std::vector<SweepCell>& cells);
+
+constexpr double kNotANumber = std::numeric_limits<double>::quiet_NaN();
+
+// An aggregate of per-seed values: IQM and median, and the bootstrap interval of the IQM.
+struct Estimate {
+  int n = 0;  // values (seeds, pooled over worlds for "all")
+  double iqm = kNotANumber;
+  double median = kNotANumber;
+  double ci_lower = kNotANumber;
+  double ci_upper = kNotANumber;
+};
+
+// A proportion with its bootstrap interval.
+struct Rate {
+  int n = 0;
+  double value = kNotANumber;
+  double ci_lower = kNotANumber;
+  double ci_upper = kNotANumber;
+};
+
+struct ModeComparison {
+  std::string world;  // or "all"
+  std::string mode;
+  std::string baseline;
+  int run = 0;
+  int paired_seeds = 0;
+  Estimate time_ratio;                 // per seed t_mode / t_baseline
+  Rate probability_of_improvement;     // P(a mode run is faster than a baseline run), rliable's
+};
+
+class SweepStatistics {
+ public:
+  SweepStatistics(const Experiment& experiment, std::vector<CellResult> results,
+                  stats::BootstrapOptions bootstrap = {});
+
+  // `world` may be "all" except for TimeAt; run is 1-based.
+  Estimate TimeAt(const std::string& world, const std::string& mode, int run) const;
+  Estimate RatioToRun1(const std::string& world, const std::string& mode, int run) const;
+  // run 0: every run of every seed.
+  Rate ReachedGoalRate(const std::string& world, const std::string& mode, int run) const;
+  ModeComparison Compare(const std::string& world, const std::string& mode, const std::string& baseline,
+                         int run) const;
+  // Cells of the world (or all worlds) and mode that are not complete.
+  int IncompleteCells(const std::string& world, const std::string& mode) const;
+
+  const std::vector<CellResult>& results() const { return results_; }
+  const Experiment& experiment() const { return experiment_; }
+  const stats::BootstrapOptions& bootstrap() const { return bootstrap_; }
+  // The worlds a "world" argument stands for.
+  std::vector<std::string> WorldsOf(const std::string& world) const;
+
+ private:
+  std::vector<const CellResult*> Complete(const std::string& world, const std::string& mode) const;
+  stats::BootstrapOptions OptionsFor(const std::string& label) const;
+  Estimate EstimateOf(const std::vector<stats::Stratum>& strata, const std::string& label) const;
+
+  Experiment experiment_;
+  std::vector<CellResult> results_;
+  stats::BootstrapOptions bootstrap_;
+};
+
+}  // namespace lagr::tools

@@ -1,0 +1,81 @@
+// SweepSummary: what a sweep reports, per world x mode and over all worlds,
+// and its files: DIR/summary.json (schema in docs/experiments.md), summary.csv
+// (one row a world x mode x run) and summary.html (sweep_report.h). Built
+// only from simulation results and seeded bootstraps -- no wall-clock figure,
+// no date -- so the same cell results give the same bytes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tools/sweep/expectations.h"
+#include "tools/sweep/sweep_statistics.h"
+
+namespace lagr::tools {
+
+struct RunSummary {
+  int run = 1;
+  Rate reached_goal_rate;
+  Estimate time_s;
+  Estimate ratio_to_run1;  // n = 0 for run 1
+};
+
+struct GroupSummary {  // one world x mode
+  std::string world;
+  std::string mode;
+  int cells = 0;
+  int complete = 0;
+  int failed = 0;
+  Rate reached_goal_rate;  // every run of every seed
+  std::vector<RunSummary> runs;
+  Estimate last_over_first;  // the last run's ratio to run 1
+};
+
+struct AllWorldsSummary {  // one mode, every world pooled (strata = worlds)
+  std::string mode;
+  Rate reached_goal_rate;
+  std::vector<Estimate> ratio_to_run1;  // index k - 1; n = 0 for run 1
+};
+
+struct Attribution {  // a learn-no-<component> mode against learn, at the last run
+  std::string component;
+  ModeComparison comparison;  // time ratio learn-no-X / learn: above 1 means the component helps
+};
+
+struct SweepSummary {
+  std::string experiment;
+  std::string file;
+  int runs = 0;
+  int cells = 0;
+  int complete = 0;
+  int failed = 0;
+  int missing = 0;
+  stats::BootstrapOptions bootstrap;
+  std::vector<GroupSummary> groups;
+  std::vector<AllWorldsSummary> all_worlds;  // only with more than one world
+  std::vector<ModeComparison> comparisons;   // learn vs geometry, learn vs memory, per run, per world and all
+  std::vector<Attribution> attribution;      // per world and all
+  std::vector<ExpectationResult> expectations;
+  std::vector<CellResult> cells_results;
+};
+
+SweepSummary Summarize(const SweepStatistics& statistics);
+
+nlohmann::json ToJson(const SweepSummary& summary);
+std::string ToCsv(const SweepSummary& summary);
+
+// `lagr sweep`'s exit status once the summary is written: 0 when every cell
+// is complete and every expectation passed; kSweepIncomplete when a cell failed
+// or is missing (expectations then cannot be trusted); else
+// kSweepExpectationFailed when an expectation failed. (2 is bad input.)
+constexpr int kSweepExpectationFailed = 3;
+constexpr int kSweepIncomplete = 4;
+int SweepExitStatus(const SweepSummary& summary);
+
+// Writes DIR/summary.json, summary.csv, summary.html and junit.xml (when the
+// experiment has expectations), each whole.
+void WriteSweepSummary(const SweepSummary& summary, const std::string& sweep_dir);
+
+}  // namespace lagr::tools
