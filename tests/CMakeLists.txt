@@ -46,7 +46,7 @@ lagr_add_test_suite(sim lagr_sim opencv_core opencv_imgcodecs)
 lagr_add_test_suite(vehicle lagr_vehicle lagr_drive)
 lagr_add_test_suite(perception lagr_perception opencv_core opencv_imgproc opencv_imgcodecs)
 lagr_add_test_suite(planner lagr_planner opencv_core opencv_imgcodecs)
-lagr_add_test_suite(tools lagr_course lagr_eval lagr_replay lagr_drive)
+lagr_add_test_suite(tools lagr_course lagr_eval lagr_replay lagr_drive lagr_test_support)
 # Whole courses through the whole stack: minutes, not seconds.
 lagr_add_test_suite(course WHOLE COST_S 110 lagr_course lagr_eval lagr_replay LABELS long)
 # The default course in all three modes (tests/barrier/barrier_course_test.cc):

@@ -11,6 +11,9 @@ packages=(
   libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev
   libsqlite3-dev libpng-dev
   chromium
+  # `lagr sweep --slurm` is tested on a one-node cluster (tools/slurm/local_cluster.sh);
+  # installing them starts no daemon.
+  slurm-wlm munge
 )
 
 missing=()

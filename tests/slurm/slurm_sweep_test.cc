@@ -29,25 +29,25 @@ std::string Trim(std::string s) {
 
 TEST(SlurmSweepTest, ArrayCellsEqualTheLocalSweep) {
   ASSERT_NE(std::getenv("SLURM_CONF"), nullptr) << "run under tools/slurm/local_cluster.sh (ctest -R slurm does)";
-  const std::string local = lagr::testing::BinaryDir() + "/test-out/sweep_smoke";
+  const std::string local = lagr::test_support::BinaryDir() + "/test-out/sweep_smoke";
   ASSERT_TRUE(fs::is_regular_file(local + "/summary.json"))
       << "no local sweep in " << local << ": the sweep_smoke test sets it up (ctest runs it first)";
-  const std::string dir = lagr::testing::FreshDir("slurm_sweep");
+  const std::string dir = lagr::test_support::FreshDir("slurm_sweep");
   const std::string out = dir + "/out";
-  const std::string lagr = lagr::testing::LagrProgram();
+  const std::string lagr = lagr::test_support::LagrProgram();
 
-  const auto written = lagr::testing::RunCommand(
+  const auto written = lagr::test_support::RunCommand(
       lagr + " sweep experiments/smoke.yaml --out " + out + " --slurm --jobs 2 --cpus-per-task 1", dir + "/write");
   ASSERT_EQ(written.exit_status, 0) << written.err;
   EXPECT_THAT(ReadFileToString(out + "/sweep.sbatch"), HasSubstr("#SBATCH --array=0-3%2\n"));
 
-  const auto submitted = lagr::testing::RunCommand("sbatch --parsable " + out + "/sweep.sbatch", dir + "/submit");
+  const auto submitted = lagr::test_support::RunCommand("sbatch --parsable " + out + "/sweep.sbatch", dir + "/submit");
   ASSERT_EQ(submitted.exit_status, 0) << submitted.err;
   const std::string job = Trim(submitted.out);
   ASSERT_FALSE(job.empty());
   const auto started = std::chrono::steady_clock::now();  // wall clock: only to give up waiting
   for (;;) {
-    const auto queued = lagr::testing::RunCommand("squeue -h -j " + job, dir + "/squeue");
+    const auto queued = lagr::test_support::RunCommand("squeue -h -j " + job, dir + "/squeue");
     ASSERT_EQ(queued.exit_status, 0) << queued.err;
     if (Trim(queued.out).empty()) break;
     ASSERT_LT(std::chrono::steady_clock::now() - started, std::chrono::minutes(20)) << "still queued:\n" << queued.out;
@@ -61,7 +61,7 @@ TEST(SlurmSweepTest, ArrayCellsEqualTheLocalSweep) {
   EXPECT_EQ(task_logs, 4);
 
   const auto collected =
-      lagr::testing::RunCommand(lagr + " sweep experiments/smoke.yaml --out " + out + " --collect", dir + "/collect");
+      lagr::test_support::RunCommand(lagr + " sweep experiments/smoke.yaml --out " + out + " --collect", dir + "/collect");
   EXPECT_EQ(collected.exit_status, 0) << collected.out << collected.err;
   std::printf("%s", collected.out.c_str());
 

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-namespace lagr::testing {
+namespace lagr::test_support {
 namespace {
 
 namespace fs = std::filesystem;
@@ -47,4 +47,4 @@ std::string FreshDir(const std::string& name) {
   return dir;
 }
 
-}  // namespace lagr::testing
+}  // namespace lagr::test_support

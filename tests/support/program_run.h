@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace lagr::testing {
+namespace lagr::test_support {
 
 struct ProgramRun {
   int exit_status = -1;  // -1 when it did not exit normally
@@ -24,4 +24,4 @@ std::string BinaryDir();
 // A fresh empty folder under the test's temporary folder.
 std::string FreshDir(const std::string& name);
 
-}  // namespace lagr::testing
+}  // namespace lagr::test_support

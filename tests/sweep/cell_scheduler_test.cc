@@ -35,7 +35,7 @@ Experiment OneCell(const std::string& mode, int runs) {
 
 CellRunOptions Options(double timeout_s) {
   CellRunOptions o;
-  o.lagr_program = lagr::testing::BinaryDir() + "/bin/lagr";
+  o.lagr_program = lagr::test_support::BinaryDir() + "/bin/lagr";
   o.timeout_s = timeout_s;
   o.progress = false;
   return o;
@@ -53,7 +53,7 @@ nlohmann::json FailedJson(const std::string& dir, const SweepCell& cell) {
 }
 
 TEST(CellSchedulerTest, ACellTheCourseRefusesIsRecordedAndRetried) {
-  const std::string dir = lagr::testing::FreshDir("scheduler_refused");
+  const std::string dir = lagr::test_support::FreshDir("scheduler_refused");
   const std::vector<SweepCell> cells = ExpandCells(OneCell("no-such-mode", 1));
   CellRunReport r = RunCells(dir, cells, Options(120));
   EXPECT_EQ(r.failed, 1);
@@ -71,7 +71,7 @@ TEST(CellSchedulerTest, ACellTheCourseRefusesIsRecordedAndRetried) {
 }
 
 TEST(CellSchedulerTest, ACellPastItsTimeoutIsKilledAndLeavesNoPartialOutput) {
-  const std::string dir = lagr::testing::FreshDir("scheduler_timeout");
+  const std::string dir = lagr::test_support::FreshDir("scheduler_timeout");
   const std::vector<SweepCell> cells = ExpandCells(OneCell("learn", 1));
   const CellRunReport r = RunCells(dir, cells, Options(1.5));
   EXPECT_EQ(r.failed, 1);
@@ -86,7 +86,7 @@ TEST(CellSchedulerTest, ACellPastItsTimeoutIsKilledAndLeavesNoPartialOutput) {
 }
 
 TEST(CellSchedulerTest, CompleteCellsAreSkippedAndOtherArgumentsRefused) {
-  const std::string dir = lagr::testing::FreshDir("scheduler_skip");
+  const std::string dir = lagr::test_support::FreshDir("scheduler_skip");
   const std::vector<SweepCell> cells = ExpandCells(OneCell("learn", 2));
   // A failed attempt, then a success that replaces it whole.
   CellFailure failure;
@@ -114,19 +114,21 @@ TEST(CellSchedulerTest, CompleteCellsAreSkippedAndOtherArgumentsRefused) {
 }
 
 TEST(CellSchedulerTest, TailOfFileKeepsTheLastLines) {
-  const std::string dir = lagr::testing::FreshDir("scheduler_tail");
+  const std::string dir = lagr::test_support::FreshDir("scheduler_tail");
   std::string text;
   for (int i = 1; i <= 100; ++i) text += "line " + std::to_string(i) + "\n";
   WriteFileAtomically(dir + "/t.txt", std::string_view(text));
   EXPECT_EQ(TailOfFile(dir + "/t.txt", 2), "line 99\nline 100\n");
   EXPECT_EQ(TailOfFile(dir + "/none.txt", 2), "");
-  EXPECT_EQ(LastLineOf("a\nb\n\n"), "b");
+  EXPECT_EQ(LastLinesOf("a\nb\n\nc\n", 2), "b | c");
+  EXPECT_EQ(LastLinesOf("only", 2), "only");
+  EXPECT_EQ(LastLinesOf("", 2), "");
 }
 
 TEST(SweepCommandTest, BadExperimentExitsTwoNamingFileLineAndKey) {
-  const std::string dir = lagr::testing::FreshDir("sweep_bad");
+  const std::string dir = lagr::test_support::FreshDir("sweep_bad");
   std::ofstream(dir + "/bad.yaml") << "worlds: [quick]\nmodes: [learn]\nseeds: [1]\nruns: many\n";
-  const auto r = lagr::testing::RunCommand(lagr::testing::LagrProgram() + " sweep " + dir + "/bad.yaml --out " + dir +
+  const auto r = lagr::test_support::RunCommand(lagr::test_support::LagrProgram() + " sweep " + dir + "/bad.yaml --out " + dir +
                                                "/out",
                                            dir);
   EXPECT_EQ(r.exit_status, 2) << r.err;
@@ -134,9 +136,9 @@ TEST(SweepCommandTest, BadExperimentExitsTwoNamingFileLineAndKey) {
 }
 
 TEST(SweepCommandTest, SlurmWritesTheArrayAndCellList) {
-  const std::string dir = lagr::testing::FreshDir("sweep_slurm_files");
-  const auto r = lagr::testing::RunCommand(
-      lagr::testing::LagrProgram() + " sweep experiments/smoke.yaml --out " + dir + "/out --slurm --jobs 3", dir);
+  const std::string dir = lagr::test_support::FreshDir("sweep_slurm_files");
+  const auto r = lagr::test_support::RunCommand(
+      lagr::test_support::LagrProgram() + " sweep experiments/smoke.yaml --out " + dir + "/out --slurm --jobs 3", dir);
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const std::string script = ReadFileToString(dir + "/out/sweep.sbatch");
   EXPECT_THAT(script, HasSubstr("#SBATCH --array=0-3%3\n"));
@@ -145,7 +147,7 @@ TEST(SweepCommandTest, SlurmWritesTheArrayAndCellList) {
   const std::string tsv = ReadFileToString(dir + "/out/cells.tsv");
   EXPECT_THAT(tsv, HasSubstr("3\tquick\tgeometry\t2\tcells/quick/geometry/seed-2\tcourse\tquick\t--mode\tgeometry"));
   // A task asking for a cell that is not there.
-  const auto c = lagr::testing::RunCommand(lagr::testing::LagrProgram() + " sweep-cell " + dir + "/out 4", dir);
+  const auto c = lagr::test_support::RunCommand(lagr::test_support::LagrProgram() + " sweep-cell " + dir + "/out 4", dir);
   EXPECT_EQ(c.exit_status, 2);
   EXPECT_EQ(c.err, "lagr: " + dir + "/out/cells.tsv: no cell 4 (it lists 4)\n");
 }

@@ -25,7 +25,7 @@ std::string Write(const std::string& dir, const std::string& name, const std::st
 }
 
 std::string ErrorOf(const std::string& text) {
-  const std::string dir = lagr::testing::FreshDir("experiment_error");
+  const std::string dir = lagr::test_support::FreshDir("experiment_error");
   const std::string path = Write(dir, "x.yaml", text);
   try {
     LoadExperiment(path);
@@ -37,9 +37,9 @@ std::string ErrorOf(const std::string& text) {
 }
 
 TEST(ExperimentTest, DecodesWorldsModesSeedsAndCourseOptions) {
-  const std::string dir = lagr::testing::FreshDir("experiment_full");
+  const std::string dir = lagr::test_support::FreshDir("experiment_full");
   Write(dir, "planner.yaml", "# a planner file\n");
-  std::filesystem::copy_file(lagr::testing::SourceDir() + "/worlds/flat.yaml", dir + "/my-world.yaml");
+  std::filesystem::copy_file(lagr::test_support::SourceDir() + "/worlds/flat.yaml", dir + "/my-world.yaml");
   const std::string path = Write(dir, "exp.yaml", R"(
 name: full
 worlds: [quick, my-world.yaml]
@@ -139,10 +139,10 @@ TEST(ExperimentTest, BadExpectationsNameTheItem) {
 
 TEST(ExperimentTest, TheCommittedExperimentsDecode) {
   for (const char* name : {"smoke", "attribution"}) {
-    const Experiment x = LoadExperiment(lagr::testing::SourceDir() + "/experiments/" + name + ".yaml");
+    const Experiment x = LoadExperiment(lagr::test_support::SourceDir() + "/experiments/" + name + ".yaml");
     EXPECT_EQ(x.name, name);
   }
-  const Experiment a = LoadExperiment(lagr::testing::SourceDir() + "/experiments/attribution.yaml");
+  const Experiment a = LoadExperiment(lagr::test_support::SourceDir() + "/experiments/attribution.yaml");
   ASSERT_EQ(a.modes.size(), 6u);
   EXPECT_EQ(a.modes[2].name, "learn");
   EXPECT_EQ(a.modes[2].seeds.size(), 8u);

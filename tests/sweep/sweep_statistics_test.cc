@@ -55,7 +55,7 @@ void WriteComplete(const std::string& dir, const SweepCell& cell, const std::vec
 class SweepStatisticsTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = lagr::testing::FreshDir("sweep_statistics");
+    dir_ = lagr::test_support::FreshDir("sweep_statistics");
     x_ = TwoWorlds();
     cells_ = ExpandCells(x_);
     // World a, learn: run 1 (90, 80, 130, 60, 300; seed 5 not reached), run 3 (45, 40, 26, 30, 60).
@@ -92,7 +92,7 @@ TEST_F(SweepStatisticsTest, ReadsCellStates) {
   EXPECT_TRUE(r[CellOf(cells_, "a", "learn", 1).index].has_report);
   EXPECT_FALSE(r[CellOf(cells_, "a", "learn", 2).index].has_report);
   EXPECT_EQ(r[CellOf(cells_, "a", "geometry", 5).index].state, CellState::kFailed);
-  EXPECT_EQ(r[CellOf(cells_, "a", "geometry", 5).index].failure, "exit status 2: lagr: the last line");
+  EXPECT_EQ(r[CellOf(cells_, "a", "geometry", 5).index].failure, "exit status 2: lagr: something | lagr: the last line");
   EXPECT_EQ(r[CellOf(cells_, "b", "geometry", 1).index].state, CellState::kMissing);
 }
 
@@ -201,17 +201,8 @@ TEST_F(SweepStatisticsTest, AttributionComparesLearnNoXWithLearn) {
 
 Expectation Expect(const std::string& metric, const std::string& on, std::optional<double> at_most,
                    std::optional<double> at_least, int run = 0, const std::string& baseline = "") {
-  Expectation e;
-  e.world = "a";
-  e.mode = "learn";
-  e.metric = metric;
-  e.on = on;
-  e.at_most = at_most;
-  e.at_least = at_least;
-  e.run = run;
-  e.baseline = baseline;
-  e.location = "hand.yaml:1:1";
-  return e;
+  return {.world = "a", .mode = "learn", .metric = metric, .run = run, .baseline = baseline, .on = on,
+          .at_most = at_most, .at_least = at_least, .location = "hand.yaml:1:1"};
 }
 
 TEST_F(SweepStatisticsTest, ExpectationsPassFailOrErr) {

@@ -21,24 +21,24 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-using lagr::testing::ProgramRun;
+using lagr::test_support::ProgramRun;
 
-std::string SweepDir() { return lagr::testing::BinaryDir() + "/test-out/sweep_smoke"; }
+std::string SweepDir() { return lagr::test_support::BinaryDir() + "/test-out/sweep_smoke"; }
 
 const char* const kCells[] = {"cells/quick/learn/seed-1", "cells/quick/learn/seed-2", "cells/quick/geometry/seed-1",
                               "cells/quick/geometry/seed-2"};
 const char* const kSummaryFiles[] = {"summary.json", "summary.csv", "summary.html", "junit.xml"};
 
 ProgramRun Sweep(const std::string& experiment, const std::string& out, const std::string& capture) {
-  return lagr::testing::RunCommand(
-      lagr::testing::LagrProgram() + " sweep " + experiment + " --out '" + out + "' --jobs 2", capture);
+  return lagr::test_support::RunCommand(
+      lagr::test_support::LagrProgram() + " sweep " + experiment + " --out '" + out + "' --jobs 2", capture);
 }
 
 class SmokeSweepTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     fs::remove_all(SweepDir());  // a fresh sweep: old cells would be skipped
-    first_ = new ProgramRun(Sweep("experiments/smoke.yaml", SweepDir(), lagr::testing::FreshDir("smoke_first")));
+    first_ = new ProgramRun(Sweep("experiments/smoke.yaml", SweepDir(), lagr::test_support::FreshDir("smoke_first")));
     std::printf("first sweep: exit %d\n%s%s", first_->exit_status, first_->out.c_str(), first_->err.c_str());
   }
   static void TearDownTestSuite() { delete first_; }
@@ -103,7 +103,7 @@ TEST_F(SmokeSweepTest, ASecondSweepRunsNothingAndWritesTheSameBytes) {
   ASSERT_EQ(first_->exit_status, 0) << first_->err;
   std::vector<std::string> before;
   for (const char* f : kSummaryFiles) before.push_back(ReadFileToString(SweepDir() + "/" + f));
-  const ProgramRun again = Sweep("experiments/smoke.yaml", SweepDir(), lagr::testing::FreshDir("smoke_again"));
+  const ProgramRun again = Sweep("experiments/smoke.yaml", SweepDir(), lagr::test_support::FreshDir("smoke_again"));
   ASSERT_EQ(again.exit_status, 0) << again.err;
   EXPECT_THAT(again.err, HasSubstr("sweep: 4/4 cells done (4 skipped), 0 failed, 0 left"));
   for (std::size_t i = 0; i < before.size(); ++i) {
@@ -115,9 +115,10 @@ TEST_F(SmokeSweepTest, ASecondSweepRunsNothingAndWritesTheSameBytes) {
 TEST_F(SmokeSweepTest, AFailedExpectationExitsThreeNamingTheMeasuredValue) {
   ASSERT_EQ(first_->exit_status, 0) << first_->err;
   // The same cells (copied), with an expectation no robot meets: run 2 in a hundredth of run 1's time.
-  const std::string dir = lagr::testing::FreshDir("smoke_strict");
+  const std::string dir = lagr::test_support::FreshDir("smoke_strict");
+  fs::create_directories(dir + "/out");
   fs::copy(SweepDir() + "/cells", dir + "/out/cells", fs::copy_options::recursive);
-  std::string text = ReadFileToString(lagr::testing::SourceDir() + "/experiments/smoke.yaml");
+  std::string text = ReadFileToString(lagr::test_support::SourceDir() + "/experiments/smoke.yaml");
   text += "  - {world: quick, mode: learn, metric: run2_over_run1, at_most: 0.01, on: ci_upper}\n";
   std::ofstream(dir + "/strict.yaml") << text;
   const ProgramRun r = Sweep(dir + "/strict.yaml", dir + "/out", dir);

@@ -242,14 +242,18 @@ std::optional<YamlMap> YamlMap::GetMap(const std::string& key) {
   return RequireMap(key);
 }
 
-std::vector<YamlMap> YamlMap::GetMapList(const std::string& key) {
+std::vector<std::pair<YAML::Node, std::string>> YamlMap::ListItems(const std::string& key) {
   YAML::Node n = Lookup(key);
-  std::vector<YamlMap> out;
-  if (!n) return out;
+  std::vector<std::pair<YAML::Node, std::string>> items;
+  if (!n) return items;
   if (!n.IsSequence()) Fail(key, fmt::format("expected a list, got {}", ShortValue(n)));
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    YAML::Node item = n[i];
-    std::string name = fmt::format("{}[{}]", KeyName(key), i);
+  for (std::size_t i = 0; i < n.size(); ++i) items.emplace_back(n[i], fmt::format("{}[{}]", KeyName(key), i));
+  return items;
+}
+
+std::vector<YamlMap> YamlMap::GetMapList(const std::string& key) {
+  std::vector<YamlMap> out;
+  for (const auto& [item, name] : ListItems(key)) {
     if (!item.IsMap()) {
       throw ConfigError(fmt::format("{}: {}: expected a mapping, got {}", MarkString(file_, item.Mark()), name,
                                     ShortValue(item)));
@@ -266,14 +270,10 @@ bool YamlMap::IsMap(const std::string& key) const {
 }
 
 std::vector<YamlListItem> YamlMap::GetScalarOrMapList(const std::string& key) {
-  YAML::Node n = Lookup(key);
   std::vector<YamlListItem> out;
-  if (!n) return out;
-  if (!n.IsSequence()) Fail(key, fmt::format("expected a list, got {}", ShortValue(n)));
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    YAML::Node item = n[i];
+  for (const auto& [item, name] : ListItems(key)) {
     YamlListItem li;
-    li.name = fmt::format("{}[{}]", KeyName(key), i);
+    li.name = name;
     li.location = MarkString(file_, item.Mark());
     if (item.IsScalar()) {
       li.scalar = item.Scalar();

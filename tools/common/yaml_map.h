@@ -14,6 +14,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -111,6 +112,8 @@ class YamlMap {
 
  private:
   YAML::Node Lookup(const std::string& key);
+  // The items of the list at `key`, each with its name ("key[2]"); absent: none.
+  std::vector<std::pair<YAML::Node, std::string>> ListItems(const std::string& key);
   double ToDouble(const std::string& key, const YAML::Node& n) const;
 
   YAML::Node node_;

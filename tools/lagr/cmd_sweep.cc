@@ -77,10 +77,10 @@ CommandRun SetUpSweep(CLI::App& app) {
     if (args->timeout_s > 0) x.timeout_s = args->timeout_s;
     const std::vector<SweepCell> cells = ExpandCells(x);
     const std::string out = args->out;
+    RefuseStaleCells(out, cells);  // before anything in DIR changes
     fs::create_directories(out);
     WriteFileAtomically(out + "/cells.tsv", std::string_view(CellsTsv(cells)));
     WriteFileAtomically(out + "/experiment.yaml", std::string_view(ReadFileToString(args->experiment)));
-    RefuseStaleCells(out, cells);
     if (args->slurm) {
       SlurmScriptOptions o;
       o.lagr_program = SelfExecutable();

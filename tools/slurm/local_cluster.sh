@@ -11,9 +11,9 @@
 # COMMAND's exit status. Nothing outside the temporary folder is changed, so it
 # runs beside a system Slurm or another copy of itself (it picks free ports).
 #
-# Exit status 77 (CTest's skip) when it cannot run here: not root, or Slurm or
-# munge missing -- except under CI=true, where that is a failure (status 1),
-# since tools/setup.sh installs them there.
+# Exit status 77 (CTest's skip) when it cannot run here: not root (nor sudo
+# without a password), or Slurm or munge missing -- except under CI=true,
+# where that is a failure (status 1), since tools/setup.sh installs them.
 # LAGR_SLURM_KEEP=1 keeps the temporary folder (logs) after the command.
 set -euo pipefail
 if [ "${1:-}" = "--" ]; then shift; fi
@@ -28,12 +28,17 @@ cannot_run() {
   echo "local_cluster: skipped (set CI=true to make this a failure)" >&2
   exit 77
 }
-[ "$(id -u)" -eq 0 ] || cannot_run "must run as root (slurmd starts jobs as their user)"
-for program in munged slurmctld slurmd sbatch squeue sinfo; do
-  command -v "$program" >/dev/null || PATH="$PATH:/usr/sbin" command -v "$program" >/dev/null ||
-    cannot_run "$program not found: install slurm-wlm and munge (tools/setup.sh)"
-done
+if [ "$(id -u)" -ne 0 ]; then
+  # As tools/setup.sh does, use sudo where it needs no password.
+  if command -v sudo >/dev/null && sudo -n true 2>/dev/null; then
+    exec sudo -n --preserve-env "$0" "$@"
+  fi
+  cannot_run "must run as root, or with sudo (slurmd starts jobs as their user)"
+fi
 export PATH="$PATH:/usr/sbin"
+for program in munged mungekey slurmctld slurmd sbatch squeue sinfo; do
+  command -v "$program" >/dev/null || cannot_run "$program not found: install slurm-wlm and munge (tools/setup.sh)"
+done
 id munge >/dev/null 2>&1 || cannot_run "no user 'munge' (install the munge package)"
 
 dir=$(mktemp -d /tmp/lagr-slurm.XXXXXX)

@@ -115,12 +115,22 @@ void RemoveAbandonedTemporaries(const std::string& sweep_dir, const SweepCell& c
   for (const fs::path& p : abandoned) fs::remove_all(p, ec);
 }
 
-std::string LastLineOf(const std::string& text) {
-  const std::size_t end = text.find_last_not_of('\n');
-  if (end == std::string::npos) return "";
-  const std::size_t nl = text.rfind('\n', end);
-  const std::size_t start = nl == std::string::npos ? 0 : nl + 1;
-  return text.substr(start, end - start + 1);
+std::string LastLinesOf(const std::string& text, int count) {
+  std::vector<std::string> lines;
+  std::size_t end = text.size();
+  while (static_cast<int>(lines.size()) < count && end > 0) {
+    const std::size_t nl = text.rfind('\n', end - 1);
+    const std::size_t start = nl == std::string::npos ? 0 : nl + 1;
+    if (end > start) lines.insert(lines.begin(), text.substr(start, end - start));
+    if (nl == std::string::npos) break;
+    end = nl;
+  }
+  std::string out;
+  for (const std::string& l : lines) {
+    if (!out.empty()) out += " | ";
+    out += l;
+  }
+  return out;
 }
 
 std::string TailOfFile(const std::string& path, int max_lines) {

@@ -47,8 +47,9 @@ void RecordCellFailure(const std::string& sweep_dir, const SweepCell& cell, cons
 // while another process runs the same cell: one sweep per folder at a time).
 void RemoveAbandonedTemporaries(const std::string& sweep_dir, const SweepCell& cell);
 
-// The last non-empty line of a text, for one-line messages.
-std::string LastLineOf(const std::string& text);
+// The last `count` non-empty lines of a text joined by " | ", for one-line
+// messages (a program's error is often followed by a hint line).
+std::string LastLinesOf(const std::string& text, int count);
 
 // The last `max_lines` lines of a text file (at most 8 KB of it); "" when absent.
 std::string TailOfFile(const std::string& path, int max_lines);

@@ -143,7 +143,7 @@ CellRunReport RunCells(const std::string& sweep_dir, const std::vector<SweepCell
         ++report.failed;
         if (options.progress) {
           std::fprintf(stderr, "sweep: FAILED %s: %s: %s\n", cell.dir.c_str(), f.reason.c_str(),
-                       LastLineOf(f.stderr_tail).c_str());
+                       LastLinesOf(f.stderr_tail, 2).c_str());
         }
       }
       it = running.erase(it);

@@ -69,6 +69,7 @@ std::vector<ExperimentWorld> DecodeWorlds(YamlMap& root) {
     } else {
       world.argument = ResolveBeside(root.file(), w);
       if (!fs::is_regular_file(world.argument)) fail(fmt::format("no world file {}", world.argument));
+      if (world.argument.find_first_of("\t\n") != std::string::npos) fail("a path with a tab or a line break");
       world.name = fs::path(w).stem().string();
     }
     if (!IsPlainName(world.name) || world.name == "all") {
@@ -137,6 +138,7 @@ std::vector<std::string> DecodeCourseOptions(YamlMap& root, int runs) {
     if (!o->Has(key)) continue;
     const std::string path = ResolveBeside(root.file(), o->GetString(key, ""));
     if (!fs::is_regular_file(path)) o->Fail(key, fmt::format("no file {}", path));
+    if (path.find_first_of("\t\n") != std::string::npos) o->Fail(key, "a path with a tab or a line break");
     flags.insert(flags.end(), {std::string("--") + key, path});
   }
   if (o->GetBool("trace", false)) flags.push_back("--trace");

@@ -70,7 +70,7 @@ std::vector<CellResult> ReadCellResults(const std::string& sweep_dir, const std:
       try {
         const nlohmann::json j = nlohmann::json::parse(ReadFileToString((dir / "failed.json").string()));
         r.failure = j.value("reason", "failed");
-        const std::string last = LastLineOf(j.value("stderr_tail", ""));
+        const std::string last = LastLinesOf(j.value("stderr_tail", ""), 2);
         if (!last.empty()) r.failure += ": " + last;
       } catch (const std::exception& e) {
         r.failure = fmt::format("failed (failed.json unreadable: {})", e.what());
@@ -131,45 +131,45 @@ Estimate SweepStatistics::EstimateOf(const std::vector<stats::Stratum>& strata, 
   return e;
 }
 
+std::vector<stats::Stratum> SweepStatistics::PerSeed(
+    const std::string& world, const std::string& mode,
+    const std::function<stats::Sample(const CellResult&)>& sample) const {
+  std::vector<stats::Stratum> strata;
+  for (const std::string& w : WorldsOf(world)) {
+    stats::Stratum s;
+    for (const CellResult* r : Complete(w, mode)) {
+      stats::Sample x = sample(*r);
+      if (!x.empty()) s.push_back(std::move(x));
+    }
+    if (!s.empty()) strata.push_back(std::move(s));
+  }
+  return strata;
+}
+
 Estimate SweepStatistics::TimeAt(const std::string& world, const std::string& mode, int run) const {
   if (world == "all") throw std::invalid_argument("times do not pool over worlds");
-  std::vector<stats::Stratum> strata(1);
-  for (const CellResult* r : Complete(world, mode)) {
-    if (run <= static_cast<int>(r->times_s.size())) strata[0].push_back({r->times_s[run - 1]});
-  }
-  RemoveEmpty(strata);
+  const auto strata = PerSeed(world, mode, [&](const CellResult& r) {
+    return run <= static_cast<int>(r.times_s.size()) ? stats::Sample{r.times_s[run - 1]} : stats::Sample{};
+  });
   return EstimateOf(strata, fmt::format("time_s/{}/{}/{}", world, mode, run));
 }
 
 Estimate SweepStatistics::RatioToRun1(const std::string& world, const std::string& mode, int run) const {
-  std::vector<stats::Stratum> strata;
-  for (const std::string& w : WorldsOf(world)) {
-    stats::Stratum s;
-    for (const CellResult* r : Complete(w, mode)) {
-      if (run <= static_cast<int>(r->times_s.size()) && r->times_s[0] > 0.0) {
-        s.push_back({r->times_s[run - 1] / r->times_s[0]});
-      }
-    }
-    strata.push_back(std::move(s));
-  }
-  RemoveEmpty(strata);
+  const auto strata = PerSeed(world, mode, [&](const CellResult& r) {
+    if (run > static_cast<int>(r.times_s.size()) || !(r.times_s[0] > 0.0)) return stats::Sample{};
+    return stats::Sample{r.times_s[run - 1] / r.times_s[0]};
+  });
   return EstimateOf(strata, fmt::format("ratio_to_run1/{}/{}/{}", world, mode, run));
 }
 
 Rate SweepStatistics::ReachedGoalRate(const std::string& world, const std::string& mode, int run) const {
-  std::vector<stats::Stratum> strata;
-  for (const std::string& w : WorldsOf(world)) {
-    stats::Stratum s;
-    for (const CellResult* r : Complete(w, mode)) {
-      stats::Sample x;
-      for (std::size_t k = 0; k < r->reached.size(); ++k) {
-        if (run == 0 || static_cast<int>(k) + 1 == run) x.push_back(r->reached[k] ? 1.0 : 0.0);
-      }
-      if (!x.empty()) s.push_back(std::move(x));
+  const auto strata = PerSeed(world, mode, [&](const CellResult& r) {
+    stats::Sample x;  // one 0/1 a run: every run (run 0) or just run `run`
+    for (std::size_t k = 0; k < r.reached.size(); ++k) {
+      if (run == 0 || static_cast<int>(k) + 1 == run) x.push_back(r.reached[k] ? 1.0 : 0.0);
     }
-    strata.push_back(std::move(s));
-  }
-  RemoveEmpty(strata);
+    return x;
+  });
   Rate rate;
   if (strata.empty()) return rate;
   rate.n = static_cast<int>(Pooled(strata).size());

@@ -18,6 +18,7 @@
 // adding a statistic never shifts another.
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -96,6 +97,10 @@ class SweepStatistics {
 
  private:
   std::vector<const CellResult*> Complete(const std::string& world, const std::string& mode) const;
+  // One stratum a world of `world` (empty ones dropped), one sample a complete
+  // cell of `mode` for which `sample` gives one (a non-empty Sample).
+  std::vector<stats::Stratum> PerSeed(const std::string& world, const std::string& mode,
+                                      const std::function<stats::Sample(const CellResult&)>& sample) const;
   stats::BootstrapOptions OptionsFor(const std::string& label) const;
   Estimate EstimateOf(const std::vector<stats::Stratum>& strata, const std::string& label) const;
 
