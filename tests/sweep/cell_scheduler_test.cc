@@ -2,8 +2,7 @@
 // arguments, and one that runs past its timeout, are recorded as failed with
 // the course's stderr and no partial output, and tried again on the next
 // sweep; complete cells are skipped; results made with other arguments are
-// refused; a success replaces a failed attempt whole. And the `lagr sweep`
-// and `lagr sweep-cell` commands on bad input (exit status 2).
+// refused; a success replaces a failed attempt whole.
 #include "tools/sweep/cell_scheduler.h"
 
 #include <filesystem>
@@ -123,33 +122,6 @@ TEST(CellSchedulerTest, TailOfFileKeepsTheLastLines) {
   EXPECT_EQ(LastLinesOf("a\nb\n\nc\n", 2), "b | c");
   EXPECT_EQ(LastLinesOf("only", 2), "only");
   EXPECT_EQ(LastLinesOf("", 2), "");
-}
-
-TEST(SweepCommandTest, BadExperimentExitsTwoNamingFileLineAndKey) {
-  const std::string dir = lagr::test_support::FreshDir("sweep_bad");
-  std::ofstream(dir + "/bad.yaml") << "worlds: [quick]\nmodes: [learn]\nseeds: [1]\nruns: many\n";
-  const auto r = lagr::test_support::RunCommand(lagr::test_support::LagrProgram() + " sweep " + dir + "/bad.yaml --out " + dir +
-                                               "/out",
-                                           dir);
-  EXPECT_EQ(r.exit_status, 2) << r.err;
-  EXPECT_EQ(r.err, "lagr: " + dir + "/bad.yaml:4:1: runs: expected a number, got 'many'\n");
-}
-
-TEST(SweepCommandTest, SlurmWritesTheArrayAndCellList) {
-  const std::string dir = lagr::test_support::FreshDir("sweep_slurm_files");
-  const auto r = lagr::test_support::RunCommand(
-      lagr::test_support::LagrProgram() + " sweep experiments/smoke.yaml --out " + dir + "/out --slurm --jobs 3", dir);
-  ASSERT_EQ(r.exit_status, 0) << r.err;
-  const std::string script = ReadFileToString(dir + "/out/sweep.sbatch");
-  EXPECT_THAT(script, HasSubstr("#SBATCH --array=0-3%3\n"));
-  EXPECT_THAT(script, HasSubstr("sweep-cell '" + fs::absolute(dir + "/out").lexically_normal().string() + "'"));
-  EXPECT_TRUE(fs::is_directory(dir + "/out/slurm"));
-  const std::string tsv = ReadFileToString(dir + "/out/cells.tsv");
-  EXPECT_THAT(tsv, HasSubstr("3\tquick\tgeometry\t2\tcells/quick/geometry/seed-2\tcourse\tquick\t--mode\tgeometry"));
-  // A task asking for a cell that is not there.
-  const auto c = lagr::test_support::RunCommand(lagr::test_support::LagrProgram() + " sweep-cell " + dir + "/out 4", dir);
-  EXPECT_EQ(c.exit_status, 2);
-  EXPECT_EQ(c.err, "lagr: " + dir + "/out/cells.tsv: no cell 4 (it lists 4)\n");
 }
 
 }  // namespace

@@ -1,0 +1,69 @@
+// The `lagr sweep` and `lagr sweep-cell` commands as a user runs them: a bad
+// experiment file exits 2 naming file:line:col and the key; cells that all
+// fail exit 4 with the course's message in stderr, the summary and the JUnit
+// file; --slurm writes the job array and the cell list, and a task asking for
+// a cell that is not there exits 2.
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/program_run.h"
+#include "tools/common/atomic_file.h"
+
+namespace lagr::tools {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+TEST(SweepCommandTest, BadExperimentExitsTwoNamingFileLineAndKey) {
+  const std::string dir = lagr::test_support::FreshDir("sweep_bad");
+  std::ofstream(dir + "/bad.yaml") << "worlds: [quick]\nmodes: [learn]\nseeds: [1]\nruns: many\n";
+  const auto r = lagr::test_support::RunCommand(lagr::test_support::LagrProgram() + " sweep " + dir + "/bad.yaml --out " + dir +
+                                               "/out",
+                                           dir);
+  EXPECT_EQ(r.exit_status, 2) << r.err;
+  EXPECT_EQ(r.err, "lagr: " + dir + "/bad.yaml:4:1: runs: expected a number, got 'many'\n");
+}
+
+TEST(SweepCommandTest, FailedCellsExitFourAndTheSummaryNamesThem) {
+  const std::string dir = lagr::test_support::FreshDir("sweep_failed_cells");
+  std::ofstream(dir + "/x.yaml") << "worlds: [quick]\nmodes: [no-such-mode]\nseeds: [1, 2]\nruns: 1\n"
+                                    "expect: [{world: quick, mode: no-such-mode, metric: reached_goal_rate, at_least: 1}]\n";
+  const auto r = lagr::test_support::RunCommand(
+      lagr::test_support::LagrProgram() + " sweep " + dir + "/x.yaml --out " + dir + "/out --jobs 2", dir);
+  EXPECT_EQ(r.exit_status, 4) << r.out << r.err;
+  EXPECT_THAT(r.err, HasSubstr("sweep: FAILED cells/quick/no-such-mode/seed-1: exit status 105: --mode: no-such-mode "
+                               "not in {learn,geometry,oracle} | Run with --help for more information."));
+  EXPECT_THAT(r.err, HasSubstr("sweep: 0/2 cells done (0 skipped), 2 failed, 0 left (0 running)"));
+  EXPECT_THAT(r.out, HasSubstr("sweep x: 2 cells, 0 complete, 2 failed, 0 missing"));
+  EXPECT_THAT(r.out, HasSubstr("ERROR: 2 cells not complete"));
+  const std::string junit = ReadFileToString(dir + "/out/junit.xml");
+  EXPECT_THAT(junit, HasSubstr("tests=\"1\" failures=\"0\" errors=\"1\""));
+  const auto summary = nlohmann::json::parse(ReadFileToString(dir + "/out/summary.json"));
+  EXPECT_EQ(summary["cell_results"][1]["state"], "failed");
+  EXPECT_THAT(summary["cell_results"][1]["failure"].get<std::string>(), HasSubstr("exit status 105: --mode"));
+}
+
+TEST(SweepCommandTest, SlurmWritesTheArrayAndCellList) {
+  const std::string dir = lagr::test_support::FreshDir("sweep_slurm_files");
+  const auto r = lagr::test_support::RunCommand(
+      lagr::test_support::LagrProgram() + " sweep experiments/smoke.yaml --out " + dir + "/out --slurm --jobs 3", dir);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const std::string script = ReadFileToString(dir + "/out/sweep.sbatch");
+  EXPECT_THAT(script, HasSubstr("#SBATCH --array=0-3%3\n"));
+  EXPECT_THAT(script, HasSubstr("sweep-cell '" + fs::absolute(dir + "/out").lexically_normal().string() + "'"));
+  EXPECT_TRUE(fs::is_directory(dir + "/out/slurm"));
+  const std::string tsv = ReadFileToString(dir + "/out/cells.tsv");
+  EXPECT_THAT(tsv, HasSubstr("3\tquick\tgeometry\t2\tcells/quick/geometry/seed-2\tcourse\tquick\t--mode\tgeometry"));
+  // A task asking for a cell that is not there.
+  const auto c = lagr::test_support::RunCommand(lagr::test_support::LagrProgram() + " sweep-cell " + dir + "/out 4", dir);
+  EXPECT_EQ(c.exit_status, 2);
+  EXPECT_EQ(c.err, "lagr: " + dir + "/out/cells.tsv: no cell 4 (it lists 4)\n");
+}
+
+}  // namespace
+}  // namespace lagr::tools
