@@ -41,7 +41,12 @@ ProgramRun RunCommand(const std::string& command, const std::string& capture_dir
 }
 
 std::string FreshDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/lagr_tests/" + name;
+  // In the build tree, so that two build trees' tests never share a folder, and
+  // per test, so that ctest -j runs the cases of one suite side by side safely.
+  std::string dir = BinaryDir() + "/test-tmp/" + name;
+  if (const auto* test = ::testing::UnitTest::GetInstance()->current_test_info()) {
+    dir += std::string("/") + test->test_suite_name() + "." + test->name();
+  }
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

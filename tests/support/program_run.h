@@ -21,7 +21,8 @@ std::string LagrProgram();
 std::string SourceDir();
 std::string BinaryDir();
 
-// A fresh empty folder under the test's temporary folder.
+// A fresh empty folder: LAGR_BINARY_DIR/test-tmp/NAME/SUITE.TEST (without
+// SUITE.TEST outside a test, e.g. in SetUpTestSuite).
 std::string FreshDir(const std::string& name);
 
 }  // namespace lagr::test_support
