@@ -84,57 +84,76 @@ TEST(ExperimentTest, ModeStringsAreNotCheckedHere) {
   EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn-no-far, some-future-preset]\nseeds: [1]\n"), "");
 }
 
+// One bad file and the start of its error message (all of it unless `prefix`).
+struct BadFile {
+  std::string yaml;
+  std::string error;
+  bool prefix = false;
+};
+
+void ExpectErrors(const std::vector<BadFile>& cases) {
+  for (const BadFile& c : cases) {
+    const std::string error = ErrorOf(c.yaml);
+    EXPECT_EQ(c.prefix ? error.substr(0, c.error.size()) : error, c.error) << c.yaml;
+  }
+}
+
 TEST(ExperimentTest, BadInputNamesFileLineAndKey) {
-  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\nseeds: [1]\nrunz: 3\n"),
-            "x.yaml:4:1: runz: unknown key (expected one of: name, description, worlds, modes, seeds, runs, "
-            "timeout_s, course_options, expect)");
-  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\nseeds: {from: 5, to: 2}\n"),
-            "x.yaml:3:18: seeds.to: 2 is below from (5)");
-  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\nseeds: [1, 2, 1]\n"), "x.yaml:3:1: seeds: seed 1 appears twice");
-  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\nseeds: [1, -2]\n"),
-            "x.yaml:3:12: seeds[1]: -2 is out of range: must be at least 0");
-  EXPECT_EQ(ErrorOf("worlds: [nowhere]\nmodes: [learn]\nseeds: [1]\n").substr(0, 42),
-            "x.yaml:1:10: worlds[0]: no world 'nowhere'");
-  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn, learn]\nseeds: [1]\n"),
-            "x.yaml:2:16: modes[1]: mode 'learn' appears twice");
-  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\n"),
-            "x.yaml:2:9: modes[0]: no seeds: give the experiment 'seeds', or this mode {name: ..., seeds: ...}");
-  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [\"a b\"]\nseeds: [1]\n"),
-            "x.yaml:2:9: modes[0]: 'a b' cannot name a folder (letters, digits, . _ -)");
-  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\nseeds: [1]\ncourse_options: {stereo: fast}\n"),
-            "x.yaml:4:18: course_options.stereo: 'fast' is not one of: sgbm, ideal");
-  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\nseeds: [1]\nruns: 2\ncourse_options: {no_stereo: [3]}\n"),
-            "x.yaml:5:30: course_options.no_stereo[0]: 3 is out of range: must be [1, 2]");
-  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\nseeds: [1]\ncourse_options: {seed: 3}\n"),
-            "x.yaml:4:18: course_options.seed: unknown key (expected one of: stereo, no_stereo, render_threads, "
-            "vehicle, planner, trace, record, snapshots, report)");
-  EXPECT_EQ(ErrorOf("worlds: [quick]\nmodes: [learn]\nseeds: [1]\nruns: 0\n"),
-            "x.yaml:4:1: runs: 0 is out of range: must be [1, 20]");
+  ExpectErrors({
+      {"worlds: [quick]\nmodes: [learn]\nseeds: [1]\nrunz: 3\n",
+       "x.yaml:4:1: runz: unknown key (expected one of: name, description, worlds, modes, seeds, runs, "
+       "timeout_s, course_options, expect)"},
+      {"worlds: [quick]\nmodes: [learn]\nseeds: {from: 5, to: 2}\n",
+       "x.yaml:3:18: seeds.to: 2 is below from (5)"},
+      {"worlds: [quick]\nmodes: [learn]\nseeds: [1, 2, 1]\n",
+       "x.yaml:3:1: seeds: seed 1 appears twice"},
+      {"worlds: [quick]\nmodes: [learn]\nseeds: [1, -2]\n",
+       "x.yaml:3:12: seeds[1]: -2 is out of range: must be at least 0"},
+      {"worlds: [nowhere]\nmodes: [learn]\nseeds: [1]\n",
+       "x.yaml:1:10: worlds[0]: no world 'nowhere'", true},
+      {"worlds: [quick]\nmodes: [learn, learn]\nseeds: [1]\n",
+       "x.yaml:2:16: modes[1]: mode 'learn' appears twice"},
+      {"worlds: [quick]\nmodes: [learn]\n",
+       "x.yaml:2:9: modes[0]: no seeds: give the experiment 'seeds', or this mode {name: ..., seeds: ...}"},
+      {"worlds: [quick]\nmodes: [\"a b\"]\nseeds: [1]\n",
+       "x.yaml:2:9: modes[0]: 'a b' cannot name a folder (letters, digits, . _ -)"},
+      {"worlds: [quick]\nmodes: [learn]\nseeds: [1]\ncourse_options: {stereo: fast}\n",
+       "x.yaml:4:18: course_options.stereo: 'fast' is not one of: sgbm, ideal"},
+      {"worlds: [quick]\nmodes: [learn]\nseeds: [1]\nruns: 2\ncourse_options: {no_stereo: [3]}\n",
+       "x.yaml:5:30: course_options.no_stereo[0]: 3 is out of range: must be [1, 2]"},
+      {"worlds: [quick]\nmodes: [learn]\nseeds: [1]\ncourse_options: {seed: 3}\n",
+       "x.yaml:4:18: course_options.seed: unknown key (expected one of: stereo, no_stereo, render_threads, "
+       "vehicle, planner, trace, record, snapshots, report)"},
+      {"worlds: [quick]\nmodes: [learn]\nseeds: [1]\nruns: 0\n",
+       "x.yaml:4:1: runs: 0 is out of range: must be [1, 20]"},
+  });
 }
 
 TEST(ExperimentTest, BadExpectationsNameTheItem) {
   const std::string head = "worlds: [quick]\nmodes: [learn, geometry]\nseeds: [1]\nruns: 3\nexpect:\n";
-  EXPECT_EQ(ErrorOf(head + "  - {world: quick, mode: learn, metric: speed, at_most: 1}\n"),
-            "x.yaml:6:33: expect[0].metric: 'speed' is not one of: reached_goal_rate, time_s, runK_over_run1 "
-            "(K = 2..3), time_ratio, probability_of_improvement");
-  EXPECT_EQ(ErrorOf(head + "  - {world: quick, mode: learn, metric: run4_over_run1, at_most: 1}\n"),
-            "x.yaml:6:33: expect[0].metric: run 4 is not in 2..3 (runs)");
-  EXPECT_EQ(ErrorOf(head + "  - {world: quick, mode: learn, metric: time_ratio, at_most: 1}\n"),
-            "x.yaml:6:5: expect[0]: missing required key 'baseline'");
-  EXPECT_EQ(ErrorOf(head + "  - {world: quick, mode: learn, metric: time_ratio, baseline: learn, at_most: 1}\n"),
-            "x.yaml:6:53: expect[0].baseline: must be another mode than 'mode'");
-  EXPECT_EQ(ErrorOf(head + "  - {world: quick, mode: learn, metric: time_s, at_most: 1, on: value}\n"),
-            "x.yaml:6:61: expect[0].on: 'value' is not one of: iqm, median, ci_lower, ci_upper");
-  EXPECT_EQ(ErrorOf(head + "  - {world: quick, mode: learn, metric: time_s}\n"),
-            "x.yaml:6:5: expect[0]: needs at_most or at_least (or both)");
-  EXPECT_EQ(ErrorOf(head + "  - {world: all, mode: learn, metric: time_s, at_most: 1}\n"),
-            "x.yaml:6:6: expect[0].world: time_s is taken per world (times of different worlds do not pool)");
-  EXPECT_EQ(ErrorOf(head + "  - {world: lane, mode: learn, metric: time_s, at_most: 1}\n"),
-            "x.yaml:6:6: expect[0].world: 'lane' is not a world of this experiment, nor 'all'");
-  EXPECT_EQ(ErrorOf(head + "  - {world: quick, mode: oracle, metric: time_s, at_most: 1}\n"),
-            "x.yaml:6:20: expect[0].mode: 'oracle' is not a mode of this experiment");
-  EXPECT_EQ(ErrorOf(head + "  - {world: quick, mode: learn, metric: time_s, run: 4, at_most: 1}\n"),
-            "x.yaml:6:49: expect[0].run: 4 is out of range: must be [1, 3]");
+  ExpectErrors({
+      {head + "  - {world: quick, mode: learn, metric: speed, at_most: 1}\n",
+       "x.yaml:6:33: expect[0].metric: 'speed' is not one of: reached_goal_rate, time_s, runK_over_run1 "
+       "(K = 2..3), time_ratio, probability_of_improvement"},
+      {head + "  - {world: quick, mode: learn, metric: run4_over_run1, at_most: 1}\n",
+       "x.yaml:6:33: expect[0].metric: run 4 is not in 2..3 (runs)"},
+      {head + "  - {world: quick, mode: learn, metric: time_ratio, at_most: 1}\n",
+       "x.yaml:6:5: expect[0]: missing required key 'baseline'"},
+      {head + "  - {world: quick, mode: learn, metric: time_ratio, baseline: learn, at_most: 1}\n",
+       "x.yaml:6:53: expect[0].baseline: must be another mode than 'mode'"},
+      {head + "  - {world: quick, mode: learn, metric: time_s, at_most: 1, on: value}\n",
+       "x.yaml:6:61: expect[0].on: 'value' is not one of: iqm, median, ci_lower, ci_upper"},
+      {head + "  - {world: quick, mode: learn, metric: time_s}\n",
+       "x.yaml:6:5: expect[0]: needs at_most or at_least (or both)"},
+      {head + "  - {world: all, mode: learn, metric: time_s, at_most: 1}\n",
+       "x.yaml:6:6: expect[0].world: time_s is taken per world (times of different worlds do not pool)"},
+      {head + "  - {world: lane, mode: learn, metric: time_s, at_most: 1}\n",
+       "x.yaml:6:6: expect[0].world: 'lane' is not a world of this experiment, nor 'all'"},
+      {head + "  - {world: quick, mode: oracle, metric: time_s, at_most: 1}\n",
+       "x.yaml:6:20: expect[0].mode: 'oracle' is not a mode of this experiment"},
+      {head + "  - {world: quick, mode: learn, metric: time_s, run: 4, at_most: 1}\n",
+       "x.yaml:6:49: expect[0].run: 4 is out of range: must be [1, 3]"},
+  });
 }
 
 TEST(ExperimentTest, TheCommittedExperimentsDecode) {
