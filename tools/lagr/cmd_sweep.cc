@@ -3,6 +3,8 @@
 // `lagr course` process, resumable, then the summary with its statistics and
 // the experiment's expectations (docs/experiments.md). `--slurm` writes a job
 // array instead of running; `--collect` only summarizes what is there.
+// `lagr sweep-cell DIR INDEX [--timeout-s S]`: one cell of DIR/cells.tsv, run
+// as a local sweep runs it (what each Slurm array task runs).
 #include <filesystem>
 
 #include <fmt/format.h>
