@@ -98,8 +98,9 @@ endfunction()
 # Plumbing with no robot in it: strict YAML, config errors, whole-file writes,
 # byte codec, hashes, seeded streams, data files.
 lagr_library(lagr_common tools/common PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt)
-# The robot interface: what the onboard software receives and sends.
-lagr_library(lagr_interface vehicle/interface PUBLIC Eigen3::Eigen)
+# The robot interface: what the onboard software receives and sends, and the
+# robot's description both sides read (its settings use lagr_common's decoder).
+lagr_library(lagr_interface vehicle/interface PUBLIC Eigen3::Eigen lagr_common)
 
 # The onboard software: sees the interface, never the simulator or ground truth.
 # Its link lines hold no Bullet, no OSMesa and no sim/ (tests/architecture).

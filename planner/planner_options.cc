@@ -2,263 +2,224 @@
 
 #include <algorithm>
 
-#include <fmt/format.h>
-
-#include "tools/common/config_error.h"
-
 namespace lagr::planner {
-namespace {
 
-void RequirePositive(const char* name, double v) {
-  if (!(v > 0.0)) throw ConfigError(fmt::format("planner.{} ({}) must be positive", name, v));
-}
-void RequireNonNegative(const char* name, double v) {
-  if (!(v >= 0.0)) throw ConfigError(fmt::format("planner.{} ({}) must not be negative", name, v));
-}
-void RequireIn(const char* name, double v, double lo, double hi) {
-  if (!(v >= lo && v <= hi))
-    throw ConfigError(fmt::format("planner.{} ({}) must be in [{}, {}]", name, v, lo, hi));
-}
-
-}  // namespace
-
-void WorldModelOptions::Validate() const {
-  RequirePositive("world_model.resolution_m", resolution_m);
-  RequireNonNegative("world_model.margin_m", margin_m);
-  RequirePositive("world_model.stereo_weight", stereo_weight);
-  RequirePositive("world_model.learned_near_weight", learned_near_weight);
-  RequirePositive("world_model.learned_far_weight", learned_far_weight);
-  RequirePositive("world_model.estimate_weight_scale", estimate_weight_scale);
-  RequirePositive("world_model.infrared_weight", infrared_weight);
-  RequirePositive("world_model.driven_weight", driven_weight);
-  RequirePositive("world_model.bumper_weight", bumper_weight);
-  RequirePositive("world_model.stall_weight", stall_weight);
-  RequirePositive("world_model.max_weight", max_weight);
-  const double strongest = std::max({stereo_weight, learned_near_weight, learned_far_weight,
-                                     infrared_weight, driven_weight, bumper_weight, stall_weight});
-  if (max_weight < strongest)
-    throw ConfigError(fmt::format(
-        "planner.world_model.max_weight ({}) must be at least the largest source weight ({})",
-        max_weight, strongest));
-  RequireIn("world_model.hit_floor_probability", hit_floor_probability, 0.0, 1.0);
-  RequireIn("world_model.hit_clear_probability", hit_clear_probability, 0.0, 1.0);
-  RequirePositive("world_model.full_confidence_weight", full_confidence_weight);
-  RequirePositive("world_model.stereo_max_range_m", stereo_max_range_m);
-}
-
-void CostMapOptions::Validate() const {
-  RequireNonNegative("cost_map.unknown_cost", unknown_cost);
-  RequireNonNegative("cost_map.cost_per_probability", cost_per_probability);
-  RequireIn("cost_map.free_probability", free_probability, 0.0, lethal_probability);
-  RequireIn("cost_map.lethal_probability", lethal_probability, 0.0, 1.0);
-  if (lethal_probability <= 0.0)
-    throw ConfigError(fmt::format("planner.cost_map.lethal_probability ({}) must be positive",
-                                  lethal_probability));
-  RequirePositive("cost_map.vehicle_length_m", vehicle_length_m);
-  RequirePositive("cost_map.vehicle_width_m", vehicle_width_m);
-  RequireNonNegative("cost_map.lethal_inflation_m", lethal_inflation_m);
-  RequireNonNegative("cost_map.cost_inflation_m", cost_inflation_m);
-  RequireNonNegative("cost_map.inflation_cost", inflation_cost);
-  RequireNonNegative("cost_map.probe_cost", probe_cost);
+const Settings<WorldModelOptions>& WorldModelOptions::Declaration() {
+  using O = WorldModelOptions;
+  static const Settings<O> s = [] {
+    const Range pos = Range::Positive(), unit = Range::Closed(0.0, 1.0);
+    Settings<O> s("planner.world_model", "how evidence is fused into the world model");
+    s.Field("resolution_m", &O::resolution_m, pos, "m", "cell size");
+    s.Field("margin_m", &O::margin_m, Range::NonNegative(), "m",
+            "added around the start/goal box (`WorldModel::ForCourse`)");
+    s.Field("stereo_weight", &O::stereo_weight, pos, "", "weight of a stereo label");
+    s.Field("learned_near_weight", &O::learned_near_weight, pos, "", "learner, within stereo range");
+    s.Field("learned_far_weight", &O::learned_far_weight, pos, "", "classification beyond stereo");
+    s.Field("estimate_weight_scale", &O::estimate_weight_scale, pos, "",
+            "the learner's current stereo estimate of a cell weighs `stereo_weight` × this (estimate layer above)");
+    s.Field("learned_far_max_probability", &O::learned_far_max_probability, unit, "",
+            "far evidence alone never exceeds this (keep it under `lethal_probability`: far classification raises "
+            "cost, never blocks)");
+    s.Field("infrared_weight", &O::infrared_weight, pos, "", "IR ray cells");
+    s.Field("driven_weight", &O::driven_weight, pos, "", "a footprint pass");
+    s.Field("bumper_weight", &O::bumper_weight, pos, "", "a bumper hit");
+    s.Field("stall_weight", &O::stall_weight, pos, "", "a stall or stuck event");
+    s.Field("max_weight", &O::max_weight, pos, "", "cap of accumulated weight; at least every source weight");
+    s.Field("hit_floor_probability", &O::hit_floor_probability, unit, "", "a hit cell reads at least this");
+    s.Field("hit_clear_probability", &O::hit_clear_probability, unit, "",
+            "driving over clears a hit once `S/W` is below this");
+    s.Field("full_confidence_weight", &O::full_confidence_weight, pos, "", "weight of full confidence");
+    s.Field("stereo_max_range_m", &O::stereo_max_range_m, pos, "m",
+            "stereo labels farther from the vehicle are ignored");
+    s.Field("ir_forward_m", &O::ir_forward_m, Range::Any(), "m", "IR sensors ahead of the footprint centre");
+    s.Field("ir_lateral_m", &O::ir_lateral_m, Range::NonNegative(), "m", "IR sensors either side");
+    s.Rules([](const O& o, const SettingsRules& r) {
+      const double strongest = std::max({o.stereo_weight, o.learned_near_weight, o.learned_far_weight,
+                                         o.infrared_weight, o.driven_weight, o.bumper_weight, o.stall_weight});
+      r.Require(o.max_weight >= strongest,
+                fmt::format("max_weight ({}) must be at least the largest source weight ({})", o.max_weight, strongest));
+    });
+    return s;
+  }();
+  return s;
 }
 
-void OmplPlannerOptions::Validate() const {
-  if (planner != "rrtstar" && planner != "informed_rrtstar" && planner != "bitstar" &&
-      planner != "abitstar" && planner != "grid")
-    throw ConfigError(fmt::format(
-        "planner.ompl.planner ({}) must be one of rrtstar, informed_rrtstar, bitstar, abitstar, grid",
-        planner));
-  if (budget_iterations <= 0)
-    throw ConfigError(fmt::format("planner.ompl.budget_iterations ({}) must be positive", budget_iterations));
-  if (heuristic != "coarse_grid" && heuristic != "euclidean")
-    throw ConfigError(
-        fmt::format("planner.ompl.heuristic ({}) must be coarse_grid or euclidean", heuristic));
-  RequirePositive("ompl.coarse_resolution_m", coarse_resolution_m);
-  if (samples_per_batch <= 0)
-    throw ConfigError(fmt::format("planner.ompl.samples_per_batch ({}) must be positive", samples_per_batch));
-  RequireIn("ompl.corridor_fraction", corridor_fraction, 0.0, 1.0);
-  RequireNonNegative("ompl.corridor_slack", corridor_slack);
-  RequirePositive("ompl.rewire_factor", rewire_factor);
-  if (refine_rounds < 0)
-    throw ConfigError(fmt::format("planner.ompl.refine_rounds ({}) must not be negative", refine_rounds));
-  RequirePositive("ompl.refine_max_segment_m", refine_max_segment_m);
-  if (seed < 0) throw ConfigError(fmt::format("planner.ompl.seed ({}) must not be negative", seed));
+const Settings<CostMapOptions>& CostMapOptions::Declaration() {
+  using O = CostMapOptions;
+  static const Settings<O> s = [] {
+    const Range nonneg = Range::NonNegative();
+    Settings<O> s("planner.cost_map", "how the world model becomes a cost map");
+    s.Field("unknown_cost", &O::unknown_cost, nonneg, "1/m", "cost of never-observed cells");
+    s.Field("cost_per_probability", &O::cost_per_probability, nonneg, "1/m",
+            "cost per unit of obstacle probability above `free_probability` (below lethal)");
+    s.Field("free_probability", &O::free_probability, Range::Closed(0.0, 1.0), "",
+            "observed cells at or under it cost nothing, so ground read through label noise costs no more than "
+            "unknown ground (see the cost measure); 0: off; at most `lethal_probability`");
+    s.Field("lethal_probability", &O::lethal_probability, Range::LeftOpen(0.0, 1.0), "", "at or above: lethal");
+    s.Field("vehicle_length_m", &O::vehicle_length_m, Range::Positive(), "m", "footprint (driven-over marking)");
+    s.Field("vehicle_width_m", &O::vehicle_width_m, Range::Positive(), "m", "footprint");
+    s.Field("lethal_inflation_m", &O::lethal_inflation_m, nonneg, "m", "lethal growth (half the width)");
+    s.Field("cost_inflation_m", &O::cost_inflation_m, nonneg, "m", "decaying cost out to this radius");
+    s.Field("inflation_cost", &O::inflation_cost, nonneg, "1/m", "cost at the lethal edge");
+    s.Field("probe_cost", &O::probe_cost, nonneg, "1/m",
+            "cost of a sensed-only obstacle at even odds of it being passable (scaled by the odds the learner "
+            "reports), which learn mode probes instead of treating as lethal; 0: lethal (planner/planner.yaml sets 6 "
+            "for learn mode; geometry and oracle mode always run with 0; see the cost measure)");
+    s.Rules([](const O& o, const SettingsRules& r) {
+      r.Require(o.free_probability <= o.lethal_probability,
+                fmt::format("free_probability ({}) must not exceed lethal_probability ({})", o.free_probability,
+                            o.lethal_probability));
+    });
+    return s;
+  }();
+  return s;
 }
 
-void ReplannerOptions::Validate() const {
-  RequirePositive("replanner.cycle_period_s", cycle_period_s);
-  RequirePositive("replanner.replan_period_s", replan_period_s);
-  RequireNonNegative("replanner.cost_increase_fraction", cost_increase_fraction);
-  RequirePositive("replanner.retry_period_s", retry_period_s);
+const Settings<OmplPlannerOptions>& OmplPlannerOptions::Declaration() {
+  using O = OmplPlannerOptions;
+  static const Settings<O> s = [] {
+    const Range pos = Range::Positive();
+    Settings<O> s("planner.ompl", "the OMPL planner and its post-processing");
+    s.Choice("planner", &O::planner, {"rrtstar", "informed_rrtstar", "bitstar", "abitstar", "grid"},
+             "the planner (`grid`: the refined grid path, for comparison)");
+    s.Field("budget_iterations", &O::budget_iterations, Range::Closed(1, 1e9), "iterations",
+            "planner-loop iterations per plan (termination checks, never wall time)");
+    s.Choice("heuristic", &O::heuristic, {"coarse_grid", "euclidean"}, "cost-to-go heuristic");
+    s.Field("coarse_resolution_m", &O::coarse_resolution_m, pos, "m", "coarse heuristic cell");
+    s.Field("samples_per_batch", &O::samples_per_batch, Range::Closed(1, 1e7), "samples", "BIT*/ABIT* batch size");
+    s.Field("corridor_fraction", &O::corridor_fraction, Range::Closed(0.0, 1.0), "",
+            "share of samples from the coarse optimum's corridor");
+    s.Field("corridor_slack", &O::corridor_slack, Range::NonNegative(), "",
+            "corridor: coarse cost within (1 + slack) of the optimum");
+    s.Field("rewire_factor", &O::rewire_factor, pos, "", "RRT*-family rewiring factor");
+    s.Field("refine", &O::refine, "run `RefinePath` after OMPL (cost-aware shortcuts that only lower cost)");
+    s.Field("refine_rounds", &O::refine_rounds, Range::Closed(0, 1000), "",
+            "relaxation rounds (step halves each round)");
+    s.Field("refine_max_segment_m", &O::refine_max_segment_m, pos, "m",
+            "segments are split to this before relaxing");
+    s.Field("seed", &O::seed, Range::Closed(0, 2e9), "", "replaced by the world's seed in a run");
+    return s;
+  }();
+  return s;
 }
 
-void PathFollowerOptions::Validate() const {
-  RequirePositive("follower.lookahead_m", lookahead_m);
-  RequireIn("follower.max_speed_mps", max_speed_mps, 1e-3, 1.3);
-  RequirePositive("follower.track_width_m", track_width_m);
-  RequireIn("follower.turn_in_place_rad", turn_in_place_rad, 0.0, 3.15);
-  RequirePositive("follower.turn_in_place_rate_radps", turn_in_place_rate_radps);
-  RequirePositive("follower.max_yaw_rate_radps", max_yaw_rate_radps);
-  RequireNonNegative("follower.goal_slow_distance_m", goal_slow_distance_m);
-  RequireNonNegative("follower.min_speed_mps", min_speed_mps);
-  if (min_speed_mps > max_speed_mps)
-    throw ConfigError(fmt::format("planner.follower.min_speed_mps ({}) must not exceed max_speed_mps ({})",
-                                  min_speed_mps, max_speed_mps));
-  RequirePositive("follower.slow_cost", slow_cost);
-  RequireNonNegative("follower.slow_window_m", slow_window_m);
+const Settings<ReplannerOptions>& ReplannerOptions::Declaration() {
+  using O = ReplannerOptions;
+  static const Settings<O> s = [] {
+    const Range pos = Range::Positive();
+    Settings<O> s("planner.replanner", "when to plan");
+    s.Field("cycle_period_s", &O::cycle_period_s, pos, "s", "re-validation (and cost map rebuild) period");
+    s.Field("replan_period_s", &O::replan_period_s, pos, "s", "periodic replan");
+    s.Field("cost_increase_fraction", &O::cost_increase_fraction, Range::NonNegative(), "",
+            "remainder cost rise that replans at once");
+    s.Field("retry_period_s", &O::retry_period_s, pos, "s", "retry after a failed plan");
+    return s;
+  }();
+  return s;
 }
 
-void ReflexOptions::Validate() const {
-  RequirePositive("reflexes.backup_distance_m", backup_distance_m);
-  RequireIn("reflexes.backup_speed_mps", backup_speed_mps, 1e-3, 1.3);
-  RequirePositive("reflexes.backup_timeout_s", backup_timeout_s);
-  RequireNonNegative("reflexes.hit_ahead_m", hit_ahead_m);
-  RequireNonNegative("reflexes.hit_half_width_m", hit_half_width_m);
-  RequireNonNegative("reflexes.ir_slow_m", ir_slow_m);
-  RequireNonNegative("reflexes.ir_stop_m", ir_stop_m);
-  if (ir_stop_m > ir_slow_m)
-    throw ConfigError(fmt::format("planner.reflexes.ir_stop_m ({}) must not exceed ir_slow_m ({})",
-                                  ir_stop_m, ir_slow_m));
-  RequirePositive("reflexes.stuck_time_s", stuck_time_s);
-  RequirePositive("reflexes.stuck_progress_m", stuck_progress_m);
-  RequirePositive("reflexes.stall_current_a", stall_current_a);
-  RequirePositive("reflexes.stall_speed_mps", stall_speed_mps);
-  RequirePositive("reflexes.stall_time_s", stall_time_s);
+const Settings<PathFollowerOptions>& PathFollowerOptions::Declaration() {
+  using O = PathFollowerOptions;
+  static const Settings<O> s = [] {
+    const Range pos = Range::Positive(), nonneg = Range::NonNegative();
+    Settings<O> s("planner.follower", "pure pursuit for the skid-steer drive");
+    s.Field("lookahead_m", &O::lookahead_m, pos, "m", "pure-pursuit lookahead");
+    s.Field("max_speed_mps", &O::max_speed_mps, Range::LeftOpen(0.0, 1.3), "m/s", "top speed");
+    s.Field("track_width_m", &O::track_width_m, pos, "m", "wheel track for the wheel speeds");
+    s.Field("turn_in_place_rad", &O::turn_in_place_rad, Range::Closed(0.0, 3.15), "rad",
+            "heading error that starts a turn in place");
+    s.Field("turn_in_place_rate_radps", &O::turn_in_place_rate_radps, pos, "rad/s", "turn-in-place yaw rate");
+    s.Field("max_yaw_rate_radps", &O::max_yaw_rate_radps, pos, "rad/s", "yaw rate cap while driving");
+    s.Field("goal_slow_distance_m", &O::goal_slow_distance_m, nonneg, "m", "ramp down within this of the path end");
+    s.Field("min_speed_mps", &O::min_speed_mps, nonneg, "m/s", "floor of that ramp; at most `max_speed_mps`");
+    s.Field("slow_cost", &O::slow_cost, pos, "1/m", "cell cost that halves the speed");
+    s.Field("slow_window_m", &O::slow_window_m, nonneg, "m", "look this far ahead for costs");
+    s.Rules([](const O& o, const SettingsRules& r) {
+      r.Require(o.min_speed_mps <= o.max_speed_mps,
+                fmt::format("min_speed_mps ({}) must not exceed max_speed_mps ({})", o.min_speed_mps,
+                            o.max_speed_mps));
+    });
+    return s;
+  }();
+  return s;
 }
 
-void NavigatorOptions::Validate() const {
-  RequirePositive("navigator.goal_tolerance_m", goal_tolerance_m);
-  RequirePositive("navigator.time_limit_s", time_limit_s);
-  RequirePositive("navigator.driven_mark_every_m", driven_mark_every_m);
+const Settings<ReflexOptions>& ReflexOptions::Declaration() {
+  using O = ReflexOptions;
+  static const Settings<O> s = [] {
+    const Range pos = Range::Positive(), nonneg = Range::NonNegative();
+    Settings<O> s("planner.reflexes", "bumper, IR and stuck reflexes");
+    s.Field("backup_distance_m", &O::backup_distance_m, pos, "m", "distance backed up after a hit");
+    s.Field("backup_speed_mps", &O::backup_speed_mps, Range::LeftOpen(0.0, 1.3), "m/s", "backing speed");
+    s.Field("backup_timeout_s", &O::backup_timeout_s, pos, "s", "stop backing after this long");
+    s.Field("hit_ahead_m", &O::hit_ahead_m, nonneg, "m", "hit point ahead of the footprint centre");
+    s.Field("hit_half_width_m", &O::hit_half_width_m, nonneg, "m", "cells marked either side of it");
+    s.Field("ir_slow_m", &O::ir_slow_m, nonneg, "m", "IR range that starts slowing");
+    s.Field("ir_stop_m", &O::ir_stop_m, nonneg, "m", "IR range that stops; at most `ir_slow_m`");
+    s.Field("stuck_time_s", &O::stuck_time_s, pos, "s", "no progress this long = stuck");
+    s.Field("stuck_progress_m", &O::stuck_progress_m, pos, "m", "progress that resets the stuck timer");
+    s.Field("stall_current_a", &O::stall_current_a, pos, "A", "motor current of a stall");
+    s.Field("stall_speed_mps", &O::stall_speed_mps, pos, "m/s", "a stall is slower than this");
+    s.Field("stall_time_s", &O::stall_time_s, pos, "s", "high current and low speed this long = stall");
+    s.Rules([](const O& o, const SettingsRules& r) {
+      r.Require(o.ir_stop_m <= o.ir_slow_m,
+                fmt::format("ir_stop_m ({}) must not exceed ir_slow_m ({})", o.ir_stop_m, o.ir_slow_m));
+    });
+    return s;
+  }();
+  return s;
 }
 
-void PlannerOptions::Validate() const {
-  world_model.Validate();
-  cost_map.Validate();
-  ompl.Validate();
-  replanner.Validate();
-  follower.Validate();
-  reflexes.Validate();
-  navigator.Validate();
+const Settings<NavigatorOptions>& NavigatorOptions::Declaration() {
+  using O = NavigatorOptions;
+  static const Settings<O> s = [] {
+    const Range pos = Range::Positive();
+    Settings<O> s("planner.navigator", "the run");
+    s.Field("goal_tolerance_m", &O::goal_tolerance_m, pos, "m", "the run ends this close to the goal");
+    s.Field("time_limit_s", &O::time_limit_s, pos, "s", "the run ends after this much simulation time");
+    s.Field("driven_mark_every_m", &O::driven_mark_every_m, pos, "m", "footprint marking spacing");
+    return s;
+  }();
+  return s;
 }
 
-PlannerOptions PlannerOptions::FromYaml(YamlMap& m) {
-  PlannerOptions o;
-  const Range pos = Range::Positive();
-  const Range nonneg = Range::NonNegative();
-  if (auto w = m.GetMap("world_model")) {
-    auto& x = o.world_model;
-    x.resolution_m = w->Get("resolution_m", x.resolution_m, pos);
-    x.margin_m = w->Get("margin_m", x.margin_m, nonneg);
-    x.stereo_weight = w->Get("stereo_weight", x.stereo_weight, pos);
-    x.learned_near_weight = w->Get("learned_near_weight", x.learned_near_weight, pos);
-    x.learned_far_weight = w->Get("learned_far_weight", x.learned_far_weight, pos);
-    x.estimate_weight_scale = w->Get("estimate_weight_scale", x.estimate_weight_scale, pos);
-    x.learned_far_max_probability =
-        w->Get("learned_far_max_probability", x.learned_far_max_probability, Range::Closed(0.0, 1.0));
-    x.infrared_weight = w->Get("infrared_weight", x.infrared_weight, pos);
-    x.driven_weight = w->Get("driven_weight", x.driven_weight, pos);
-    x.bumper_weight = w->Get("bumper_weight", x.bumper_weight, pos);
-    x.stall_weight = w->Get("stall_weight", x.stall_weight, pos);
-    x.max_weight = w->Get("max_weight", x.max_weight, pos);
-    x.hit_floor_probability = w->Get("hit_floor_probability", x.hit_floor_probability, Range::Closed(0.0, 1.0));
-    x.hit_clear_probability = w->Get("hit_clear_probability", x.hit_clear_probability, Range::Closed(0.0, 1.0));
-    x.full_confidence_weight = w->Get("full_confidence_weight", x.full_confidence_weight, pos);
-    x.stereo_max_range_m = w->Get("stereo_max_range_m", x.stereo_max_range_m, pos);
-    x.ir_forward_m = w->Get("ir_forward_m", x.ir_forward_m);
-    x.ir_lateral_m = w->Get("ir_lateral_m", x.ir_lateral_m, nonneg);
-    w->Finish();
-  }
-  if (auto c = m.GetMap("cost_map")) {
-    auto& x = o.cost_map;
-    x.unknown_cost = c->Get("unknown_cost", x.unknown_cost, nonneg);
-    x.cost_per_probability = c->Get("cost_per_probability", x.cost_per_probability, nonneg);
-    x.free_probability = c->Get("free_probability", x.free_probability, Range::Closed(0.0, 1.0));
-    x.lethal_probability = c->Get("lethal_probability", x.lethal_probability, Range::LeftOpen(0.0, 1.0));
-    x.vehicle_length_m = c->Get("vehicle_length_m", x.vehicle_length_m, pos);
-    x.vehicle_width_m = c->Get("vehicle_width_m", x.vehicle_width_m, pos);
-    x.lethal_inflation_m = c->Get("lethal_inflation_m", x.lethal_inflation_m, nonneg);
-    x.cost_inflation_m = c->Get("cost_inflation_m", x.cost_inflation_m, nonneg);
-    x.inflation_cost = c->Get("inflation_cost", x.inflation_cost, nonneg);
-    x.probe_cost = c->Get("probe_cost", x.probe_cost, nonneg);
-    c->Finish();
-  }
-  if (auto p = m.GetMap("ompl")) {
-    auto& x = o.ompl;
-    x.planner = p->GetEnum("planner", x.planner, {"rrtstar", "informed_rrtstar", "bitstar", "abitstar", "grid"});
-    x.budget_iterations = p->GetInt("budget_iterations", x.budget_iterations, Range::Closed(1, 1e9));
-    x.heuristic = p->GetEnum("heuristic", x.heuristic, {"coarse_grid", "euclidean"});
-    x.coarse_resolution_m = p->Get("coarse_resolution_m", x.coarse_resolution_m, pos);
-    x.samples_per_batch = p->GetInt("samples_per_batch", x.samples_per_batch, Range::Closed(1, 1e7));
-    x.corridor_fraction = p->Get("corridor_fraction", x.corridor_fraction, Range::Closed(0.0, 1.0));
-    x.corridor_slack = p->Get("corridor_slack", x.corridor_slack, nonneg);
-    x.rewire_factor = p->Get("rewire_factor", x.rewire_factor, pos);
-    x.refine = p->GetBool("refine", x.refine);
-    x.refine_rounds = p->GetInt("refine_rounds", x.refine_rounds, Range::Closed(0, 1000));
-    x.refine_max_segment_m = p->Get("refine_max_segment_m", x.refine_max_segment_m, pos);
-    x.seed = p->GetInt("seed", x.seed, Range::Closed(0, 2e9));
-    p->Finish();
-  }
-  if (auto r = m.GetMap("replanner")) {
-    auto& x = o.replanner;
-    x.cycle_period_s = r->Get("cycle_period_s", x.cycle_period_s, pos);
-    x.replan_period_s = r->Get("replan_period_s", x.replan_period_s, pos);
-    x.cost_increase_fraction = r->Get("cost_increase_fraction", x.cost_increase_fraction, nonneg);
-    x.retry_period_s = r->Get("retry_period_s", x.retry_period_s, pos);
-    r->Finish();
-  }
-  if (auto f = m.GetMap("follower")) {
-    auto& x = o.follower;
-    x.lookahead_m = f->Get("lookahead_m", x.lookahead_m, pos);
-    x.max_speed_mps = f->Get("max_speed_mps", x.max_speed_mps, Range::LeftOpen(0.0, 1.3));
-    x.track_width_m = f->Get("track_width_m", x.track_width_m, pos);
-    x.turn_in_place_rad = f->Get("turn_in_place_rad", x.turn_in_place_rad, Range::Closed(0.0, 3.15));
-    x.turn_in_place_rate_radps = f->Get("turn_in_place_rate_radps", x.turn_in_place_rate_radps, pos);
-    x.max_yaw_rate_radps = f->Get("max_yaw_rate_radps", x.max_yaw_rate_radps, pos);
-    x.goal_slow_distance_m = f->Get("goal_slow_distance_m", x.goal_slow_distance_m, nonneg);
-    x.min_speed_mps = f->Get("min_speed_mps", x.min_speed_mps, nonneg);
-    x.slow_cost = f->Get("slow_cost", x.slow_cost, pos);
-    x.slow_window_m = f->Get("slow_window_m", x.slow_window_m, nonneg);
-    f->Finish();
-  }
-  if (auto r = m.GetMap("reflexes")) {
-    auto& x = o.reflexes;
-    x.backup_distance_m = r->Get("backup_distance_m", x.backup_distance_m, pos);
-    x.backup_speed_mps = r->Get("backup_speed_mps", x.backup_speed_mps, Range::LeftOpen(0.0, 1.3));
-    x.backup_timeout_s = r->Get("backup_timeout_s", x.backup_timeout_s, pos);
-    x.hit_ahead_m = r->Get("hit_ahead_m", x.hit_ahead_m, nonneg);
-    x.hit_half_width_m = r->Get("hit_half_width_m", x.hit_half_width_m, nonneg);
-    x.ir_slow_m = r->Get("ir_slow_m", x.ir_slow_m, nonneg);
-    x.ir_stop_m = r->Get("ir_stop_m", x.ir_stop_m, nonneg);
-    x.stuck_time_s = r->Get("stuck_time_s", x.stuck_time_s, pos);
-    x.stuck_progress_m = r->Get("stuck_progress_m", x.stuck_progress_m, pos);
-    x.stall_current_a = r->Get("stall_current_a", x.stall_current_a, pos);
-    x.stall_speed_mps = r->Get("stall_speed_mps", x.stall_speed_mps, pos);
-    x.stall_time_s = r->Get("stall_time_s", x.stall_time_s, pos);
-    r->Finish();
-  }
-  if (auto n = m.GetMap("navigator")) {
-    auto& x = o.navigator;
-    x.goal_tolerance_m = n->Get("goal_tolerance_m", x.goal_tolerance_m, pos);
-    x.time_limit_s = n->Get("time_limit_s", x.time_limit_s, pos);
-    x.driven_mark_every_m = n->Get("driven_mark_every_m", x.driven_mark_every_m, pos);
-    n->Finish();
-  }
-  m.Finish();
-  try {
-    o.Validate();
-  } catch (const ConfigError& e) {
-    // Cross-field checks have no single key: locate them at the section.
-    throw ConfigError(fmt::format("{}: {}", m.Location(""), e.what()));
-  }
-  return o;
+const Settings<PlannerOptions>& PlannerOptions::Declaration() {
+  static const Settings<PlannerOptions> s = [] {
+    Settings<PlannerOptions> s("planner", "the planner layer");
+    s.Section(&PlannerOptions::world_model);
+    s.Section(&PlannerOptions::cost_map);
+    s.Section(&PlannerOptions::ompl);
+    s.Section(&PlannerOptions::replanner);
+    s.Section(&PlannerOptions::follower);
+    s.Section(&PlannerOptions::reflexes);
+    s.Section(&PlannerOptions::navigator);
+    return s;
+  }();
+  return s;
+}
+
+const SettingsFile& PlannerFile() {
+  static const SettingsFile file("planner file (planner/planner.yaml)",
+                                 {{"planner", "the planner layer: planner/planner_options.h"}});
+  return file;
+}
+
+void WorldModelOptions::Validate() const { Declaration().Validate(*this); }
+void CostMapOptions::Validate() const { Declaration().Validate(*this); }
+void OmplPlannerOptions::Validate() const { Declaration().Validate(*this); }
+void ReplannerOptions::Validate() const { Declaration().Validate(*this); }
+void PathFollowerOptions::Validate() const { Declaration().Validate(*this); }
+void ReflexOptions::Validate() const { Declaration().Validate(*this); }
+void NavigatorOptions::Validate() const { Declaration().Validate(*this); }
+void PlannerOptions::Validate() const { Declaration().Validate(*this); }
+
+PlannerOptions PlannerOptions::FromYaml(YamlMap& planner_section) {
+  return Declaration().FromSection(planner_section);
 }
 
 PlannerOptions PlannerOptions::LoadFile(const std::string& path) {
-  YamlMap root = YamlMap::LoadFile(path);
-  PlannerOptions o;
-  if (auto p = root.GetMap("planner")) o = FromYaml(*p);
-  return o;
+  YamlMap root = PlannerFile().Load(path);
+  return Declaration().FromParent(root);
 }
 
 }  // namespace lagr::planner

@@ -1,13 +1,14 @@
 // PlannerOptions: every setting of the planner layer, decoded from the
-// `planner:` section of a YAML file (defaults: planner/planner.yaml; every key,
-// unit, default and range: docs/planner.md). Plain structs with defaults, then
-// Validate() throwing ConfigError that names the field and the value.
+// `planner:` section of a planner file (defaults: planner/planner.yaml; every
+// key, unit, default and range: docs/planner.md). Plain structs with defaults,
+// each setting declared once (tools/common/settings.h); Validate() throws
+// ConfigError naming the key and the value.
 #pragma once
 
 #include <cstdint>
 #include <string>
 
-#include "tools/common/yaml_map.h"
+#include "tools/common/settings.h"
 
 namespace lagr::planner {
 
@@ -46,6 +47,7 @@ struct WorldModelOptions {
   double ir_lateral_m = 0.25;
 
   void Validate() const;
+  static const Settings<WorldModelOptions>& Declaration();
 };
 
 // How the world model becomes a cost map (planner/planning/cost_map.h).
@@ -78,6 +80,7 @@ struct CostMapOptions {
   double probe_cost = 0.0;
 
   void Validate() const;
+  static const Settings<CostMapOptions>& Declaration();
 };
 
 // The OMPL planner and its post-processing (planner/planning/ompl_planner.h).
@@ -98,6 +101,7 @@ struct OmplPlannerOptions {
   int seed = 1;                       // overridden by the world's seed when a course runs
 
   void Validate() const;
+  static const Settings<OmplPlannerOptions>& Declaration();
 };
 
 // When to plan (planner/planning/replanner.h).
@@ -108,6 +112,7 @@ struct ReplannerOptions {
   double retry_period_s = 0.5;           // after a failed plan, try again this soon
 
   void Validate() const;
+  static const Settings<ReplannerOptions>& Declaration();
 };
 
 // Pure pursuit for the skid-steer drive (planner/driving/path_follower.h).
@@ -124,6 +129,7 @@ struct PathFollowerOptions {
   double slow_window_m = 2.0;            // how far ahead along the path costs slow the vehicle
 
   void Validate() const;
+  static const Settings<PathFollowerOptions>& Declaration();
 };
 
 // Bumper, IR and stuck reflexes (planner/driving/reflexes.h).
@@ -145,6 +151,7 @@ struct ReflexOptions {
   double stall_time_s = 0.5;
 
   void Validate() const;
+  static const Settings<ReflexOptions>& Declaration();
 };
 
 // The run (planner/driving/navigator.h).
@@ -154,6 +161,7 @@ struct NavigatorOptions {
   double driven_mark_every_m = 0.2;  // stamp the footprint as driven-over this often
 
   void Validate() const;
+  static const Settings<NavigatorOptions>& Declaration();
 };
 
 struct PlannerOptions {
@@ -166,11 +174,15 @@ struct PlannerOptions {
   NavigatorOptions navigator;
 
   // Decodes a `planner:` mapping (the mapping itself, not its parent); absent
-  // keys keep their defaults, unknown keys are errors. Calls Validate().
+  // keys keep their defaults, unknown keys and bad values are errors.
   static PlannerOptions FromYaml(YamlMap& planner_section);
-  // Loads the `planner:` section of a YAML file (absent section = defaults).
+  // Loads the `planner:` section of a planner file (absent section = defaults).
   static PlannerOptions LoadFile(const std::string& path);
   void Validate() const;
+  static const Settings<PlannerOptions>& Declaration();
 };
+
+// The top-level sections of a planner file: `planner` alone.
+const SettingsFile& PlannerFile();
 
 }  // namespace lagr::planner

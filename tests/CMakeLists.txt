@@ -113,7 +113,8 @@ lagr_architecture_probe(OnboardWithoutVehicleModel lagr_onboard "vehicle/onboard
 lagr_architecture_probe(OnboardWithoutBullet lagr_onboard "vehicle/onboard/onboard_stack.h" "btBulletDynamicsCommon.h")
 lagr_architecture_probe(PerceptionWithoutPlanner lagr_perception "perception/learner/traversability_learner.h" "planner/world_model/world_model.h")
 lagr_architecture_probe(PlannerWithoutPerception lagr_planner "planner/driving/navigator.h" "perception/learner/model_library.h")
-lagr_architecture_probe(InterfaceWithoutCommon lagr_interface "vehicle/interface/sensor_msgs.h" "tools/common/yaml_map.h")
+# The interface links lagr_common (the robot description's settings) and nothing of either side.
+lagr_architecture_probe(InterfaceWithoutSimulator lagr_interface "vehicle/interface/robot_description.h" "sim/world/world.h")
 lagr_architecture_probe(ReplayWithoutSimulator lagr_replay "tools/replay/replay.h" "sim/world/world.h")
 
 # OSMesa's header is on the system include path, so its rule is the link line:

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "tools/common/yaml_map.h"
+#include "tools/common/settings.h"
 
 namespace lagr::perception {
 
@@ -19,6 +19,8 @@ struct FeatureWeights {
   double intensity = 1.0;  // intensity histogram
   double lbp = 1.0;        // LBP texture histogram
   double contrast = 1.0;   // |contrast_m - contrast_c|
+
+  static const Settings<FeatureWeights>& Declaration();
 };
 
 struct PerceptionOptions {
@@ -65,12 +67,14 @@ struct PerceptionOptions {
   double beyond_stereo_near_fraction = 0.5;  // a window with fewer near-range pixels is beyond stereo
   double max_projection_range_m = 60.0;   // flat-ground points farther than this are dropped
 
-  // Throws ConfigError naming the field and value ("window_px (0) must be positive").
+  // Throws ConfigError naming the key and value ("perception.window_px: 0 is out of range: ...").
   void Validate() const;
+  static const Settings<PerceptionOptions>& Declaration();
 };
 
 // Decodes a `perception:` mapping (unknown keys and bad values throw
-// ConfigError with file:line:col: key), then Validate()s.
+// ConfigError with file:line:col: key; its `stereo` keys are checked too, and
+// decoded by StereoOptions::FromYaml).
 PerceptionOptions DecodePerceptionOptions(YamlMap& map);
 
 // Reads the `perception:` section of a vehicle file such as vehicle/lagr.yaml

@@ -5,9 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include <fmt/format.h>
-
-#include "tools/common/config_error.h"
+#include "vehicle/interface/vehicle_file.h"
 
 namespace lagr::perception {
 namespace {
@@ -18,42 +16,38 @@ double WrapAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 }  // namespace
 
-void PoseFilterOptions::Validate() const {
-  auto positive = [](const char* name, double v) {
-    if (!(v > 0.0)) throw ConfigError(fmt::format("pose_filter.{} ({}) must be positive", name, v));
-  };
-  positive("accel_sigma_mps2", accel_sigma_mps2);
-  positive("yaw_accel_sigma_radps2", yaw_accel_sigma_radps2);
-  positive("position_sigma_mps", position_sigma_mps);
-  positive("yaw_sigma_radps", yaw_sigma_radps);
-  positive("encoder_speed_sigma_mps", encoder_speed_sigma_mps);
-  positive("gyro_rate_sigma_radps", gyro_rate_sigma_radps);
-  positive("gps_sigma_floor_m", gps_sigma_floor_m);
-  positive("initial_position_sigma_m", initial_position_sigma_m);
-  positive("initial_yaw_sigma_deg", initial_yaw_sigma_deg);
+const Settings<PoseFilterOptions>& PoseFilterOptions::Declaration() {
+  static const Settings<PoseFilterOptions> s = [] {
+    Settings<PoseFilterOptions> s("pose_filter", "the pose filter: an EKF over (east, north, yaw, speed, yaw rate)");
+    s.Field("accel_sigma_mps2", &PoseFilterOptions::accel_sigma_mps2, Range::LeftOpen(0, 100), "m/s²",
+            "process noise: random forward acceleration");
+    s.Field("yaw_accel_sigma_radps2", &PoseFilterOptions::yaw_accel_sigma_radps2, Range::LeftOpen(0, 100), "rad/s²",
+            "process noise: random yaw acceleration");
+    s.Field("position_sigma_mps", &PoseFilterOptions::position_sigma_mps, Range::LeftOpen(0, 10), "m/√s",
+            "process noise: position random walk (skid, slip)");
+    s.Field("yaw_sigma_radps", &PoseFilterOptions::yaw_sigma_radps, Range::LeftOpen(0, 10), "rad/√s",
+            "process noise: heading random walk");
+    s.Field("encoder_speed_sigma_mps", &PoseFilterOptions::encoder_speed_sigma_mps, Range::LeftOpen(0, 10), "m/s",
+            "encoder speed measurement noise");
+    s.Field("gyro_rate_sigma_radps", &PoseFilterOptions::gyro_rate_sigma_radps, Range::LeftOpen(0, 10), "rad/s",
+            "gyro yaw-rate measurement noise (white + bias)");
+    s.Field("gps_sigma_floor_m", &PoseFilterOptions::gps_sigma_floor_m, Range::LeftOpen(0, 100), "m",
+            "lower bound of the GPS sigma used");
+    s.Field("initial_position_sigma_m", &PoseFilterOptions::initial_position_sigma_m, Range::LeftOpen(0, 1000), "m",
+            "initial position uncertainty");
+    s.Field("initial_yaw_sigma_deg", &PoseFilterOptions::initial_yaw_sigma_deg, Range::LeftOpen(0, 180), "deg",
+            "initial heading uncertainty");
+    return s;
+  }();
+  return s;
 }
 
-PoseFilterOptions PoseFilterOptions::FromYaml(YamlMap& root) {
-  PoseFilterOptions o;
-  if (auto m = root.GetMap("pose_filter")) {
-    o.accel_sigma_mps2 = m->Get("accel_sigma_mps2", o.accel_sigma_mps2, Range::LeftOpen(0, 100));
-    o.yaw_accel_sigma_radps2 = m->Get("yaw_accel_sigma_radps2", o.yaw_accel_sigma_radps2, Range::LeftOpen(0, 100));
-    o.position_sigma_mps = m->Get("position_sigma_mps", o.position_sigma_mps, Range::LeftOpen(0, 10));
-    o.yaw_sigma_radps = m->Get("yaw_sigma_radps", o.yaw_sigma_radps, Range::LeftOpen(0, 10));
-    o.encoder_speed_sigma_mps = m->Get("encoder_speed_sigma_mps", o.encoder_speed_sigma_mps, Range::LeftOpen(0, 10));
-    o.gyro_rate_sigma_radps = m->Get("gyro_rate_sigma_radps", o.gyro_rate_sigma_radps, Range::LeftOpen(0, 10));
-    o.gps_sigma_floor_m = m->Get("gps_sigma_floor_m", o.gps_sigma_floor_m, Range::LeftOpen(0, 100));
-    o.initial_position_sigma_m =
-        m->Get("initial_position_sigma_m", o.initial_position_sigma_m, Range::LeftOpen(0, 1000));
-    o.initial_yaw_sigma_deg = m->Get("initial_yaw_sigma_deg", o.initial_yaw_sigma_deg, Range::LeftOpen(0, 180));
-    m->Finish();
-  }
-  o.Validate();
-  return o;
-}
+void PoseFilterOptions::Validate() const { Declaration().Validate(*this); }
+
+PoseFilterOptions PoseFilterOptions::FromYaml(YamlMap& root) { return Declaration().FromParent(root); }
 
 PoseFilterOptions PoseFilterOptions::LoadFile(const std::string& path) {
-  YamlMap root = YamlMap::LoadFile(path);
+  YamlMap root = VehicleFile().Load(path);
   return FromYaml(root);
 }
 

@@ -27,7 +27,7 @@
 
 #include "vehicle/interface/command_msgs.h"
 #include "vehicle/interface/sensor_msgs.h"
-#include "tools/common/yaml_map.h"
+#include "tools/common/settings.h"
 
 namespace lagr::perception {
 
@@ -42,10 +42,11 @@ struct PoseFilterOptions {
   double initial_position_sigma_m = 0.5;
   double initial_yaw_sigma_deg = 2.0;
 
-  void Validate() const;
-  // Decodes the `pose_filter` section of a lagr.yaml-like root mapping.
+  void Validate() const;  // throws ConfigError naming the key and value
+  // Decodes the `pose_filter` section of a vehicle file's root mapping.
   static PoseFilterOptions FromYaml(YamlMap& root);
   static PoseFilterOptions LoadFile(const std::string& path);
+  static const Settings<PoseFilterOptions>& Declaration();
 };
 
 class PoseFilter {

@@ -1,55 +1,45 @@
 #include "perception/stereo/stereo_options.h"
 
+#include <algorithm>
 #include <cmath>
 
-#include <fmt/format.h>
-
-#include "tools/common/config_error.h"
-
 namespace lagr::perception {
-namespace {
 
-void Check(bool ok, const char* name, double value, const char* what) {
-  if (!ok) throw ConfigError(fmt::format("perception.{} ({}) {}", name, value, what));
+const Settings<StereoOptions>& StereoOptions::Declaration() {
+  static const Settings<StereoOptions> s = [] {
+    Settings<StereoOptions> s("perception", "stereo range: how each pair becomes range");
+    s.Part("stereo");
+    s.Choice("stereo", &StereoOptions::mode, {{"sgbm", StereoMode::kSgbm}, {"ideal", StereoMode::kIdeal}},
+             "`sgbm`: OpenCV StereoSGBM (MODE_SGBM_3WAY) on the grey images; `ideal`: range from the rendered left "
+             "depth (StereoFrame::ideal_depth_m), to isolate learning from stereo error");
+    s.Group("stereo_options", "the SGBM matcher", [](Settings<StereoOptions>& g) {
+      g.Field("reliable_range_m", &StereoOptions::reliable_range_m, Range::LeftOpen(0, 100), "m",
+              "points farther from the camera are `kFar`: no GROUND/OBSTACLE label, still classified (the paper's "
+              "figure, §3.1)");
+      g.Field("min_range_m", &StereoOptions::min_range_m, Range::LeftOpen(0, 10), "m",
+              "nearest range the disparity search covers when `num_disparities` is 0");
+      g.Field("num_disparities", &StereoOptions::num_disparities, Range::Closed(0, 512), "px",
+              "0 = ceil to 16 of fx·baseline/min_range_m (48 at 320x240, 96 at 640x480)", IntRule::MultipleOf(16));
+      g.Field("block_size", &StereoOptions::block_size, Range::Closed(1, 21), "px",
+              "SGBM window; P1 = 8·block², P2 = 32·block²", IntRule::Odd());
+      g.Field("uniqueness_ratio", &StereoOptions::uniqueness_ratio, Range::Closed(0, 100), "%",
+              "margin of the best match over the second best");
+      g.Field("speckle_window", &StereoOptions::speckle_window, Range::Closed(0, 10000), "px",
+              "disparity blobs smaller than this are removed (0 = off)");
+      g.Field("speckle_range", &StereoOptions::speckle_range, Range::Closed(0, 64), "px",
+              "disparity spread allowed inside a blob");
+      g.Field("disp12_max_diff", &StereoOptions::disp12_max_diff, Range::Closed(-1, 64), "px",
+              "left-right consistency check (-1 = off)");
+      g.Field("pre_filter_cap", &StereoOptions::pre_filter_cap, Range::Closed(1, 63), "", "SGBM's prefilter clamp");
+    });
+    return s;
+  }();
+  return s;
 }
 
-}  // namespace
+void StereoOptions::Validate() const { Declaration().Validate(*this); }
 
-void StereoOptions::Validate() const {
-  Check(reliable_range_m > 0, "stereo_options.reliable_range_m", reliable_range_m, "must be positive");
-  Check(min_range_m > 0, "stereo_options.min_range_m", min_range_m, "must be positive");
-  Check(num_disparities >= 0 && num_disparities % 16 == 0 && num_disparities <= 512, "stereo_options.num_disparities",
-        num_disparities, "must be 0 or a multiple of 16 up to 512");
-  Check(block_size >= 1 && block_size <= 21 && block_size % 2 == 1, "stereo_options.block_size", block_size,
-        "must be odd, in [1, 21]");
-  Check(uniqueness_ratio >= 0 && uniqueness_ratio <= 100, "stereo_options.uniqueness_ratio", uniqueness_ratio,
-        "must be in [0, 100]");
-  Check(speckle_window >= 0, "stereo_options.speckle_window", speckle_window, "must be >= 0");
-  Check(speckle_range >= 0, "stereo_options.speckle_range", speckle_range, "must be >= 0");
-  Check(disp12_max_diff >= -1, "stereo_options.disp12_max_diff", disp12_max_diff, "must be >= -1");
-  Check(pre_filter_cap >= 1 && pre_filter_cap <= 63, "stereo_options.pre_filter_cap", pre_filter_cap, "must be in [1, 63]");
-}
-
-StereoOptions StereoOptions::FromYaml(YamlMap& perception) {
-  StereoOptions o;
-  o.mode = perception.GetEnum("stereo", "sgbm", {"sgbm", "ideal"}) == "ideal" ? StereoMode::kIdeal : StereoMode::kSgbm;
-  if (auto m = perception.GetMap("stereo_options")) {
-    o.reliable_range_m = m->Get("reliable_range_m", o.reliable_range_m, Range::LeftOpen(0, 100));
-    o.min_range_m = m->Get("min_range_m", o.min_range_m, Range::LeftOpen(0, 10));
-    o.num_disparities = m->GetInt("num_disparities", o.num_disparities, Range::Closed(0, 512));
-    if (o.num_disparities % 16 != 0) m->Fail("num_disparities", fmt::format("{} is not a multiple of 16", o.num_disparities));
-    o.block_size = m->GetInt("block_size", o.block_size, Range::Closed(1, 21));
-    if (o.block_size % 2 == 0) m->Fail("block_size", fmt::format("{} is not odd", o.block_size));
-    o.uniqueness_ratio = m->GetInt("uniqueness_ratio", o.uniqueness_ratio, Range::Closed(0, 100));
-    o.speckle_window = m->GetInt("speckle_window", o.speckle_window, Range::Closed(0, 10000));
-    o.speckle_range = m->GetInt("speckle_range", o.speckle_range, Range::Closed(0, 64));
-    o.disp12_max_diff = m->GetInt("disp12_max_diff", o.disp12_max_diff, Range::Closed(-1, 64));
-    o.pre_filter_cap = m->GetInt("pre_filter_cap", o.pre_filter_cap, Range::Closed(1, 63));
-    m->Finish();
-  }
-  o.Validate();
-  return o;
-}
+StereoOptions StereoOptions::FromYaml(YamlMap& perception) { return Declaration().FromSection(perception); }
 
 int StereoOptions::NumDisparitiesFor(double fx_px, double baseline_m) const {
   if (num_disparities > 0) return num_disparities;

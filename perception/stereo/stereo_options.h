@@ -16,7 +16,7 @@
 
 #include <string>
 
-#include "tools/common/yaml_map.h"
+#include "tools/common/settings.h"
 
 namespace lagr::perception {
 
@@ -34,11 +34,13 @@ struct StereoOptions {
   int disp12_max_diff = 1;        // px: left-right consistency check (-1 = off)
   int pre_filter_cap = 63;
 
-  // Throws ConfigError naming the field and value.
+  // Throws ConfigError naming the key and value.
   void Validate() const;
   // Reads `stereo` and `stereo_options` from a mapping (the `perception`
-  // section); absent keys keep their defaults.
+  // section, whose owner, perception_options.h, rejects its unknown keys);
+  // absent keys keep their defaults.
   static StereoOptions FromYaml(YamlMap& perception);
+  static const Settings<StereoOptions>& Declaration();
   // The disparity search range for cameras with focal length fx_px and a baseline.
   int NumDisparitiesFor(double fx_px, double baseline_m) const;
 };

@@ -79,27 +79,33 @@ std::vector<std::array<int, 3>> Triangulate(const Polygon& polygon) {
 
 }  // namespace
 
-void PhysicsOptions::Validate() const {
-  auto positive = [](const char* name, double v) {
-    if (!(v > 0.0)) throw ConfigError(fmt::format("physics.{} ({}) must be positive", name, v));
-  };
-  positive("step_s", step_s);
-  if (step_s > 0.02) throw ConfigError(fmt::format("physics.step_s ({}) must be at most 0.02", step_s));
-  positive("gravity_mps2", gravity_mps2);
-  if (solver_iterations < 1) {
-    throw ConfigError(fmt::format("physics.solver_iterations ({}) must be at least 1", solver_iterations));
-  }
-  positive("brush_stiffness_npm", brush_stiffness_npm);
-  positive("brush_damping_nspm", brush_damping_nspm);
-  if (brush_friction < 0) throw ConfigError(fmt::format("physics.brush_friction ({}) must be >= 0", brush_friction));
-  if (solid_friction < 0) throw ConfigError(fmt::format("physics.solid_friction ({}) must be >= 0", solid_friction));
-  if (grass_drag_npmps < 0) {
-    throw ConfigError(fmt::format("physics.grass_drag_npmps ({}) must be >= 0", grass_drag_npmps));
-  }
-  positive("max_speed_mps", max_speed_mps);
-  positive("max_angular_speed_radps", max_angular_speed_radps);
-  positive("max_outside_terrain_m", max_outside_terrain_m);
+const Settings<PhysicsOptions>& PhysicsOptions::Declaration() {
+  using O = PhysicsOptions;
+  static const Settings<O> s = [] {
+    const Range pos = Range::Positive(), nonneg = Range::NonNegative();
+    Settings<O> s("physics", "the Bullet world (code defaults, not in any file)");
+    s.Field("step_s", &O::step_s, Range::LeftOpen(0, 0.02), "s", "fixed physics step");
+    s.Field("gravity_mps2", &O::gravity_mps2, pos, "m/s²", "gravity");
+    s.Field("solver_iterations", &O::solver_iterations, Range::Closed(1, 1e6), "",
+            "Bullet sequential-impulse iterations");
+    s.Field("brush_stiffness_npm", &O::brush_stiffness_npm, pos, "N/m", "compliant contact of impassable brush");
+    s.Field("brush_damping_nspm", &O::brush_damping_nspm, pos, "N·s/m", "its damping");
+    s.Field("brush_friction", &O::brush_friction, nonneg, "", "contact friction of brush");
+    s.Field("solid_friction", &O::solid_friction, nonneg, "", "contact friction of solids");
+    s.Field("grass_drag_npmps", &O::grass_drag_npmps, nonneg, "N/(m/s)",
+            "grass drag gain k at 200 stems/m², 0.6 m blades");
+    s.Field("max_speed_mps", &O::max_speed_mps, pos, "m/s",
+            "a body faster than this has exploded: the run ends with an error");
+    s.Field("max_angular_speed_radps", &O::max_angular_speed_radps, pos, "rad/s",
+            "a body spinning faster than this has exploded");
+    s.Field("max_outside_terrain_m", &O::max_outside_terrain_m, pos, "m",
+            "a body this far outside (or below) the terrain ends the run");
+    return s;
+  }();
+  return s;
 }
+
+void PhysicsOptions::Validate() const { Declaration().Validate(*this); }
 
 struct PhysicsWorld::Impl {
   std::unique_ptr<btDefaultCollisionConfiguration> collision_config;

@@ -36,6 +36,7 @@
 
 #include "sim/world/heightfield.h"
 #include "sim/world/world.h"
+#include "tools/common/settings.h"
 
 class btDiscreteDynamicsWorld;
 class btRigidBody;
@@ -78,7 +79,8 @@ struct PhysicsOptions {
   double max_angular_speed_radps = 100.0;
   double max_outside_terrain_m = 5.0;
 
-  void Validate() const;  // throws ConfigError naming the field and value
+  void Validate() const;  // throws ConfigError naming the key and value
+  static const Settings<PhysicsOptions>& Declaration();
 };
 
 // Result of one step. `ok` is false once the simulation diverged; `error` says how.

@@ -103,18 +103,32 @@ double BladeWidthM(const std::string& texture) {
   return 0.015;
 }
 
-void VegetationCoreOptions::Validate() const {
-  auto require = [](bool ok, const char* field, double value, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string("vegetation core ") + field + " (" + std::to_string(value) + ") " + what);
-  };
-  require(band_m > 0, "band_m", band_m, "must be positive");
-  require(max_transmission > 0 && max_transmission < 1, "max_transmission", max_transmission, "must be in (0, 1)");
-  require(min_height_m >= 0, "min_height_m", min_height_m, "must be >= 0");
-  require(cell_m > 0, "cell_m", cell_m, "must be positive");
-  require(max_box_m >= cell_m, "max_box_m", max_box_m, "must be >= cell_m");
-  require(tile_m > 0, "tile_m", tile_m, "must be positive");
-  require(interior_fraction >= 0 && interior_fraction <= 1, "interior_fraction", interior_fraction, "must be in [0, 1]");
+const Settings<VegetationCoreOptions>& VegetationCoreOptions::Declaration() {
+  using O = VegetationCoreOptions;
+  static const Settings<O> s = [] {
+    const Range pos = Range::Positive();
+    Settings<O> s("renderer.vegetation_cores", "dense impassable patches: a band of blades round an opaque core");
+    s.Field("enabled", &O::enabled, "give dense impassable patches an opaque core");
+    s.Field("band_m", &O::band_m, pos, "m", "blades within this of the patch boundary are always drawn");
+    s.Field("max_transmission", &O::max_transmission, Range{0.0, 1.0, true, true}, "",
+            "the band may let through at most this below the core top");
+    s.Field("min_height_m", &O::min_height_m, Range::NonNegative(), "m", "a lower core is not worth it: no core");
+    s.Field("cell_m", &O::cell_m, pos, "m", "footprint raster of the core");
+    s.Field("max_box_m", &O::max_box_m, pos, "m",
+            "box side cap, so its flat top follows the terrain; at least `cell_m`");
+    s.Field("interior_fraction", &O::interior_fraction, Range::Closed(0, 1), "",
+            "share of interior blades whose tops are still drawn");
+    s.Field("tile_m", &O::tile_m, pos, "m", "blade tile side of a cored patch (finer distance thinning)");
+    s.Rules([](const O& o, const SettingsRules& r) {
+      r.Require(o.max_box_m >= o.cell_m, fmt::format("max_box_m ({}) must be at least cell_m ({})", o.max_box_m,
+                                                     o.cell_m));
+    });
+    return s;
+  }();
+  return s;
 }
+
+void VegetationCoreOptions::Validate() const { Declaration().Validate(*this); }
 
 double VegetationOpticalDepthPerM(double density_per_m2, double width_m, double blade_height_m, double z_m) {
   // The draws of BuildVegetation and the blade shader: height h = H (0.65 + 0.5 u),

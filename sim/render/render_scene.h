@@ -40,6 +40,7 @@
 
 #include "sim/world/heightfield.h"
 #include "sim/world/world.h"
+#include "tools/common/settings.h"
 
 namespace lagr::sim {
 
@@ -101,8 +102,9 @@ struct VegetationCoreOptions {
   double interior_fraction = 0.1;  // share of interior blades whose tops are still drawn (0..1)
   double tile_m = 2.0;             // blade tile side of a cored patch (finer distance thinning)
 
-  // Throws std::invalid_argument naming the field and value.
+  // Throws ConfigError naming the key and value.
   void Validate() const;
+  static const Settings<VegetationCoreOptions>& Declaration();
 };
 
 struct VegetationScene {

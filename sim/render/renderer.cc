@@ -23,10 +23,6 @@ namespace {
 #define GL_TEXTURE_MAX_ANISOTROPY 0x84FE
 #endif
 
-void Require(bool ok, const std::string& field, double value, const char* what) {
-  if (!ok) throw std::invalid_argument(fmt::format("renderer.{} ({}) {}", field, value, what));
-}
-
 const void* Offset(size_t bytes) { return reinterpret_cast<const void*>(bytes); }
 
 // Projection of the OpenCV pinhole camera into GL clip space, with pixel centres
@@ -86,25 +82,42 @@ GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type, 
 
 }  // namespace
 
-void RendererOptions::Validate() const {
-  Require(near_m > 0, "near_m", near_m, "must be positive");
-  Require(far_m > near_m, "far_m", far_m, "must exceed near_m");
-  Require(texture_size_px >= 16 && texture_size_px <= 2048 && (texture_size_px & (texture_size_px - 1)) == 0,
-          "texture_size_px", texture_size_px, "must be a power of two in [16, 2048]");
-  Require(ground_texture_m > 0, "ground_texture_m", ground_texture_m, "must be positive");
-  Require(solid_texture_m > 0, "solid_texture_m", solid_texture_m, "must be positive");
-  Require(ground_jitter_wavelength_m > 0, "ground_jitter_wavelength_m", ground_jitter_wavelength_m, "must be positive");
-  Require(ambient >= 0 && ambient <= 1, "ambient", ambient, "must be in [0, 1]");
-  Require(terrain_chunk_cells >= 1 && terrain_chunk_cells <= 256 && (terrain_chunk_cells & (terrain_chunk_cells - 1)) == 0,
-          "terrain_chunk_cells", terrain_chunk_cells, "must be a power of two in [1, 256]");
-  Require(terrain_lod_pixel_edge > 0, "terrain_lod_pixel_edge", terrain_lod_pixel_edge, "must be positive");
-  Require(vegetation_tile_m > 0, "vegetation_tile_m", vegetation_tile_m, "must be positive");
-  Require(grass_full_detail_m > 0, "grass_full_detail_m", grass_full_detail_m, "must be positive");
-  Require(cored_full_detail_m > 0, "cored_full_detail_m", cored_full_detail_m, "must be positive");
-  Require(grass_min_fraction > 0 && grass_min_fraction <= 1, "grass_min_fraction", grass_min_fraction, "must be in (0, 1]");
-  Require(max_blades > 0, "max_blades", static_cast<double>(max_blades), "must be positive");
-  vegetation_cores.Validate();
+const Settings<RendererOptions>& RendererOptions::Declaration() {
+  using O = RendererOptions;
+  static const Settings<O> s = [] {
+    const Range pos = Range::Positive();
+    Settings<O> s("renderer", "the off-screen renderer (code defaults, not in any file)");
+    s.Field("near_m", &O::near_m, pos, "m", "near clip plane");
+    s.Field("far_m", &O::far_m, pos, "m", "far clip plane; beyond it is sky; beyond `near_m`");
+    s.Field("texture_size_px", &O::texture_size_px, Range::Closed(16, 2048), "px", "procedural texture side",
+            IntRule::PowerOfTwo());
+    s.Field("ground_texture_m", &O::ground_texture_m, pos, "m", "one ground texture tile spans this");
+    s.Field("solid_texture_m", &O::solid_texture_m, pos, "m", "one texture tile on solids spans this");
+    s.Field("ground_jitter_wavelength_m", &O::ground_jitter_wavelength_m, pos, "m",
+            "scale of ground colour variation");
+    s.Field("ambient", &O::ambient, Range::Closed(0, 1), "", "ambient share of the light");
+    s.Field("terrain_chunk_cells", &O::terrain_chunk_cells, Range::Closed(1, 256), "cells",
+            "terrain chunk side in grid cells", IntRule::PowerOfTwo());
+    s.Field("terrain_lod_pixel_edge", &O::terrain_lod_pixel_edge, pos, "px",
+            "coarsest on-screen triangle edge a chunk may have");
+    s.Field("vegetation_tile_m", &O::vegetation_tile_m, pos, "m", "blade tile side");
+    s.Field("grass_full_detail_m", &O::grass_full_detail_m, pos, "m", "tiles nearer than this draw every blade");
+    s.Field("cored_full_detail_m", &O::cored_full_detail_m, pos, "m",
+            "the same for patches with an opaque core (thinning would show the core)");
+    s.Field("grass_min_fraction", &O::grass_min_fraction, Range::LeftOpen(0, 1), "",
+            "the thinnest a distant tile gets");
+    s.Field("max_blades", &O::max_blades, Range::Positive(), "blades", "densities are thinned beyond this");
+    s.Field("draw_vegetation", &O::draw_vegetation, "draw grass and brush blades");
+    s.Section(&O::vegetation_cores);
+    s.Rules([](const O& o, const SettingsRules& r) {
+      r.Require(o.far_m > o.near_m, fmt::format("far_m ({}) must exceed near_m ({})", o.far_m, o.near_m));
+    });
+    return s;
+  }();
+  return s;
 }
+
+void RendererOptions::Validate() const { Declaration().Validate(*this); }
 
 struct Renderer::Gpu {
   // Programs and their uniform locations.

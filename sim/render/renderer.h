@@ -60,8 +60,9 @@ struct RendererOptions {
   // Dense impassable patches: boundary band of blades + opaque core (render_scene.h).
   VegetationCoreOptions vegetation_cores;
 
-  // Throws std::invalid_argument naming the field and value.
+  // Throws ConfigError naming the key and value.
   void Validate() const;
+  static const Settings<RendererOptions>& Declaration();
 };
 
 // Per-pixel truth, rows top-down, the same size as the colour image.

@@ -16,12 +16,18 @@
 
 namespace lagr::sim {
 
-void TrueMapOptions::Validate() const {
-  if (!(cell_m > 0.0)) throw std::invalid_argument(fmt::format("true_map.cell_m ({}) must be positive", cell_m));
-  if (!(max_slope_deg > 0.0 && max_slope_deg < 90.0)) {
-    throw std::invalid_argument(fmt::format("true_map.max_slope_deg ({}) must be in (0, 90)", max_slope_deg));
-  }
+const Settings<TrueMapOptions>& TrueMapOptions::Declaration() {
+  static const Settings<TrueMapOptions> s = [] {
+    Settings<TrueMapOptions> s("true_map", "the true traversability map (code defaults, not in any file)");
+    s.Field("cell_m", &TrueMapOptions::cell_m, Range::Positive(), "m", "cell side");
+    s.Field("max_slope_deg", &TrueMapOptions::max_slope_deg, Range{0.0, 90.0, true, true}, "deg",
+            "steeper ground is not traversable");
+    return s;
+  }();
+  return s;
 }
+
+void TrueMapOptions::Validate() const { Declaration().Validate(*this); }
 
 TrueMap TrueMap::Build(const World& world, const Heightfield& hf, const TrueMapOptions& options) {
   options.Validate();

@@ -23,13 +23,15 @@
 
 #include "sim/world/heightfield.h"
 #include "sim/world/world.h"
+#include "tools/common/settings.h"
 
 namespace lagr::sim {
 
 struct TrueMapOptions {
   double cell_m = 0.2;
   double max_slope_deg = 25.0;  // steeper ground is not traversable
-  void Validate() const;        // throws std::invalid_argument naming the field
+  void Validate() const;        // throws ConfigError naming the key and value
+  static const Settings<TrueMapOptions>& Declaration();
 };
 
 // Why a cell is what it is (for reports and debugging).

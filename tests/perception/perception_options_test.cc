@@ -45,7 +45,7 @@ TEST(PerceptionOptionsTest, BadValuesNameFileLineAndKey) {
   EXPECT_THAT(DecodeError("perception:\n  window_px: 0\n"), HasSubstr("test.yaml:2:3: perception.window_px"));
   EXPECT_THAT(DecodeError("perception:\n  merge_treshold: 0.1\n"), HasSubstr("merge_treshold"));
   EXPECT_THAT(DecodeError("perception:\n  weights: {rg: -1}\n"), HasSubstr("perception.weights.rg"));
-  EXPECT_THAT(DecodeError("perception:\n  grid_cells: 200\n"), HasSubstr("grid_cells (200) must be odd"));
+  EXPECT_THAT(DecodeError("perception:\n  grid_cells: 200\n"), HasSubstr("test.yaml:2:3: perception.grid_cells: 200 is not odd"));
   EXPECT_THAT(DecodeError("perception:\n  weights: {rg: 0, gb: 0, intensity: 0, lbp: 0, contrast: 0}\n"),
               HasSubstr("at least one feature weight"));
 }

@@ -73,7 +73,7 @@ TEST(PlannerOptionsTest, BadValuesNameFileLineAndKey) {
   EXPECT_THAT(ErrorOf("planner:\n  reflexes:\n    backup_distanc_m: 1\n"),
               HasSubstr("p.yaml:3:5: planner.reflexes.backup_distanc_m: unknown key"));
   EXPECT_THAT(ErrorOf("planner:\n  reflexes:\n    ir_slow_m: 0.2\n    ir_stop_m: 0.5\n"),
-              HasSubstr("p.yaml:2:3: planner.reflexes.ir_stop_m (0.5) must not exceed ir_slow_m (0.2)"));
+              HasSubstr("p.yaml:2:3: planner.reflexes: ir_stop_m (0.5) must not exceed ir_slow_m (0.2)"));
 }
 
 }  // namespace

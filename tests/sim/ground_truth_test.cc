@@ -252,8 +252,8 @@ TEST(CourseSuiteTest, FieldCourseIsReachableRoundItsBarrier) {
 }
 
 TEST(TrueMapOptionsTest, RejectsNonPositiveCell) {
-  EXPECT_THROW(TrueMapOptions{.cell_m = 0.0}.Validate(), std::invalid_argument);
-  EXPECT_THROW(TrueMapOptions{.max_slope_deg = 90.0}.Validate(), std::invalid_argument);
+  EXPECT_THROW(TrueMapOptions{.cell_m = 0.0}.Validate(), ConfigError);
+  EXPECT_THROW(TrueMapOptions{.max_slope_deg = 90.0}.Validate(), ConfigError);
 }
 
 }  // namespace

@@ -163,7 +163,7 @@ TEST(VegetationCoreTest, BandKeepsEveryBladeOffTheCoreAndTheCoreStaysInsideTheBa
   }
   VegetationCoreOptions bad;
   bad.band_m = -1;
-  EXPECT_THROW(bad.Validate(), std::invalid_argument);
+  EXPECT_THROW(bad.Validate(), ConfigError);
 }
 
 // Camera at p looking along yaw (from east, CCW), pitched down.

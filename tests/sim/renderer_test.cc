@@ -323,8 +323,17 @@ TEST(RendererOptionsTest, ValidateNamesFieldAndValue) {
   try {
     o.Validate();
     FAIL() << "no throw";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("renderer.far_m (0.01)"), std::string::npos) << e.what();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("renderer: far_m (0.01) must exceed near_m (0.05)"), std::string::npos)
+        << e.what();
+  }
+  RendererOptions blades;
+  blades.texture_size_px = 100;
+  try {
+    blades.Validate();
+    FAIL() << "no throw";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "renderer.texture_size_px: 100 is not a power of two");
   }
 }
 

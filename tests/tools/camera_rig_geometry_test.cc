@@ -154,10 +154,35 @@ TEST(CameraRigConfigTest, BadValueNamesFileLineAndKey) {
     EXPECT_NE(std::string(e.what()).find("rig.yaml:2:"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("cameras.rate_hz"), std::string::npos) << e.what();
   }
-  YamlMap one_pair = YamlMap::LoadString("cameras:\n  pairs:\n    - {name: a}\n", "rig.yaml");
-  EXPECT_THROW(vehicle::CameraRigConfig::FromYaml(one_pair), ConfigError);
   YamlMap typo = YamlMap::LoadString("cameras:\n  hfov: 60\n", "rig.yaml");
   EXPECT_THROW(vehicle::CameraRigConfig::FromYaml(typo), ConfigError);
+}
+
+// One to four pairs; each listed pair starts from a pair's defaults.
+TEST(CameraRigConfigTest, PairsAreAListOfOneToFour) {
+  YamlMap one = YamlMap::LoadString("cameras:\n  pairs:\n    - {name: a, yaw_deg: 5}\n", "rig.yaml");
+  const vehicle::CameraRigConfig rig = vehicle::CameraRigConfig::FromYaml(one);
+  ASSERT_EQ(rig.pairs.size(), 1u);
+  EXPECT_EQ(rig.pairs[0].name, "a");
+  EXPECT_DOUBLE_EQ(rig.pairs[0].yaw_deg, 5.0);
+  EXPECT_DOUBLE_EQ(rig.pairs[0].pitch_deg, vehicle::StereoPairMount{}.pitch_deg);
+  YamlMap four_map = YamlMap::LoadString(
+      "cameras:\n  pairs:\n    - {name: a}\n    - {name: b}\n    - {name: c}\n    - {name: d}\n", "rig.yaml");
+  EXPECT_EQ(vehicle::CameraRigConfig::FromYaml(four_map).pairs.size(), 4u);
+  for (const char* bad : {"cameras:\n  pairs: []\n",
+                          "cameras:\n  pairs: [{name: a}, {name: b}, {name: c}, {name: d}, {name: e}]\n"}) {
+    YamlMap m = YamlMap::LoadString(bad, "rig.yaml");
+    try {
+      vehicle::CameraRigConfig::FromYaml(m);
+      FAIL() << "accepted " << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("rig.yaml:2:3: cameras.pairs: expected 1 to 4 entries"), std::string::npos)
+          << e.what();
+    }
+  }
+  vehicle::CameraRigConfig none;
+  none.pairs.clear();
+  EXPECT_THROW(none.Validate(), ConfigError);
 }
 
 // Every YAML example in docs/cameras.md loads, and the cameras example is the default rig.

@@ -13,6 +13,7 @@
 #include "tools/common/atomic_file.h"
 #include "tools/common/config_error.h"
 #include "perception/pose/pose_filter.h"
+#include "vehicle/interface/vehicle_file.h"
 #include "vehicle/model/sensor_config.h"
 #include "tools/drive/wheel_command_script.h"
 
@@ -29,11 +30,11 @@ struct AllConfigs {
   PoseFilterOptions filter;
 };
 
+// Decodes a vehicle file's text as the loaders do (an unknown top-level
+// section is an error).
 AllConfigs Decode(const std::string& yaml, const std::string& file) {
-  YamlMap root = YamlMap::LoadString(yaml, file);
-  AllConfigs c{VehicleConfig::FromYaml(root), SensorConfig::FromYaml(root), PoseFilterOptions::FromYaml(root)};
-  root.Finish();
-  return c;
+  YamlMap root = VehicleFile().Parse(yaml, file);
+  return AllConfigs{VehicleConfig::FromYaml(root), SensorConfig::FromYaml(root), PoseFilterOptions::FromYaml(root)};
 }
 
 // The fenced blocks of one language in a Markdown file.
@@ -126,13 +127,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"drive:\n  wheel_radius_m: big\n", "bad.yaml:2:3: drive.wheel_radius_m: expected a number"},
         BadCase{"drive:\n  wheels_per_side: 7\n", "bad.yaml:2:3: drive.wheels_per_side: 7 is out of range"},
         BadCase{"drive:\n  track_width_m: 0.9\n", "bad.yaml: drive.track_width_m (0.9) must not exceed body.width_m"},
-        BadCase{"body:\n  bumper_height_m: 0.1\n", "bad.yaml: body.bumper_height_m (0.1) must be in"},
+        BadCase{"body:\n  bumper_height_m: 0.1\n", "bad.yaml:1:1: body: bumper_height_m (0.1) must be in"},
         BadCase{"sensors:\n  gps:\n    rate_hz: 0.5\n", "bad.yaml:3:5: sensors.gps.rate_hz: 0.5 is out of range"},
         BadCase{"sensors:\n  gps:\n    white_sigma: 1\n", "bad.yaml:3:5: sensors.gps.white_sigma: unknown key"},
         BadCase{"sensors:\n  lidar: {}\n", "bad.yaml:2:3: sensors.lidar: unknown key"},
         BadCase{"sensors:\n  encoders:\n    ticks_per_rev: 10.5\n", "bad.yaml:3:5: sensors.encoders.ticks_per_rev: expected a whole number"},
         BadCase{"pose_filter:\n  gps_sigma_floor_m: -1\n", "bad.yaml:2:3: pose_filter.gps_sigma_floor_m: -1 is out of range"},
-        BadCase{"wheels: 4\n", "bad.yaml:1:1: wheels: unknown key"}));
+        BadCase{"wheels: 4\n", "bad.yaml:1:1: wheels: unknown key"},
+        BadCase{"body: {}\npose_filtr:\n  accel_sigma_mps2: 1\n", "bad.yaml:2:1: pose_filtr: unknown key"}));
 
 }  // namespace
 }  // namespace lagr::vehicle

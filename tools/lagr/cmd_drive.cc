@@ -15,6 +15,7 @@
 #include "sim/world/world_loader.h"
 #include "tools/lagr/command_registry.h"
 #include "tools/common/yaml_map.h"
+#include "vehicle/interface/vehicle_file.h"
 #include "perception/pose/pose_filter.h"
 #include "tools/drive/scripted_drive.h"
 #include "vehicle/model/sensor_config.h"
@@ -42,7 +43,7 @@ int RunDrive(const DriveArgs& args) {
   const sim::World world = sim::LoadWorld(world_path);
   const tools::WheelCommandScript script = tools::WheelCommandScript::LoadFile(args.commands);
   const std::string vehicle_yaml = args.vehicle_yaml.empty() ? DataPath("vehicle/lagr.yaml") : args.vehicle_yaml;
-  YamlMap root = YamlMap::LoadFile(vehicle_yaml);
+  YamlMap root = VehicleFile().Load(vehicle_yaml);
   const vehicle::VehicleConfig vehicle_config = vehicle::VehicleConfig::FromYaml(root);
   const vehicle::SensorConfig sensor_config = vehicle::SensorConfig::FromYaml(root);
   const perception::PoseFilterOptions filter_options = perception::PoseFilterOptions::FromYaml(root);

@@ -1,14 +1,16 @@
 // `lagr render WORLD (--pose X,Y,YAW_DEG | --at-start) --out DIR`: renders the
-// robot's four cameras (two stereo pairs, vehicle/lagr.yaml `cameras`) from a
+// robot's cameras (its stereo pairs, vehicle/lagr.yaml `cameras`) from a
 // vehicle standing on the terrain, runs stereo on each pair, and writes per
 // camera rgb, depth (colour-mapped), labels (colour-coded true classes) and per
 // pair disparity PNGs, plus operator_view.png like Fig. 7 of the paper: each
-// pair's left image side by side (the right pair, which looks left, on the
+// pair's left image side by side (the last pair, which looks left, on the
 // left) with its labels beneath.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
 #include <sstream>
+#include <vector>
 
 #include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
@@ -27,6 +29,7 @@
 #include "tools/common/atomic_file.h"
 #include "tools/common/config_error.h"
 #include "tools/common/yaml_map.h"
+#include "vehicle/interface/vehicle_file.h"
 #include "tools/common/data_dir.h"
 
 namespace lagr::tools {
@@ -127,7 +130,7 @@ int RunRender(const RenderArgs& args) {
   const std::string world_path = sim::ResolveWorldPath(args.world);
   const sim::World world = sim::LoadWorld(world_path);
   const std::string vehicle_yaml = args.vehicle_yaml.empty() ? DataPath("vehicle/lagr.yaml") : args.vehicle_yaml;
-  YamlMap root = YamlMap::LoadFile(vehicle_yaml);
+  YamlMap root = VehicleFile().Load(vehicle_yaml);
   const vehicle::CameraRigConfig rig = vehicle::CameraRigConfig::FromYaml(root);
   Eigen::Vector3d pose(world.course.start_m.x(), world.course.start_m.y(), world.course.start_yaw_rad * 180 / std::numbers::pi);
   if (!args.at_start) {
@@ -144,8 +147,9 @@ int RunRender(const RenderArgs& args) {
 
   fmt::print("render {} at east {:.2f} m, north {:.2f} m, yaw {:.1f} deg (ground z {:.2f} m); {}\n", world_path, pose.x(),
              pose.y(), pose.z(), X_WV.translation().z(), renderer.context().renderer());
-  cv::Mat composite_top[2], composite_bottom[2];
-  for (int p = 0; p < 2; ++p) {
+  const int pairs = static_cast<int>(rig.pairs.size());
+  std::vector<cv::Mat> composite_top(pairs), composite_bottom(pairs);
+  for (int p = 0; p < pairs; ++p) {
     const StereoPairModel model = rig.PairModel(p);
     const sim::StereoRenderResult r =
         sim::RenderStereoFrame(renderer, X_WV, model, p, 0.0, noise, MixSeed(world.course.seed, p), args.ideal);
@@ -174,13 +178,17 @@ int RunRender(const RenderArgs& args) {
     composite_top[p] = ToBgr(r.frame.left);
     composite_bottom[p] = LabelColour(r.left_truth.labels, r.left_truth.rgb);
   }
-  // The right pair looks left: put it on the left, as the operator sees the world.
+  // The pairs look across each other (the robot's right pair looks left): the
+  // last pair on the left, as the operator sees the world.
+  std::reverse(composite_top.begin(), composite_top.end());
+  std::reverse(composite_bottom.begin(), composite_bottom.end());
   cv::Mat top, bottom, composite;
-  cv::hconcat(composite_top[1], composite_top[0], top);
-  cv::hconcat(composite_bottom[1], composite_bottom[0], bottom);
+  cv::hconcat(composite_top, top);
+  cv::hconcat(composite_bottom, bottom);
   cv::vconcat(top, bottom, composite);
   WritePng(args.out + "/operator_view.png", composite);
-  fmt::print("  wrote 4 cameras x (rgb, depth, labels), 2 disparity images and operator_view.png to {}\n", args.out);
+  fmt::print("  wrote {} cameras x (rgb, depth, labels), {} disparity images and operator_view.png to {}\n", 2 * pairs,
+             pairs, args.out);
   return 0;
 }
 
@@ -196,7 +204,7 @@ CommandRun SetUpRender(CLI::App& app) {
 }
 
 const bool kRegistered = RegisterCommand(
-    {"render", "Render the four cameras at a pose: rgb, depth, labels, disparity and an operator view", &SetUpRender});
+    {"render", "Render the cameras at a pose: rgb, depth, labels, disparity and an operator view", &SetUpRender});
 
 }  // namespace
 }  // namespace lagr::tools

@@ -2,22 +2,58 @@
 
 #include <cmath>
 
-#include <fmt/format.h>
-
-#include "tools/common/config_error.h"
+#include "vehicle/interface/vehicle_file.h"
 
 namespace lagr::vehicle {
 namespace {
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
-void Check(bool ok, const std::string& name, double value, const char* what) {
-  if (!ok) throw ConfigError(fmt::format("{} ({}) {}", name, value, what));
-}
-
 }  // namespace
 
-std::array<StereoPairMount, 2> CameraRigConfig::DefaultPairs() {
+const Settings<StereoPairMount>& StereoPairMount::Declaration() {
+  static const Settings<StereoPairMount> s = [] {
+    Settings<StereoPairMount> s("cameras.pairs", "one stereo pair: where its left camera sits and where it looks");
+    s.Field("name", &StereoPairMount::name, "used in `lagr render` file names");
+    s.Field("position_m", &StereoPairMount::position_m, {Range::Any(), Range::Any(), Range::LeftOpen(0, 5)},
+            "m, vehicle frame", "the pair's left camera: x forward, y left, z above the ground under the footprint centre");
+    s.Field("yaw_deg", &StereoPairMount::yaw_deg, Range::Closed(-90, 90), "deg",
+            "+ turns the view left (CCW seen from above)");
+    s.Field("pitch_deg", &StereoPairMount::pitch_deg, Range::Closed(-30, 80), "deg",
+            "+ tilts the view down; 22 deg puts ground from about 1 m to just above the horizon in view "
+            "(vertical FOV 51 deg at 4:3)");
+    s.Field("roll_deg", &StereoPairMount::roll_deg, Range::Closed(-30, 30), "deg", "rotation about the optical axis");
+    return s;
+  }();
+  return s;
+}
+
+const Settings<CameraRigConfig>& CameraRigConfig::Declaration() {
+  static const Settings<CameraRigConfig> s = [] {
+    Settings<CameraRigConfig> s("cameras", "the stereo camera rig");
+    s.Field("width_px", &CameraRigConfig::width_px, Range::Closed(16, 4096), "px",
+            "image width of every camera (640x480 works)");
+    s.Field("height_px", &CameraRigConfig::height_px, Range::Closed(16, 4096), "px", "image height of every camera");
+    s.Field("rate_hz", &CameraRigConfig::rate_hz, Range::LeftOpen(0, 60), "Hz (simulation time)",
+            "frame rate of each pair");
+    s.Field("hfov_deg", &CameraRigConfig::hfov_deg, Range::Closed(10, 150), "deg",
+            "horizontal field of view; fx = fy = (width/2)/tan(hfov/2), principal point at the image centre "
+            "((w-1)/2, (h-1)/2)");
+    s.Field("baseline_m", &CameraRigConfig::baseline_m, Range::LeftOpen(0, 1), "m",
+            "the right camera sits this far along the left camera's +x (rectified pair)");
+    s.Field("noise_sigma", &CameraRigConfig::noise_sigma, Range::Closed(0, 50), "8-bit grey levels",
+            "Gaussian noise added to every channel of every pixel, seeded per frame");
+    s.Field("exposure_gain", &CameraRigConfig::exposure_gain, Range::LeftOpen(0, 4), "factor",
+            "multiplies every channel before the noise, then clamped to [0, 255]");
+    s.List(&CameraRigConfig::pairs, 1, 4,
+           "the stereo pairs; the default, the robot's two: `pairs[0]` the LEFT pair (looks right, yaw -20), "
+           "`pairs[1]` the RIGHT pair (looks left, yaw +20), at [0.3, ±0.1, 1.05]");
+    return s;
+  }();
+  return s;
+}
+
+std::vector<StereoPairMount> CameraRigConfig::DefaultPairs() {
   StereoPairMount left;
   left.name = "left";
   left.position_m = Eigen::Vector3d(0.3, 0.1, 1.05);
@@ -29,61 +65,12 @@ std::array<StereoPairMount, 2> CameraRigConfig::DefaultPairs() {
   return {left, right};
 }
 
-void CameraRigConfig::Validate() const {
-  Check(width_px >= 16 && width_px <= 4096, "cameras.width_px", width_px, "must be in [16, 4096]");
-  Check(height_px >= 16 && height_px <= 4096, "cameras.height_px", height_px, "must be in [16, 4096]");
-  Check(rate_hz > 0 && rate_hz <= 60, "cameras.rate_hz", rate_hz, "must be in (0, 60]");
-  Check(hfov_deg >= 10 && hfov_deg <= 150, "cameras.hfov_deg", hfov_deg, "must be in [10, 150]");
-  Check(baseline_m > 0 && baseline_m <= 1, "cameras.baseline_m", baseline_m, "must be in (0, 1]");
-  Check(noise_sigma >= 0 && noise_sigma <= 50, "cameras.noise_sigma", noise_sigma, "must be in [0, 50]");
-  Check(exposure_gain > 0 && exposure_gain <= 4, "cameras.exposure_gain", exposure_gain, "must be in (0, 4]");
-  for (int i = 0; i < 2; ++i) {
-    const StereoPairMount& p = pairs[i];
-    const std::string key = fmt::format("cameras.pairs[{}]", i);
-    Check(p.position_m.z() > 0 && p.position_m.z() <= 5, key + ".position_m[2]", p.position_m.z(), "must be in (0, 5]");
-    Check(std::abs(p.yaw_deg) <= 90, key + ".yaw_deg", p.yaw_deg, "must be in [-90, 90]");
-    Check(p.pitch_deg >= -30 && p.pitch_deg <= 80, key + ".pitch_deg", p.pitch_deg, "must be in [-30, 80]");
-    Check(std::abs(p.roll_deg) <= 30, key + ".roll_deg", p.roll_deg, "must be in [-30, 30]");
-  }
-}
+void CameraRigConfig::Validate() const { Declaration().Validate(*this); }
 
-CameraRigConfig CameraRigConfig::FromYaml(YamlMap& root) {
-  CameraRigConfig c;
-  if (auto m = root.GetMap("cameras")) {
-    c.width_px = m->GetInt("width_px", c.width_px, Range::Closed(16, 4096));
-    c.height_px = m->GetInt("height_px", c.height_px, Range::Closed(16, 4096));
-    c.rate_hz = m->Get("rate_hz", c.rate_hz, Range::LeftOpen(0, 60));
-    c.hfov_deg = m->Get("hfov_deg", c.hfov_deg, Range::Closed(10, 150));
-    c.baseline_m = m->Get("baseline_m", c.baseline_m, Range::LeftOpen(0, 1));
-    c.noise_sigma = m->Get("noise_sigma", c.noise_sigma, Range::Closed(0, 50));
-    c.exposure_gain = m->Get("exposure_gain", c.exposure_gain, Range::LeftOpen(0, 4));
-    if (m->Has("pairs")) {
-      std::vector<YamlMap> pairs = m->GetMapList("pairs");
-      if (pairs.size() != 2) m->Fail("pairs", fmt::format("expected exactly 2 pairs (left, right), got {}", pairs.size()));
-      for (int i = 0; i < 2; ++i) {
-        StereoPairMount& p = c.pairs[i];
-        YamlMap& pm = pairs[i];
-        p.name = pm.GetString("name", p.name);
-        p.position_m = pm.GetVector3("position_m", p.position_m);
-        if (!(p.position_m.z() > 0 && p.position_m.z() <= 5)) {
-          pm.Fail("position_m", fmt::format("height {} is out of range (0, 5]", p.position_m.z()));
-        }
-        p.yaw_deg = pm.Get("yaw_deg", p.yaw_deg, Range::Closed(-90, 90));
-        p.pitch_deg = pm.Get("pitch_deg", p.pitch_deg, Range::Closed(-30, 80));
-        p.roll_deg = pm.Get("roll_deg", p.roll_deg, Range::Closed(-30, 30));
-        pm.Finish();
-      }
-    } else {
-      m->GetMapList("pairs");  // marks the key as read
-    }
-    m->Finish();
-  }
-  c.Validate();
-  return c;
-}
+CameraRigConfig CameraRigConfig::FromYaml(YamlMap& root) { return Declaration().FromParent(root); }
 
 CameraRigConfig CameraRigConfig::LoadFile(const std::string& path) {
-  YamlMap root = YamlMap::LoadFile(path);
+  YamlMap root = VehicleFile().Load(path);
   return FromYaml(root);
 }
 

@@ -1,5 +1,6 @@
 // CameraRigConfig: the `cameras` section of vehicle/lagr.yaml, the LAGR robot's
-// two stereo pairs on the sensor mast (docs/cameras.md lists every key).
+// stereo pairs on the sensor mast (two on the robot; one to four here;
+// docs/cameras.md lists every key).
 //
 // Each pair is a rectified pinhole pair; the right camera sits baseline_m along
 // the left camera's +x. As on the robot, the LEFT pair is yawed to the RIGHT and
@@ -9,14 +10,14 @@
 // exposure gain applied to both images of a pair.
 #pragma once
 
-#include <array>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "tools/common/settings.h"
 #include "vehicle/interface/sensor_msgs.h"
-#include "tools/common/yaml_map.h"
 
 namespace lagr::vehicle {
 
@@ -28,6 +29,8 @@ struct StereoPairMount {
   double yaw_deg = 0.0;    // + turns the view to the left (CCW seen from above)
   double pitch_deg = 22.0; // + tilts the view down
   double roll_deg = 0.0;   // + rotates the image clockwise as seen by the camera
+
+  static const Settings<StereoPairMount>& Declaration();
 };
 
 struct CameraRigConfig {
@@ -38,18 +41,20 @@ struct CameraRigConfig {
   double baseline_m = 0.12;
   double noise_sigma = 2.0;    // Gaussian pixel noise, in 8-bit grey levels
   double exposure_gain = 1.0;  // multiplies every channel before noise and clamping
-  // pairs[0]: the left pair (looks right); pairs[1]: the right pair (looks left).
-  std::array<StereoPairMount, 2> pairs = DefaultPairs();
+  // 1 to 4 pairs. The default, the robot's: pairs[0] the left pair (looks
+  // right), pairs[1] the right pair (looks left).
+  std::vector<StereoPairMount> pairs = DefaultPairs();
 
-  static std::array<StereoPairMount, 2> DefaultPairs();
+  static std::vector<StereoPairMount> DefaultPairs();
 
-  // Throws ConfigError naming the field and value ("cameras.rate_hz (0) must be positive").
+  // Throws ConfigError naming the key and value ("cameras.rate_hz: 0 is out of range: ...").
   void Validate() const;
-  // Decodes the `cameras` section of a lagr.yaml-like root mapping (absent = defaults), then validates.
+  // Decodes the `cameras` section of a vehicle file's root mapping (absent = defaults), then validates.
   static CameraRigConfig FromYaml(YamlMap& root);
   static CameraRigConfig LoadFile(const std::string& path);
+  static const Settings<CameraRigConfig>& Declaration();
 
-  // The rectified pinhole intrinsics shared by all four cameras.
+  // The rectified pinhole intrinsics shared by all cameras.
   PinholeIntrinsics Intrinsics() const;
   // Pose of pair i's left camera (OpenCV optical frame) in the vehicle frame.
   Eigen::Isometry3d X_VC(int pair_index) const;

@@ -1,109 +1,105 @@
 #include "vehicle/model/sensor_config.h"
 
-#include <fmt/format.h>
-
-#include "tools/common/config_error.h"
+#include "vehicle/interface/vehicle_file.h"
 
 namespace lagr::vehicle {
-namespace {
 
-void RequirePositive(const char* name, double v) {
-  if (!(v > 0.0)) throw ConfigError(fmt::format("{} ({}) must be positive", name, v));
-}
-void RequireNonNegative(const char* name, double v) {
-  if (!(v >= 0.0)) throw ConfigError(fmt::format("{} ({}) must be >= 0", name, v));
-}
-
-}  // namespace
-
-void SensorConfig::Validate() const {
-  RequirePositive("sensors.gps.rate_hz", gps.rate_hz);
-  RequireNonNegative("sensors.gps.white_sigma_m", gps.white_sigma_m);
-  RequireNonNegative("sensors.gps.bias_sigma_m", gps.bias_sigma_m);
-  RequirePositive("sensors.gps.bias_tau_s", gps.bias_tau_s);
-  RequireNonNegative("sensors.gps.dropout_rate_per_s", gps.dropout_rate_per_s);
-  RequirePositive("sensors.gps.dropout_mean_s", gps.dropout_mean_s);
-  RequirePositive("sensors.imu.rate_hz", imu.rate_hz);
-  RequireNonNegative("sensors.imu.accel_sigma_mps2", imu.accel_sigma_mps2);
-  RequireNonNegative("sensors.imu.accel_bias_sigma_mps2", imu.accel_bias_sigma_mps2);
-  RequireNonNegative("sensors.imu.gyro_sigma_radps", imu.gyro_sigma_radps);
-  RequireNonNegative("sensors.imu.gyro_bias_sigma_radps", imu.gyro_bias_sigma_radps);
-  RequirePositive("sensors.imu.tilt_correction_tau_s", imu.tilt_correction_tau_s);
-  RequirePositive("sensors.encoders.rate_hz", encoders.rate_hz);
-  if (encoders.ticks_per_rev < 1) {
-    throw ConfigError(fmt::format("sensors.encoders.ticks_per_rev ({}) must be at least 1", encoders.ticks_per_rev));
-  }
-  RequirePositive("sensors.ir.rate_hz", ir.rate_hz);
-  RequirePositive("sensors.ir.max_range_m", ir.max_range_m);
-  RequireNonNegative("sensors.ir.sigma_m", ir.sigma_m);
-  RequirePositive("sensors.ir.mount_height_m", ir.mount_height_m);
-  RequirePositive("sensors.bumper.rate_hz", bumper.rate_hz);
-  RequirePositive("sensors.motors.rate_hz", motors.rate_hz);
-  RequireNonNegative("sensors.motors.current_sigma_a", motors.current_sigma_a);
-  RequirePositive("sensors.motors.slip_min_speed_mps", motors.slip_min_speed_mps);
+const Settings<GpsConfig>& GpsConfig::Declaration() {
+  static const Settings<GpsConfig> s = [] {
+    Settings<GpsConfig> s("sensors.gps", "GPS fixes of the V origin");
+    s.Field("rate_hz", &GpsConfig::rate_hz, Range::Closed(1, 50), "Hz", "fix rate (the LAGR receiver: 5–10 Hz)");
+    s.Field("white_sigma_m", &GpsConfig::white_sigma_m, Range::Closed(0, 50), "m", "per-axis white noise");
+    s.Field("bias_sigma_m", &GpsConfig::bias_sigma_m, Range::Closed(0, 50), "m", "per-axis stationary std of the bias");
+    s.Field("bias_tau_s", &GpsConfig::bias_tau_s, Range::LeftOpen(0, 1e6), "s", "bias correlation time");
+    s.Field("dropout_rate_per_s", &GpsConfig::dropout_rate_per_s, Range::Closed(0, 10), "1/s",
+            "mean dropouts starting per second; 0 = none");
+    s.Field("dropout_mean_s", &GpsConfig::dropout_mean_s, Range::LeftOpen(0, 600), "s", "mean dropout length");
+    return s;
+  }();
+  return s;
 }
 
-SensorConfig SensorConfig::FromYaml(YamlMap& root) {
-  SensorConfig c;
-  if (auto s = root.GetMap("sensors")) {
-    if (auto m = s->GetMap("gps")) {
-      GpsConfig& g = c.gps;
-      g.rate_hz = m->Get("rate_hz", g.rate_hz, Range::Closed(1, 50));
-      g.white_sigma_m = m->Get("white_sigma_m", g.white_sigma_m, Range::Closed(0, 50));
-      g.bias_sigma_m = m->Get("bias_sigma_m", g.bias_sigma_m, Range::Closed(0, 50));
-      g.bias_tau_s = m->Get("bias_tau_s", g.bias_tau_s, Range::LeftOpen(0, 1e6));
-      g.dropout_rate_per_s = m->Get("dropout_rate_per_s", g.dropout_rate_per_s, Range::Closed(0, 10));
-      g.dropout_mean_s = m->Get("dropout_mean_s", g.dropout_mean_s, Range::LeftOpen(0, 600));
-      m->Finish();
-    }
-    if (auto m = s->GetMap("imu")) {
-      ImuConfig& i = c.imu;
-      i.rate_hz = m->Get("rate_hz", i.rate_hz, Range::Closed(1, 1000));
-      i.accel_sigma_mps2 = m->Get("accel_sigma_mps2", i.accel_sigma_mps2, Range::Closed(0, 10));
-      i.accel_bias_sigma_mps2 = m->Get("accel_bias_sigma_mps2", i.accel_bias_sigma_mps2, Range::Closed(0, 10));
-      i.gyro_sigma_radps = m->Get("gyro_sigma_radps", i.gyro_sigma_radps, Range::Closed(0, 1));
-      i.gyro_bias_sigma_radps = m->Get("gyro_bias_sigma_radps", i.gyro_bias_sigma_radps, Range::Closed(0, 1));
-      i.tilt_correction_tau_s = m->Get("tilt_correction_tau_s", i.tilt_correction_tau_s, Range::LeftOpen(0, 1e4));
-      m->Finish();
-    }
-    if (auto m = s->GetMap("encoders")) {
-      c.encoders.rate_hz = m->Get("rate_hz", c.encoders.rate_hz, Range::Closed(1, 1000));
-      c.encoders.ticks_per_rev = m->GetInt("ticks_per_rev", c.encoders.ticks_per_rev, Range::Closed(1, 1 << 20));
-      m->Finish();
-    }
-    if (auto m = s->GetMap("ir")) {
-      IrConfig& r = c.ir;
-      r.rate_hz = m->Get("rate_hz", r.rate_hz, Range::Closed(1, 1000));
-      r.max_range_m = m->Get("max_range_m", r.max_range_m, Range::LeftOpen(0, 10));
-      r.sigma_m = m->Get("sigma_m", r.sigma_m, Range::Closed(0, 1));
-      r.mount_height_m = m->Get("mount_height_m", r.mount_height_m, Range::LeftOpen(0, 2));
-      r.lateral_offset_m = m->Get("lateral_offset_m", r.lateral_offset_m, Range::Closed(0, 2));
-      r.outward_angle_deg = m->Get("outward_angle_deg", r.outward_angle_deg, Range::Closed(-90, 90));
-      m->Finish();
-    }
-    if (auto m = s->GetMap("bumper")) {
-      c.bumper.rate_hz = m->Get("rate_hz", c.bumper.rate_hz, Range::Closed(1, 1000));
-      m->Finish();
-    }
-    if (auto m = s->GetMap("motors")) {
-      MotorSensorConfig& o = c.motors;
-      o.rate_hz = m->Get("rate_hz", o.rate_hz, Range::Closed(1, 1000));
-      o.current_sigma_a = m->Get("current_sigma_a", o.current_sigma_a, Range::Closed(0, 100));
-      o.slip_min_speed_mps = m->Get("slip_min_speed_mps", o.slip_min_speed_mps, Range::LeftOpen(0, 10));
-      m->Finish();
-    }
-    s->Finish();
-  }
-  try {
-    c.Validate();
-  } catch (const ConfigError& e) {
-    throw ConfigError(fmt::format("{}: {}", root.file(), e.what()));
-  }
-  return c;
+const Settings<ImuConfig>& ImuConfig::Declaration() {
+  static const Settings<ImuConfig> s = [] {
+    Settings<ImuConfig> s("sensors.imu", "the INS at the centre of mass");
+    s.Field("rate_hz", &ImuConfig::rate_hz, Range::Closed(1, 1000), "Hz", "sample rate");
+    s.Field("accel_sigma_mps2", &ImuConfig::accel_sigma_mps2, Range::Closed(0, 10), "m/s²",
+            "white noise per axis per sample");
+    s.Field("accel_bias_sigma_mps2", &ImuConfig::accel_bias_sigma_mps2, Range::Closed(0, 10), "m/s²",
+            "std of the per-axis turn-on bias");
+    s.Field("gyro_sigma_radps", &ImuConfig::gyro_sigma_radps, Range::Closed(0, 1), "rad/s",
+            "white noise per axis per sample");
+    s.Field("gyro_bias_sigma_radps", &ImuConfig::gyro_bias_sigma_radps, Range::Closed(0, 1), "rad/s",
+            "std of the per-axis turn-on bias");
+    s.Field("tilt_correction_tau_s", &ImuConfig::tilt_correction_tau_s, Range::LeftOpen(0, 1e4), "s",
+            "time constant of the roll/pitch levelling");
+    return s;
+  }();
+  return s;
 }
+
+const Settings<EncoderConfig>& EncoderConfig::Declaration() {
+  static const Settings<EncoderConfig> s = [] {
+    Settings<EncoderConfig> s("sensors.encoders", "cumulative wheel encoder ticks per side");
+    s.Field("rate_hz", &EncoderConfig::rate_hz, Range::Closed(1, 1000), "Hz", "sample rate");
+    s.Field("ticks_per_rev", &EncoderConfig::ticks_per_rev, Range::Closed(1, 1 << 20), "ticks", "quantization");
+    return s;
+  }();
+  return s;
+}
+
+const Settings<IrConfig>& IrConfig::Declaration() {
+  static const Settings<IrConfig> s = [] {
+    Settings<IrConfig> s("sensors.ir", "the two forward IR rangers");
+    s.Field("rate_hz", &IrConfig::rate_hz, Range::Closed(1, 1000), "Hz", "sample rate");
+    s.Include(IrRangerMounts::Declaration());
+    s.Field("sigma_m", &IrConfig::sigma_m, Range::Closed(0, 1), "m", "range noise");
+    return s;
+  }();
+  return s;
+}
+
+const Settings<BumperConfig>& BumperConfig::Declaration() {
+  static const Settings<BumperConfig> s = [] {
+    Settings<BumperConfig> s("sensors.bumper", "the physical front bumper");
+    s.Field("rate_hz", &BumperConfig::rate_hz, Range::Closed(1, 1000), "Hz", "sample rate");
+    return s;
+  }();
+  return s;
+}
+
+const Settings<MotorSensorConfig>& MotorSensorConfig::Declaration() {
+  static const Settings<MotorSensorConfig> s = [] {
+    Settings<MotorSensorConfig> s("sensors.motors", "motor current and the wheel-slip indicator");
+    s.Field("rate_hz", &MotorSensorConfig::rate_hz, Range::Closed(1, 1000), "Hz", "sample rate");
+    s.Field("current_sigma_a", &MotorSensorConfig::current_sigma_a, Range::Closed(0, 100), "A", "current sense noise");
+    s.Field("slip_min_speed_mps", &MotorSensorConfig::slip_min_speed_mps, Range::LeftOpen(0, 10), "m/s",
+            "below this wheel speed the indicator reads 0");
+    return s;
+  }();
+  return s;
+}
+
+const Settings<SensorConfig>& SensorConfig::Declaration() {
+  static const Settings<SensorConfig> s = [] {
+    Settings<SensorConfig> s("sensors", "every sensor but the cameras, sampled on the simulation clock");
+    s.Section(&SensorConfig::gps);
+    s.Section(&SensorConfig::imu);
+    s.Section(&SensorConfig::encoders);
+    s.Section(&SensorConfig::ir);
+    s.Section(&SensorConfig::bumper);
+    s.Section(&SensorConfig::motors);
+    return s;
+  }();
+  return s;
+}
+
+void SensorConfig::Validate() const { Declaration().Validate(*this); }
+
+SensorConfig SensorConfig::FromYaml(YamlMap& root) { return Declaration().FromParent(root); }
 
 SensorConfig SensorConfig::LoadFile(const std::string& path) {
-  YamlMap root = YamlMap::LoadFile(path);
+  YamlMap root = VehicleFile().Load(path);
   return FromYaml(root);
 }
 

@@ -10,6 +10,7 @@
 
 #include "tools/common/concurrent_for_each.h"
 #include "tools/common/yaml_map.h"
+#include "vehicle/interface/vehicle_file.h"
 
 namespace lagr::onboard {
 namespace {
@@ -59,10 +60,11 @@ OnboardMode ParseOnboardMode(const std::string& name) {
 
 OnboardConfig OnboardConfig::Load(const std::string& vehicle_yaml, const std::string& planner_yaml) {
   OnboardConfig c;
-  c.pose_filter = perception::PoseFilterOptions::LoadFile(vehicle_yaml);
-  c.perception = perception::LoadPerceptionOptions(vehicle_yaml);
-  YamlMap root = YamlMap::LoadFile(vehicle_yaml);
-  if (auto section = root.GetMap("perception")) c.stereo = perception::StereoOptions::FromYaml(*section);
+  YamlMap root = VehicleFile().Load(vehicle_yaml);
+  c.pose_filter = perception::PoseFilterOptions::FromYaml(root);
+  YamlMap perception = root.RequireMap("perception");
+  c.perception = perception::DecodePerceptionOptions(perception);
+  c.stereo = perception::StereoOptions::FromYaml(perception);
   c.planner = planner::PlannerOptions::LoadFile(planner_yaml);
   return c;
 }

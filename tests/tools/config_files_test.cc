@@ -1,0 +1,101 @@
+// The vehicle file and the planner file as wholes: every loader of either
+// rejects a misspelt top-level section with file:line:key (it used to be
+// ignored silently, giving the defaults), and accepts the shipped files.
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "perception/learner/perception_options.h"
+#include "perception/pose/pose_filter.h"
+#include "planner/planner_options.h"
+#include "tools/common/atomic_file.h"
+#include "tools/common/config_error.h"
+#include "vehicle/interface/robot_description.h"
+#include "vehicle/interface/vehicle_file.h"
+#include "vehicle/model/camera_rig_config.h"
+#include "vehicle/model/sensor_config.h"
+#include "vehicle/model/vehicle_config.h"
+#include "vehicle/onboard/onboard_stack.h"
+
+namespace lagr {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kVehicleYaml = LAGR_SOURCE_DIR "/vehicle/lagr.yaml";
+const std::string kPlannerYaml = LAGR_SOURCE_DIR "/planner/planner.yaml";
+
+// The shipped file with `line` appended, written to a temporary file.
+std::string WithExtraLines(const std::string& shipped, const std::string& lines, const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/config_files_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/" + name;
+  WriteFileAtomically(path, ReadFileToString(shipped) + lines);
+  return path;
+}
+
+int LineCount(const std::string& path) {
+  const std::string text = ReadFileToString(path);
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+std::string ErrorOf(const std::function<void()>& load) {
+  try {
+    load();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ConfigFilesTest, TheShippedFilesLoadThroughEveryLoader) {
+  EXPECT_NO_THROW(vehicle::VehicleConfig::LoadFile(kVehicleYaml));
+  EXPECT_NO_THROW(vehicle::SensorConfig::LoadFile(kVehicleYaml));
+  EXPECT_NO_THROW(vehicle::CameraRigConfig::LoadFile(kVehicleYaml));
+  EXPECT_NO_THROW(perception::PoseFilterOptions::LoadFile(kVehicleYaml));
+  EXPECT_NO_THROW(perception::LoadPerceptionOptions(kVehicleYaml));
+  EXPECT_NO_THROW(RobotDescription::LoadFile(kVehicleYaml));
+  EXPECT_NO_THROW(planner::PlannerOptions::LoadFile(kPlannerYaml));
+  EXPECT_NO_THROW(onboard::OnboardConfig::Load(kVehicleYaml, kPlannerYaml));
+}
+
+TEST(ConfigFilesTest, AMisspeltVehicleSectionIsAnErrorForEveryLoader) {
+  const std::string path = WithExtraLines(kVehicleYaml, "pose_filtr:\n  accel_sigma_mps2: 0.9\n", "lagr.yaml");
+  const std::string expected =
+      fmt::format("{}:{}:1: pose_filtr: unknown key (expected one of: ", path, LineCount(kVehicleYaml) + 1);
+  const std::vector<std::pair<std::string, std::function<void()>>> loaders = {
+      {"VehicleConfig", [&] { vehicle::VehicleConfig::LoadFile(path); }},
+      {"SensorConfig", [&] { vehicle::SensorConfig::LoadFile(path); }},
+      {"CameraRigConfig", [&] { vehicle::CameraRigConfig::LoadFile(path); }},
+      {"PoseFilterOptions", [&] { perception::PoseFilterOptions::LoadFile(path); }},
+      {"PerceptionOptions", [&] { perception::LoadPerceptionOptions(path); }},
+      {"RobotDescription", [&] { RobotDescription::LoadFile(path); }},
+      {"OnboardConfig", [&] { onboard::OnboardConfig::Load(path, kPlannerYaml); }},
+  };
+  for (const auto& [name, load] : loaders) EXPECT_THAT(ErrorOf(load), HasSubstr(expected)) << name;
+  // The message lists the sections the file may hold.
+  std::string all;
+  for (const FileSection& s : VehicleFile().sections()) all += (all.empty() ? "" : ", ") + s.name;
+  EXPECT_THAT(ErrorOf(loaders[0].second), HasSubstr("(expected one of: " + all + ")"));
+}
+
+TEST(ConfigFilesTest, AMisspeltPlannerSectionIsAnErrorForEveryLoader) {
+  const std::string top = WithExtraLines(kPlannerYaml, "planer:\n  follower: {lookahead_m: 2.0}\n", "planner.yaml");
+  const std::string expected =
+      fmt::format("{}:{}:1: planer: unknown key (expected one of: planner)", top, LineCount(kPlannerYaml) + 1);
+  EXPECT_EQ(ErrorOf([&] { planner::PlannerOptions::LoadFile(top); }), expected);
+  EXPECT_EQ(ErrorOf([&] { onboard::OnboardConfig::Load(kVehicleYaml, top); }), expected);
+  // Inside `planner:`, a misspelt section is the unknown key it is.
+  const std::string inner = WithExtraLines(kPlannerYaml, "  folower:\n    lookahead_m: 2.0\n", "planner_inner.yaml");
+  EXPECT_EQ(ErrorOf([&] { planner::PlannerOptions::LoadFile(inner); }),
+            fmt::format("{}:{}:3: planner.folower: unknown key", inner, LineCount(kPlannerYaml) + 1));
+}
+
+}  // namespace
+}  // namespace lagr
