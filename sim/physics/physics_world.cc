@@ -84,7 +84,7 @@ const Settings<PhysicsOptions>& PhysicsOptions::Declaration() {
   static const Settings<O> s = [] {
     const Range pos = Range::Positive(), nonneg = Range::NonNegative();
     Settings<O> s("physics", "the Bullet world (code defaults, not in any file)");
-    s.Field("step_s", &O::step_s, Range::LeftOpen(0, 0.02), "s", "fixed physics step");
+    s.Field("step_s", &O::step_s, Range::LeftOpen(0, 0.02), "s", "fixed physics step (1/240 s)");
     s.Field("gravity_mps2", &O::gravity_mps2, pos, "m/s²", "gravity");
     s.Field("solver_iterations", &O::solver_iterations, Range::Closed(1, 1e6), "",
             "Bullet sequential-impulse iterations");

@@ -4,8 +4,6 @@
 // malformed CSV exits 2 naming the file and line; `lagr check` exits 2 with the
 // file:line:col message on bad worlds and 0 on worlds/field.yaml. Each case
 // runs the built binary (LAGR_BINARY_DIR/bin/lagr) in a child process.
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -19,6 +17,7 @@
 
 #include "sim/physics/physics_world.h"
 #include "tools/common/atomic_file.h"
+#include "tests/tools/lagr_program_helpers.h"
 #include "vehicle/model/sensor_config.h"
 
 namespace lagr::tools {
@@ -27,27 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
-
-struct ProgramRun {
-  int exit_status = -1;
-  std::string out;
-  std::string err;
-};
-
-// Runs `lagr ARGS` from the source tree, capturing stdout and stderr in `dir`.
-ProgramRun RunLagr(const std::string& args, const std::string& dir) {
-  fs::create_directories(dir);
-  const std::string out_path = dir + "/stdout.txt";
-  const std::string err_path = dir + "/stderr.txt";
-  const std::string command = std::string("cd '") + LAGR_SOURCE_DIR + "' && '" + LAGR_BINARY_DIR + "/bin/lagr' " +
-                              args + " >'" + out_path + "' 2>'" + err_path + "'";
-  const int raw = std::system(command.c_str());
-  ProgramRun r;
-  r.exit_status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = fs::exists(out_path) ? ReadFileToString(out_path) : "";
-  r.err = fs::exists(err_path) ? ReadFileToString(err_path) : "";
-  return r;
-}
 
 std::string FreshDir(const std::string& name) {
   const std::string dir = ::testing::TempDir() + "/drive_command_test/" + name;
