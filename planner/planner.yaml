@@ -1,6 +1,7 @@
 # The planner layer's defaults: world model, cost map, OMPL planner, replanner,
 # path follower, reflexes and navigator. Every key, its unit, default and
-# range: docs/planner.md. Decoded by planner/planner_options.h.
+# range: docs/planner.md. Decoded by planner/planner_options.h. The robot's
+# footprint, track, top speed and bumper are the vehicle file's (body, drive).
 planner:
   world_model:
     resolution_m: 0.2
@@ -26,8 +27,6 @@ planner:
     cost_per_probability: 6.0
     free_probability: 0.0
     lethal_probability: 0.65
-    vehicle_length_m: 1.2
-    vehicle_width_m: 0.7
     lethal_inflation_m: 0.35
     cost_inflation_m: 0.7
     inflation_cost: 3.0
@@ -52,8 +51,6 @@ planner:
     retry_period_s: 0.5
   follower:
     lookahead_m: 1.2
-    max_speed_mps: 1.3
-    track_width_m: 0.6
     turn_in_place_rad: 0.9
     turn_in_place_rate_radps: 1.2
     max_yaw_rate_radps: 1.5
@@ -65,7 +62,7 @@ planner:
     backup_distance_m: 1.0
     backup_speed_mps: 0.4
     backup_timeout_s: 6.0
-    hit_ahead_m: 0.7
+    hit_beyond_bumper_m: 0.1
     hit_half_width_m: 0.3
     ir_slow_m: 1.0
     ir_stop_m: 0.35

@@ -56,8 +56,6 @@ const Settings<CostMapOptions>& CostMapOptions::Declaration() {
             "observed cells at or under it cost nothing, so ground read through label noise costs no more than "
             "unknown ground (see the cost measure); 0: off; at most `lethal_probability`");
     s.Field("lethal_probability", &O::lethal_probability, Range::LeftOpen(0.0, 1.0), "", "at or above: lethal");
-    s.Field("vehicle_length_m", &O::vehicle_length_m, Range::Positive(), "m", "footprint (driven-over marking)");
-    s.Field("vehicle_width_m", &O::vehicle_width_m, Range::Positive(), "m", "footprint");
     s.Field("lethal_inflation_m", &O::lethal_inflation_m, nonneg, "m", "lethal growth (half the width)");
     s.Field("cost_inflation_m", &O::cost_inflation_m, nonneg, "m", "decaying cost out to this radius");
     s.Field("inflation_cost", &O::inflation_cost, nonneg, "1/m", "cost at the lethal edge");
@@ -65,6 +63,8 @@ const Settings<CostMapOptions>& CostMapOptions::Declaration() {
             "cost of a sensed-only obstacle at even odds of it being passable (scaled by the odds the learner "
             "reports), which learn mode probes instead of treating as lethal; 0: lethal (planner/planner.yaml sets 6 "
             "for learn mode; geometry and oracle mode always run with 0; see the cost measure)");
+    s.Retired("vehicle_length_m", "the footprint is the robot's: body.length_m of the vehicle file");
+    s.Retired("vehicle_width_m", "the footprint is the robot's: body.width_m of the vehicle file");
     s.Rules([](const O& o, const SettingsRules& r) {
       r.Require(o.free_probability <= o.lethal_probability,
                 fmt::format("free_probability ({}) must not exceed lethal_probability ({})", o.free_probability,
@@ -124,20 +124,23 @@ const Settings<PathFollowerOptions>& PathFollowerOptions::Declaration() {
     const Range pos = Range::Positive(), nonneg = Range::NonNegative();
     Settings<O> s("planner.follower", "pure pursuit for the skid-steer drive");
     s.Field("lookahead_m", &O::lookahead_m, pos, "m", "pure-pursuit lookahead");
-    s.Field("max_speed_mps", &O::max_speed_mps, Range::LeftOpen(0.0, 1.3), "m/s", "top speed");
-    s.Field("track_width_m", &O::track_width_m, pos, "m", "wheel track for the wheel speeds");
+    s.Field("max_speed_mps", &O::max_speed_mps, pos, "m/s",
+            "top speed, at most the robot's (`drive.max_speed_mps` of the vehicle file)", "the robot's");
     s.Field("turn_in_place_rad", &O::turn_in_place_rad, Range::Closed(0.0, 3.15), "rad",
             "heading error that starts a turn in place");
     s.Field("turn_in_place_rate_radps", &O::turn_in_place_rate_radps, pos, "rad/s", "turn-in-place yaw rate");
     s.Field("max_yaw_rate_radps", &O::max_yaw_rate_radps, pos, "rad/s", "yaw rate cap while driving");
     s.Field("goal_slow_distance_m", &O::goal_slow_distance_m, nonneg, "m", "ramp down within this of the path end");
-    s.Field("min_speed_mps", &O::min_speed_mps, nonneg, "m/s", "floor of that ramp; at most `max_speed_mps`");
+    s.Field("min_speed_mps", &O::min_speed_mps, nonneg, "m/s", "floor of that ramp; at most the top speed");
     s.Field("slow_cost", &O::slow_cost, pos, "1/m", "cell cost that halves the speed");
     s.Field("slow_window_m", &O::slow_window_m, nonneg, "m", "look this far ahead for costs");
+    s.Retired("track_width_m", "the wheel track is the robot's: drive.track_width_m of the vehicle file");
     s.Rules([](const O& o, const SettingsRules& r) {
-      r.Require(o.min_speed_mps <= o.max_speed_mps,
-                fmt::format("min_speed_mps ({}) must not exceed max_speed_mps ({})", o.min_speed_mps,
-                            o.max_speed_mps));
+      if (o.max_speed_mps) {
+        r.Require(o.min_speed_mps <= *o.max_speed_mps,
+                  fmt::format("min_speed_mps ({}) must not exceed max_speed_mps ({})", o.min_speed_mps,
+                              *o.max_speed_mps));
+      }
     });
     return s;
   }();
@@ -150,9 +153,10 @@ const Settings<ReflexOptions>& ReflexOptions::Declaration() {
     const Range pos = Range::Positive(), nonneg = Range::NonNegative();
     Settings<O> s("planner.reflexes", "bumper, IR and stuck reflexes");
     s.Field("backup_distance_m", &O::backup_distance_m, pos, "m", "distance backed up after a hit");
-    s.Field("backup_speed_mps", &O::backup_speed_mps, Range::LeftOpen(0.0, 1.3), "m/s", "backing speed");
+    s.Field("backup_speed_mps", &O::backup_speed_mps, pos, "m/s", "backing speed, at most the robot's top speed");
     s.Field("backup_timeout_s", &O::backup_timeout_s, pos, "s", "stop backing after this long");
-    s.Field("hit_ahead_m", &O::hit_ahead_m, nonneg, "m", "hit point ahead of the footprint centre");
+    s.Field("hit_beyond_bumper_m", &O::hit_beyond_bumper_m, nonneg, "m",
+            "hit point beyond the robot's bumper face (`body.length_m` / 2 ahead of the footprint centre)");
     s.Field("hit_half_width_m", &O::hit_half_width_m, nonneg, "m", "cells marked either side of it");
     s.Field("ir_slow_m", &O::ir_slow_m, nonneg, "m", "IR range that starts slowing");
     s.Field("ir_stop_m", &O::ir_stop_m, nonneg, "m", "IR range that stops; at most `ir_slow_m`");
@@ -161,6 +165,7 @@ const Settings<ReflexOptions>& ReflexOptions::Declaration() {
     s.Field("stall_current_a", &O::stall_current_a, pos, "A", "motor current of a stall");
     s.Field("stall_speed_mps", &O::stall_speed_mps, pos, "m/s", "a stall is slower than this");
     s.Field("stall_time_s", &O::stall_time_s, pos, "s", "high current and low speed this long = stall");
+    s.Retired("hit_ahead_m", "the hit point lies hit_beyond_bumper_m beyond the robot's bumper face");
     s.Rules([](const O& o, const SettingsRules& r) {
       r.Require(o.ir_stop_m <= o.ir_slow_m,
                 fmt::format("ir_stop_m ({}) must not exceed ir_slow_m ({})", o.ir_stop_m, o.ir_slow_m));
@@ -212,6 +217,32 @@ void PathFollowerOptions::Validate() const { Declaration().Validate(*this); }
 void ReflexOptions::Validate() const { Declaration().Validate(*this); }
 void NavigatorOptions::Validate() const { Declaration().Validate(*this); }
 void PlannerOptions::Validate() const { Declaration().Validate(*this); }
+
+void PathFollowerOptions::CheckFor(const RobotDescription& robot) const {
+  const double top = robot.drive.max_speed_mps;
+  const SettingsRules r(Declaration().path() + ": ");
+  if (max_speed_mps) {
+    r.Require(*max_speed_mps <= top, fmt::format("max_speed_mps ({}) must not exceed the robot's top speed "
+                                                 "(drive.max_speed_mps of the vehicle file: {})",
+                                                 *max_speed_mps, top));
+  }
+  const double speed = max_speed_mps.value_or(top);
+  r.Require(min_speed_mps <= speed,
+            fmt::format("min_speed_mps ({}) must not exceed the top speed ({})", min_speed_mps, speed));
+}
+
+void ReflexOptions::CheckFor(const RobotDescription& robot) const {
+  const SettingsRules r(Declaration().path() + ": ");
+  r.Require(backup_speed_mps <= robot.drive.max_speed_mps,
+            fmt::format("backup_speed_mps ({}) must not exceed the robot's top speed (drive.max_speed_mps of the "
+                        "vehicle file: {})",
+                        backup_speed_mps, robot.drive.max_speed_mps));
+}
+
+void PlannerOptions::CheckFor(const RobotDescription& robot) const {
+  follower.CheckFor(robot);
+  reflexes.CheckFor(robot);
+}
 
 PlannerOptions PlannerOptions::FromYaml(YamlMap& planner_section) {
   return Declaration().FromSection(planner_section);

@@ -6,9 +6,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "tools/common/settings.h"
+#include "vehicle/interface/robot_description.h"
 
 namespace lagr::planner {
 
@@ -61,8 +63,6 @@ struct CostMapOptions {
   // worse (docs/planner.md).
   double free_probability = 0.0;
   double lethal_probability = 0.65;    // at or above: lethal, never planned through
-  double vehicle_length_m = 1.2;
-  double vehicle_width_m = 0.7;
   // Lethal cells grow by this radius (the footprint centre is planned as a point).
   // Default: half the vehicle width, so any opening wider than the vehicle stays open.
   double lethal_inflation_m = 0.35;
@@ -116,10 +116,11 @@ struct ReplannerOptions {
 };
 
 // Pure pursuit for the skid-steer drive (planner/driving/path_follower.h).
+// The wheel track and the top speed are the robot's (RobotDescription).
 struct PathFollowerOptions {
   double lookahead_m = 1.2;
-  double max_speed_mps = 1.3;            // the LAGR vehicle's top speed
-  double track_width_m = 0.6;
+  // A top speed below the robot's; absent: the robot's (drive.max_speed_mps).
+  std::optional<double> max_speed_mps;
   double turn_in_place_rad = 0.9;        // heading error above which the vehicle turns on the spot
   double turn_in_place_rate_radps = 1.2;
   double max_yaw_rate_radps = 1.5;
@@ -129,6 +130,7 @@ struct PathFollowerOptions {
   double slow_window_m = 2.0;            // how far ahead along the path costs slow the vehicle
 
   void Validate() const;
+  void CheckFor(const RobotDescription& robot) const;  // the top speed: see PlannerOptions
   static const Settings<PathFollowerOptions>& Declaration();
 };
 
@@ -137,7 +139,9 @@ struct ReflexOptions {
   double backup_distance_m = 1.0;
   double backup_speed_mps = 0.4;
   double backup_timeout_s = 6.0;     // give up backing after this long (blocked behind too)
-  double hit_ahead_m = 0.7;          // the bumper sits this far ahead of the footprint centre
+  // The hit point lies this far beyond the robot's bumper face (the cell
+  // of what the bumper touched, like the learner's bumper_ahead_m).
+  double hit_beyond_bumper_m = 0.1;
   double hit_half_width_m = 0.3;     // cells this far either side of the hit point are marked
   double ir_slow_m = 1.0;            // an IR range under this slows the vehicle
   double ir_stop_m = 0.35;           // and under this stops it
@@ -151,6 +155,7 @@ struct ReflexOptions {
   double stall_time_s = 0.5;
 
   void Validate() const;
+  void CheckFor(const RobotDescription& robot) const;  // the top speed: see PlannerOptions
   static const Settings<ReflexOptions>& Declaration();
 };
 
@@ -179,6 +184,9 @@ struct PlannerOptions {
   // Loads the `planner:` section of a planner file (absent section = defaults).
   static PlannerOptions LoadFile(const std::string& path);
   void Validate() const;
+  // The rules between these options and the robot they drive (the top speed):
+  // throws ConfigError naming the keys of both files.
+  void CheckFor(const RobotDescription& robot) const;
   static const Settings<PlannerOptions>& Declaration();
 };
 

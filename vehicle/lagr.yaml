@@ -1,12 +1,17 @@
 # The simulated LAGR robot: body, drive, sensors and camera rig.
 # Every key, its unit and default: docs/vehicle.md. Frames: vehicle frame V is
 # x forward, y left, z up, origin on the ground at the footprint centre.
-# Each top-level section is decoded by its own module:
+# The sections a vehicle file may hold: vehicle/interface/vehicle_file.h. Each
+# is decoded by its own module:
 #   body, drive       -> vehicle/model/vehicle_config.h
 #   sensors           -> vehicle/model/sensor_config.h
 #   pose_filter       -> perception/pose/pose_filter.h
 #   cameras           -> vehicle/model/camera_rig_config.h
 #   perception        -> perception/learner/perception_options.h
+# The robot's geometry (the footprint and bumper in body; wheel radius, track,
+# wheelbase and top speed in drive; the IR mounts in sensors.ir) is one
+# description, vehicle/interface/robot_description.h, that the simulator and
+# the onboard software (perception, planner) both read from these keys.
 
 body:
   mass_kg: 120.0
@@ -104,7 +109,6 @@ perception:              # the learner of Shneier et al.; every key: docs/learne
   stereo: sgbm           # sgbm (real stereo) or ideal (range from rendered depth): docs/cameras.md
   max_step_m: 0.15       # d in §3.1: the largest step the vehicle can negotiate
   max_ground_slope: 0.5  # rise over run; steeper counts as "abrupt"
-  front_wheel_contact_x_m: 0.225  # drive.wheelbase_m / 2: the ground seed of each column
   grid_cells: 201        # 201 x 201 cells of 0.2 m: 40 m, north/east aligned
   cell_size_m: 0.2
   min_cell_points: 510   # sample size for a model candidate (§3.1 step 3)
@@ -114,7 +118,5 @@ perception:              # the learner of Shneier et al.; every key: docs/learne
   model_freeze_points: 10000
   sweep_period_s: 2.0    # all-pairs model sweep (§3.1 step 6)
   weights: {rg: 1.0, gb: 1.0, intensity: 1.0, lbp: 1.0, contrast: 1.0}
-  footprint_length_m: 1.2  # body.length_m
-  footprint_width_m: 0.7   # body.width_m
   window_px: 16          # §3.2 classification window
   accept_threshold: 0.35 # Dist under which a window's best match is accepted (docs/evaluation.md)

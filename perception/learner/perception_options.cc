@@ -28,8 +28,6 @@ const Settings<PerceptionOptions>& PerceptionOptions::Declaration() {
     Settings<O> s("perception", "the learner of Shneier et al.");
     s.Field("max_step_m", &O::max_step_m, pos, "m", "d: the largest step the vehicle can negotiate");
     s.Field("max_ground_slope", &O::max_ground_slope, pos, "rise/run", "steeper than this is \"abrupt\"");
-    s.Field("front_wheel_contact_x_m", &O::front_wheel_contact_x_m, Range::Any(), "m",
-            "V-frame x of the front wheels' contact (wheelbase / 2)");
     s.Field("grid_cells", &O::grid_cells, Range::Closed(3, 100001), "cells", "cells per side of the occupancy grid",
             IntRule::Odd());
     s.Field("cell_size_m", &O::cell_size_m, pos, "m", "cell side");
@@ -44,9 +42,8 @@ const Settings<PerceptionOptions>& PerceptionOptions::Declaration() {
     s.Section(&O::weights);
     s.Field("traversable_below", &O::traversable_below, Range{0.0, 1.0, true, true}, "probability",
             "traversable type threshold");
-    s.Field("footprint_length_m", &O::footprint_length_m, pos, "m", "footprint length (body.length_m)");
-    s.Field("footprint_width_m", &O::footprint_width_m, pos, "m", "footprint width (body.width_m)");
-    s.Field("bumper_ahead_m", &O::bumper_ahead_m, nonneg, "m", "bumper cell distance ahead of the footprint");
+    s.Field("bumper_ahead_m", &O::bumper_ahead_m, nonneg, "m",
+            "the bumper cell lies this far ahead of the bumper face (the footprint's front)");
     s.Field("drive_over_model_points", &O::drive_over_model_points, nonneg, "points",
             "GROUND evidence per driven cell per frame, to its model");
     s.Field("bumper_model_points", &O::bumper_model_points, nonneg, "points",
@@ -71,6 +68,9 @@ const Settings<PerceptionOptions>& PerceptionOptions::Declaration() {
     s.Field("max_projection_range_m", &O::max_projection_range_m, pos, "m",
             "flat-ground points farther than this are dropped");
     s.Alongside(StereoOptions::Declaration());
+    s.Retired("front_wheel_contact_x_m", "the front wheels touch the ground at half of drive.wheelbase_m");
+    s.Retired("footprint_length_m", "the footprint is the robot's body: body.length_m");
+    s.Retired("footprint_width_m", "the footprint is the robot's body: body.width_m");
     s.Rules([](const O& o, const SettingsRules& r) {
       r.Require(o.model_freeze_points >= o.min_cell_points,
                 fmt::format("model_freeze_points ({}) must be at least min_cell_points ({})", o.model_freeze_points,

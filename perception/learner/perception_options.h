@@ -1,6 +1,8 @@
 // PerceptionOptions: the `perception:` section of vehicle/lagr.yaml, every
 // parameter of obstacle detection (§3.1 opening), model building (§3.1 steps
-// 1-6) and scene classification (§3.2). Every key, its unit, default and range
+// 1-6) and scene classification (§3.2). The robot's geometry (footprint, front
+// wheel contact, bumper face) is not here: it is the robot's description,
+// given to the learner beside these options. Every key, its unit, default and range
 // is documented in docs/learner.md. Traversability is stored as an obstacle
 // probability everywhere (0 = traversable, 1 = obstacle).
 #pragma once
@@ -27,7 +29,6 @@ struct PerceptionOptions {
   // --- Obstacle detection from range (§3.1 opening).
   double max_step_m = 0.15;               // d: the largest step the vehicle can negotiate
   double max_ground_slope = 0.5;          // rise over run; steeper than this is "abrupt"
-  double front_wheel_contact_x_m = 0.225; // V-frame x where the front wheels touch (wheelbase / 2)
 
   // --- Occupancy grid (§3.1 step 2).
   int grid_cells = 201;                   // cells per side (odd, the vehicle in the centre one)
@@ -43,10 +44,9 @@ struct PerceptionOptions {
   FeatureWeights weights;
   double traversable_below = 0.5;         // obstacle probability under which a cell/model is traversable
 
-  // --- Traversability from experience (§3.1 step 4).
-  double footprint_length_m = 1.2;        // the vehicle's footprint, centred on V's origin
-  double footprint_width_m = 0.7;
-  double bumper_ahead_m = 0.1;            // the bumper cell lies this far ahead of the footprint
+  // --- Traversability from experience (§3.1 step 4). The footprint is the
+  // robot's (vehicle/interface/robot_description.h).
+  double bumper_ahead_m = 0.1;            // the bumper cell lies this far ahead of the bumper face
   double drive_over_model_points = 20.0;  // GROUND evidence a model gains per driven cell per frame
   double bumper_model_points = 2000.0;    // OBSTACLE evidence a model gains per bumper press
   double driven_obstacle_probability = 0.0;  // a driven cell, without slip or strain

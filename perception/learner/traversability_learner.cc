@@ -9,10 +9,14 @@
 
 namespace lagr::perception {
 
-TraversabilityLearner::TraversabilityLearner(const PerceptionOptions& options)
+TraversabilityLearner::TraversabilityLearner(const PerceptionOptions& options, const RobotDescription& robot)
     : options_([&] {
         options.Validate();
         return options;
+      }()),
+      robot_([&] {
+        robot.Validate();
+        return robot;
       }()),
       classifier_(options_),
       library_(options_),
@@ -33,7 +37,7 @@ TraversabilityEvidence TraversabilityLearner::ProcessFrame(const VehicleState& s
     if (view.image->width != view.range->width || view.image->height != view.range->height)
       throw std::invalid_argument("ProcessFrame: image and range sizes differ");
   }
-  while (detectors_.size() < views.size()) detectors_.emplace_back(options_);
+  while (detectors_.size() < views.size()) detectors_.emplace_back(options_, robot_);
   features_.resize(views.size());
   labels_.resize(views.size());
   classifications_.resize(views.size());
@@ -140,7 +144,7 @@ void TraversabilityLearner::ApplyExperience(const VehicleState& state) {
                                              options_.driven_obstacle_probability) * strain);
 
   // Cells whose centres lie under the footprint rectangle.
-  const double hl = 0.5 * options_.footprint_length_m, hw = 0.5 * options_.footprint_width_m;
+  const double hl = robot_.body.front_x_m(), hw = 0.5 * robot_.body.width_m;
   const double reach = std::hypot(hl, hw);
   const Eigen::Vector2d c = X_WV.translation().head<2>();
   const CellIndex lo = grid_.IndexOf(c - Eigen::Vector2d(reach, reach));

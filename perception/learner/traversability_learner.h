@@ -48,6 +48,7 @@
 #include "perception/learner/window_classifier.h"
 #include "vehicle/interface/command_msgs.h"
 #include "vehicle/interface/onboard_msgs.h"
+#include "vehicle/interface/robot_description.h"
 #include "vehicle/interface/sensor_msgs.h"
 
 namespace lagr::perception {
@@ -92,7 +93,8 @@ struct CameraView {
 
 class TraversabilityLearner {
  public:
-  explicit TraversabilityLearner(const PerceptionOptions& options);
+  // `robot`: the footprint, the front wheels' contact and the bumper face.
+  TraversabilityLearner(const PerceptionOptions& options, const RobotDescription& robot);
 
   // One time step (see the file comment). Throws std::invalid_argument on
   // mismatched image and range sizes.
@@ -119,6 +121,7 @@ class TraversabilityLearner {
   };
   const FrameStats& last_stats() const { return stats_; }
   const PerceptionOptions& options() const { return options_; }
+  const RobotDescription& robot() const { return robot_; }
 
   // The cell value step 5 would output, if the cell has any data.
   struct CellValue {
@@ -139,6 +142,7 @@ class TraversabilityLearner {
   void EmitChangedCells(std::vector<CellEvidence>* out);
 
   const PerceptionOptions options_;
+  const RobotDescription robot_;
   WindowClassifier classifier_;
   ModelLibrary library_;
   ScrollingGrid<LearnerCell> grid_;

@@ -23,7 +23,7 @@ void ObstacleDetector::Detect(const RangeImage& range, ObstacleLabels* out) {
   // Every column at once, row by row from the bottom: the same column scans,
   // in memory order. refs[u] is column u's ground reference, seeded where the
   // front wheels touch the ground (from the estimated pose).
-  refs_.assign(range.width, Eigen::Vector3f(static_cast<float>(options_.front_wheel_contact_x_m), 0.0f, 0.0f));
+  refs_.assign(range.width, Eigen::Vector3f(static_cast<float>(front_wheel_contact_x_m_), 0.0f, 0.0f));
   const float slope2 = slope * slope;
   for (int v = range.height - 1; v >= 0; --v) {
     for (int u = 0; u < range.width; ++u) {

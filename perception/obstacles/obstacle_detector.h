@@ -4,7 +4,7 @@
 // Each image column is scanned bottom-up (near to far), carrying a ground
 // reference point that starts where the front wheels touch the ground: in the
 // vehicle frame V (origin on the ground, z up, from the estimated pose) the
-// point (front_wheel_contact_x_m, 0, 0). For each pixel with near range, with
+// point (wheelbase / 2, 0, 0) of the robot's description. For each pixel with near range, with
 // dz its height above (or below) the reference and run its horizontal distance
 // from it:
 //   OBSTACLE  if |dz| > d (max_step_m) and |dz| > max_ground_slope * run:
@@ -27,6 +27,7 @@
 #include "perception/learner/appearance_histograms.h"
 #include "perception/learner/perception_options.h"
 #include "perception/stereo/range_image.h"
+#include "vehicle/interface/robot_description.h"
 
 namespace lagr::perception {
 
@@ -41,13 +42,15 @@ struct ObstacleLabels {
 
 class ObstacleDetector {
  public:
-  explicit ObstacleDetector(const PerceptionOptions& options) : options_(options) {}
+  ObstacleDetector(const PerceptionOptions& options, const RobotDescription& robot)
+      : options_(options), front_wheel_contact_x_m_(robot.drive.front_wheel_contact_x_m()) {}
 
   // Labels every pixel of `range`; reuses `out`'s buffer.
   void Detect(const RangeImage& range, ObstacleLabels* out);
 
  private:
   const PerceptionOptions options_;
+  const double front_wheel_contact_x_m_;
   // Scratch, reused across frames.
   enum : uint8_t { kUnlabelled = 0, kGentle = 1, kSteepGround = 2, kSteepObstacle = 3 };
   std::vector<Eigen::Vector3f> refs_;  // per-column ground reference

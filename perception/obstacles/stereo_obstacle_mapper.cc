@@ -9,8 +9,8 @@ namespace {
 constexpr int kMinVotes = 3;
 }
 
-StereoObstacleMapper::StereoObstacleMapper(const PerceptionOptions& options)
-    : options_(options), detector_(options) {}
+StereoObstacleMapper::StereoObstacleMapper(const PerceptionOptions& options, const RobotDescription& robot)
+    : options_(options), detector_(options, robot) {}
 
 TraversabilityEvidence StereoObstacleMapper::ProcessFrame(double t_s, std::span<const RangeImage* const> ranges) {
   labels_.resize(ranges.size());

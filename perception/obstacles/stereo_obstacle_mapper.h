@@ -19,7 +19,7 @@ namespace lagr::perception {
 
 class StereoObstacleMapper {
  public:
-  explicit StereoObstacleMapper(const PerceptionOptions& options);
+  StereoObstacleMapper(const PerceptionOptions& options, const RobotDescription& robot);
 
   // Labels each range image and returns the frame's cell evidence, in a
   // deterministic (row-major cell) order. Cells with fewer than min_votes

@@ -22,15 +22,16 @@ PlannerOptions Navigator::WithSeed(PlannerOptions options, uint64_t seed) {
   return options;
 }
 
-Navigator::Navigator(const PlannerOptions& options, WorldModel* world_model, const Eigen::Vector2d& goal_W_m,
-                     uint64_t seed, double start_t_s)
+Navigator::Navigator(const PlannerOptions& options, const RobotDescription& robot, WorldModel* world_model,
+                     const Eigen::Vector2d& goal_W_m, uint64_t seed, double start_t_s)
     : options_(WithSeed(options, seed)),
+      robot_(robot),
       world_model_(world_model),
       goal_W_m_(goal_W_m),
       start_t_s_(start_t_s),
       replanner_(options_.replanner, options_.ompl),
-      follower_(options_.follower),
-      reflexes_(options_.reflexes, options_.follower.max_speed_mps) {
+      follower_(options_.follower, robot_),
+      reflexes_(options_.reflexes, robot_, follower_.max_speed_mps()) {
   if (world_model_ == nullptr) throw std::invalid_argument("Navigator: null world model");
 }
 
@@ -62,7 +63,7 @@ NavigatorOutput Navigator::Step(const NavigatorInput& in) {
   if (driven_.points_W_m.empty() ||
       (p - driven_.points_W_m.back()).norm() >= options_.navigator.driven_mark_every_m) {
     driven_.points_W_m.push_back(p);
-    world_model_->MarkDrivenOver(p, yaw, options_.cost_map.vehicle_length_m, options_.cost_map.vehicle_width_m);
+    world_model_->MarkDrivenOver(p, yaw, robot_.body.length_m, robot_.body.width_m);
   }
   // The two IR sensors (side +1 left, -1 right), looking along the heading.
   const Eigen::Vector2d fwd(std::cos(yaw), std::sin(yaw)), left(-fwd.y(), fwd.x());

@@ -56,10 +56,12 @@ struct NavigatorOutput {
 
 class Navigator {
  public:
-  // `world_model` is borrowed and must outlive the navigator. `seed` (the
-  // world's) replaces options.ompl.seed. The run's clock starts at start_t_s.
-  Navigator(const PlannerOptions& options, WorldModel* world_model, const Eigen::Vector2d& goal_W_m,
-            uint64_t seed, double start_t_s);
+  // `robot`: the robot as the onboard software knows it (its footprint, track,
+  // top speed, bumper). `world_model` is borrowed and must outlive the
+  // navigator. `seed` (the world's) replaces options.ompl.seed. The run's clock
+  // starts at start_t_s.
+  Navigator(const PlannerOptions& options, const RobotDescription& robot, WorldModel* world_model,
+            const Eigen::Vector2d& goal_W_m, uint64_t seed, double start_t_s);
 
   NavigatorOutput Step(const NavigatorInput& input);
 
@@ -75,6 +77,7 @@ class Navigator {
   static PlannerOptions WithSeed(PlannerOptions options, uint64_t seed);
 
   const PlannerOptions options_;
+  const RobotDescription robot_;
   WorldModel* world_model_;  // not owned
   const Eigen::Vector2d goal_W_m_;
   const double start_t_s_;

@@ -5,17 +5,24 @@
 
 namespace lagr::planner {
 
-PathFollower::PathFollower(const PathFollowerOptions& options) : options_(options) { options_.Validate(); }
+PathFollower::PathFollower(const PathFollowerOptions& options, const RobotDescription& robot)
+    : options_(options),
+      max_speed_mps_(options.max_speed_mps.value_or(robot.drive.max_speed_mps)),
+      track_width_m_(robot.drive.track_width_m) {
+  options_.Validate();
+  robot.Validate();
+  options_.CheckFor(robot);
+}
 
 WheelCommand PathFollower::ToWheels(double t_s, double v, double w) const {
   WheelCommand c;
   c.t_s = t_s;
-  c.left_mps = v - 0.5 * w * options_.track_width_m;
-  c.right_mps = v + 0.5 * w * options_.track_width_m;
+  c.left_mps = v - 0.5 * w * track_width_m_;
+  c.right_mps = v + 0.5 * w * track_width_m_;
   const double m = std::max(std::abs(c.left_mps), std::abs(c.right_mps));
-  if (m > options_.max_speed_mps) {
-    c.left_mps *= options_.max_speed_mps / m;
-    c.right_mps *= options_.max_speed_mps / m;
+  if (m > max_speed_mps_) {
+    c.left_mps *= max_speed_mps_ / m;
+    c.right_mps *= max_speed_mps_ / m;
   }
   return c;
 }
@@ -56,7 +63,7 @@ FollowerOutput PathFollower::Update(const PoseEstimate& pose, const Path& path, 
     out.command = ToWheels(pose.t_s, 0.0, w);
     return out;
   }
-  double v = std::min(options_.max_speed_mps, speed_limit_mps);
+  double v = std::min(max_speed_mps_, speed_limit_mps);
   if (map != nullptr && options_.slow_window_m > 0.0) {
     double worst = 0.0;
     for (double a = s; a <= std::min(length, s + options_.slow_window_m); a += 0.5 * map->geometry().resolution_m) {
@@ -67,7 +74,7 @@ FollowerOutput PathFollower::Update(const PoseEstimate& pose, const Path& path, 
   }
   if (options_.goal_slow_distance_m > 0.0)
     v = std::min(v, std::max(options_.min_speed_mps,
-                             options_.max_speed_mps * out.remaining_m / options_.goal_slow_distance_m));
+                             max_speed_mps_ * out.remaining_m / options_.goal_slow_distance_m));
   v = std::max(0.0, std::min(v, speed_limit_mps));
   const double curvature = 2.0 * std::sin(alpha) / dist;
   if (std::abs(curvature) * v > options_.max_yaw_rate_radps) v = options_.max_yaw_rate_radps / std::abs(curvature);

@@ -8,21 +8,22 @@
 // it has curvature k = 2 sin(alpha) / d. When |alpha| exceeds
 // turn_in_place_rad the vehicle turns on the spot (skid steer can) until the
 // error falls under half that; otherwise it drives the arc. Forward speed is
-// the vehicle's 1.3 m/s at most, reduced
+// the top speed at most (max_speed_mps, or the robot's), reduced
 //   - in costly cells: by 1 / (1 + c / slow_cost), c the highest cell cost
 //     within slow_window_m ahead on the path (inflation costs near obstacles
 //     count, so it slows near obstacles too);
 //   - near the end of the path: linearly within goal_slow_distance_m;
 //   - by the caller's limit (the IR reflex);
 //   - so that the yaw rate stays within max_yaw_rate_radps.
-// Wheel speeds: left = v - w b / 2, right = v + w b / 2 (b the track width),
-// scaled together when one exceeds the top speed.
+// Wheel speeds: left = v - w b / 2, right = v + w b / 2 (b the robot's track
+// width), scaled together when one exceeds the top speed.
 #pragma once
 
 #include "planner/planning/cost_map.h"
 #include "planner/planning/path.h"
 #include "planner/planner_options.h"
 #include "vehicle/interface/command_msgs.h"
+#include "vehicle/interface/robot_description.h"
 
 namespace lagr::planner {
 
@@ -37,7 +38,8 @@ struct FollowerOutput {
 
 class PathFollower {
  public:
-  explicit PathFollower(const PathFollowerOptions& options);
+  // `robot`: its track width and top speed.
+  PathFollower(const PathFollowerOptions& options, const RobotDescription& robot);
 
   // `map` may be null (no cost slowdown). `speed_limit_mps` caps forward speed.
   FollowerOutput Update(const PoseEstimate& pose, const Path& path, const CostMap* map, double speed_limit_mps);
@@ -45,9 +47,12 @@ class PathFollower {
   // Left/right wheel speeds for a forward speed and yaw rate, within the top speed.
   WheelCommand ToWheels(double t_s, double speed_mps, double yaw_rate_radps) const;
   const PathFollowerOptions& options() const { return options_; }
+  double max_speed_mps() const { return max_speed_mps_; }
 
  private:
   const PathFollowerOptions options_;
+  const double max_speed_mps_;  // options' or the robot's
+  const double track_width_m_;
   bool turning_ = false;  // turn-in-place hysteresis
 };
 

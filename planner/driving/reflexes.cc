@@ -5,9 +5,11 @@
 
 namespace lagr::planner {
 
-Reflexes::Reflexes(const ReflexOptions& options, double max_speed_mps)
-    : options_(options), max_speed_mps_(max_speed_mps) {
+Reflexes::Reflexes(const ReflexOptions& options, const RobotDescription& robot, double max_speed_mps)
+    : options_(options), hit_ahead_m_(robot.body.front_x_m() + options.hit_beyond_bumper_m), max_speed_mps_(max_speed_mps) {
   options_.Validate();
+  robot.Validate();
+  options_.CheckFor(robot);
 }
 
 void Reflexes::StartBackup(const PoseEstimate& pose, ReflexEvent event, ReflexOutput& out) {
@@ -17,7 +19,7 @@ void Reflexes::StartBackup(const PoseEstimate& pose, ReflexEvent event, ReflexOu
   anchor_W_m_.reset();
   out.event = event;
   const Eigen::Vector2d fwd(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad)), left(-fwd.y(), fwd.x());
-  const Eigen::Vector2d hit = backup_start_W_m_ + options_.hit_ahead_m * fwd;
+  const Eigen::Vector2d hit = backup_start_W_m_ + hit_ahead_m_ * fwd;
   const EvidenceSource source = event == ReflexEvent::kBumper ? EvidenceSource::kBumper : EvidenceSource::kStall;
   // Cells across the bumper, every 0.1 m (half a default cell).
   const int n = static_cast<int>(std::floor(options_.hit_half_width_m / 0.1 + 1e-9));

@@ -3,7 +3,7 @@
 //     progress of stuck_progress_m for stuck_time_s while the follower drives
 //     forward): stop, back up backup_distance_m straight at backup_speed_mps
 //     (or until backup_timeout_s), and report the hit. The hit marks the cells
-//     across the bumper, hit_ahead_m ahead of the footprint centre, as not
+//     across the bumper, hit_beyond_bumper_m beyond the robot's bumper face, as not
 //     traversable: the navigator puts them in the world model and hands them
 //     to the learner, which lowers the traversability of that cell and its
 //     model (Shneier et al. §3.1 step 4). When the backup ends the navigator
@@ -22,6 +22,7 @@
 #include "planner/planner_options.h"
 #include "vehicle/interface/command_msgs.h"
 #include "vehicle/interface/onboard_msgs.h"
+#include "vehicle/interface/robot_description.h"
 #include "vehicle/interface/sensor_msgs.h"
 
 namespace lagr::planner {
@@ -31,7 +32,7 @@ enum class ReflexEvent { kNone, kBumper, kStall, kStuck };
 struct ReflexOutput {
   bool backing_up = false;
   std::optional<WheelCommand> override_command;  // set while the reflex drives
-  double speed_limit_mps = 1.3;                   // forward speed cap (IR)
+  double speed_limit_mps = 0.0;                   // forward speed cap (IR), set by Update
   ReflexEvent event = ReflexEvent::kNone;         // a new hit this step
   std::vector<CellEvidence> hit_cells;            // obstacle evidence of that hit
   bool backup_finished = false;                   // the backup ended this step: replan
@@ -39,7 +40,9 @@ struct ReflexOutput {
 
 class Reflexes {
  public:
-  explicit Reflexes(const ReflexOptions& options, double max_speed_mps = 1.3);
+  // `robot`: its bumper face and top speed; `max_speed_mps`: the follower's top
+  // speed, which the IR reflex scales down.
+  Reflexes(const ReflexOptions& options, const RobotDescription& robot, double max_speed_mps);
 
   // `driving_forward`: the follower wants forward progress now (not turning
   // in place, not at the goal); only then does missing progress mean stuck.
@@ -53,6 +56,7 @@ class Reflexes {
   void StartBackup(const PoseEstimate& pose, ReflexEvent event, ReflexOutput& out);
 
   const ReflexOptions options_;
+  const double hit_ahead_m_;  // of the footprint centre: the bumper face + hit_beyond_bumper_m
   const double max_speed_mps_;
   bool backing_up_ = false;
   Eigen::Vector2d backup_start_W_m_ = Eigen::Vector2d::Zero();

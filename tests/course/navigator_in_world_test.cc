@@ -96,7 +96,7 @@ DriveOutcome DriveLowBarrier() {
       planner::GridGeometry::Covering(world.terrain.min_m, world.terrain.max_m, 0.0, options.world_model.resolution_m));
   const double t0_s = robot.time_s();
   filter.Initialize(t0_s, robot.CourseStartPose());
-  planner::Navigator navigator(options, &world_model, world.course.goal_m, world.course.seed, t0_s);
+  planner::Navigator navigator(options, RobotDescription::LoadFile(vehicle_yaml), &world_model, world.course.goal_m, world.course.seed, t0_s);
 
   DriveOutcome o;
   o.time_limit_s = world.course.time_limit_s;

@@ -30,7 +30,7 @@ class ObstacleDetectorTest : public ::testing::Test {
     return t;
   }
   PerceptionOptions options_;
-  ObstacleDetector detector_{options_};
+  ObstacleDetector detector_{options_, RobotDescription{}};
   testing::SyntheticFrame frame_;
   ObstacleLabels labels_;
 };

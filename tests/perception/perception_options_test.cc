@@ -48,6 +48,12 @@ TEST(PerceptionOptionsTest, BadValuesNameFileLineAndKey) {
   EXPECT_THAT(DecodeError("perception:\n  grid_cells: 200\n"), HasSubstr("test.yaml:2:3: perception.grid_cells: 200 is not odd"));
   EXPECT_THAT(DecodeError("perception:\n  weights: {rg: 0, gb: 0, intensity: 0, lbp: 0, contrast: 0}\n"),
               HasSubstr("at least one feature weight"));
+  // The footprint and the front wheels' contact are the robot's now.
+  EXPECT_EQ(DecodeError("perception:\n  footprint_length_m: 1.2\n"),
+            "test.yaml:2:3: perception.footprint_length_m: no longer a setting: the footprint is the robot's body: "
+            "body.length_m");
+  EXPECT_THAT(DecodeError("perception:\n  front_wheel_contact_x_m: 0.225\n"),
+              HasSubstr("test.yaml:2:3: perception.front_wheel_contact_x_m: no longer a setting"));
 }
 
 TEST(PerceptionOptionsTest, EveryYamlExampleInTheDocsLoads) {

@@ -21,7 +21,7 @@ const Eigen::Vector2d kCell(6.0, 4.0);
 
 class TraversabilityLearnerTest : public ::testing::Test {
  protected:
-  TraversabilityLearner learner_{PerceptionOptions{}};
+  TraversabilityLearner learner_{PerceptionOptions{}, RobotDescription{}};
   const LearnerCell& CellAt(const Eigen::Vector2d& p) { return learner_.grid().at(*learner_.grid().Find(p)); }
   // The evidence sent for the grid cell containing p, if any.
   const CellEvidence* EvidenceAt(const TraversabilityEvidence& e, const Eigen::Vector2d& p) const {
@@ -36,7 +36,7 @@ TEST_F(TraversabilityLearnerTest, A509PointCellIsNotACandidateAnd510Is) {
   Step(learner_, CellFrame(kCell, 509, 0), StateAt(0.0));
   EXPECT_EQ(learner_.library().models().size(), 0u);
   EXPECT_EQ(CellAt(kCell).acc.points, 509u);
-  TraversabilityLearner other{PerceptionOptions{}};
+  TraversabilityLearner other{PerceptionOptions{}, RobotDescription{}};
   Step(other, CellFrame(kCell, 510, 0), StateAt(0.0));
   EXPECT_EQ(other.library().models().size(), 1u);
   EXPECT_EQ(other.last_stats().candidates, 1);
@@ -45,7 +45,7 @@ TEST_F(TraversabilityLearnerTest, A509PointCellIsNotACandidateAnd510Is) {
 TEST_F(TraversabilityLearnerTest, ACellNeeds95PercentOfOneLabel) {
   Step(learner_, CellFrame(kCell, 940, 60), StateAt(0.0));  // 94 % ground
   EXPECT_EQ(learner_.library().models().size(), 0u);
-  TraversabilityLearner other{PerceptionOptions{}};
+  TraversabilityLearner other{PerceptionOptions{}, RobotDescription{}};
   Step(other, CellFrame(kCell, 960, 40), StateAt(0.0));  // 96 %
   ASSERT_EQ(other.library().models().size(), 1u);
   EXPECT_EQ(other.library().models()[0].appearance.obstacle, 40u);
@@ -151,7 +151,7 @@ TEST_F(TraversabilityLearnerTest, BothStereoPairsFeedTheSameGridInOneFrame) {
 
 TEST_F(TraversabilityLearnerTest, ABumperHitMakesTheBumperCellAndItsModelLessTraversable) {
   const PerceptionOptions o;
-  const Eigen::Vector2d bumper(0.5 * o.footprint_length_m + o.bumper_ahead_m, 0.0);
+  const Eigen::Vector2d bumper(RobotDescription{}.body.front_x_m() + o.bumper_ahead_m, 0.0);
   Step(learner_, CellFrame(bumper, 600, 0), StateAt(0.0, {-10.0, 0.0}));  // learned from afar
   ASSERT_GE(CellAt(bumper).model_id, 0);
   const int model = CellAt(bumper).model_id;
@@ -197,7 +197,7 @@ TEST_F(TraversabilityLearnerTest, AStallTeachesTheCellAndItsModelAndMarksThemFel
 
 TEST_F(TraversabilityLearnerTest, CellsOfABumpedModelAreSentAgainAsFelt) {
   const PerceptionOptions o;
-  const Eigen::Vector2d bumper(0.5 * o.footprint_length_m + o.bumper_ahead_m, 0.0);
+  const Eigen::Vector2d bumper(RobotDescription{}.body.front_x_m() + o.bumper_ahead_m, 0.0);
   Step(learner_, CellFrame(bumper, 0, 600), StateAt(0.0, {-10.0, 0.0}));
   Step(learner_, CellFrame(kCell, 0, 600, {70, 120, 50}), StateAt(0.1, {-10.0, 0.0}));  // same look, far cell
   ASSERT_EQ(learner_.library().Resolve(CellAt(bumper).model_id), learner_.library().Resolve(CellAt(kCell).model_id));
@@ -212,7 +212,7 @@ TEST_F(TraversabilityLearnerTest, CellsOfABumpedModelAreSentAgainAsFelt) {
 
 TEST_F(TraversabilityLearnerTest, TheOddsThatASensedObstacleIsPassableFollowWhatProbesFound) {
   const PerceptionOptions o;
-  const Eigen::Vector2d bumper(0.5 * o.footprint_length_m + o.bumper_ahead_m, 0.0);
+  const Eigen::Vector2d bumper(RobotDescription{}.body.front_x_m() + o.bumper_ahead_m, 0.0);
   auto e = Step(learner_, CellFrame(bumper, 0, 600), StateAt(0.0, {-10.0, 0.0}));  // an obstacle model
   EXPECT_DOUBLE_EQ(e.sensed_obstacle_passable_probability, 0.5) << "nothing probed yet";
   VehicleState s = StateAt(0.1);
@@ -278,7 +278,7 @@ TEST_F(TraversabilityLearnerTest, StateRoundTripsExactlyAndContinuesIdentically)
   Step(learner_, CellFrame({7.0, 3.0}, 0, 700, {150, 60, 40}, 2), StateAt(0.1));
   Step(learner_, CellFrame({5.0, 3.0}, 200, 0, {150, 60, 40}, 3), StateAt(0.2, {0.3, 0.1}, 0.2));
   const std::vector<uint8_t> bytes = learner_.SaveState();
-  TraversabilityLearner restored{PerceptionOptions{}};
+  TraversabilityLearner restored{PerceptionOptions{}, RobotDescription{}};
   restored.LoadState(bytes);
   EXPECT_EQ(restored.SaveState(), bytes);
   const auto next = CellFrame({5.0, 3.0}, 400, 0, {150, 60, 40}, 4);
@@ -296,7 +296,7 @@ TEST_F(TraversabilityLearnerTest, StateRoundTripsExactlyAndContinuesIdentically)
 TEST_F(TraversabilityLearnerTest, TruncatedCorruptOrWrongVersionStateIsRejectedClearly) {
   Step(learner_, CellFrame(kCell, 600, 0), StateAt(0.0));
   const std::vector<uint8_t> bytes = learner_.SaveState();
-  TraversabilityLearner other{PerceptionOptions{}};
+  TraversabilityLearner other{PerceptionOptions{}, RobotDescription{}};
   const auto load_error = [&](std::vector<uint8_t> b) -> std::string {
     try {
       other.LoadState(b);
@@ -321,7 +321,7 @@ TEST_F(TraversabilityLearnerTest, TruncatedCorruptOrWrongVersionStateIsRejectedC
   EXPECT_EQ(other.library().models().size(), 0u);
   PerceptionOptions small;
   small.grid_cells = 101;
-  TraversabilityLearner different{small};
+  TraversabilityLearner different{small, RobotDescription{}};
   try {
     different.LoadState(bytes);
     ADD_FAILURE() << "a 201-cell state loaded into a 101-cell learner";
@@ -334,7 +334,7 @@ TEST_F(TraversabilityLearnerTest, EveryTruncationOfAStateIsAConfigErrorNeverACra
   Step(learner_, CellFrame(kCell, 600, 0), StateAt(0.0));
   Step(learner_, CellFrame({7.0, 4.0}, 0, 600, {150, 60, 40}, 2), StateAt(0.1));
   const std::vector<uint8_t> bytes = learner_.SaveState();
-  TraversabilityLearner other{PerceptionOptions{}};
+  TraversabilityLearner other{PerceptionOptions{}, RobotDescription{}};
   int rejected = 0;
   for (std::size_t n = 0; n < bytes.size(); n += 7) {
     try {
@@ -350,7 +350,7 @@ TEST_F(TraversabilityLearnerTest, EveryTruncationOfAStateIsAConfigErrorNeverACra
 }
 
 TEST_F(TraversabilityLearnerTest, SameInputsGiveBitIdenticalState) {
-  TraversabilityLearner other{PerceptionOptions{}};
+  TraversabilityLearner other{PerceptionOptions{}, RobotDescription{}};
   for (int k = 0; k < 3; ++k) {
     const auto f = CellFrame({6.0 + k, 4.0}, 600, 0, {70 + 30 * k, 120, 50}, 10 + k);
     Step(learner_, f, StateAt(0.1 * k));
@@ -372,7 +372,7 @@ TEST(TraversabilityLearnerSceneTest, LearnsGroundAndBarrierAndClassifiesTheFarBa
   scene.near_range_m = 8.0;
   scene.boxes.push_back({{4.0, -3.0, 0.0}, {4.5, -0.5, 1.0}, {150, 60, 40}});   // near barrier, right
   scene.boxes.push_back({{14.0, 0.5, 0.0}, {14.5, 6.0, 3.0}, {150, 60, 40}});   // far barrier, left
-  TraversabilityLearner learner{PerceptionOptions{}};
+  TraversabilityLearner learner{PerceptionOptions{}, RobotDescription{}};
   TraversabilityEvidence e;
   for (int k = 0; k < 3; ++k) {
     scene.seed = 100 + k;

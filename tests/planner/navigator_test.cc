@@ -88,7 +88,7 @@ class NavigatorProbeTest : public NavigatorLoop {
   std::optional<bool> FirstPlanCrossesTheWall(double probe_cost, double passable_probability) {
     PlannerOptions o;
     o.cost_map.probe_cost = probe_cost;
-    Navigator nav(o, &wm_, {25, 10}, 42, 0.0);
+    Navigator nav(o, RobotDescription{}, &wm_, {25, 10}, 42, 0.0);
     TraversabilityEvidence e = WallEvidence();
     e.sensed_obstacle_passable_probability = passable_probability;
     Step(nav, {e});
@@ -119,7 +119,7 @@ TEST_F(NavigatorProbeTest, StuckAtAnIrReturnTellsTheLearnerWhereTheIrReturned) {
   ir_sees_wall_ = true;
   PlannerOptions o;
   o.cost_map.probe_cost = 6.0;
-  Navigator nav(o, &wm_, {25, 10}, 42, 0.0);
+  Navigator nav(o, RobotDescription{}, &wm_, {25, 10}, 42, 0.0);
   NavigatorOutput out;
   while (out.reflex_event != ReflexEvent::kStuck && car_.t < 120) out = Step(nav);  // bumps may come first
   ASSERT_EQ(out.reflex_event, ReflexEvent::kStuck) << "the IR should hold the vehicle off the wall; at " << car_.x;
@@ -132,7 +132,7 @@ TEST_F(NavigatorProbeTest, StuckAtAnIrReturnTellsTheLearnerWhereTheIrReturned) {
 }
 
 TEST_F(NavigatorLoop, ReachesTheGoalAroundAKnownWall) {
-  Navigator nav(PlannerOptions{}, &wm_, {25, 10}, 42, 0.0);
+  Navigator nav(PlannerOptions{}, RobotDescription{}, &wm_, {25, 10}, 42, 0.0);
   NavigatorOutput out = Step(nav, {WallEvidence()});
   int hits = 0;
   while (out.status != NavigatorStatus::kReachedGoal && out.status != NavigatorStatus::kTimedOut && car_.t < 120) {
@@ -154,7 +154,7 @@ TEST_F(NavigatorLoop, SameSeedDrivesTheSameRunAndTheTimeLimitEndsIt) {
     pressed_ = false;
     PlannerOptions o;
     o.navigator.time_limit_s = limit_s;
-    Navigator nav(o, &wm, {25, 10}, 7, 0.0);
+    Navigator nav(o, RobotDescription{}, &wm, {25, 10}, 7, 0.0);
     NavigatorOutput out = Step(nav, {WallEvidence()});
     while (out.status != NavigatorStatus::kTimedOut && out.status != NavigatorStatus::kReachedGoal) out = Step(nav);
     return std::make_pair(nav.driven_path(), out.status);
@@ -167,7 +167,7 @@ TEST_F(NavigatorLoop, SameSeedDrivesTheSameRunAndTheTimeLimitEndsIt) {
 }
 
 TEST_F(NavigatorLoop, BumperHitBacksUpAboutAMetreAndTheNextPlanAvoidsTheHitCell) {
-  Navigator nav(PlannerOptions{}, &wm_, {25, 10}, 42, 0.0);
+  Navigator nav(PlannerOptions{}, RobotDescription{}, &wm_, {25, 10}, 42, 0.0);
   NavigatorOutput out;
   while (out.reflex_event != ReflexEvent::kBumper && car_.t < 30) out = Step(nav);
   ASSERT_EQ(out.reflex_event, ReflexEvent::kBumper) << "the unknown wall was never hit; at " << car_.x;

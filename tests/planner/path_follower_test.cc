@@ -18,7 +18,7 @@ struct Drive {
   bool turned_in_place = false;
   double max_abs_wheel = 0.0;
   void Run(const Path& path, double t_max, const CostMap* map = nullptr) {
-    PathFollower f{PathFollowerOptions{}};
+    PathFollower f{PathFollowerOptions{}, RobotDescription{}};
     while (car.t < t_max && (car.position() - path.points_W_m.back()).norm() > 0.3) {
       const FollowerOutput o = f.Update(car.Pose(), path, map, 1.3);
       turned_in_place |= o.turning_in_place;
@@ -40,7 +40,7 @@ TEST(PathFollowerTest, ReachesTheGoalOfAnLShapedPath) {
 }
 
 TEST(PathFollowerTest, TurnsInPlaceWhenTheGoalIsBehind) {
-  PathFollower f{PathFollowerOptions{}};
+  PathFollower f{PathFollowerOptions{}, RobotDescription{}};
   Unicycle car;
   car.yaw = 0.0;
   const Path behind{{{0, 0}, {-8, 0.5}}};
@@ -56,7 +56,7 @@ TEST(PathFollowerTest, TurnsInPlaceWhenTheGoalIsBehind) {
 
 TEST(PathFollowerTest, SlowsInCostlyCells) {
   const CostMap m = testing::RawMap(20, 4).Box(0, 0, 20, 4, 3.0f).Build(testing::NoInflation());
-  PathFollower f{PathFollowerOptions{}};
+  PathFollower f{PathFollowerOptions{}, RobotDescription{}};
   Unicycle car;
   car.y = 2.0;
   const Path path{{{0, 2}, {19, 2}}};
@@ -81,7 +81,7 @@ TEST(PathFollowerTest, DoesNotCutACornerThroughAWall) {
     Unicycle car;
     car.x = 0.5;
     car.y = 4.45;
-    PathFollower f{PathFollowerOptions{}};
+    PathFollower f{PathFollowerOptions{}, RobotDescription{}};
     double closest_m = 1e9;
     while (car.t < 30.0 && car.y > 1.0) {
       const FollowerOutput o = f.Update(car.Pose(), path, with_map ? &m : nullptr, 1.3);

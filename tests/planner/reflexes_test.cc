@@ -15,7 +15,7 @@ class ReflexesTest : public ::testing::Test {
     return reflexes_.Update(car_.Pose(), {t, pressed}, {t, ir_m, 2.0, 2.0}, {t, current_a, current_a, 0.0}, forward);
   }
   testing::Unicycle car_;
-  Reflexes reflexes_{ReflexOptions{}};
+  Reflexes reflexes_{ReflexOptions{}, RobotDescription{}, RobotDescription{}.drive.max_speed_mps};
 };
 
 TEST_F(ReflexesTest, IrSlowsThenStops) {

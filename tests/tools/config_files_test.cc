@@ -31,13 +31,18 @@ using ::testing::HasSubstr;
 const std::string kVehicleYaml = LAGR_SOURCE_DIR "/vehicle/lagr.yaml";
 const std::string kPlannerYaml = LAGR_SOURCE_DIR "/planner/planner.yaml";
 
-// The shipped file with `line` appended, written to a temporary file.
-std::string WithExtraLines(const std::string& shipped, const std::string& lines, const std::string& name) {
+// `text` in a temporary file `name`.
+std::string TempFile(const std::string& name, const std::string& text) {
   const std::string dir = ::testing::TempDir() + "/config_files_test";
   std::filesystem::create_directories(dir);
   const std::string path = dir + "/" + name;
-  WriteFileAtomically(path, ReadFileToString(shipped) + lines);
+  WriteFileAtomically(path, text);
   return path;
+}
+
+// The shipped file with `lines` appended, in a temporary file.
+std::string WithExtraLines(const std::string& shipped, const std::string& lines, const std::string& name) {
+  return TempFile(name, ReadFileToString(shipped) + lines);
 }
 
 int LineCount(const std::string& path) {
@@ -95,6 +100,49 @@ TEST(ConfigFilesTest, AMisspeltPlannerSectionIsAnErrorForEveryLoader) {
   const std::string inner = WithExtraLines(kPlannerYaml, "  folower:\n    lookahead_m: 2.0\n", "planner_inner.yaml");
   EXPECT_EQ(ErrorOf([&] { planner::PlannerOptions::LoadFile(inner); }),
             fmt::format("{}:{}:3: planner.folower: unknown key", inner, LineCount(kPlannerYaml) + 1));
+}
+
+// The robot's geometry is one description: what the simulator builds the
+// vehicle from and what the onboard software believes come from the same keys.
+TEST(ConfigFilesTest, SimulatorAndOnboardSoftwareReadTheRobotFromTheSameKeys) {
+  std::string text = ReadFileToString(kVehicleYaml);
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"  length_m: 1.2 ", "  length_m: 1.3 "},
+                                 {"  track_width_m: 0.6 ", "  track_width_m: 0.62 "},
+                                 {"  wheelbase_m: 0.45 ", "  wheelbase_m: 0.5 "},
+                                 {"  max_speed_mps: 1.3\n", "  max_speed_mps: 1.1\n"},
+                                 {"    lateral_offset_m: 0.2\n", "    lateral_offset_m: 0.22\n"}}) {
+    ASSERT_NE(text.find(from), std::string::npos) << from;
+    text.replace(text.find(from), from.size(), to);
+  }
+  const std::string path = TempFile("lagr_robot.yaml", text);
+  const vehicle::VehicleConfig sim = vehicle::VehicleConfig::LoadFile(path);
+  const vehicle::SensorConfig sensors = vehicle::SensorConfig::LoadFile(path);
+  const onboard::OnboardConfig onboard = onboard::OnboardConfig::Load(path, kPlannerYaml);
+  EXPECT_DOUBLE_EQ(sim.body.length_m, 1.3);
+  EXPECT_DOUBLE_EQ(onboard.robot.body.length_m, 1.3);
+  EXPECT_DOUBLE_EQ(onboard.robot.body.front_x_m(), 0.65);
+  EXPECT_DOUBLE_EQ(sim.drive.track_width_m, 0.62);
+  EXPECT_DOUBLE_EQ(onboard.robot.drive.track_width_m, 0.62);
+  EXPECT_DOUBLE_EQ(onboard.robot.drive.front_wheel_contact_x_m(), 0.25);
+  EXPECT_DOUBLE_EQ(sim.drive.max_speed_mps, 1.1);
+  EXPECT_DOUBLE_EQ(onboard.robot.drive.max_speed_mps, 1.1);
+  EXPECT_DOUBLE_EQ(sensors.ir.lateral_offset_m, 0.22);
+  EXPECT_DOUBLE_EQ(onboard.robot.ir.lateral_offset_m, 0.22);
+  EXPECT_TRUE(onboard.robot.Ir(-1.0).position_V.isApprox(IrMountOf(sim.body, sensors.ir, -1.0).position_V));
+}
+
+// The planner file's speeds are checked against the vehicle file's robot.
+TEST(ConfigFilesTest, APlannerFasterThanTheRobotIsAnError) {
+  std::string text = ReadFileToString(kPlannerYaml);
+  const std::string at = "    lookahead_m: 1.2\n";
+  ASSERT_NE(text.find(at), std::string::npos);
+  text.insert(text.find(at) + at.size(), "    max_speed_mps: 2.0\n");
+  const std::string fast = TempFile("planner_fast.yaml", text);
+  EXPECT_NO_THROW(planner::PlannerOptions::LoadFile(fast));  // alone, 2 m/s is a speed
+  EXPECT_EQ(ErrorOf([&] { onboard::OnboardConfig::Load(kVehicleYaml, fast); }),
+            fmt::format("{}: planner.follower: max_speed_mps (2) must not exceed the robot's top speed "
+                        "(drive.max_speed_mps of the vehicle file: 1.3) (vehicle file {})",
+                        fast, kVehicleYaml));
 }
 
 }  // namespace

@@ -101,7 +101,7 @@ nlohmann::json RunLearnerBench(const BenchOptions& options) {
   std::vector<BenchFrame> frames;
   for (int k = 0; k < 20; ++k) frames.push_back(MakeFrame(k, K, rng));
 
-  perception::TraversabilityLearner learner{perception::PerceptionOptions{}};
+  perception::TraversabilityLearner learner{perception::PerceptionOptions{}, RobotDescription{}};
   std::vector<double> ms, wall_ms;
   std::vector<double> cells;
   for (int rep = 0; rep < repetitions + 5; ++rep) {

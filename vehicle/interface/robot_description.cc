@@ -90,7 +90,7 @@ const Settings<RobotDescription>& RobotDescription::Declaration() {
   return s;
 }
 
-IrMount RobotDescription::Ir(double side) const {
+IrMount IrMountOf(const RobotBody& body, const IrRangerMounts& ir, double side) {
   const double a = side * ir.outward_angle_deg * std::numbers::pi / 180.0;
   IrMount m;
   m.position_V = Eigen::Vector3d(body.front_x_m() + kIrWindowAhead_m, side * ir.lateral_offset_m, ir.mount_height_m);

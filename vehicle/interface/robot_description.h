@@ -64,15 +64,18 @@ struct IrRangerMounts {
   static const Settings<IrRangerMounts>& Declaration();
 };
 
+// The left (side = +1) or right (side = -1) IR ranger of a body: on the bumper
+// face, its window kIrWindowAhead_m proud of it so a ray never starts inside the chassis.
+inline constexpr double kIrWindowAhead_m = 0.005;
+IrMount IrMountOf(const RobotBody& body, const IrRangerMounts& ir, double side);
+
 struct RobotDescription {
   RobotBody body;
   RobotDrive drive;
   IrRangerMounts ir;
 
-  // The left (side = +1) or right (side = -1) IR ranger: on the bumper face,
-  // its window kIrWindowAhead_m proud of it so a ray never starts inside the chassis.
-  IrMount Ir(double side) const;
-  static constexpr double kIrWindowAhead_m = 0.005;
+  // The left (side = +1) or right (side = -1) IR ranger.
+  IrMount Ir(double side) const { return IrMountOf(body, ir, side); }
 
   void Validate() const;  // throws ConfigError naming the key and value
   // Reads body, drive and sensors.ir of a vehicle file's root mapping (their

@@ -1,5 +1,6 @@
 // IrRangerSensor: the two forward infrared non-contact bumpers. Each is a ray
-// cast from the front of the chassis (mount height, +-lateral offset, turned
+// cast from its mount on the bumper face (the robot's description,
+// vehicle/interface/robot_description.h: mount height, +-lateral offset, turned
 // outward by outward_angle_deg), against terrain, solids and brush (passable
 // grass has no collision body, so IR sees through it here), with Gaussian range
 // noise; nothing within max_range_m reads max_range_m.
@@ -18,15 +19,15 @@ namespace lagr::vehicle {
 
 class IrRangerSensor {
  public:
-  // `front_x_m`: x of the bumper face in V, where the sensors sit.
-  IrRangerSensor(const IrConfig& options, double front_x_m, uint64_t seed);
+  // `body`: where the bumper face is, on which the sensors sit.
+  IrRangerSensor(const IrConfig& options, const RobotBody& body, uint64_t seed);
   const IrConfig& options() const { return options_; }
   IrRanges Sample(double t_s, const Eigen::Isometry3d& X_WV, const sim::PhysicsWorld& physics);
 
  private:
   double Range(const Eigen::Isometry3d& X_WV, const sim::PhysicsWorld& physics, double side);
   const IrConfig options_;
-  double front_x_m_;
+  const IrMount mounts_[2];  // left, right
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
 };

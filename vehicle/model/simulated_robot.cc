@@ -47,7 +47,7 @@ void SimulatedRobot::Build(const Eigen::Isometry3d& X_WV_start) {
   imu_ = std::make_unique<ImuSensor>(sensor_config_.imu, physics_options_.gravity_mps2, run_seed);
   imu_->Initialize(0.0, vehicle_->X_WV().linear());
   encoders_ = std::make_unique<WheelEncoderSensor>(sensor_config_.encoders, vehicle_config_.drive.wheel_radius_m);
-  ir_ = std::make_unique<IrRangerSensor>(sensor_config_.ir, 0.5 * vehicle_config_.body.length_m, run_seed);
+  ir_ = std::make_unique<IrRangerSensor>(sensor_config_.ir, vehicle_config_.body, run_seed);
   bumper_ = std::make_unique<BumperSensor>(sensor_config_.bumper);
   motors_ = std::make_unique<MotorStateSensor>(sensor_config_.motors, run_seed);
   const double dt = physics_options_.step_s;

@@ -61,11 +61,17 @@ OnboardMode ParseOnboardMode(const std::string& name) {
 OnboardConfig OnboardConfig::Load(const std::string& vehicle_yaml, const std::string& planner_yaml) {
   OnboardConfig c;
   YamlMap root = VehicleFile().Load(vehicle_yaml);
+  c.robot = RobotDescription::FromYaml(root);
   c.pose_filter = perception::PoseFilterOptions::FromYaml(root);
   YamlMap perception = root.RequireMap("perception");
   c.perception = perception::DecodePerceptionOptions(perception);
   c.stereo = perception::StereoOptions::FromYaml(perception);
   c.planner = planner::PlannerOptions::LoadFile(planner_yaml);
+  try {
+    c.planner.CheckFor(c.robot);
+  } catch (const ConfigError& e) {
+    throw ConfigError(fmt::format("{}: {} (vehicle file {})", planner_yaml, e.what(), vehicle_yaml));
+  }
   return c;
 }
 
@@ -75,8 +81,8 @@ OnboardStack::OnboardStack(const OnboardConfig& config, const CourseTask& task, 
       mode_(mode),
       map_geometry_(MapGeometry(task, config.planner.world_model)),
       filter_(std::make_unique<perception::PoseFilter>(config.pose_filter)),
-      learner_(std::make_unique<perception::TraversabilityLearner>(config.perception)),
-      geometry_mapper_(std::make_unique<perception::StereoObstacleMapper>(config.perception)),
+      learner_(std::make_unique<perception::TraversabilityLearner>(config.perception, config.robot)),
+      geometry_mapper_(std::make_unique<perception::StereoObstacleMapper>(config.perception, config.robot)),
       world_model_(std::make_unique<planner::WorldModel>(config.planner.world_model, map_geometry_)) {
   MarkGeofence();
 }
@@ -146,7 +152,8 @@ void OnboardStack::BeginRun(const RunStart& start) {
   // The baseline treats every stereo obstacle as lethal; only a learning
   // system can find out that one is not (planner/planning/cost_map.h).
   if (mode_ != OnboardMode::kLearn) options.cost_map.probe_cost = 0.0;
-  navigator_ = std::make_unique<planner::Navigator>(options, world_model_.get(), task_.goal_W_m, task_.seed, t_s);
+  navigator_ = std::make_unique<planner::Navigator>(options, config_.robot, world_model_.get(), task_.goal_W_m,
+                                                    task_.seed, t_s);
   pending_.clear();
   felt_hits_W_m_.clear();
   ir_ = IrRanges{};

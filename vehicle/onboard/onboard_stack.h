@@ -28,6 +28,7 @@
 #include "tools/common/hash.h"
 #include "vehicle/interface/command_msgs.h"
 #include "vehicle/interface/course_task.h"
+#include "vehicle/interface/robot_description.h"
 #include "vehicle/interface/robot_stream.h"
 #include "vehicle/interface/sensor_msgs.h"
 #include "perception/pose/pose_filter.h"
@@ -43,13 +44,14 @@ const char* ToString(OnboardMode mode);
 OnboardMode ParseOnboardMode(const std::string& name);  // throws std::invalid_argument
 
 struct OnboardConfig {
+  RobotDescription robot;  // from the vehicle file: the robot the software drives
   perception::PoseFilterOptions pose_filter;
   perception::StereoOptions stereo;
   perception::PerceptionOptions perception;
   planner::PlannerOptions planner;
 
-  // pose_filter, perception (and its stereo keys) from the vehicle file,
-  // planner from the planner file.
+  // robot, pose_filter, perception (and its stereo keys) from the vehicle
+  // file, planner from the planner file; the planner must suit the robot.
   static OnboardConfig Load(const std::string& vehicle_yaml, const std::string& planner_yaml);
 };
 
