@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "tools/common/config_error.h"
+#include "vehicle/interface/vehicle_file.h"
 
 namespace lagr::perception {
 namespace {
@@ -67,7 +68,7 @@ TEST(PerceptionOptionsTest, EveryYamlExampleInTheDocsLoads) {
     const std::size_t start = pos + 8;
     const std::size_t end = text.find("```", start);
     ASSERT_NE(end, std::string::npos);
-    YamlMap root = YamlMap::LoadString(text.substr(start, end - start), "docs/learner.md");
+    YamlMap root = VehicleFile().Parse(text.substr(start, end - start), "docs/learner.md");
     YamlMap m = root.RequireMap("perception");
     const PerceptionOptions o = DecodePerceptionOptions(m);
     EXPECT_DOUBLE_EQ(o.weights.lbp, 0.0);

@@ -59,7 +59,7 @@ TEST(PlannerOptionsTest, EveryYamlExampleInTheDocsLoads) {
     ASSERT_NE(end, std::string::npos) << "unterminated yaml block";
     const std::string yaml = doc.substr(body, end - body);
     ++examples;
-    YamlMap root = YamlMap::LoadString(yaml, "docs/planner.md example " + std::to_string(examples));
+    YamlMap root = PlannerFile().Parse(yaml, "docs/planner.md example " + std::to_string(examples));
     YamlMap p = root.RequireMap("planner");
     EXPECT_NO_THROW(PlannerOptions::FromYaml(p)) << yaml;
     at = end + close.size();

@@ -318,23 +318,20 @@ TEST_F(RendererTest, TerrainMeshIsTheHeightfield) {
 }
 
 TEST(RendererOptionsTest, ValidateNamesFieldAndValue) {
+  const auto error_of = [](const RendererOptions& o) {
+    try {
+      o.Validate();
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
   RendererOptions o;
   o.far_m = 0.01;
-  try {
-    o.Validate();
-    FAIL() << "no throw";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("renderer: far_m (0.01) must exceed near_m (0.05)"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_EQ(error_of(o), "renderer: far_m (0.01) must exceed near_m (0.05)");
   RendererOptions blades;
   blades.texture_size_px = 100;
-  try {
-    blades.Validate();
-    FAIL() << "no throw";
-  } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "renderer.texture_size_px: 100 is not a power of two");
-  }
+  EXPECT_EQ(error_of(blades), "renderer.texture_size_px: 100 is not a power of two");
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "tools/common/atomic_file.h"
 #include "tools/common/config_error.h"
 #include "tools/common/yaml_map.h"
+#include "vehicle/interface/vehicle_file.h"
 
 namespace lagr {
 namespace {
@@ -192,7 +193,7 @@ TEST(CameraRigConfigTest, DocsExamplesLoad) {
   for (size_t pos = md.find("```yaml\n"); pos != std::string::npos; pos = md.find("```yaml\n", pos)) {
     pos += 8;
     const std::string text = md.substr(pos, md.find("```", pos) - pos);
-    YamlMap root = YamlMap::LoadString(text, "docs/cameras.md");
+    YamlMap root = VehicleFile().Parse(text, "docs/cameras.md");
     if (root.Has("cameras")) {
       const vehicle::CameraRigConfig rig = vehicle::CameraRigConfig::FromYaml(root);
       const vehicle::CameraRigConfig defaults;

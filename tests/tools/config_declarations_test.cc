@@ -18,6 +18,7 @@
 #include "sim/render/render_scene.h"
 #include "sim/render/renderer.h"
 #include "sim/truth/ground_truth.h"
+#include "tests/tools/config_error_helpers.h"
 #include "tools/common/settings.h"
 #include "vehicle/interface/robot_description.h"
 #include "vehicle/model/camera_rig_config.h"
@@ -48,33 +49,24 @@ std::string NestedYaml(const std::string& path, const std::string& key_and_value
   return yaml + indent + key_and_value + "\n";
 }
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
 template <class T>
 void ExpectDecoderAndValidateAgree() {
   const Settings<T>& s = T::Declaration();
   SCOPED_TRACE(s.path());
-  EXPECT_EQ(ErrorOf([&] { s.Validate(T{}); }), "no error") << "the defaults must be valid";
+  EXPECT_EQ(ConfigErrorOf([&] { s.Validate(T{}); }), "no error") << "the defaults must be valid";
   int probed = 0;
   for (const NumericSetting<T>& n : s.NumericSettings()) {
     const std::optional<double> bad = OutOfRange(n.range, n.integer);
     if (!bad) continue;
     T o{};
     n.set(o, *bad);
-    const std::string from_code = ErrorOf([&] { s.Validate(o); });
+    const std::string from_code = ConfigErrorOf([&] { s.Validate(o); });
     // A dotted key (a group's) nests like a section.
     const size_t dot = n.key.rfind('.');
     const std::string section = dot == std::string::npos ? s.path() : s.path() + "." + n.key.substr(0, dot);
     const std::string key = dot == std::string::npos ? n.key : n.key.substr(dot + 1);
     const std::string yaml = NestedYaml(section, fmt::format("{}: {}", key, *bad));
-    const std::string from_yaml = ErrorOf([&] {
+    const std::string from_yaml = ConfigErrorOf([&] {
       YamlMap root = YamlMap::LoadString(yaml, "probe.yaml");
       s.FromParent(root);
     });
@@ -128,10 +120,10 @@ TEST(ConfigDeclarationsTest, DecoderAndValidateAgreeOnCameraPairs) {
     if (!bad) continue;
     vehicle::CameraRigConfig rig;
     n.set(rig.pairs[1], *bad);
-    const std::string from_code = ErrorOf([&] { rig.Validate(); });
+    const std::string from_code = ConfigErrorOf([&] { rig.Validate(); });
     EXPECT_EQ(from_code.substr(0, 16), "cameras.pairs[1]") << from_code;
     const std::string yaml = fmt::format("cameras:\n  pairs:\n    - {{name: a}}\n    - {{{}: {}}}\n", n.key, *bad);
-    const std::string from_yaml = ErrorOf([&] {
+    const std::string from_yaml = ConfigErrorOf([&] {
       YamlMap root = YamlMap::LoadString(yaml, "probe.yaml");
       vehicle::CameraRigConfig::FromYaml(root);
     });

@@ -14,6 +14,7 @@
 #include "perception/learner/perception_options.h"
 #include "perception/pose/pose_filter.h"
 #include "planner/planner_options.h"
+#include "tests/tools/config_error_helpers.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/config_error.h"
 #include "vehicle/interface/robot_description.h"
@@ -50,15 +51,6 @@ int LineCount(const std::string& path) {
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
 }
 
-std::string ErrorOf(const std::function<void()>& load) {
-  try {
-    load();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
 TEST(ConfigFilesTest, TheShippedFilesLoadThroughEveryLoader) {
   EXPECT_NO_THROW(vehicle::VehicleConfig::LoadFile(kVehicleYaml));
   EXPECT_NO_THROW(vehicle::SensorConfig::LoadFile(kVehicleYaml));
@@ -83,22 +75,22 @@ TEST(ConfigFilesTest, AMisspeltVehicleSectionIsAnErrorForEveryLoader) {
       {"RobotDescription", [&] { RobotDescription::LoadFile(path); }},
       {"OnboardConfig", [&] { onboard::OnboardConfig::Load(path, kPlannerYaml); }},
   };
-  for (const auto& [name, load] : loaders) EXPECT_THAT(ErrorOf(load), HasSubstr(expected)) << name;
+  for (const auto& [name, load] : loaders) EXPECT_THAT(ConfigErrorOf(load), HasSubstr(expected)) << name;
   // The message lists the sections the file may hold.
   std::string all;
   for (const FileSection& s : VehicleFile().sections()) all += (all.empty() ? "" : ", ") + s.name;
-  EXPECT_THAT(ErrorOf(loaders[0].second), HasSubstr("(expected one of: " + all + ")"));
+  EXPECT_THAT(ConfigErrorOf(loaders[0].second), HasSubstr("(expected one of: " + all + ")"));
 }
 
 TEST(ConfigFilesTest, AMisspeltPlannerSectionIsAnErrorForEveryLoader) {
   const std::string top = WithExtraLines(kPlannerYaml, "planer:\n  follower: {lookahead_m: 2.0}\n", "planner.yaml");
   const std::string expected =
       fmt::format("{}:{}:1: planer: unknown key (expected one of: planner)", top, LineCount(kPlannerYaml) + 1);
-  EXPECT_EQ(ErrorOf([&] { planner::PlannerOptions::LoadFile(top); }), expected);
-  EXPECT_EQ(ErrorOf([&] { onboard::OnboardConfig::Load(kVehicleYaml, top); }), expected);
+  EXPECT_EQ(ConfigErrorOf([&] { planner::PlannerOptions::LoadFile(top); }), expected);
+  EXPECT_EQ(ConfigErrorOf([&] { onboard::OnboardConfig::Load(kVehicleYaml, top); }), expected);
   // Inside `planner:`, a misspelt section is the unknown key it is.
   const std::string inner = WithExtraLines(kPlannerYaml, "  folower:\n    lookahead_m: 2.0\n", "planner_inner.yaml");
-  EXPECT_EQ(ErrorOf([&] { planner::PlannerOptions::LoadFile(inner); }),
+  EXPECT_EQ(ConfigErrorOf([&] { planner::PlannerOptions::LoadFile(inner); }),
             fmt::format("{}:{}:3: planner.folower: unknown key", inner, LineCount(kPlannerYaml) + 1));
 }
 
@@ -139,7 +131,7 @@ TEST(ConfigFilesTest, APlannerFasterThanTheRobotIsAnError) {
   text.insert(text.find(at) + at.size(), "    max_speed_mps: 2.0\n");
   const std::string fast = TempFile("planner_fast.yaml", text);
   EXPECT_NO_THROW(planner::PlannerOptions::LoadFile(fast));  // alone, 2 m/s is a speed
-  EXPECT_EQ(ErrorOf([&] { onboard::OnboardConfig::Load(kVehicleYaml, fast); }),
+  EXPECT_EQ(ConfigErrorOf([&] { onboard::OnboardConfig::Load(kVehicleYaml, fast); }),
             fmt::format("{}: planner.follower: max_speed_mps (2) must not exceed the robot's top speed "
                         "(drive.max_speed_mps of the vehicle file: 1.3) (vehicle file {})",
                         fast, kVehicleYaml));
