@@ -20,8 +20,6 @@ planner:
     hit_clear_probability: 0.3
     full_confidence_weight: 4.0
     stereo_max_range_m: 8.0
-    ir_forward_m: 0.6
-    ir_lateral_m: 0.25
   cost_map:
     unknown_cost: 0.1
     cost_per_probability: 6.0

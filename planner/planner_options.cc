@@ -31,8 +31,8 @@ const Settings<WorldModelOptions>& WorldModelOptions::Declaration() {
     s.Field("full_confidence_weight", &O::full_confidence_weight, pos, "", "weight of full confidence");
     s.Field("stereo_max_range_m", &O::stereo_max_range_m, pos, "m",
             "stereo labels farther from the vehicle are ignored");
-    s.Field("ir_forward_m", &O::ir_forward_m, Range::Any(), "m", "IR sensors ahead of the footprint centre");
-    s.Field("ir_lateral_m", &O::ir_lateral_m, Range::NonNegative(), "m", "IR sensors either side");
+    s.Retired("ir_forward_m", "the IR rays start at the robot's IR mounts (sensors.ir of the vehicle file)");
+    s.Retired("ir_lateral_m", "the IR rays start at the robot's IR mounts (sensors.ir of the vehicle file)");
     s.Rules([](const O& o, const SettingsRules& r) {
       const double strongest = std::max({o.stereo_weight, o.learned_near_weight, o.learned_far_weight,
                                          o.infrared_weight, o.driven_weight, o.bumper_weight, o.stall_weight});

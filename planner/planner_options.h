@@ -44,9 +44,6 @@ struct WorldModelOptions {
   // A cell whose accumulated weight reaches this is fully confident.
   double full_confidence_weight = 4.0;
   double stereo_max_range_m = 8.0;  // stereo labels farther than this are ignored
-  // Forward IR sensors on the vehicle (x forward, y left).
-  double ir_forward_m = 0.6;
-  double ir_lateral_m = 0.25;
 
   void Validate() const;
   static const Settings<WorldModelOptions>& Declaration();

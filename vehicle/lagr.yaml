@@ -8,10 +8,12 @@
 #   pose_filter       -> perception/pose/pose_filter.h
 #   cameras           -> vehicle/model/camera_rig_config.h
 #   perception        -> perception/learner/perception_options.h
+#   calibration       -> vehicle/interface/robot_description.h
 # The robot's geometry (the footprint and bumper in body; wheel radius, track,
 # wheelbase and top speed in drive; the IR mounts in sensors.ir) is one
 # description, vehicle/interface/robot_description.h, that the simulator and
-# the onboard software (perception, planner) both read from these keys.
+# the onboard software (perception, planner) both read from these keys; the
+# onboard software believes it with the calibration section's errors added.
 
 body:
   mass_kg: 120.0
@@ -120,3 +122,7 @@ perception:              # the learner of Shneier et al.; every key: docs/learne
   weights: {rg: 1.0, gb: 1.0, intensity: 1.0, lbp: 1.0, contrast: 1.0}
   window_px: 16          # §3.2 classification window
   accept_threshold: 0.35 # Dist under which a window's best match is accepted (docs/evaluation.md)
+
+calibration:             # what the onboard software believes minus the truth; 0: it knows the robot exactly
+  ir_lateral_offset_m: 0.0
+  ir_outward_angle_deg: 0.0

@@ -31,7 +31,8 @@ Navigator::Navigator(const PlannerOptions& options, const RobotDescription& robo
       start_t_s_(start_t_s),
       replanner_(options_.replanner, options_.ompl),
       follower_(options_.follower, robot_),
-      reflexes_(options_.reflexes, robot_, follower_.max_speed_mps()) {
+      reflexes_(options_.reflexes, robot_, follower_.max_speed_mps()),
+      ir_mounts_{robot_.Ir(1.0), robot_.Ir(-1.0)} {
   if (world_model_ == nullptr) throw std::invalid_argument("Navigator: null world model");
 }
 
@@ -65,14 +66,17 @@ NavigatorOutput Navigator::Step(const NavigatorInput& in) {
     driven_.points_W_m.push_back(p);
     world_model_->MarkDrivenOver(p, yaw, robot_.body.length_m, robot_.body.width_m);
   }
-  // The two IR sensors (side +1 left, -1 right), looking along the heading.
+  // The two IR rangers (side +1 left, -1 right), from their mounts on the
+  // robot, each looking its own way (turned outward).
   const Eigen::Vector2d fwd(std::cos(yaw), std::sin(yaw)), left(-fwd.y(), fwd.x());
   const auto ir_sensor_W = [&](double side) {
-    return Eigen::Vector2d(p + options_.world_model.ir_forward_m * fwd + side * options_.world_model.ir_lateral_m * left);
+    const Eigen::Vector3d& m = ir_mounts_[side > 0 ? 0 : 1].position_V;
+    return Eigen::Vector2d(p + m.x() * fwd + m.y() * left);
   };
+  const auto ir_yaw = [&](double side) { return yaw + ir_mounts_[side > 0 ? 0 : 1].yaw_rad; };
   if (in.ir.max_range_m > 0.0) {
-    world_model_->AddInfraredRay(ir_sensor_W(1.0), yaw, in.ir.left_range_m, in.ir.max_range_m);
-    world_model_->AddInfraredRay(ir_sensor_W(-1.0), yaw, in.ir.right_range_m, in.ir.max_range_m);
+    world_model_->AddInfraredRay(ir_sensor_W(1.0), ir_yaw(1.0), in.ir.left_range_m, in.ir.max_range_m);
+    world_model_->AddInfraredRay(ir_sensor_W(-1.0), ir_yaw(-1.0), in.ir.right_range_m, in.ir.max_range_m);
   }
 
   // 3. Reflexes.
@@ -89,7 +93,8 @@ NavigatorOutput Navigator::Step(const NavigatorInput& in) {
       // nothing the IR sees (drag), the learner is told nothing.
       for (const auto& [side, range_m] : {std::pair{1.0, in.ir.left_range_m}, std::pair{-1.0, in.ir.right_range_m}}) {
         if (!(in.ir.max_range_m > 0.0) || !(range_m < options_.reflexes.ir_slow_m)) continue;
-        out.learner_feedback.push_back({ir_sensor_W(side) + range_m * fwd, 1.0f, EvidenceSource::kStall});
+        const Eigen::Vector2d ray(std::cos(ir_yaw(side)), std::sin(ir_yaw(side)));
+        out.learner_feedback.push_back({ir_sensor_W(side) + range_m * ray, 1.0f, EvidenceSource::kStall});
       }
     }
   }

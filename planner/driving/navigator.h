@@ -84,6 +84,7 @@ class Navigator {
   Replanner replanner_;
   PathFollower follower_;
   Reflexes reflexes_;
+  const IrMount ir_mounts_[2];  // left, right
   std::unique_ptr<CostMap> cost_map_;
   uint64_t cost_map_revision_ = 0;
   // The learner's latest estimate that a sensed-only obstacle is passable

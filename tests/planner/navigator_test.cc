@@ -1,5 +1,6 @@
 #include "planner/driving/navigator.h"
 
+#include <cmath>
 #include <optional>
 
 #include <gtest/gtest.h>
@@ -37,16 +38,18 @@ class NavigatorLoop : public ::testing::Test {
         e.cells.push_back({{x, y}, 1.0f, EvidenceSource::kLearnedNear});
     return e;
   }
-  // The forward IR range of one sensor (side +1 left, -1 right) to the wall's
-  // west face, when `ir_sees_wall_`; the sensors sit where the world model
-  // assumes (ir_forward_m ahead, ir_lateral_m aside), looking along the heading.
+  // The forward IR range of one ranger (side +1 left, -1 right) to the wall's
+  // west face, when `ir_sees_wall_`; the rangers sit on the robot's mounts,
+  // each turned outward, as on the simulated vehicle.
   double IrRange(double side) const {
-    if (!ir_sees_wall_ || std::cos(car_.yaw) < 0.1) return 2.0;
-    const WorldModelOptions o;
+    const IrMount m = RobotDescription{}.Ir(side);
+    const double ray_yaw = car_.yaw + m.yaw_rad;
+    if (!ir_sees_wall_ || std::cos(ray_yaw) < 0.1) return 2.0;
     const Eigen::Vector2d fwd(std::cos(car_.yaw), std::sin(car_.yaw)), left(-fwd.y(), fwd.x());
-    const Eigen::Vector2d b = car_.position() + o.ir_forward_m * fwd + side * o.ir_lateral_m * left;
-    const double d = (wall_.x0 - b.x()) / fwd.x();  // along the heading to the face's plane
-    const double y = b.y() + d * fwd.y();
+    const Eigen::Vector2d ray(std::cos(ray_yaw), std::sin(ray_yaw));
+    const Eigen::Vector2d b = car_.position() + m.position_V.x() * fwd + m.position_V.y() * left;
+    const double d = (wall_.x0 - b.x()) / ray.x();  // along the ray to the face's plane
+    const double y = b.y() + d * ray.y();
     return d >= 0.0 && d < 2.0 && y >= wall_.y0 && y <= wall_.y1 ? d : 2.0;
   }
   NavigatorOutput Step(Navigator& nav, std::vector<TraversabilityEvidence> evidence = {}) {
@@ -129,6 +132,42 @@ TEST_F(NavigatorProbeTest, StuckAtAnIrReturnTellsTheLearnerWhereTheIrReturned) {
     EXPECT_NEAR(c.position_W_m.x(), 12.0, 0.1) << "the IR return is on the wall's face";
     EXPECT_EQ(c.source, EvidenceSource::kStall);
   }
+}
+
+// The world model's IR rays start at the robot's IR mounts and point the way
+// each ranger is turned (here 30 degrees outward), not straight ahead.
+TEST_F(NavigatorLoop, IrRaysStartAtTheRobotsMountsAndTurnOutward) {
+  RobotDescription robot;
+  robot.ir.outward_angle_deg = 30.0;
+  Navigator nav(PlannerOptions{}, robot, &wm_, {25, 10}, 42, 0.0);
+  NavigatorInput in;
+  in.pose = car_.Pose();  // at (3, 10), heading east
+  in.ir = {car_.t, 0.5, 1.0, 1.0};  // the left ranger sees something 0.5 m off; the right nothing
+  nav.Step(in);
+  const IrMount left = robot.Ir(1.0);
+  ASSERT_NEAR(left.yaw_rad, 30.0 * M_PI / 180.0, 1e-12);
+  const Eigen::Vector2d origin = car_.position() + left.position_V.head<2>();
+  const Eigen::Vector2d hit = origin + 0.5 * Eigen::Vector2d(std::cos(left.yaw_rad), std::sin(left.yaw_rad));
+  const auto hit_cell = wm_.geometry().CellOf(hit);
+  ASSERT_TRUE(hit_cell.has_value());
+  const std::optional<float> p_hit = wm_.ObstacleProbability(hit_cell->ix, hit_cell->iy);
+  ASSERT_TRUE(p_hit.has_value()) << "nothing marked where the left ray returned, " << hit.transpose();
+  EXPECT_GT(*p_hit, 0.5f);
+  // Straight ahead of a mount 0.25 m aside (the old assumption) nothing returned.
+  const auto ahead_cell = wm_.geometry().CellOf(car_.position() + Eigen::Vector2d(0.6 + 0.5, 0.25));
+  ASSERT_TRUE(ahead_cell.has_value());
+  ASSERT_NE(ahead_cell->iy, hit_cell->iy);
+  const std::optional<float> p_ahead = wm_.ObstacleProbability(ahead_cell->ix, ahead_cell->iy);
+  EXPECT_TRUE(!p_ahead.has_value() || *p_ahead < 0.5f);
+  // The right ranger's free ray turns right: the cell 0.9 m along it is observed free.
+  const IrMount right = robot.Ir(-1.0);
+  const Eigen::Vector2d free = car_.position() + right.position_V.head<2>() +
+                               0.9 * Eigen::Vector2d(std::cos(right.yaw_rad), std::sin(right.yaw_rad));
+  const auto free_cell = wm_.geometry().CellOf(free);
+  ASSERT_TRUE(free_cell.has_value());
+  const std::optional<float> p_free = wm_.ObstacleProbability(free_cell->ix, free_cell->iy);
+  ASSERT_TRUE(p_free.has_value()) << free.transpose();
+  EXPECT_LT(*p_free, 0.5f);
 }
 
 TEST_F(NavigatorLoop, ReachesTheGoalAroundAKnownWall) {

@@ -88,6 +88,9 @@ TEST(PlannerOptionsTest, TheRobotsGeometryIsNoLongerAPlannerSetting) {
                         "robot's: drive.track_width_m"));
   EXPECT_THAT(ErrorOf("planner:\n  reflexes:\n    hit_ahead_m: 0.7\n"),
               HasSubstr("p.yaml:3:5: planner.reflexes.hit_ahead_m: no longer a setting"));
+  EXPECT_THAT(ErrorOf("planner:\n  world_model:\n    ir_lateral_m: 0.25\n"),
+              HasSubstr("p.yaml:3:5: planner.world_model.ir_lateral_m: no longer a setting: the IR rays start at "
+                        "the robot's IR mounts"));
 }
 
 // The top speed is the robot's: the follower may drive slower, never faster,

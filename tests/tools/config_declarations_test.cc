@@ -85,6 +85,7 @@ TEST(ConfigDeclarationsTest, DecoderAndValidateAgreeOnEveryBoundedNumber) {
   ExpectDecoderAndValidateAgree<RobotBody>();
   ExpectDecoderAndValidateAgree<RobotDrive>();
   ExpectDecoderAndValidateAgree<IrRangerMounts>();
+  ExpectDecoderAndValidateAgree<RobotCalibration>();
   ExpectDecoderAndValidateAgree<vehicle::BodyConfig>();
   ExpectDecoderAndValidateAgree<vehicle::DriveConfig>();
   ExpectDecoderAndValidateAgree<vehicle::GpsConfig>();

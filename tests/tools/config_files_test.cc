@@ -123,6 +123,29 @@ TEST(ConfigFilesTest, SimulatorAndOnboardSoftwareReadTheRobotFromTheSameKeys) {
   EXPECT_TRUE(onboard.robot.Ir(-1.0).position_V.isApprox(IrMountOf(sim.body, sensors.ir, -1.0).position_V));
 }
 
+// The onboard software believes the robot with the calibration section's
+// errors; the simulator builds the true one.
+TEST(ConfigFilesTest, CalibrationErrorsChangeTheBeliefOnly) {
+  std::string text = ReadFileToString(kVehicleYaml);
+  const std::string from = "  ir_lateral_offset_m: 0.0\n";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "  ir_lateral_offset_m: 0.05\n");
+  const std::string path = TempFile("lagr_calibrated.yaml", text);
+  const onboard::OnboardConfig believed = onboard::OnboardConfig::Load(path, kPlannerYaml);
+  EXPECT_DOUBLE_EQ(vehicle::SensorConfig::LoadFile(path).ir.lateral_offset_m, 0.2);
+  EXPECT_DOUBLE_EQ(believed.robot.ir.lateral_offset_m, 0.25);
+  EXPECT_NEAR(believed.robot.Ir(1.0).position_V.y(), 0.25, 1e-12);
+  // The shipped file: no error, the belief is the truth.
+  const onboard::OnboardConfig exact = onboard::OnboardConfig::Load(kVehicleYaml, kPlannerYaml);
+  EXPECT_DOUBLE_EQ(exact.robot.ir.lateral_offset_m, vehicle::SensorConfig::LoadFile(kVehicleYaml).ir.lateral_offset_m);
+  EXPECT_DOUBLE_EQ(exact.robot.ir.outward_angle_deg,
+                   vehicle::SensorConfig::LoadFile(kVehicleYaml).ir.outward_angle_deg);
+  const std::string typo = WithExtraLines(kVehicleYaml, "  ir_angle_deg: 1.0\n", "lagr_calibration_typo.yaml");
+  EXPECT_THAT(ConfigErrorOf([&] { onboard::OnboardConfig::Load(typo, kPlannerYaml); }),
+              HasSubstr(fmt::format("{}:{}:3: calibration.ir_angle_deg: unknown key", typo,
+                                    LineCount(kVehicleYaml) + 1)));
+}
+
 // The planner file's speeds are checked against the vehicle file's robot.
 TEST(ConfigFilesTest, APlannerFasterThanTheRobotIsAnError) {
   std::string text = ReadFileToString(kPlannerYaml);

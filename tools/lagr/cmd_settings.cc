@@ -28,6 +28,7 @@
 #include "tools/common/config_error.h"
 #include "tools/common/settings_docs.h"
 #include "tools/lagr/command_registry.h"
+#include "vehicle/interface/robot_description.h"
 #include "vehicle/interface/vehicle_file.h"
 #include "vehicle/model/camera_rig_config.h"
 #include "vehicle/model/sensor_config.h"
@@ -82,7 +83,8 @@ std::vector<FileTables> AllTables() {
                                             {"sensors", TablesOf<vehicle::SensorConfig>()},
                                             {"pose_filter", TablesOf<perception::PoseFilterOptions>()},
                                             {"cameras", TablesOf<vehicle::CameraRigConfig>()},
-                                            {"perception", TablesOf<perception::PerceptionOptions, perception::StereoOptions>()}}));
+                                            {"perception", TablesOf<perception::PerceptionOptions, perception::StereoOptions>()},
+                                            {"calibration", TablesOf<RobotCalibration>()}}));
   files.push_back(Catalogue(planner::PlannerFile(), {{"planner", TablesOf<planner::PlannerOptions>()}}));
   const SettingsFile code("code defaults (the simulator's options, in no file)",
                           {{"physics", "sim/physics/physics_world.h"},

@@ -101,6 +101,32 @@ IrMount IrMountOf(const RobotBody& body, const IrRangerMounts& ir, double side) 
 
 void RobotDescription::Validate() const { Declaration().Validate(*this); }
 
+const Settings<RobotCalibration>& RobotCalibration::Declaration() {
+  static const Settings<RobotCalibration> s = [] {
+    Settings<RobotCalibration> s("calibration", "the onboard software's belief about the robot minus the truth");
+    s.Field("ir_lateral_offset_m", &RobotCalibration::ir_lateral_offset_m, Range::Closed(-0.5, 0.5), "m",
+            "each IR ranger is believed this much farther from the centre line than `sensors.ir.lateral_offset_m`");
+    s.Field("ir_outward_angle_deg", &RobotCalibration::ir_outward_angle_deg, Range::Closed(-30, 30), "deg",
+            "and turned this much farther outward than `sensors.ir.outward_angle_deg`");
+    return s;
+  }();
+  return s;
+}
+
+RobotDescription RobotCalibration::Believed(const RobotDescription& truth) const {
+  RobotDescription belief = truth;
+  belief.ir.lateral_offset_m += ir_lateral_offset_m;
+  belief.ir.outward_angle_deg += ir_outward_angle_deg;
+  try {
+    belief.Validate();
+  } catch (const ConfigError& e) {
+    throw ConfigError(fmt::format("calibration: the believed robot is not a robot: {}", e.what()));
+  }
+  return belief;
+}
+
+RobotCalibration RobotCalibration::FromYaml(YamlMap& root) { return Declaration().FromParent(root); }
+
 RobotDescription RobotDescription::FromYaml(YamlMap& root) { return Declaration().FromParent(root); }
 
 RobotDescription RobotDescription::LoadFile(const std::string& path) {

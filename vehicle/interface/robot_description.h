@@ -13,6 +13,10 @@
 // (vehicle/model/vehicle_config.h, sensor_config.h) includes it and owns the
 // section, adding what only the simulation models (mass, motors, noise).
 // The camera rig is not here: each stereo frame carries its pair's model.
+//
+// The simulator builds the true robot from it; the onboard software drives the
+// robot it believes in: the same description with the `calibration` section's
+// errors added (RobotCalibration; all 0 by default: it knows the robot exactly).
 #pragma once
 
 #include <string>
@@ -83,6 +87,18 @@ struct RobotDescription {
   static RobotDescription FromYaml(YamlMap& root);
   static RobotDescription LoadFile(const std::string& path);
   static const Settings<RobotDescription>& Declaration();
+};
+
+// The `calibration` section of a vehicle file: where the onboard software's
+// belief about the robot differs from the truth (belief minus truth).
+struct RobotCalibration {
+  double ir_lateral_offset_m = 0.0;   // each IR ranger believed this much farther out
+  double ir_outward_angle_deg = 0.0;  // and turned this much farther outward
+
+  // The robot the onboard software believes in.
+  RobotDescription Believed(const RobotDescription& truth) const;
+  static RobotCalibration FromYaml(YamlMap& root);
+  static const Settings<RobotCalibration>& Declaration();
 };
 
 // The rules between body and drive, shared with the simulator's config of the

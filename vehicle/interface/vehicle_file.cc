@@ -12,7 +12,9 @@ const SettingsFile& VehicleFile() {
        {"pose_filter", "the pose filter: perception/pose/pose_filter.h"},
        {"cameras", "the stereo camera rig: vehicle/model/camera_rig_config.h"},
        {"perception", "the learner and stereo: perception/learner/perception_options.h, "
-                      "perception/stereo/stereo_options.h"}});
+                      "perception/stereo/stereo_options.h"},
+       {"calibration", "the onboard software's belief about the robot minus the truth: "
+                       "vehicle/interface/robot_description.h"}});
   return file;
 }
 

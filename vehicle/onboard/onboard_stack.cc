@@ -61,7 +61,7 @@ OnboardMode ParseOnboardMode(const std::string& name) {
 OnboardConfig OnboardConfig::Load(const std::string& vehicle_yaml, const std::string& planner_yaml) {
   OnboardConfig c;
   YamlMap root = VehicleFile().Load(vehicle_yaml);
-  c.robot = RobotDescription::FromYaml(root);
+  c.robot = RobotCalibration::FromYaml(root).Believed(RobotDescription::FromYaml(root));
   c.pose_filter = perception::PoseFilterOptions::FromYaml(root);
   YamlMap perception = root.RequireMap("perception");
   c.perception = perception::DecodePerceptionOptions(perception);

@@ -44,7 +44,9 @@ const char* ToString(OnboardMode mode);
 OnboardMode ParseOnboardMode(const std::string& name);  // throws std::invalid_argument
 
 struct OnboardConfig {
-  RobotDescription robot;  // from the vehicle file: the robot the software drives
+  // From the vehicle file: the robot the software drives, as it believes it
+  // to be (the description with the file's calibration errors).
+  RobotDescription robot;
   perception::PoseFilterOptions pose_filter;
   perception::StereoOptions stereo;
   perception::PerceptionOptions perception;
