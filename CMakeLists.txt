@@ -110,7 +110,9 @@ add_library(lagr_build_info STATIC ${LAGR_BUILD_INFO_CC})
 add_dependencies(lagr_build_info lagr_build_info_source)
 target_link_libraries(lagr_build_info PUBLIC lagr_common)
 # The robot interface: what the onboard software receives and sends.
-lagr_library(lagr_interface vehicle/interface PUBLIC Eigen3::Eigen)
+# The robot interface: what the onboard software receives and sends, and the
+# robot's description both sides read (its settings use lagr_common's decoder).
+lagr_library(lagr_interface vehicle/interface PUBLIC Eigen3::Eigen lagr_common)
 
 # The onboard software: sees the interface, never the simulator or ground truth.
 # Its link lines hold no Bullet, no OSMesa and no sim/ (tests/architecture).

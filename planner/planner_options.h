@@ -1,13 +1,16 @@
 // PlannerOptions: every setting of the planner layer, decoded from the
-// `planner:` section of a YAML file (defaults: planner/planner.yaml; every key,
-// unit, default and range: docs/planner.md). Plain structs with defaults, then
-// Validate() throwing ConfigError that names the field and the value.
+// `planner:` section of a planner file (defaults: planner/planner.yaml; every
+// key, unit, default and range: docs/planner.md). Plain structs with defaults,
+// each setting declared once (tools/common/settings.h); Validate() throws
+// ConfigError naming the key and the value.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
-#include "tools/common/yaml_map.h"
+#include "tools/common/settings.h"
+#include "vehicle/interface/robot_description.h"
 
 namespace lagr::planner {
 
@@ -41,11 +44,9 @@ struct WorldModelOptions {
   // A cell whose accumulated weight reaches this is fully confident.
   double full_confidence_weight = 4.0;
   double stereo_max_range_m = 8.0;  // stereo labels farther than this are ignored
-  // Forward IR sensors on the vehicle (x forward, y left).
-  double ir_forward_m = 0.6;
-  double ir_lateral_m = 0.25;
 
   void Validate() const;
+  static const Settings<WorldModelOptions>& Declaration();
 };
 
 // How the world model becomes a cost map (planner/planning/cost_map.h).
@@ -59,8 +60,6 @@ struct CostMapOptions {
   // worse (docs/planner.md).
   double free_probability = 0.0;
   double lethal_probability = 0.65;    // at or above: lethal, never planned through
-  double vehicle_length_m = 1.2;
-  double vehicle_width_m = 0.7;
   // Lethal cells grow by this radius (the footprint centre is planned as a point).
   // Default: half the vehicle width, so any opening wider than the vehicle stays open.
   double lethal_inflation_m = 0.35;
@@ -78,6 +77,7 @@ struct CostMapOptions {
   double probe_cost = 0.0;
 
   void Validate() const;
+  static const Settings<CostMapOptions>& Declaration();
 };
 
 // The OMPL planner and its post-processing (planner/planning/ompl_planner.h).
@@ -98,6 +98,7 @@ struct OmplPlannerOptions {
   int seed = 1;                       // overridden by the world's seed when a course runs
 
   void Validate() const;
+  static const Settings<OmplPlannerOptions>& Declaration();
 };
 
 // When to plan (planner/planning/replanner.h).
@@ -108,13 +109,15 @@ struct ReplannerOptions {
   double retry_period_s = 0.5;           // after a failed plan, try again this soon
 
   void Validate() const;
+  static const Settings<ReplannerOptions>& Declaration();
 };
 
 // Pure pursuit for the skid-steer drive (planner/driving/path_follower.h).
+// The wheel track and the top speed are the robot's (RobotDescription).
 struct PathFollowerOptions {
   double lookahead_m = 1.2;
-  double max_speed_mps = 1.3;            // the LAGR vehicle's top speed
-  double track_width_m = 0.6;
+  // A top speed below the robot's; absent: the robot's (drive.max_speed_mps).
+  std::optional<double> max_speed_mps;
   double turn_in_place_rad = 0.9;        // heading error above which the vehicle turns on the spot
   double turn_in_place_rate_radps = 1.2;
   double max_yaw_rate_radps = 1.5;
@@ -124,6 +127,8 @@ struct PathFollowerOptions {
   double slow_window_m = 2.0;            // how far ahead along the path costs slow the vehicle
 
   void Validate() const;
+  void CheckFor(const RobotDescription& robot) const;  // the top speed: see PlannerOptions
+  static const Settings<PathFollowerOptions>& Declaration();
 };
 
 // Bumper, IR and stuck reflexes (planner/driving/reflexes.h).
@@ -131,7 +136,9 @@ struct ReflexOptions {
   double backup_distance_m = 1.0;
   double backup_speed_mps = 0.4;
   double backup_timeout_s = 6.0;     // give up backing after this long (blocked behind too)
-  double hit_ahead_m = 0.7;          // the bumper sits this far ahead of the footprint centre
+  // The hit point lies this far beyond the robot's bumper face (the cell
+  // of what the bumper touched, like the learner's bumper_ahead_m).
+  double hit_beyond_bumper_m = 0.1;
   double hit_half_width_m = 0.3;     // cells this far either side of the hit point are marked
   double ir_slow_m = 1.0;            // an IR range under this slows the vehicle
   double ir_stop_m = 0.35;           // and under this stops it
@@ -145,6 +152,8 @@ struct ReflexOptions {
   double stall_time_s = 0.5;
 
   void Validate() const;
+  void CheckFor(const RobotDescription& robot) const;  // the top speed: see PlannerOptions
+  static const Settings<ReflexOptions>& Declaration();
 };
 
 // The run (planner/driving/navigator.h).
@@ -154,6 +163,7 @@ struct NavigatorOptions {
   double driven_mark_every_m = 0.2;  // stamp the footprint as driven-over this often
 
   void Validate() const;
+  static const Settings<NavigatorOptions>& Declaration();
 };
 
 struct PlannerOptions {
@@ -166,11 +176,18 @@ struct PlannerOptions {
   NavigatorOptions navigator;
 
   // Decodes a `planner:` mapping (the mapping itself, not its parent); absent
-  // keys keep their defaults, unknown keys are errors. Calls Validate().
+  // keys keep their defaults, unknown keys and bad values are errors.
   static PlannerOptions FromYaml(YamlMap& planner_section);
-  // Loads the `planner:` section of a YAML file (absent section = defaults).
+  // Loads the `planner:` section of a planner file (absent section = defaults).
   static PlannerOptions LoadFile(const std::string& path);
   void Validate() const;
+  // The rules between these options and the robot they drive (the top speed):
+  // throws ConfigError naming the keys of both files.
+  void CheckFor(const RobotDescription& robot) const;
+  static const Settings<PlannerOptions>& Declaration();
 };
+
+// The top-level sections of a planner file: `planner` alone.
+const SettingsFile& PlannerFile();
 
 }  // namespace lagr::planner

@@ -1,13 +1,15 @@
 // PerceptionOptions: the `perception:` section of vehicle/lagr.yaml, every
 // parameter of obstacle detection (§3.1 opening), model building (§3.1 steps
-// 1-6) and scene classification (§3.2). Every key, its unit, default and range
+// 1-6) and scene classification (§3.2). The robot's geometry (footprint, front
+// wheel contact, bumper face) is not here: it is the robot's description,
+// given to the learner beside these options. Every key, its unit, default and range
 // is documented in docs/learner.md. Traversability is stored as an obstacle
 // probability everywhere (0 = traversable, 1 = obstacle).
 #pragma once
 
 #include <string>
 
-#include "tools/common/yaml_map.h"
+#include "tools/common/settings.h"
 
 namespace lagr::perception {
 
@@ -19,13 +21,14 @@ struct FeatureWeights {
   double intensity = 1.0;  // intensity histogram
   double lbp = 1.0;        // LBP texture histogram
   double contrast = 1.0;   // |contrast_m - contrast_c|
+
+  static const Settings<FeatureWeights>& Declaration();
 };
 
 struct PerceptionOptions {
   // --- Obstacle detection from range (§3.1 opening).
   double max_step_m = 0.15;               // d: the largest step the vehicle can negotiate
   double max_ground_slope = 0.5;          // rise over run; steeper than this is "abrupt"
-  double front_wheel_contact_x_m = 0.225; // V-frame x where the front wheels touch (wheelbase / 2)
 
   // --- Occupancy grid (§3.1 step 2).
   int grid_cells = 201;                   // cells per side (odd, the vehicle in the centre one)
@@ -41,10 +44,9 @@ struct PerceptionOptions {
   FeatureWeights weights;
   double traversable_below = 0.5;         // obstacle probability under which a cell/model is traversable
 
-  // --- Traversability from experience (§3.1 step 4).
-  double footprint_length_m = 1.2;        // the vehicle's footprint, centred on V's origin
-  double footprint_width_m = 0.7;
-  double bumper_ahead_m = 0.1;            // the bumper cell lies this far ahead of the footprint
+  // --- Traversability from experience (§3.1 step 4). The footprint is the
+  // robot's (vehicle/interface/robot_description.h).
+  double bumper_ahead_m = 0.1;            // the bumper cell lies this far ahead of the bumper face
   double drive_over_model_points = 20.0;  // GROUND evidence a model gains per driven cell per frame
   double bumper_model_points = 2000.0;    // OBSTACLE evidence a model gains per bumper press
   double driven_obstacle_probability = 0.0;  // a driven cell, without slip or strain
@@ -65,12 +67,14 @@ struct PerceptionOptions {
   double beyond_stereo_near_fraction = 0.5;  // a window with fewer near-range pixels is beyond stereo
   double max_projection_range_m = 60.0;   // flat-ground points farther than this are dropped
 
-  // Throws ConfigError naming the field and value ("window_px (0) must be positive").
+  // Throws ConfigError naming the key and value ("perception.window_px: 0 is out of range: ...").
   void Validate() const;
+  static const Settings<PerceptionOptions>& Declaration();
 };
 
 // Decodes a `perception:` mapping (unknown keys and bad values throw
-// ConfigError with file:line:col: key), then Validate()s.
+// ConfigError with file:line:col: key; its `stereo` keys are checked too, and
+// decoded by StereoOptions::FromYaml).
 PerceptionOptions DecodePerceptionOptions(YamlMap& map);
 
 // Reads the `perception:` section of a vehicle file such as vehicle/lagr.yaml

@@ -56,10 +56,12 @@ struct NavigatorOutput {
 
 class Navigator {
  public:
-  // `world_model` is borrowed and must outlive the navigator. `seed` (the
-  // world's) replaces options.ompl.seed. The run's clock starts at start_t_s.
-  Navigator(const PlannerOptions& options, WorldModel* world_model, const Eigen::Vector2d& goal_W_m,
-            uint64_t seed, double start_t_s);
+  // `robot`: the robot as the onboard software knows it (its footprint, track,
+  // top speed, bumper). `world_model` is borrowed and must outlive the
+  // navigator. `seed` (the world's) replaces options.ompl.seed. The run's clock
+  // starts at start_t_s.
+  Navigator(const PlannerOptions& options, const RobotDescription& robot, WorldModel* world_model,
+            const Eigen::Vector2d& goal_W_m, uint64_t seed, double start_t_s);
 
   NavigatorOutput Step(const NavigatorInput& input);
 
@@ -76,12 +78,14 @@ class Navigator {
   static PlannerOptions WithSeed(PlannerOptions options, uint64_t seed);
 
   const PlannerOptions options_;
+  const RobotDescription robot_;
   WorldModel* world_model_;  // not owned
   const Eigen::Vector2d goal_W_m_;
   const double start_t_s_;
   Replanner replanner_;
   PathFollower follower_;
   Reflexes reflexes_;
+  const IrMount ir_mounts_[2];  // left, right
   std::unique_ptr<CostMap> cost_map_;
   uint64_t cost_map_revision_ = 0;
   // The learner's latest estimate that a sensed-only obstacle is passable

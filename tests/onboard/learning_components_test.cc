@@ -77,7 +77,9 @@ TEST(LearningComponentsTest, ListsRoundTripInAnyOrderAndNameTheirPreset) {
   std::set<std::string> names;
   for (const OnboardPreset& p : OnboardPresets()) {
     EXPECT_EQ(LearningComponents::Parse(p.components.ToString()), p.components) << p.name;
-    if (!p.oracle) EXPECT_EQ(OnboardMode::WithComponents(p.components).name, p.name);
+    if (!p.oracle) {
+      EXPECT_EQ(OnboardMode::WithComponents(p.components).name, p.name);
+    }
     names.insert(p.name);
   }
   EXPECT_EQ(names.size(), OnboardPresets().size()) << "names are unique";

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "tools/common/config_error.h"
+#include "vehicle/interface/vehicle_file.h"
 
 namespace lagr::perception {
 namespace {
@@ -45,9 +46,15 @@ TEST(PerceptionOptionsTest, BadValuesNameFileLineAndKey) {
   EXPECT_THAT(DecodeError("perception:\n  window_px: 0\n"), HasSubstr("test.yaml:2:3: perception.window_px"));
   EXPECT_THAT(DecodeError("perception:\n  merge_treshold: 0.1\n"), HasSubstr("merge_treshold"));
   EXPECT_THAT(DecodeError("perception:\n  weights: {rg: -1}\n"), HasSubstr("perception.weights.rg"));
-  EXPECT_THAT(DecodeError("perception:\n  grid_cells: 200\n"), HasSubstr("grid_cells (200) must be odd"));
+  EXPECT_THAT(DecodeError("perception:\n  grid_cells: 200\n"), HasSubstr("test.yaml:2:3: perception.grid_cells: 200 is not odd"));
   EXPECT_THAT(DecodeError("perception:\n  weights: {rg: 0, gb: 0, intensity: 0, lbp: 0, contrast: 0}\n"),
               HasSubstr("at least one feature weight"));
+  // The footprint and the front wheels' contact are the robot's now.
+  EXPECT_EQ(DecodeError("perception:\n  footprint_length_m: 1.2\n"),
+            "test.yaml:2:3: perception.footprint_length_m: no longer a setting: the footprint is the robot's body: "
+            "body.length_m");
+  EXPECT_THAT(DecodeError("perception:\n  front_wheel_contact_x_m: 0.225\n"),
+              HasSubstr("test.yaml:2:3: perception.front_wheel_contact_x_m: no longer a setting"));
 }
 
 TEST(PerceptionOptionsTest, EveryYamlExampleInTheDocsLoads) {
@@ -61,7 +68,7 @@ TEST(PerceptionOptionsTest, EveryYamlExampleInTheDocsLoads) {
     const std::size_t start = pos + 8;
     const std::size_t end = text.find("```", start);
     ASSERT_NE(end, std::string::npos);
-    YamlMap root = YamlMap::LoadString(text.substr(start, end - start), "docs/learner.md");
+    YamlMap root = VehicleFile().Parse(text.substr(start, end - start), "docs/learner.md");
     YamlMap m = root.RequireMap("perception");
     const PerceptionOptions o = DecodePerceptionOptions(m);
     EXPECT_DOUBLE_EQ(o.weights.lbp, 0.0);

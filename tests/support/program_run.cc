@@ -27,6 +27,10 @@ std::string SourceDir() { return LAGR_SOURCE_DIR; }
 std::string BinaryDir() { return LAGR_BINARY_DIR; }
 std::string LagrProgram() { return std::string("'") + LAGR_BINARY_DIR + "/bin/lagr'"; }
 
+ProgramRun RunLagr(const std::string& args, const std::string& capture_dir) {
+  return RunCommand(LagrProgram() + " " + args, capture_dir);
+}
+
 ProgramRun RunCommand(const std::string& command, const std::string& capture_dir) {
   fs::create_directories(capture_dir);
   const std::string out_path = capture_dir + "/stdout.txt";

@@ -18,6 +18,8 @@ ProgramRun RunCommand(const std::string& command, const std::string& capture_dir
 
 // The built lagr program, quoted for a command line.
 std::string LagrProgram();
+// Runs `lagr ARGS` (RunCommand of LagrProgram() and ARGS).
+ProgramRun RunLagr(const std::string& args, const std::string& capture_dir);
 std::string SourceDir();
 std::string BinaryDir();
 

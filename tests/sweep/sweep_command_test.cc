@@ -29,15 +29,27 @@ TEST(SweepCommandTest, BadExperimentExitsTwoNamingFileLineAndKey) {
   EXPECT_EQ(r.err, "lagr: " + dir + "/bad.yaml:4:1: runs: expected a number, got 'many'\n");
 }
 
+TEST(SweepCommandTest, AMisspeltModeExitsTwoBeforeAnyCellRuns) {
+  const std::string dir = lagr::test_support::FreshDir("sweep_bad_mode");
+  std::ofstream(dir + "/x.yaml") << "worlds: [quick]\nmodes: [learn, lern]\nseeds: [1]\n";
+  const auto r = lagr::test_support::RunCommand(
+      lagr::test_support::LagrProgram() + " sweep " + dir + "/x.yaml --out " + dir + "/out", dir);
+  EXPECT_EQ(r.exit_status, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr(dir + "/x.yaml:2:16: modes[1]: no mode 'lern'; the modes are: geometry, memory, learn,"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out")) << "nothing is written for a bad experiment";
+}
+
+// A world file that exists but does not decode fails in its cells (the
+// course reads it), so the sweep records them as failed and goes on.
 TEST(SweepCommandTest, FailedCellsExitFourAndTheSummaryNamesThem) {
   const std::string dir = lagr::test_support::FreshDir("sweep_failed_cells");
-  std::ofstream(dir + "/x.yaml") << "worlds: [quick]\nmodes: [no-such-mode]\nseeds: [1, 2]\nruns: 1\n"
-                                    "expect: [{world: quick, mode: no-such-mode, metric: reached_goal_rate, at_least: 1}]\n";
+  std::ofstream(dir + "/broken.yaml") << "name: broken\nsize_m: big\n";
+  std::ofstream(dir + "/x.yaml") << "worlds: [broken.yaml]\nmodes: [learn]\nseeds: [1, 2]\nruns: 1\n"
+                                    "expect: [{world: broken, mode: learn, metric: reached_goal_rate, at_least: 1}]\n";
   const auto r = lagr::test_support::RunCommand(
       lagr::test_support::LagrProgram() + " sweep " + dir + "/x.yaml --out " + dir + "/out --jobs 2", dir);
   EXPECT_EQ(r.exit_status, 4) << r.out << r.err;
-  EXPECT_THAT(r.err, HasSubstr("sweep: FAILED cells/quick/no-such-mode/seed-1: exit status 105: --mode: no-such-mode "
-                               "not in {learn,geometry,oracle} | Run with --help for more information."));
+  EXPECT_THAT(r.err, HasSubstr("sweep: FAILED cells/broken/learn/seed-1: exit status 2: lagr: " + dir + "/broken.yaml:2:1: size_m: unknown key"));
   EXPECT_THAT(r.err, HasSubstr("sweep: 0/2 cells done (0 skipped), 2 failed, 0 left (0 running)"));
   EXPECT_THAT(r.out, HasSubstr("sweep x: 2 cells, 0 complete, 2 failed, 0 missing"));
   EXPECT_THAT(r.out, HasSubstr("ERROR: 2 cells not complete"));
@@ -45,7 +57,7 @@ TEST(SweepCommandTest, FailedCellsExitFourAndTheSummaryNamesThem) {
   EXPECT_THAT(junit, HasSubstr("tests=\"1\" failures=\"0\" errors=\"1\""));
   const auto summary = nlohmann::json::parse(ReadFileToString(dir + "/out/summary.json"));
   EXPECT_EQ(summary["cell_results"][1]["state"], "failed");
-  EXPECT_THAT(summary["cell_results"][1]["failure"].get<std::string>(), HasSubstr("exit status 105: --mode"));
+  EXPECT_THAT(summary["cell_results"][1]["failure"].get<std::string>(), HasSubstr("exit status 2: "));
 }
 
 TEST(SweepCommandTest, SlurmWritesTheArrayAndCellList) {

@@ -28,11 +28,7 @@ using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
 using test_support::ProgramRun;
-
-// Runs `lagr ARGS` from the source tree, capturing stdout and stderr in `dir`.
-ProgramRun RunLagr(const std::string& args, const std::string& dir) {
-  return test_support::RunCommand(test_support::LagrProgram() + " " + args, dir);
-}
+using test_support::RunLagr;
 
 std::string FreshDir(const std::string& name) { return test_support::FreshDir("drive_command_test/" + name); }
 

@@ -17,6 +17,7 @@
 #include "tools/sweep/experiment.h"
 #include "tools/sweep/slurm_script.h"
 #include "tools/sweep/sweep_summary.h"
+#include "vehicle/onboard/learning_components.h"
 
 namespace lagr::tools {
 namespace {
@@ -75,7 +76,7 @@ CommandRun SetUpSweep(CLI::App& app) {
   app.add_flag("--quiet", args->quiet, "No progress lines");
   return [args]() {
     if (args->slurm && args->collect) throw ConfigError("--slurm and --collect: choose one");
-    Experiment x = LoadExperiment(args->experiment);
+    Experiment x = LoadExperiment(args->experiment, onboard::OnboardPresetNames());
     if (args->timeout_s > 0) x.timeout_s = args->timeout_s;
     const std::vector<SweepCell> cells = ExpandCells(x);
     const std::string out = args->out;

@@ -84,7 +84,8 @@ std::vector<ExperimentWorld> DecodeWorlds(YamlMap& root) {
   return worlds;
 }
 
-std::vector<ExperimentMode> DecodeModes(YamlMap& root, const std::optional<std::vector<int>>& seeds) {
+std::vector<ExperimentMode> DecodeModes(YamlMap& root, const std::optional<std::vector<int>>& seeds,
+                                        const std::vector<std::string>& mode_names) {
   if (!root.Has("modes")) root.FailHere("missing required key 'modes'");
   std::vector<ExperimentMode> modes;
   for (YamlListItem& item : root.GetScalarOrMapList("modes")) {
@@ -110,6 +111,9 @@ std::vector<ExperimentMode> DecodeModes(YamlMap& root, const std::optional<std::
       m.Finish();
     }
     if (!IsPlainName(mode.name)) fail(fmt::format("'{}' cannot name a folder (letters, digits, . _ -)", mode.name));
+    if (!mode_names.empty() && std::find(mode_names.begin(), mode_names.end(), mode.name) == mode_names.end()) {
+      fail(fmt::format("no mode '{}'; the modes are: {}", mode.name, fmt::join(mode_names, ", ")));
+    }
     for (const ExperimentMode& other : modes) {
       if (other.name == mode.name) fail(fmt::format("mode '{}' appears twice", mode.name));
     }
@@ -229,7 +233,7 @@ bool Experiment::HasWorld(const std::string& world_name) const {
   return std::any_of(worlds.begin(), worlds.end(), [&](const ExperimentWorld& w) { return w.name == world_name; });
 }
 
-Experiment LoadExperiment(const std::string& path) {
+Experiment LoadExperiment(const std::string& path, const std::vector<std::string>& mode_names) {
   YamlMap root = YamlMap::LoadFile(path);
   root.RejectUnknownKeys({"name", "description", "worlds", "modes", "seeds", "runs", "timeout_s", "course_options",
                           "expect"});
@@ -243,7 +247,7 @@ Experiment LoadExperiment(const std::string& path) {
   std::optional<std::vector<int>> seeds;
   if (root.Has("seeds")) seeds = DecodeSeeds(root, "seeds");
   x.worlds = DecodeWorlds(root);
-  x.modes = DecodeModes(root, seeds);
+  x.modes = DecodeModes(root, seeds, mode_names);
   x.course_flags = DecodeCourseOptions(root, x.runs);
   for (YamlMap& e : root.GetMapList("expect")) x.expectations.push_back(DecodeExpectation(e, x));
   root.Finish();

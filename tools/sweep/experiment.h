@@ -55,7 +55,9 @@ struct Experiment {
 };
 
 // Reads and validates an experiment file; throws ConfigError naming
-// file:line:col and the key.
-Experiment LoadExperiment(const std::string& path);
+// file:line:col and the key. A mode must be one of mode_names when that is
+// not empty (the sweep library does not know the onboard presets; the
+// program passes them, so a misspelt mode fails here, not in every cell).
+Experiment LoadExperiment(const std::string& path, const std::vector<std::string>& mode_names = {});
 
 }  // namespace lagr::tools

@@ -29,6 +29,7 @@
 #include "tools/common/hash.h"
 #include "vehicle/interface/command_msgs.h"
 #include "vehicle/interface/course_task.h"
+#include "vehicle/interface/robot_description.h"
 #include "vehicle/interface/robot_stream.h"
 #include "vehicle/interface/sensor_msgs.h"
 #include "vehicle/onboard/learning_components.h"
@@ -37,13 +38,16 @@
 namespace lagr::onboard {
 
 struct OnboardConfig {
+  // From the vehicle file: the robot the software drives, as it believes it
+  // to be (the description with the file's calibration errors).
+  RobotDescription robot;
   perception::PoseFilterOptions pose_filter;
   perception::StereoOptions stereo;
   perception::PerceptionOptions perception;
   planner::PlannerOptions planner;
 
-  // pose_filter, perception (and its stereo keys) from the vehicle file,
-  // planner from the planner file.
+  // robot, pose_filter, perception (and its stereo keys) from the vehicle
+  // file, planner from the planner file; the planner must suit the robot.
   static OnboardConfig Load(const std::string& vehicle_yaml, const std::string& planner_yaml);
 };
 
