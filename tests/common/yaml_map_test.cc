@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include "tools/common/atomic_file.h"
+#include "tools/common/io_error.h"
 
 #include <filesystem>
+#include <fstream>
 #include <functional>
 
 namespace lagr {
@@ -84,6 +86,132 @@ TEST(AtomicFileTest, WritesWholeFileAndLeavesNoTemporary) {
   int entries = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++entries;
   EXPECT_EQ(entries, 1) << "a temporary file was left behind in " << dir;
+}
+
+// ---- what loading rejects before any key is read ------------------------------
+
+std::string LoadError(const std::string& yaml) { return ErrorOf(yaml, [](YamlMap&) {}); }
+
+TEST(YamlMapTest, DuplicateKeyNamesTheSecondOccurrenceAndTheFirst) {
+  EXPECT_EQ(LoadError("a: 1\nb: 2\na: 3\n"), "test.yaml:3:1: a: key given twice (first at line 1, column 1)");
+  EXPECT_EQ(LoadError("course: {goal: [5, 0], goal: [6, 0]}\n"),
+            "test.yaml:1:24: course.goal: key given twice (first at line 1, column 10)");
+}
+
+TEST(YamlMapTest, DuplicateKeyIsFoundInNestedMappingsAndListsOfMappings) {
+  EXPECT_EQ(LoadError("terrain:\n  noise:\n    octaves: 2\n    octaves: 3\n"),
+            "test.yaml:4:5: terrain.noise.octaves: key given twice (first at line 3, column 5)");
+  EXPECT_EQ(LoadError("items:\n  - {x: 1}\n  - {y: 1, y: 2}\n"),
+            "test.yaml:3:12: items[1].y: key given twice (first at line 3, column 6)");
+  EXPECT_EQ(LoadError("lists: [[{k: 1}], [{k: 1, j: 2, k: 3}]]\n"),
+            "test.yaml:1:33: lists[1][0].k: key given twice (first at line 1, column 21)");
+  // Even in a mapping no reader asks for: the file is wrong either way.
+  EXPECT_THAT(LoadError("unread: {p: 1, p: 2}\n"), HasSubstr("test.yaml:1:16: unread.p: key given twice"));
+}
+
+TEST(YamlMapTest, AliasesAreCheckedOnceAndASelfReferenceDoesNotHang) {
+  EXPECT_EQ(LoadError("base: &b {x: 1, x: 2}\nuse: [*b, *b]\n"),
+            "test.yaml:1:17: base.x: key given twice (first at line 1, column 11)");
+  YamlMap m = YamlMap::LoadString("loop: &l [*l, *l]\nok: 1\n", "test.yaml");
+  EXPECT_EQ(m.GetInt("ok", 0), 1);
+  EXPECT_THAT(ErrorOf("loop: &l [*l, *l]\n", [](YamlMap& r) { r.RequirePointList("loop", 1); }),
+              HasSubstr("loop: expected a number, got a list"));
+}
+
+TEST(YamlMapTest, AKeyMustBeAString) {
+  EXPECT_EQ(LoadError("? [1, 2]\n: 3\n"), "test.yaml:1:3: <top level>: a key must be a string, got a list");
+  EXPECT_EQ(LoadError("sub:\n  ~: 3\n"), "test.yaml:2:3: sub: a key must be a string, got null");
+}
+
+TEST(YamlMapTest, EmptyAndBinaryTextAreRejectedWithTheirPlace) {
+  EXPECT_EQ(LoadError(""), "test.yaml: the file is empty (expected a YAML mapping)");
+  EXPECT_EQ(LoadError(std::string("a: 1\n\0\x01", 7)),
+            "test.yaml:2:1: not a YAML text file: byte 0x00 is a control character");
+  EXPECT_EQ(LoadError("a: 1\nname: \xff\n"), "test.yaml:2:7: not a YAML text file: byte 0xff is not UTF-8");
+  EXPECT_EQ(LoadError("a: \xc3\n"), "test.yaml:1:4: not a YAML text file: byte 0xc3 is not UTF-8")
+      << "a sequence cut short";
+  EXPECT_EQ(LoadError("a: \xed\xa0\x80\n"), "test.yaml:1:4: not a YAML text file: byte 0xed is not UTF-8")
+      << "a UTF-16 surrogate";
+  YamlMap m = YamlMap::LoadString("\xef\xbb\xbfname: caf\xc3\xa9 \xe2\x80\x94 \xf0\x9f\x8c\xb2\r\n", "test.yaml");
+  EXPECT_EQ(m.GetString("name", ""), "caf\xc3\xa9 \xe2\x80\x94 \xf0\x9f\x8c\xb2") << "UTF-8 with a byte-order mark";
+}
+
+TEST(YamlMapTest, AFileLargerThanTheLimitIsRejectedBeforeParsing) {
+  const std::string big(YamlMap::kMaxFileBytes + 1, '#');
+  EXPECT_EQ(LoadError(big), "test.yaml: 4194305 bytes is too large: a YAML input may have at most 4194304 bytes (4 MiB)");
+  const std::string dir = ::testing::TempDir() + "/yaml_map_limits";
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/big.yaml";
+  std::ofstream(path) << big;
+  try {
+    YamlMap::LoadFile(path);
+    ADD_FAILURE() << "a file of " << big.size() << " bytes was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": 4194305 bytes is too large: a YAML input may have at most "
+                                            "4194304 bytes (4 MiB)");
+  }
+}
+
+std::string LoadFileError(const std::string& path) {
+  try {
+    YamlMap::LoadFile(path);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(loaded)";
+}
+
+TEST(YamlMapTest, ADirectoryAMissingFileAndAnUnreadableFileNameTheFile) {
+  const std::string dir = ::testing::TempDir() + "/yaml_map_inputs";
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(LoadFileError(dir), dir + ": is a directory, not a YAML file");
+  EXPECT_EQ(LoadFileError(dir + "/none.yaml"), dir + "/none.yaml: cannot open file: No such file or directory");
+  // Reading /proc/self/mem at offset 0 fails (nothing is mapped there), even for root.
+  EXPECT_EQ(LoadFileError("/proc/self/mem"), "/proc/self/mem: cannot read: Input/output error");
+  std::ofstream(dir + "/empty.yaml").flush();
+  EXPECT_EQ(LoadFileError(dir + "/empty.yaml"), dir + "/empty.yaml: the file is empty (expected a YAML mapping)");
+}
+
+TEST(YamlMapTest, ListsLongerThanTheirLimitAreRejectedBeforeDecoding) {
+  EXPECT_EQ(ErrorOf("poly: [[0, 0], [1, 0], [1, 1], [0, 1]]\n", [](YamlMap& m) { m.RequirePointList("poly", 3, 3); }),
+            "test.yaml:1:1: poly: 4 points are too many: at most 3 are allowed");
+  EXPECT_EQ(ErrorOf("items: [{a: 1}, {a: 2}, x]\n", [](YamlMap& m) { m.GetMapList("items", 2); }),
+            "test.yaml:1:1: items: 3 entries are too many: at most 2 are allowed");
+}
+
+TEST(AtomicFileTest, AnOutputThatCannotBeWrittenIsAnIoErrorNamingIt) {
+  const std::string dir = ::testing::TempDir() + "/atomic_file_io_error";
+  std::filesystem::create_directories(dir);
+  const std::string blocker = dir + "/a_file";
+  WriteFileAtomically(blocker, std::string_view("x"));
+  try {
+    WriteFileAtomically(blocker + "/out.json", std::string_view("{}"));
+    ADD_FAILURE() << "wrote below a regular file";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), blocker + ": cannot create directory: Not a directory");
+  }
+  try {
+    CreateOutputDirectory(blocker + "/sub");
+    ADD_FAILURE() << "made a folder below a regular file";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), blocker + "/sub: cannot create directory: Not a directory");
+  }
+}
+
+TEST(AtomicFileTest, ReadingADirectoryOrAMissingFileIsAConfigErrorNamingIt) {
+  const std::string dir = ::testing::TempDir() + "/atomic_file_read";
+  std::filesystem::create_directories(dir);
+  EXPECT_THROW(
+      {
+        try {
+          ReadFileToString(dir);
+        } catch (const ConfigError& e) {
+          EXPECT_EQ(std::string(e.what()), dir + ": is a directory, not a file");
+          throw;
+        }
+      },
+      ConfigError);
+  EXPECT_THROW(ReadFileToString(dir + "/none"), ConfigError);
 }
 
 }  // namespace

@@ -3,9 +3,7 @@
 // header naming units and one row per physics step that has a reading; a
 // malformed CSV exits 2 naming the file and line; `lagr check` exits 2 with the
 // file:line:col message on bad worlds and 0 on worlds/field.yaml. Each case
-// runs the built binary (LAGR_BINARY_DIR/bin/lagr) in a child process.
-#include <sys/wait.h>
-
+// runs the built binary (tests/tools/lagr_program_helpers.h).
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -18,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/physics/physics_world.h"
+#include "tests/tools/lagr_program_helpers.h"
 #include "tools/common/atomic_file.h"
 #include "vehicle/model/sensor_config.h"
 
@@ -28,33 +27,10 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-struct ProgramRun {
-  int exit_status = -1;
-  std::string out;
-  std::string err;
-};
+using testing::ProgramRun;
+using testing::RunLagr;
 
-// Runs `lagr ARGS` from the source tree, capturing stdout and stderr in `dir`.
-ProgramRun RunLagr(const std::string& args, const std::string& dir) {
-  fs::create_directories(dir);
-  const std::string out_path = dir + "/stdout.txt";
-  const std::string err_path = dir + "/stderr.txt";
-  const std::string command = std::string("cd '") + LAGR_SOURCE_DIR + "' && '" + LAGR_BINARY_DIR + "/bin/lagr' " +
-                              args + " >'" + out_path + "' 2>'" + err_path + "'";
-  const int raw = std::system(command.c_str());
-  ProgramRun r;
-  r.exit_status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = fs::exists(out_path) ? ReadFileToString(out_path) : "";
-  r.err = fs::exists(err_path) ? ReadFileToString(err_path) : "";
-  return r;
-}
-
-std::string FreshDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/drive_command_test/" + name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+std::string FreshDir(const std::string& name) { return testing::FreshDir("drive_command_test", name); }
 
 std::string WriteText(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;

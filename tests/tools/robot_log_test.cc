@@ -9,6 +9,7 @@
 #include <sqlite3.h>
 
 #include "tools/common/config_error.h"
+#include "tools/common/io_error.h"
 
 namespace lagr::tools {
 namespace {
@@ -145,6 +146,31 @@ TEST_F(RobotLogTest, UnfinishedLogIsNeverAtThePath) {
   w->Close();
   EXPECT_TRUE(std::filesystem::exists(path));
   EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
+}
+
+// A log that cannot be created or put in place is an output failure (IoError,
+// exit status 4), not bad input, and names the file.
+TEST_F(RobotLogTest, ALogThatCannotBeCreatedOrRenamedIsAnIoErrorNamingIt) {
+  const std::string blocked = PathFor("blocked.db");
+  std::filesystem::remove_all(blocked + ".partial");
+  std::filesystem::create_directories(blocked + ".partial/x");
+  try {
+    RobotLogWriter w(blocked);
+    FAIL() << "a log was created where a folder stands";
+  } catch (const IoError& e) {
+    EXPECT_THAT(e.what(), ::testing::StartsWith(blocked + ".partial: "));
+  }
+  const std::string taken = PathFor("taken.db");
+  std::filesystem::remove_all(taken);
+  std::filesystem::create_directories(taken + "/x");
+  RobotLogWriter w(taken);
+  w.Write(1, RobotInput{BumperState{0.1, false}});
+  try {
+    w.Close();
+    FAIL() << "the finished log was renamed over a folder";
+  } catch (const IoError& e) {
+    EXPECT_THAT(e.what(), ::testing::StartsWith(taken + ": cannot rename the finished log into place: "));
+  }
 }
 
 TEST_F(RobotLogTest, MissingFileIsAClearError) {

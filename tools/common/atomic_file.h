@@ -11,11 +11,15 @@
 namespace lagr {
 
 // Writes `bytes` to `path` atomically; creates missing parent directories.
-// Throws std::runtime_error naming the path on failure.
+// Throws IoError naming the path on failure.
 void WriteFileAtomically(const std::string& path, std::string_view bytes);
 void WriteFileAtomically(const std::string& path, std::span<const uint8_t> bytes);
 
-// Reads a whole file; throws std::runtime_error naming the path when it cannot.
+// Creates an output folder and its missing parents; throws IoError naming it.
+void CreateOutputDirectory(const std::string& path);
+
+// Reads a whole input file; throws ConfigError naming the path and the reason
+// (no such file, a directory, permission denied, a read error) when it cannot.
 std::string ReadFileToString(const std::string& path);
 
 }  // namespace lagr

@@ -2,8 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <string_view>
+#include <unordered_map>
+#include <unordered_set>
 
 #include <fmt/format.h>
+
+#include "tools/common/atomic_file.h"
 
 namespace lagr {
 namespace {
@@ -19,6 +26,115 @@ std::string ShortValue(const YAML::Node& n) {
   if (n.IsMap()) return "a mapping";
   return "null";
 }
+
+std::string TooLarge(const std::string& file, std::uintmax_t size) {
+  return fmt::format("{}: {} bytes is too large: a YAML input may have at most {} bytes (4 MiB)", file, size,
+                     YamlMap::kMaxFileBytes);
+}
+
+// The length of the UTF-8 sequence starting at text[i], or 0 if none starts
+// there (overlong forms, surrogates and code points past U+10FFFF included).
+std::size_t Utf8SequenceLength(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return k < text.size() ? static_cast<unsigned char>(text[k]) : 0u; };
+  const unsigned b0 = byte(i);
+  const auto cont = [&](std::size_t k, unsigned lo = 0x80, unsigned hi = 0xBF) {
+    return byte(k) >= lo && byte(k) <= hi;
+  };
+  if (b0 < 0x80) return 1;
+  if (b0 >= 0xC2 && b0 <= 0xDF) return cont(i + 1) ? 2 : 0;
+  if (b0 >= 0xE0 && b0 <= 0xEF) {
+    const unsigned lo = b0 == 0xE0 ? 0xA0 : 0x80, hi = b0 == 0xED ? 0x9F : 0xBF;
+    return cont(i + 1, lo, hi) && cont(i + 2) ? 3 : 0;
+  }
+  if (b0 >= 0xF0 && b0 <= 0xF4) {
+    const unsigned lo = b0 == 0xF0 ? 0x90 : 0x80, hi = b0 == 0xF4 ? 0x8F : 0xBF;
+    return cont(i + 1, lo, hi) && cont(i + 2) && cont(i + 3) ? 4 : 0;
+  }
+  return 0;
+}
+
+// YAML is Unicode text; lagr reads it as UTF-8 without control characters
+// other than tab, line feed and carriage return. A binary file (a PNG, a log,
+// a memory file given by mistake) fails here, at its first such byte, rather
+// than as whatever the parser makes of it.
+void CheckText(std::string_view text, const std::string& file) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const std::size_t n = Utf8SequenceLength(text, i);
+    const bool control = n == 1 && ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F);
+    if (n == 0 || control) {
+      throw ConfigError(fmt::format("{}:{}:{}: not a YAML text file: byte 0x{:02x} is {}", file, line, column, c,
+                                    n == 0 ? "not UTF-8" : "a control character"));
+    }
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += n;
+  }
+}
+
+// Walks every mapping of a document, nested ones and those in lists, and
+// rejects a key given twice (yaml-cpp keeps both pairs; a lookup would take
+// one without a word) and a key that is not a string. An alias is the node it
+// names, so a document can hold one node many times or even inside itself:
+// each container is walked once, known by where it starts and its type.
+class KeyChecker {
+ public:
+  explicit KeyChecker(const std::string& file) : file_(file) {}
+
+  // The dotted path of a node, built only for a message.
+  struct Step {
+    const Step* parent;
+    const std::string* key;  // a mapping's key, or nullptr for a list item
+    std::size_t index;
+  };
+
+  void Walk(const YAML::Node& node, const Step* at) {
+    if (!node.IsMap() && !node.IsSequence()) return;
+    const YAML::Mark mark = node.Mark();
+    const uint64_t id = (static_cast<uint64_t>(static_cast<uint32_t>(mark.pos)) << 3) | static_cast<uint64_t>(node.Type());
+    if (!walked_.insert(id).second) return;
+    if (node.IsSequence()) {
+      std::size_t index = 0;
+      for (const YAML::Node& item : node) {
+        const Step step{at, nullptr, index++};
+        Walk(item, &step);
+      }
+      return;
+    }
+    std::unordered_map<std::string, YAML::Mark> seen;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const YAML::Node& key = it->first;
+      if (!key.IsScalar()) {
+        throw ConfigError(fmt::format("{}: {}: a key must be a string, got {}", MarkString(file_, key.Mark()),
+                                      at == nullptr ? "<top level>" : Path(at), ShortValue(key)));
+      }
+      const auto [first, fresh] = seen.emplace(key.Scalar(), key.Mark());
+      const Step step{at, &first->first, 0};
+      if (!fresh) {
+        throw ConfigError(fmt::format("{}: {}: key given twice (first at line {}, column {})",
+                                      MarkString(file_, key.Mark()), Path(&step), first->second.line + 1,
+                                      first->second.column + 1));
+      }
+      Walk(it->second, &step);
+    }
+  }
+
+ private:
+  static std::string Path(const Step* step) {
+    if (step == nullptr) return "";
+    const std::string parent = Path(step->parent);
+    if (step->key == nullptr) return fmt::format("{}[{}]", parent, step->index);
+    return parent.empty() ? *step->key : parent + "." + *step->key;
+  }
+
+  const std::string& file_;
+  std::unordered_set<uint64_t> walked_;
+};
 
 }  // namespace
 
@@ -37,19 +153,24 @@ std::string Range::ToString() const {
 }
 
 YamlMap YamlMap::LoadFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(fmt::format("{}: cannot open file", path));
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(fmt::format("{}: YAML syntax error: {}", MarkString(path, e.mark), e.msg));
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (fs::is_directory(status)) throw ConfigError(fmt::format("{}: is a directory, not a YAML file", path));
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
+    throw ConfigError(fmt::format("{}: not a regular file, not a YAML file", path));
   }
-  if (!root.IsMap()) throw ConfigError(fmt::format("{}: the top level must be a mapping", path));
-  return YamlMap(root, path, "");
+  if (fs::is_regular_file(status)) {
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (!ec && size > kMaxFileBytes) throw ConfigError(TooLarge(path, size));
+  }
+  return LoadString(ReadFileToString(path), path);
 }
 
 YamlMap YamlMap::LoadString(const std::string& text, const std::string& file) {
+  if (text.size() > kMaxFileBytes) throw ConfigError(TooLarge(file, text.size()));
+  if (text.empty()) throw ConfigError(fmt::format("{}: the file is empty (expected a YAML mapping)", file));
+  CheckText(text, file);
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -57,6 +178,7 @@ YamlMap YamlMap::LoadString(const std::string& text, const std::string& file) {
     throw ConfigError(fmt::format("{}: YAML syntax error: {}", MarkString(file, e.mark), e.msg));
   }
   if (!root.IsMap()) throw ConfigError(fmt::format("{}: the top level must be a mapping", file));
+  KeyChecker{file}.Walk(root, nullptr);
   return YamlMap(root, file, "");
 }
 
@@ -209,10 +331,13 @@ Eigen::Vector3d YamlMap::RequireVector3(const std::string& key, Range each) {
   return v;
 }
 
-std::vector<Eigen::Vector2d> YamlMap::RequirePointList(const std::string& key, int min_points) {
+std::vector<Eigen::Vector2d> YamlMap::RequirePointList(const std::string& key, int min_points, int max_points) {
   if (!Has(key)) FailHere(fmt::format("missing required key '{}'", key));
   YAML::Node n = Lookup(key);
   if (!n.IsSequence()) Fail(key, fmt::format("expected a list of [x, y] points, got {}", ShortValue(n)));
+  if (n.size() > static_cast<std::size_t>(max_points)) {
+    Fail(key, fmt::format("{} points are too many: at most {} are allowed", n.size(), max_points));
+  }
   std::vector<Eigen::Vector2d> points;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const YAML::Node p = n[i];
@@ -242,11 +367,14 @@ std::optional<YamlMap> YamlMap::GetMap(const std::string& key) {
   return RequireMap(key);
 }
 
-std::vector<YamlMap> YamlMap::GetMapList(const std::string& key) {
+std::vector<YamlMap> YamlMap::GetMapList(const std::string& key, int max_items) {
   YAML::Node n = Lookup(key);
   std::vector<YamlMap> out;
   if (!n) return out;
   if (!n.IsSequence()) Fail(key, fmt::format("expected a list, got {}", ShortValue(n)));
+  if (n.size() > static_cast<std::size_t>(max_items)) {
+    Fail(key, fmt::format("{} entries are too many: at most {} are allowed", n.size(), max_items));
+  }
   for (std::size_t i = 0; i < n.size(); ++i) {
     YAML::Node item = n[i];
     std::string name = fmt::format("{}[{}]", KeyName(key), i);

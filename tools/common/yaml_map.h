@@ -2,8 +2,12 @@
 //
 // Every read names its key; Finish() rejects keys nobody read (typos are errors,
 // not silently ignored defaults). Every failure throws ConfigError with
-// "file:line:column: dotted.key: what is wrong". Typical use (Drake-style config
-// struct, then Validate()):
+// "file:line:column: dotted.key: what is wrong". Loading rejects, before any
+// key is read, what no reader could see afterwards: a key given twice in any
+// mapping of the document (yaml-cpp keeps both and a lookup silently takes one),
+// a key that is not a string, a file larger than kMaxFileBytes, and text that is
+// not UTF-8 (a binary file). Typical use (Drake-style config struct, then
+// Validate()):
 //
 //   YamlMap m = YamlMap::LoadFile(path);
 //   Options o;
@@ -11,6 +15,7 @@
 //   m.Finish();
 #pragma once
 
+#include <cstddef>
 #include <limits>
 #include <optional>
 #include <string>
@@ -41,12 +46,22 @@ struct Range {
 
 class YamlMap {
  public:
-  // Parses a file; a syntax error or a top level that is not a mapping throws.
+  // The largest YAML input lagr reads (docs/worlds.md "Limits"), checked before
+  // parsing: 4 MiB, room for ten polygons of the largest allowed size written
+  // with every digit, and about two seconds of yaml-cpp's parsing at worst.
+  static constexpr std::size_t kMaxFileBytes = std::size_t{4} << 20;
+
+  // Parses a file; a missing, unreadable or oversized file, a directory, a file
+  // that is not UTF-8 text, a syntax error, a duplicated key or a top level that
+  // is not a mapping throws, naming the file.
   static YamlMap LoadFile(const std::string& path);
   // Parses text (for tests and embedded defaults); `file` names it in errors.
+  // The same checks as LoadFile, from the size on.
   static YamlMap LoadString(const std::string& text, const std::string& file);
 
   // `node` must be a mapping; `key_path` is its dotted path ("" for the root).
+  // The checks for duplicated keys are LoadFile's and LoadString's: a node from
+  // elsewhere has not had them.
   YamlMap(YAML::Node node, std::string file, std::string key_path);
 
   bool Has(const std::string& key) const;
@@ -71,13 +86,16 @@ class YamlMap {
   Eigen::Vector3d GetVector3(const std::string& key, const Eigen::Vector3d& default_value,
                              Range each = Range::Any());
   Eigen::Vector3d RequireVector3(const std::string& key, Range each = Range::Any());
-  // A list of [x, y] points (polygons, paths).
-  std::vector<Eigen::Vector2d> RequirePointList(const std::string& key, int min_points);
+  // A list of [x, y] points (polygons, paths); a list longer than max_points
+  // throws before any point is decoded.
+  std::vector<Eigen::Vector2d> RequirePointList(const std::string& key, int min_points,
+                                                int max_points = std::numeric_limits<int>::max());
 
   // Nested mappings and lists of mappings.
   YamlMap RequireMap(const std::string& key);
   std::optional<YamlMap> GetMap(const std::string& key);
-  std::vector<YamlMap> GetMapList(const std::string& key);  // absent -> empty
+  // Absent -> empty; more than max_items entries throws before any is wrapped.
+  std::vector<YamlMap> GetMapList(const std::string& key, int max_items = std::numeric_limits<int>::max());
 
   // Throws if the mapping has keys that were never read.
   void Finish() const;

@@ -74,7 +74,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   const std::string planner_yaml = options.planner_yaml.empty() ? DataPath("planner/planner.yaml") : options.planner_yaml;
   const std::string out_dir =
       options.out_dir.empty() ? fmt::format("out/{}-{}", world.name, ToString(options.mode)) : options.out_dir;
-  std::filesystem::create_directories(out_dir);
+  CreateOutputDirectory(out_dir);
 
   const sim::Heightfield heightfield = sim::Heightfield::Build(world);
   const sim::TrueMap truth = sim::TrueMap::Build(world, heightfield);
@@ -98,7 +98,11 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   const CourseTask task = CourseTaskFromWorld(world, simulation.CourseStartPose(), seed);
   onboard::OnboardStack stack(onboard_config, task, options.mode);
   if (!options.memory_path.empty() && std::filesystem::exists(options.memory_path)) {
-    stack.LoadMemory(planner::LoadMemoryFile(options.memory_path, onboard_config.planner.world_model));
+    try {
+      stack.LoadMemory(planner::LoadMemoryFile(options.memory_path, onboard_config.planner.world_model));
+    } catch (...) {
+      RethrowNamingFile(options.memory_path);
+    }
   }
   if (options.mode == onboard::OnboardMode::kOracle) FillWorldModelFromTruth(stack.world_model(), truth);
 

@@ -1,6 +1,5 @@
 #include "tools/course/snapshot_writer.h"
 
-#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -20,7 +19,7 @@ SnapshotWriter::SnapshotWriter(std::string out_dir, double period_s, double came
 
 void SnapshotWriter::OnCameraTick(const CameraTickView& v) {
   if (++run_ticks_ % every_ticks_ != 0) return;
-  std::filesystem::create_directories(dir_);
+  CreateOutputDirectory(dir_);
   const std::string stem = fmt::format("{}/run{}_t{:06.1f}", dir_, v.run, v.t_run_s);
   const onboard::OnboardStack& stack = *v.stack;
   const planner::CostMap cost_map = planner::CostMap::FromWorldModel(stack.world_model(), cost_options_);

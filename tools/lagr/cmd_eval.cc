@@ -6,7 +6,6 @@
 // (the paper's Tables 1-6; with --features ablation all four settings, each in
 // DIR/<setting>/, and Table 7).
 #include <chrono>
-#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -18,7 +17,6 @@
 namespace lagr::tools {
 namespace {
 
-namespace fs = std::filesystem;
 
 std::string ScoringNote(const EvaluationOptions& o) {
   return o.all_pixels ? std::string("every scorable pixel of each left image")
@@ -97,7 +95,7 @@ CommandRun SetUpEval(CLI::App& app) {
     } else {
       settings = {ParseFeatureSetting(args->features)};
     }
-    fs::create_directories(args->out);
+    CreateOutputDirectory(args->out);
     std::string table7 =
         "# Feature ablation (cf. Table 7)\n\n| Features | Points | Percent correct | Within stereo | Beyond stereo "
         "| Unknown (% of errors) | Obstacle for Ground | Ground for Obstacle |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
@@ -106,7 +104,7 @@ CommandRun SetUpEval(CLI::App& app) {
       CourseEvaluationOptions o;
       o.world = args->world;
       o.out_dir = ablation ? args->out + "/" + ToString(f) : args->out;
-      fs::create_directories(o.out_dir);
+      CreateOutputDirectory(o.out_dir);
       o.features = f;
       o.vehicle_yaml = args->vehicle;
       o.scoring = scoring;

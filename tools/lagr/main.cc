@@ -1,7 +1,15 @@
 // lagr: the command-line front end. Subcommands register themselves
 // (tools/lagr/command_registry.h); `lagr --help` lists them.
+//
+// Exit statuses (README "The program"): 0 success; 1 an internal error (a bug:
+// please report it); 2 bad input (ConfigError: a world, configuration, memory
+// file, log or command file, or a command-line argument, named with the line
+// and key where it has them); 3 `lagr replay` did not reproduce the live run;
+// 4 an output that could not be written (IoError: a file, folder or log,
+// named). Every message names the file it is about.
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <map>
 
 #include <CLI/CLI.hpp>
@@ -9,10 +17,15 @@
 
 #include "tools/lagr/command_registry.h"
 #include "tools/common/config_error.h"
+#include "tools/common/io_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"lagr: a physics-simulated LAGR robot testbed with the learner in the loop"};
   app.require_subcommand(1);
+  app.footer(
+      "Exit status: 0 done; 1 an internal error (a bug); 2 bad input: a world, configuration, memory, log or command\n"
+      "file, or the command line (the message names the file, line and key); 3 `lagr replay` did not reproduce the\n"
+      "live run; 4 an output could not be written (the message names it).");
   std::map<CLI::App*, lagr::tools::CommandRun> runs;
   for (const auto& spec : lagr::tools::RegisteredCommands()) {
     CLI::App* sub = app.add_subcommand(spec.name, spec.help);
@@ -21,7 +34,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are "errors" with status 0; a bad command line is bad input.
+    return app.exit(e) == 0 ? 0 : 2;
   }
   try {
     for (auto& [sub, run] : runs) {
@@ -30,6 +44,13 @@ int main(int argc, char** argv) {
   } catch (const lagr::ConfigError& e) {
     std::fprintf(stderr, "lagr: %s\n", e.what());
     return 2;
+  } catch (const lagr::IoError& e) {
+    std::fprintf(stderr, "lagr: %s\n", e.what());
+    return 4;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // The paths are in the message ("filesystem error: ...: Permission denied [out/x]").
+    std::fprintf(stderr, "lagr: %s\n", e.what());
+    return 4;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lagr: error: %s\n", e.what());
     return 1;

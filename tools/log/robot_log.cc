@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <type_traits>
@@ -17,8 +18,10 @@
 #include <opencv2/imgproc.hpp>
 #include <sqlite3.h>
 
+#include "tools/common/atomic_file.h"
 #include "tools/common/byte_codec.h"
 #include "tools/common/config_error.h"
+#include "tools/common/io_error.h"
 
 namespace lagr::tools {
 namespace {
@@ -34,10 +37,12 @@ CREATE INDEX messages_run_timestamp ON messages(run, timestamp);
 
 constexpr const char* kSerializationFormat = "lagr-binary-2";
 
+// The writer's SQLite calls: a failure there is an output that cannot be
+// written (IoError), not bad input.
 struct Sqlite {
   static void Check(sqlite3* db, int rc, const std::string& path, const char* what) {
     if (rc != SQLITE_OK && rc != SQLITE_DONE && rc != SQLITE_ROW) {
-      throw ConfigError(fmt::format("{}: {}: {}", path, what, db ? sqlite3_errmsg(db) : sqlite3_errstr(rc)));
+      throw IoError(fmt::format("{}: {}: {}", path, what, db ? sqlite3_errmsg(db) : sqlite3_errstr(rc)));
     }
   }
   static void Exec(sqlite3* db, const std::string& sql, const std::string& path) {
@@ -45,7 +50,7 @@ struct Sqlite {
     if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
       std::string msg = err ? err : "unknown error";
       sqlite3_free(err);
-      throw ConfigError(fmt::format("{}: {}", path, msg));
+      throw IoError(fmt::format("{}: {}", path, msg));
     }
   }
 };
@@ -310,19 +315,33 @@ std::string TopicOf(const RobotOutput& message) { return TopicOfVariant(message)
 
 RobotLogWriter::RobotLogWriter(const std::string& path) : path_(path), partial_path_(path + ".partial") {
   namespace fs = std::filesystem;
-  if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path());
+  if (fs::path(path).has_parent_path()) CreateOutputDirectory(fs::path(path).parent_path().string());
   std::remove(partial_path_.c_str());
-  Sqlite::Check(nullptr, sqlite3_open(partial_path_.c_str(), &db_), partial_path_, "cannot create log");
-  // The partial file is renamed only when complete, so durability pragmas buy nothing here.
-  Sqlite::Exec(db_, "PRAGMA journal_mode=OFF; PRAGMA synchronous=OFF;", partial_path_);
-  Sqlite::Exec(db_, kSchema, partial_path_);
-  Sqlite::Exec(db_, "BEGIN", partial_path_);
-  Sqlite::Check(db_, sqlite3_prepare_v2(db_, "INSERT INTO messages(topic_id, run, timestamp, data) VALUES(?,?,?,?)",
-                                        -1, &insert_, nullptr),
-                partial_path_, "prepare");
-  SetMetadata("format", "lagr-robot-log");
-  SetMetadata("format_version", std::to_string(kRobotLogFormatVersion));
-  SetMetadata("serialization_format", kSerializationFormat);
+  const int rc = sqlite3_open(partial_path_.c_str(), &db_);
+  if (rc != SQLITE_OK) {
+    const std::string msg = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw IoError(fmt::format("{}: cannot create log: {}", partial_path_, msg));
+  }
+  try {
+    // The partial file is renamed only when complete, so durability pragmas buy nothing here.
+    Sqlite::Exec(db_, "PRAGMA journal_mode=OFF; PRAGMA synchronous=OFF;", partial_path_);
+    Sqlite::Exec(db_, kSchema, partial_path_);
+    Sqlite::Exec(db_, "BEGIN", partial_path_);
+    Sqlite::Check(db_, sqlite3_prepare_v2(db_, "INSERT INTO messages(topic_id, run, timestamp, data) VALUES(?,?,?,?)",
+                                          -1, &insert_, nullptr),
+                  partial_path_, "prepare");
+    SetMetadata("format", "lagr-robot-log");
+    SetMetadata("format_version", std::to_string(kRobotLogFormatVersion));
+    SetMetadata("serialization_format", kSerializationFormat);
+  } catch (...) {
+    // No destructor runs for a constructor that throws: let the handle go here.
+    sqlite3_finalize(insert_);
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
 }
 
 RobotLogWriter::~RobotLogWriter() {
@@ -413,7 +432,7 @@ void RobotLogWriter::Close() {
   sqlite3_close(db_);
   db_ = nullptr;
   if (std::rename(partial_path_.c_str(), path_.c_str()) != 0) {
-    throw ConfigError(fmt::format("{}: cannot rename the finished log into place", path_));
+    throw IoError(fmt::format("{}: cannot rename the finished log into place: {}", path_, std::strerror(errno)));
   }
 }
 

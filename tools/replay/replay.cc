@@ -44,7 +44,7 @@ ReplayReport ReplayLog(const ReplayOptions& options) {
   }
   const std::string stereo_mode = log.MetadataChoice("stereo_mode", {"sgbm", "ideal"});
   const CourseTask task = log.ReadCourseTask();
-  std::filesystem::create_directories(out_dir);
+  CreateOutputDirectory(out_dir);
   onboard::OnboardConfig config =
       onboard::OnboardConfig::Load(WriteConfig(out_dir, "lagr.yaml", log.RequireMetadata("vehicle_yaml")),
                                    WriteConfig(out_dir, "planner.yaml", log.RequireMetadata("planner_yaml")));
@@ -52,7 +52,11 @@ ReplayReport ReplayLog(const ReplayOptions& options) {
 
   onboard::OnboardStack stack(config, task, mode);
   if (!options.memory_path.empty()) {
-    stack.LoadMemory(planner::LoadMemoryFile(options.memory_path, config.planner.world_model));
+    try {
+      stack.LoadMemory(planner::LoadMemoryFile(options.memory_path, config.planner.world_model));
+    } catch (...) {
+      RethrowNamingFile(options.memory_path);
+    }
   }
   ReplayReport report;
   report.live_digest = log.metadata("learner_output_digest").value_or("");
