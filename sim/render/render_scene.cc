@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sim/world/polygon.h"
+#include "sim/world/polygon_index.h"
 #include "sim/render/procedural_texture.h"
 
 namespace lagr::sim {
@@ -177,11 +178,35 @@ CoreRaster RasterizeCore(const Polygon& polygon, const VegetationCoreOptions& op
   r.ny = static_cast<int>(std::ceil((box.max_m.y() - box.min_m.y()) / r.cell_m));
   r.core.assign(static_cast<size_t>(r.nx) * r.ny, 0);
   const double clearance = options.band_m + 0.5 * std::sqrt(2.0) * r.cell_m;
+  auto centre = [&](int i, int j) -> Eigen::Vector2d { return r.origin + r.cell_m * Eigen::Vector2d(i + 0.5, j + 0.5); };
+  // Cells whose centre is nearer than `clearance` to the boundary, edge by edge
+  // over the cells around each edge (a cell or more of margin): the same test
+  // as DistanceToBoundary(c) < clearance, without measuring every cell against
+  // every edge.
+  std::vector<uint8_t> near(r.core.size(), 0);
+  const auto& v = polygon.vertices_m;
+  for (size_t k = 0; k < v.size(); ++k) {
+    const Eigen::Vector2d& a = v[k];
+    const Eigen::Vector2d& b = v[(k + 1) % v.size()];
+    auto cells = [&](double lo_m, double hi_m, double origin_m, int count, int& first, int& last) {
+      first = std::max(0, static_cast<int>(std::floor((lo_m - clearance - origin_m) / r.cell_m)) - 1);
+      last = std::min(count - 1, static_cast<int>(std::ceil((hi_m + clearance - origin_m) / r.cell_m)) + 1);
+    };
+    int i0, i1, j0, j1;
+    cells(std::min(a.x(), b.x()), std::max(a.x(), b.x()), r.origin.x(), r.nx, i0, i1);
+    cells(std::min(a.y(), b.y()), std::max(a.y(), b.y()), r.origin.y(), r.ny, j0, j1);
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        uint8_t& cell_near = near[static_cast<size_t>(j) * r.nx + i];
+        if (cell_near == 0 && DistanceToSegment(centre(i, j), a, b) < clearance) cell_near = 1;
+      }
+    }
+  }
+  const PolygonIndex inside(polygon);
   for (int j = 0; j < r.ny; ++j) {
     for (int i = 0; i < r.nx; ++i) {
-      const Eigen::Vector2d c = r.origin + r.cell_m * Eigen::Vector2d(i + 0.5, j + 0.5);
-      r.core[static_cast<size_t>(j) * r.nx + i] =
-          PointInPolygon(polygon, c) && DistanceToBoundary(polygon, c) >= clearance ? 1 : 0;
+      const size_t k = static_cast<size_t>(j) * r.nx + i;
+      r.core[k] = near[k] == 0 && inside.Contains(centre(i, j)) ? 1 : 0;
     }
   }
   return r;
@@ -271,6 +296,7 @@ VegetationScene BuildVegetation(const World& world, const Heightfield& hf, doubl
     const double patch_tile_m = has_core ? core_options.tile_m : tile_m;
     // Blades bucketed by tile (ordered map: deterministic iteration).
     std::map<std::pair<int, int>, std::vector<BladeInstance>> tiles;
+    const PolygonIndex inside(patch.polygon);
     for (int64_t k = 0; k < count; ++k) {
       const Eigen::Vector2d p(ux(rng), uy(rng));
       // Draw every random number for every candidate, so placement does not
@@ -279,7 +305,7 @@ VegetationScene BuildVegetation(const World& world, const Heightfield& hf, doubl
       const double yaw = 2 * kPi * unit(rng);
       const double lean = 0.1 + 0.5 * unit(rng);
       std::mt19937_64 jitter_rng(rng());
-      if (!PointInPolygon(patch.polygon, p)) continue;
+      if (!inside.Contains(p)) continue;
       const Eigen::Vector3f jitter = JitterMultiplier(patch.color_jitter, jitter_rng);
       const double blade_width = width * (0.7 + 0.6 * unit(jitter_rng));
       float t_start = 0.0f, width_scale = 1.0f;

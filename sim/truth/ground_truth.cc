@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "sim/world/polygon.h"
+#include "sim/world/polygon_index.h"
 #include "tools/common/atomic_file.h"
 
 namespace lagr::sim {
@@ -66,10 +67,11 @@ TrueMap TrueMap::Build(const World& world, const Heightfield& hf, const TrueMapO
   for (const VegetationPatch& v : world.vegetation) {
     int i0, i1, j0, j1;
     cell_range(BoundingBox(v.polygon), i0, i1, j0, j1);
+    const PolygonIndex inside(v.polygon);
     for (int j = j0; j <= j1; ++j) {
       for (int i = i0; i <= i1; ++i) {
         const Eigen::Vector2d c = map.CellCentre(i, j);
-        if (!PointInPolygon(v.polygon, c)) continue;
+        if (!inside.Contains(c)) continue;
         const size_t k = map.Index(i, j);
         map.materials_[k] = v.material_id;
         if (!v.passable) {
@@ -153,10 +155,11 @@ std::optional<double> TrueShortestPathLength(const TrueMap& map, const Eigen::Ve
   }
   for (const Polygon& poly : blocked) {
     const Box2 box = BoundingBox(poly);
+    const PolygonIndex inside(poly);
     for (int j = 0; j < h; ++j) {
       for (int i = 0; i < w; ++i) {
         const Eigen::Vector2d c = map.CellCentre(i, j);
-        if (box.Contains(c) && PointInPolygon(poly, c)) free[static_cast<size_t>(j) * w + i] = 0;
+        if (box.Contains(c) && inside.Contains(c)) free[static_cast<size_t>(j) * w + i] = 0;
       }
     }
   }

@@ -16,6 +16,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "sim/world/polygon.h"
+#include "sim/world/polygon_index.h"
 #include "sim/world/terrain_noise.h"
 #include "tools/common/config_error.h"
 
@@ -102,10 +103,11 @@ Heightfield Heightfield::Build(const World& world) {
     const int i1 = std::min(hf.nx_ - 1, static_cast<int>(std::ceil((box.max_m.x() - hf.min_m_.x()) / hf.resolution_m_)));
     const int j0 = std::max(0, static_cast<int>(std::floor((box.min_m.y() - hf.min_m_.y()) / hf.resolution_m_)));
     const int j1 = std::min(hf.ny_ - 1, static_cast<int>(std::ceil((box.max_m.y() - hf.min_m_.y()) / hf.resolution_m_)));
+    const PolygonIndex inside(region.polygon);
     for (int j = j0; j <= j1; ++j) {
       for (int i = i0; i <= i1; ++i) {
         const Eigen::Vector2d p(hf.min_m_.x() + i * hf.resolution_m_, hf.min_m_.y() + j * hf.resolution_m_);
-        if (PointInPolygon(region.polygon, p)) hf.materials_[static_cast<size_t>(j) * hf.nx_ + i] = region.material_id;
+        if (inside.Contains(p)) hf.materials_[static_cast<size_t>(j) * hf.nx_ + i] = region.material_id;
       }
     }
   }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <set>
+#include <vector>
 
 namespace lagr::sim {
 namespace {
@@ -94,36 +96,108 @@ bool SegmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const
   return false;
 }
 
+namespace {
+
+// Edge k of a closed boundary as a sweep segment: p is its lexicographically
+// smaller end (by x, then y), q the other.
+struct SweepSegment {
+  Eigen::Vector2d p, q;
+};
+
+bool LexLess(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+}
+
+// Where t lies against s's line, for an s that starts no later than t: +1
+// above, -1 below, 0 on it (then t's far end decides). Orientation signs only,
+// no division, so two segments that share an end compare by their directions.
+int SideOf(const SweepSegment& s, const SweepSegment& t) {
+  const int at_start = Sign(Cross(s.p, s.q, t.p));
+  return at_start != 0 ? at_start : Sign(Cross(s.p, s.q, t.q));
+}
+
+}  // namespace
+
+// Shamos and Hoey's sweep: the edges in the order they cross a vertical line
+// swept left to right (lexicographically, so vertical edges are handled), with
+// each edge checked against its neighbours when it enters and its two
+// neighbours checked against each other when it leaves. The first intersection
+// of any two edges shows up as two neighbours meeting, so O(n log n) finds one
+// whenever there is one. Entering before leaving at a shared point, so edges
+// that touch at an end are neighbours at that instant.
 SelfIntersection FindSelfIntersection(const Polygon& polygon) {
   const auto& v = polygon.vertices_m;
   const int n = static_cast<int>(v.size());
   SelfIntersection result;
   if (n < 3) return result;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector2d& a = v[i];
-    const Eigen::Vector2d& b = v[(i + 1) % n];
-    for (int j = i + 1; j < n; ++j) {
-      const Eigen::Vector2d& c = v[j];
-      const Eigen::Vector2d& d = v[(j + 1) % n];
-      const bool adjacent = (j == i + 1) || (i == 0 && j == n - 1);
-      if (adjacent) {
-        // Adjacent edges share one vertex; they intersect improperly only if they
-        // fold back collinearly (the far endpoint of one lies on the other).
-        const Eigen::Vector2d& shared = (j == i + 1) ? b : a;
-        const Eigen::Vector2d& far_a = (j == i + 1) ? a : b;
-        const Eigen::Vector2d& far_b = (j == i + 1) ? d : c;
-        const bool collinear = Sign(Cross(shared, far_a, far_b)) == 0;
-        const bool folds = collinear && (far_a - shared).dot(far_b - shared) > 0.0;
-        if (folds) {
-          result = {true, i, j};
-          return result;
-        }
-        continue;
+  std::vector<SweepSegment> seg(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Vector2d& a = v[static_cast<size_t>(k)];
+    const Eigen::Vector2d& b = v[static_cast<size_t>((k + 1) % n)];
+    // A repeated point: the edges either side of the empty edge k touch, and
+    // an edge with no direction has no place in the sweep's order.
+    if (a == b) return {true, std::min(k, (k + 1) % n), std::max(k, (k + 1) % n)};
+    seg[static_cast<size_t>(k)] = LexLess(b, a) ? SweepSegment{b, a} : SweepSegment{a, b};
+  }
+  // Edges i and j (i != j) meet in a way a simple polygon's edges do not.
+  auto meet = [&](int i, int j) {
+    if (i > j) std::swap(i, j);
+    const Eigen::Vector2d& a = v[static_cast<size_t>(i)];
+    const Eigen::Vector2d& b = v[static_cast<size_t>((i + 1) % n)];
+    const Eigen::Vector2d& c = v[static_cast<size_t>(j)];
+    const Eigen::Vector2d& d = v[static_cast<size_t>((j + 1) % n)];
+    if (j == i + 1 || (i == 0 && j == n - 1)) {
+      // Adjacent edges share one vertex; they meet improperly only if they
+      // fold back collinearly (the far endpoint of one lies on the other).
+      const Eigen::Vector2d& shared = (j == i + 1) ? b : a;
+      const Eigen::Vector2d& far_a = (j == i + 1) ? a : b;
+      const Eigen::Vector2d& far_b = (j == i + 1) ? d : c;
+      return Sign(Cross(shared, far_a, far_b)) == 0 && (far_a - shared).dot(far_b - shared) > 0.0;
+    }
+    return SegmentsIntersect(a, b, c, d);
+  };
+  auto below = [&](int i, int j) {
+    if (i == j) return false;
+    const SweepSegment& a = seg[static_cast<size_t>(i)];
+    const SweepSegment& b = seg[static_cast<size_t>(j)];
+    const int side = !LexLess(b.p, a.p) ? SideOf(a, b) : -SideOf(b, a);
+    return side != 0 ? side > 0 : i < j;  // collinear: by index, so the order stays strict
+  };
+  std::set<int, decltype(below)> active(below);
+  std::vector<std::set<int, decltype(below)>::iterator> where(static_cast<size_t>(n));
+  // Events: 2k enters edge k at seg[k].p, 2k + 1 leaves it at seg[k].q.
+  std::vector<int> events(static_cast<size_t>(2 * n));
+  for (int e = 0; e < 2 * n; ++e) events[static_cast<size_t>(e)] = e;
+  auto point_of = [&](int e) -> const Eigen::Vector2d& {
+    const SweepSegment& s = seg[static_cast<size_t>(e / 2)];
+    return e % 2 == 0 ? s.p : s.q;
+  };
+  std::sort(events.begin(), events.end(), [&](int a, int b) {
+    const Eigen::Vector2d& pa = point_of(a);
+    const Eigen::Vector2d& pb = point_of(b);
+    if (LexLess(pa, pb)) return true;
+    if (LexLess(pb, pa)) return false;
+    if (a % 2 != b % 2) return a % 2 == 0;  // entering first
+    return a < b;
+  });
+  auto found = [&](int i, int j) {
+    result = {true, std::min(i, j), std::max(i, j)};
+    return result;
+  };
+  for (const int e : events) {
+    const int k = e / 2;
+    if (e % 2 == 0) {
+      const auto it = active.insert(k).first;
+      where[static_cast<size_t>(k)] = it;
+      if (const auto next = std::next(it); next != active.end() && meet(k, *next)) return found(k, *next);
+      if (it != active.begin() && meet(k, *std::prev(it))) return found(k, *std::prev(it));
+    } else {
+      const auto it = where[static_cast<size_t>(k)];
+      const auto next = std::next(it);
+      if (it != active.begin() && next != active.end() && meet(*std::prev(it), *next)) {
+        return found(*std::prev(it), *next);
       }
-      if (SegmentsIntersect(a, b, c, d)) {
-        result = {true, i, j};
-        return result;
-      }
+      active.erase(it);
     }
   }
   return result;

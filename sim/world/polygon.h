@@ -1,8 +1,8 @@
 // Planar geometry on sim::Polygon: point-in-polygon (even-odd crossing rule),
-// area (shoelace), proper segment intersection, self-intersection of a polygon's
-// boundary, distances, and the footprints of oriented rectangles. Used by the
-// world loader (validation), the heightfield (material raster) and ground truth
-// (obstacle raster); all in world-frame metres.
+// area (shoelace), proper segment intersection, self-intersection of a
+// polygon's boundary (a sweep, O(n log n)), distances, and the footprints of
+// oriented rectangles. Used by the world loader (validation), the heightfield
+// (material raster) and ground truth (obstacle raster); all in world-frame metres.
 #pragma once
 
 #include <vector>
@@ -45,9 +45,12 @@ double DistanceToPolygon(const Polygon& polygon, const Eigen::Vector2d& p);
 bool SegmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                        const Eigen::Vector2d& d);
 
-// The first pair of non-adjacent edges (i, j) of the closed boundary that
-// intersect, or false. Adjacent edges sharing a vertex are not counted, but two
-// adjacent edges folding back onto each other (collinear overlap) are.
+// A pair of edges (edge_a < edge_b) of the closed boundary that intersect,
+// or found = false when the boundary is simple. Adjacent edges sharing a vertex
+// are not counted, but two adjacent edges folding back onto each other
+// (collinear overlap) are, and so is a vertex touching another edge. A sweep,
+// O(n log n) in the n vertices: which pair is reported when several intersect
+// is the sweep's first find, not necessarily the lowest-numbered.
 struct SelfIntersection {
   bool found = false;
   int edge_a = -1;  // edge k joins vertex k and vertex k+1 (mod n)

@@ -80,12 +80,14 @@ class Decoder {
       w.description.pop_back();
     }
     w.materials = BuiltinMaterials();
-    for (YamlMap& m : root.GetMapList("materials")) DecodeMaterial(m, w);
+    for (YamlMap& m : root.GetMapList("materials", WorldLimits::kMaterials)) DecodeMaterial(m, w);
     world_ = &w;
     YamlMap terrain = root.RequireMap("terrain");
     DecodeTerrain(terrain, w.terrain);
-    for (YamlMap& v : root.GetMapList("vegetation")) w.vegetation.push_back(DecodeVegetation(v));
-    for (YamlMap& o : root.GetMapList("obstacles")) DecodeObstacle(o, w.solids);
+    for (YamlMap& v : root.GetMapList("vegetation", WorldLimits::kVegetationPatches)) {
+      w.vegetation.push_back(DecodeVegetation(v));
+    }
+    for (YamlMap& o : root.GetMapList("obstacles", WorldLimits::kObstacles)) DecodeObstacle(o, w.solids);
     YamlMap course = root.RequireMap("course");
     DecodeCourse(course, w.course);
     root.Finish();
@@ -153,9 +155,9 @@ class Decoder {
                                            spec.max_m.y() - spec.min_m.y()));
       }
     }
-    if ((cells.x() + 1) * (cells.y() + 1) > 4.1e6) {
-      t.Fail("resolution_m", fmt::format("{:g} m gives {:.0f} x {:.0f} vertices; at most about 4 million are allowed",
-                                         spec.resolution_m, cells.x() + 1, cells.y() + 1));
+    if ((cells.x() + 1) * (cells.y() + 1) > WorldLimits::kGridVertices) {
+      t.Fail("resolution_m", fmt::format("{:g} m gives {:.0f} x {:.0f} vertices; at most {:g} are allowed",
+                                         spec.resolution_m, cells.x() + 1, cells.y() + 1, WorldLimits::kGridVertices));
     }
     spec.base_material = t.GetString("base_material", "dirt");
     spec.base_material_id = MaterialId(t, "base_material", spec.base_material);
@@ -175,7 +177,7 @@ class Decoder {
       spec.heightmap.height_scale_m = h->Get("height_scale_m", spec.heightmap.height_scale_m, Range::Closed(-100, 100));
       h->Finish();
     }
-    for (YamlMap& r : t.GetMapList("ramps")) {
+    for (YamlMap& r : t.GetMapList("ramps", WorldLimits::kRamps)) {
       r.RejectUnknownKeys({"start", "heading_deg", "length_m", "width_m", "slope_deg", "plateau"});
       RampSpec ramp;
       ramp.start_m = r.RequireVector2("start");
@@ -188,7 +190,7 @@ class Decoder {
       CheckInsideTerrain(r, "start", ramp.start_m, spec);
       spec.ramps.push_back(ramp);
     }
-    for (YamlMap& g : t.GetMapList("regions")) {
+    for (YamlMap& g : t.GetMapList("regions", WorldLimits::kRegions)) {
       g.RejectUnknownKeys({"material", "polygon"});
       GroundRegion region;
       region.material = g.RequireString("material");
@@ -227,9 +229,16 @@ class Decoder {
 
   Polygon DecodePolygon(YamlMap& m, const std::string& key, const TerrainSpec& t) {
     Polygon poly;
-    poly.vertices_m = m.RequirePointList(key, 3);
+    poly.vertices_m = m.RequirePointList(key, 3, WorldLimits::kPolygonPoints);
     for (size_t i = 0; i < poly.vertices_m.size(); ++i) {
       CheckInsideTerrain(m, key, poly.vertices_m[i], t, fmt::format("point {} ", i));
+    }
+    for (size_t i = 0; i < poly.vertices_m.size(); ++i) {
+      const size_t next = (i + 1) % poly.vertices_m.size();
+      if (poly.vertices_m[i] == poly.vertices_m[next]) {
+        m.Fail(key, fmt::format("points {} and {} are the same point {}: a polygon's points must differ from the next",
+                                i, next, FormatPoint(poly.vertices_m[i])));
+      }
     }
     const SelfIntersection si = FindSelfIntersection(poly);
     if (si.found) {
@@ -298,7 +307,7 @@ class Decoder {
       const std::string geometry_key = o.Has("path") ? "path" : "from";
       if (o.Has("path")) {
         if (o.Has("from") || o.Has("to")) o.Fail("path", "give either 'path' or 'from' and 'to', not both");
-        points = o.RequirePointList("path", 2);
+        points = o.RequirePointList("path", 2, WorldLimits::kObstacles + 1);
       } else {
         if (!o.Has("from") || !o.Has("to")) o.FailHere(fmt::format("a {} needs 'from' and 'to' (or 'path')", kind_name));
         points = {o.RequireVector2("from"), o.RequireVector2("to")};
@@ -343,6 +352,10 @@ class Decoder {
     const std::string material = o.GetString("material", default_material);
     const uint16_t material_id = MaterialId(o, "material", material);
     o.Finish();
+    if (out.size() + made.size() > static_cast<size_t>(WorldLimits::kObstacles)) {
+      o.FailHere(fmt::format("{} solids in all so far (a fence or wall path makes one per panel): at most {} are "
+                             "allowed", out.size() + made.size(), WorldLimits::kObstacles));
+    }
     for (SolidObstacle& s : made) {
       s.material = material;
       s.material_id = material_id;

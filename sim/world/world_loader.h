@@ -33,6 +33,21 @@ const std::vector<Material>& BuiltinMaterials();
 // The texture generators a material may name (sim/render/procedural_texture.h).
 const std::vector<std::string>& WorldTextureNames();
 
+// Limits on what a world may hold (docs/worlds.md "Limits"), checked as the
+// file is decoded, before the work they bound: no world in reach of them takes
+// long to load, build or render, and a runaway generator fails at once, naming
+// the list that is too long. The file itself may have at most
+// YamlMap::kMaxFileBytes (4 MiB).
+struct WorldLimits {
+  static constexpr int kPolygonPoints = 10000;   // points in one region or vegetation polygon
+  static constexpr int kRegions = 256;           // terrain.regions
+  static constexpr int kVegetationPatches = 256;
+  static constexpr int kObstacles = 10000;       // obstacles entries, and solids in all (one per panel of a path)
+  static constexpr int kRamps = 64;              // terrain.ramps; each adds to every grid vertex
+  static constexpr int kMaterials = 128;         // materials entries (each a texture layer)
+  static constexpr double kGridVertices = 4.1e6; // terrain vertices: (cells + 1) in x times in y
+};
+
 // Start and goal must keep this clearance from every solid footprint and every
 // impassable vegetation patch: the vehicle's half-width (0.35 m) plus 0.1 m.
 inline constexpr double kStartGoalClearance_m = 0.45;

@@ -7,11 +7,13 @@
 #include <numbers>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "sim/world/heightfield.h"
 #include "sim/world/polygon.h"
+#include "tests/sim/polygon_test_helpers.h"
 #include "tools/common/config_error.h"
 #include "tools/common/data_dir.h"
 
@@ -257,6 +259,67 @@ INSTANTIATE_TEST_SUITE_P(Worlds, ShippedWorldTest, ::testing::ValuesIn(ShippedWo
                            std::replace(n.begin(), n.end(), '-', '_');
                            return n;
                          });
+
+// ---- limits (docs/worlds.md "Limits") -------------------------------------------
+
+// A world with a 100 m terrain and `body` (YAML lines) in it.
+std::string LimitWorld(const std::string& body) {
+  return "terrain: {min: [-50, -50], max: [50, 50]}\n" + body + "course: {start: [-47, -47], goal: [47, -47]}\n";
+}
+
+// `count` copies of `item` (with {} for its index) as a block list under `key`.
+std::string ListOf(const std::string& key, int count, const std::string& item) {
+  std::string out = key + ":\n";
+  for (int i = 0; i < count; ++i) out += "  - " + fmt::format(fmt::runtime(item), i) + "\n";
+  return out;
+}
+
+TEST(WorldLoaderTest, APolygonOfTheLargestAllowedSizeLoadsAndOneMorePointDoesNot) {
+  const int n = WorldLimits::kPolygonPoints;
+  const std::string patch = "vegetation:\n  - name: big\n    polygon: ";
+  const World w = LoadWorldFromString(LimitWorld(patch + testing::PointListYaml(testing::WavyCircle(n, 40.0)) + "\n"),
+                                      "big.yaml");
+  ASSERT_EQ(w.vegetation.size(), 1u);
+  EXPECT_EQ(w.vegetation[0].polygon.vertices_m.size(), static_cast<size_t>(n));
+  EXPECT_NEAR(PolygonArea(w.vegetation[0].polygon), 5042.6, 1.0) << "pi 40^2 (1 + 0.08^2 / 2)";
+  EXPECT_EQ(ErrorOf(LimitWorld(patch + testing::PointListYaml(testing::WavyCircle(n + 1, 40.0)) + "\n")),
+            "t.yaml:4:5: vegetation[0].polygon: 10001 points are too many: at most 10000 are allowed");
+  // A large polygon that crosses itself is found too (its two swapped vertices).
+  Polygon crossed = testing::WavyCircle(n, 40.0);
+  std::swap(crossed.vertices_m[7000], crossed.vertices_m[7001]);
+  EXPECT_THAT(ErrorOf(LimitWorld(patch + testing::PointListYaml(crossed) + "\n")),
+              HasSubstr("vegetation[0].polygon: the polygon is self-intersecting: edge 6999 (point 6999 to 7000) "
+                        "meets edge 7001 (point 7001 to 7002)"));
+}
+
+TEST(WorldLoaderTest, ListsPastTheirLimitsAreRejectedNamingTheList) {
+  const std::string square = "[[{0}, 0], [{0}.5, 0], [{0}.5, 0.5]]";
+  EXPECT_EQ(ErrorOf(LimitWorld(ListOf("vegetation", WorldLimits::kVegetationPatches + 1,
+                                      "{{name: p{0}, polygon: [[-40, {0}.1], [-39, {0}.1], [-39, {0}.5]]}}"))),
+            "t.yaml:2:1: vegetation: 257 entries are too many: at most 256 are allowed");
+  EXPECT_EQ(ErrorOf("terrain:\n  min: [-300, -300]\n  max: [300, 300]\n  resolution_m: 1\n" +
+                    ListOf("  regions", WorldLimits::kRegions + 1, "  {{material: road, polygon: " + square + "}}") +
+                    "course: {start: [-47, -47], goal: [47, -47]}\n"),
+            "t.yaml:5:3: terrain.regions: 257 entries are too many: at most 256 are allowed");
+  EXPECT_EQ(ErrorOf("terrain:\n" + ListOf("  ramps", WorldLimits::kRamps + 1, "  {{start: [0, 0], slope_deg: 1}}") +
+                    "course: {start: [-47, -47], goal: [47, -47]}\n"),
+            "t.yaml:2:3: terrain.ramps: 65 entries are too many: at most 64 are allowed");
+  EXPECT_EQ(ErrorOf(ListOf("materials", WorldLimits::kMaterials + 1,
+                           "{{name: m{0}, texture: dirt, color: [0.5, 0.5, 0.5], class: ground}}") +
+                    LimitWorld("")),
+            "t.yaml:1:1: materials: 129 entries are too many: at most 128 are allowed");
+  EXPECT_EQ(ErrorOf(LimitWorld(ListOf("obstacles", WorldLimits::kObstacles + 1, "{{kind: bale, position: [10, 10]}}"))),
+            "t.yaml:2:1: obstacles: 10001 entries are too many: at most 10000 are allowed");
+}
+
+TEST(WorldLoaderTest, SolidsMadeByFencePathsCountAgainstTheObstacleLimit) {
+  // 9,999 bales, then a fence of three points: two panels, one too many.
+  const std::string bales = ListOf("obstacles", WorldLimits::kObstacles - 1, "{{kind: bale, position: [10, 10]}}");
+  EXPECT_EQ(ErrorOf(LimitWorld(bales + "  - {kind: fence, path: [[0, 20], [5, 20], [5, 25]]}\n")),
+            "t.yaml:10002:5: obstacles[9999]: 10001 solids in all so far (a fence or wall path makes one per panel): "
+            "at most 10000 are allowed");
+  EXPECT_NO_THROW(LoadWorldFromString(LimitWorld(bales + "  - {kind: fence, path: [[0, 20], [5, 20]]}\n"), "t.yaml"));
+}
 
 // ---- every malformed world in tests/data/bad_worlds gives its message ---------
 // Each file's first line is "# expect: <message after the file name>" (exact)

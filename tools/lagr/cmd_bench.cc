@@ -69,7 +69,7 @@ CommandRun SetUpBench(CLI::App& app) {
 }
 
 const bool kRegistered = RegisterCommand(
-    {"bench", "Measure speed: physics, render, learner or planner (writes FILE.json)", &SetUpBench});
+    {"bench", "Measure speed: physics, render, learner, planner or world (writes FILE.json)", &SetUpBench});
 
 }  // namespace
 
