@@ -298,7 +298,11 @@ VegetationScene BuildVegetation(const World& world, const Heightfield& hf, doubl
     std::map<std::pair<int, int>, std::vector<BladeInstance>> tiles;
     const PolygonIndex inside(patch.polygon);
     for (int64_t k = 0; k < count; ++k) {
-      const Eigen::Vector2d p(ux(rng), uy(rng));
+      // One draw a statement, y first: the order in which a call's arguments
+      // are evaluated is the compiler's choice (gcc's last first, clang's first
+      // first), and what is drawn must not depend on the compiler.
+      const double y_m = uy(rng);
+      const Eigen::Vector2d p(ux(rng), y_m);
       // Draw every random number for every candidate, so placement does not
       // depend on which candidates fall inside (or on a core).
       const double h = patch.blade_height_m * (0.65 + 0.5 * unit(rng));
@@ -424,7 +428,8 @@ void AddSphere(UnitMeshes& m, int subdivisions, double bumps, uint64_t seed) {
   Eigen::Vector3f lobes[4];
   float lobe_amp[4];
   for (int k = 0; k < 4; ++k) {
-    lobes[k] = Eigen::Vector3f(u(rng), u(rng), u(rng)).normalized();
+    const float z = u(rng), y = u(rng), x = u(rng);  // one draw at a time, as for the blades
+    lobes[k] = Eigen::Vector3f(x, y, z).normalized();
     lobe_amp[k] = static_cast<float>(bumps) * u(rng);
   }
   std::vector<Eigen::Vector3f> pos(verts.size());

@@ -142,7 +142,10 @@ TEST(PolygonTest, SweepAgreesWithEveryPairOnSmallPolygonsFullOfDegeneracies) {
     const int n = 3 + static_cast<int>(rng() % (trial % 2 == 0 ? 7 : 30));
     const int grid = 2 + static_cast<int>(rng() % (trial % 2 == 0 ? 4 : 12));
     Polygon p;
-    for (int k = 0; k < n; ++k) p.vertices_m.emplace_back(rng() % grid, rng() % grid);
+    for (int k = 0; k < n; ++k) {
+      const unsigned x = rng() % grid;
+      p.vertices_m.emplace_back(x, rng() % grid);
+    }
     bool repeated = false;
     for (int k = 0; k < n; ++k) repeated |= p.vertices_m[k] == p.vertices_m[(k + 1) % n];
     const SelfIntersection sweep = FindSelfIntersection(p);
@@ -171,13 +174,18 @@ TEST(PolygonTest, SweepAgreesWithEveryPairOnStarShapedPolygonsWithOneVertexMoved
     const int n = 4 + static_cast<int>(rng() % 60);
     std::vector<std::pair<double, Eigen::Vector2d>> by_angle;
     for (int k = 0; k < n; ++k) {
-      const Eigen::Vector2d q(u(rng), u(rng));
+      const double x = u(rng);
+      const Eigen::Vector2d q(x, u(rng));
       by_angle.emplace_back(std::atan2(q.y(), q.x()), q);
     }
     std::sort(by_angle.begin(), by_angle.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     Polygon p;
     for (const auto& [angle, q] : by_angle) p.vertices_m.push_back(q);
-    if (trial % 2 == 1) p.vertices_m[rng() % n] = Eigen::Vector2d(u(rng), u(rng));
+    if (trial % 2 == 1) {
+      const int k = static_cast<int>(rng() % n);
+      const double x = u(rng);
+      p.vertices_m[k] = Eigen::Vector2d(x, u(rng));
+    }
     const SelfIntersection sweep = FindSelfIntersection(p);
     ASSERT_EQ(sweep.found, AnyPairMeets(p)) << "trial " << trial << ", " << PointList(p);
     if (sweep.found) {
@@ -241,7 +249,10 @@ std::vector<Eigen::Vector2d> RandomPoints(const Polygon& polygon, int count, uin
   std::uniform_real_distribution<double> ux(box.min_m.x() - pad.x(), box.max_m.x() + pad.x());
   std::uniform_real_distribution<double> uy(box.min_m.y() - pad.y(), box.max_m.y() + pad.y());
   std::vector<Eigen::Vector2d> points;
-  for (int k = 0; k < count; ++k) points.emplace_back(ux(rng), uy(rng));
+  for (int k = 0; k < count; ++k) {
+    const double x = ux(rng);
+    points.emplace_back(x, uy(rng));
+  }
   // And every vertex, and points level with every vertex: the ties of the crossing rule.
   for (size_t k = 0; k < polygon.vertices_m.size(); k += 1 + polygon.vertices_m.size() / 2000) {
     const Eigen::Vector2d& v = polygon.vertices_m[k];

@@ -46,13 +46,19 @@ CostMap MakeCostMap(double size_m, uint64_t seed, const Eigen::Vector2d& start, 
   g.width = g.height = static_cast<int>(std::lround(size_m / g.resolution_m));
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
+  // A point in the unit square, y drawn first (one draw a statement: argument
+  // order is the compiler's choice, and the maps must not depend on it).
+  auto unit_point = [&] {
+    const double y = u(rng);
+    return Eigen::Vector2d(u(rng), y);
+  };
   std::vector<float> raw(g.cell_count(), 0.0f);
   // Graded costs: Gaussian bumps, clipped to [0, 5] per metre.
   const int bumps = static_cast<int>(size_m / 2.5);
   struct Bump { Eigen::Vector2d c; double a, s; };
   std::vector<Bump> bs;
   for (int i = 0; i < bumps; ++i)
-    bs.push_back({Eigen::Vector2d(u(rng), u(rng)) * size_m, 0.5 + 3.5 * u(rng), 1.5 + (size_m / 12.0) * u(rng)});
+    bs.push_back({unit_point() * size_m, 0.5 + 3.5 * u(rng), 1.5 + (size_m / 12.0) * u(rng)});
   for (int iy = 0; iy < g.height; ++iy)
     for (int ix = 0; ix < g.width; ++ix) {
       const Eigen::Vector2d p = g.CenterOf(ix, iy);
@@ -66,7 +72,7 @@ CostMap MakeCostMap(double size_m, uint64_t seed, const Eigen::Vector2d& start, 
   // Lethal blobs: discs and wall segments.
   const int discs = static_cast<int>(size_m * size_m / 90.0);
   for (int i = 0; i < discs; ++i) {
-    const Eigen::Vector2d c = Eigen::Vector2d(u(rng), u(rng)) * size_m;
+    const Eigen::Vector2d c = unit_point() * size_m;
     const double r = 0.4 + 2.2 * u(rng);
     for (int iy = 0; iy < g.height; ++iy)
       for (int ix = 0; ix < g.width; ++ix)
@@ -74,7 +80,7 @@ CostMap MakeCostMap(double size_m, uint64_t seed, const Eigen::Vector2d& start, 
   }
   const int walls = static_cast<int>(size_m / 8.0);
   for (int i = 0; i < walls; ++i) {
-    const Eigen::Vector2d a = Eigen::Vector2d(u(rng), u(rng)) * size_m;
+    const Eigen::Vector2d a = unit_point() * size_m;
     const double ang = 2.0 * M_PI * u(rng), len = 3.0 + 0.12 * size_m * u(rng);
     const Eigen::Vector2d d(std::cos(ang), std::sin(ang));
     for (double s = 0.0; s <= len; s += 0.05) {

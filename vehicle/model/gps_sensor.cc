@@ -13,7 +13,10 @@ GpsSensor::GpsSensor(const GpsConfig& options, const LocalTangentPlane& plane, u
 GpsFix GpsSensor::Sample(double t_s, const Eigen::Vector2d& true_en) {
   const double sb = options_.bias_sigma_m;
   if (!started_) {
-    bias_m_ = Eigen::Vector2d(sb * normal_(rng_), sb * normal_(rng_));  // stationary start
+    // One draw a statement, north first: the order in which a call's arguments
+    // are evaluated is the compiler's choice, and the noise must not depend on it.
+    const double north_m = sb * normal_(rng_);
+    bias_m_ = Eigen::Vector2d(sb * normal_(rng_), north_m);  // stationary start
     started_ = true;
   } else {
     const double dt = std::max(0.0, t_s - last_t_s_);
@@ -28,7 +31,8 @@ GpsFix GpsSensor::Sample(double t_s, const Eigen::Vector2d& true_en) {
   }
   last_t_s_ = t_s;
   const double sw = options_.white_sigma_m;
-  const Eigen::Vector2d noise(sw * normal_(rng_), sw * normal_(rng_));
+  const double noise_north_m = sw * normal_(rng_);  // north first, as above
+  const Eigen::Vector2d noise(sw * normal_(rng_), noise_north_m);
   if (t_s < dropout_until_s_) {
     GpsFix stale = last_fix_;
     stale.t_s = t_s;
