@@ -16,6 +16,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(LAGR_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(LAGR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LAGR_FUZZ "Link the fuzz targets in tests/fuzz with libFuzzer and instrument every library for it (clang)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(LAGR_WERROR)
@@ -24,6 +25,15 @@ endif()
 if(LAGR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+# One build serves both the sanitized tests and the fuzzers (docs/fuzzing.md):
+# the libraries carry libFuzzer's coverage hooks, which cost the tests little,
+# and only the fuzz targets link libFuzzer itself (tests/CMakeLists.txt).
+if(LAGR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LAGR_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 # Bit-identical results across runs need the same floating-point code every time;
 # no -ffast-math anywhere.

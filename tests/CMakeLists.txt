@@ -50,6 +50,31 @@ lagr_add_test_suite(tall_grass WHOLE COST_S 300 lagr_course LABELS long)
 # The tools suite runs the `lagr` program itself (tests/tools/drive_command_test.cc).
 add_dependencies(tools_tests lagr)
 
+# ---- Fuzz targets (tests/fuzz/, docs/fuzzing.md) --------------------------------
+# lagr_fuzz_target(NAME libs...): tests/fuzz/fuzz_NAME.cc, whose entry point is
+# LLVMFuzzerTestOneInput, as the program fuzz_NAME. With LAGR_FUZZ it links
+# libFuzzer (tests/fuzz/fuzz.sh BUILD SECONDS fuzzes with it); otherwise a main
+# that runs the inputs it is given. Either way the test fuzz.NAME.Corpus runs it
+# once on every input of its committed corpus and its seeds, so an input a
+# fuzzer once crashed on stays a regression test in every build.
+function(lagr_fuzz_target name)
+  add_executable(fuzz_${name} fuzz/fuzz_${name}.cc)
+  target_link_libraries(fuzz_${name} PRIVATE ${ARGN})
+  lagr_include_root(fuzz_${name} PRIVATE tests/fuzz)
+  if(LAGR_FUZZ)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  else()
+    target_sources(fuzz_${name} PRIVATE fuzz/replay_inputs_main.cc)
+  endif()
+  add_test(NAME fuzz.${name}.Corpus COMMAND bash ${LAGR_SOURCE_DIR}/tests/fuzz/fuzz.sh ${CMAKE_BINARY_DIR} 0 ${name})
+  set_tests_properties(fuzz.${name}.Corpus PROPERTIES LABELS fuzz TIMEOUT 300)
+endfunction()
+
+lagr_fuzz_target(world lagr_sim)
+lagr_fuzz_target(config lagr_onboard lagr_vehicle)
+lagr_fuzz_target(memory lagr_perception lagr_planner)
+lagr_fuzz_target(robot_log lagr_log SQLite::SQLite3)
+
 # ---- The architecture, enforced by the build --------------------------------
 # No test greps the sources: the build refuses what the architecture forbids.
 #  1. At configure time, the link closure of every onboard library and of the
@@ -99,8 +124,10 @@ function(lagr_architecture_probe name library own forbidden)
            COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target probe_${name}_allowed)
   add_test(NAME architecture.${name}.Refused
            COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target probe_${name}_refused)
-  # Refused only for the right reason: the forbidden header is not found.
-  string(REPLACE "." "\\." pattern "${forbidden}: No such file or directory")
+  # Refused only for the right reason: the forbidden header is not found (in
+  # gcc's words or clang's).
+  string(REPLACE "." "\\." escaped "${forbidden}")
+  set(pattern "${escaped}: No such file or directory|'${escaped}' file not found")
   set_tests_properties(architecture.${name}.Refused PROPERTIES PASS_REGULAR_EXPRESSION "${pattern}")
   # One build of the tree at a time (ninja does not share a build folder).
   set_tests_properties(architecture.${name}.Allowed architecture.${name}.Refused PROPERTIES

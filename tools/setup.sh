@@ -11,6 +11,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev
   libsqlite3-dev libpng-dev
   chromium
+  clang-14 libclang-rt-14-dev  # the sanitized build and the fuzzers (.ci/run, docs/fuzzing.md)
 )
 
 missing=()

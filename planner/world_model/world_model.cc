@@ -237,6 +237,11 @@ WorldModel WorldModel::Deserialize(const WorldModelOptions& options, std::string
     if (g.width <= 0 || g.height <= 0 || !(g.resolution_m > 0.0) || g.cell_count() > (int64_t{1} << 30))
       throw ConfigError(fmt::format("{}: world_model: bad grid {} x {} at {} m", source_name, g.width,
                                     g.height, g.resolution_m));
+    // Six float arrays and one byte array of a cell each follow: a grid they
+    // cannot fill is refused before a grid of its size is allocated.
+    if (static_cast<uint64_t>(g.cell_count()) * (6 * sizeof(float) + 1) > in.remaining())
+      throw ConfigError(fmt::format("{}: world_model: a {} x {} grid needs more bytes than the section holds ({})",
+                                    source_name, g.width, g.height, in.remaining()));
     WorldModel wm(options, g);
     wm.revision_ = in.Get<uint64_t>();
     wm.weight_ = in.GetVector<float>();

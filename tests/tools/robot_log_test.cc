@@ -151,8 +151,10 @@ TEST_F(RobotLogTest, UnfinishedLogIsNeverAtThePath) {
 // A log that cannot be created or put in place is an output failure (IoError,
 // exit status 4), not bad input, and names the file.
 TEST_F(RobotLogTest, ALogThatCannotBeCreatedOrRenamedIsAnIoErrorNamingIt) {
-  const std::string blocked = PathFor("blocked.db");
-  std::filesystem::remove_all(blocked + ".partial");
+  // Folders where the log and its partial file go (PathFor removes files only).
+  const std::string dir = ::testing::TempDir() + "/robot_log_test_io";
+  std::filesystem::remove_all(dir);
+  const std::string blocked = dir + "/blocked.db";
   std::filesystem::create_directories(blocked + ".partial/x");
   try {
     RobotLogWriter w(blocked);
@@ -160,8 +162,7 @@ TEST_F(RobotLogTest, ALogThatCannotBeCreatedOrRenamedIsAnIoErrorNamingIt) {
   } catch (const IoError& e) {
     EXPECT_THAT(e.what(), ::testing::StartsWith(blocked + ".partial: "));
   }
-  const std::string taken = PathFor("taken.db");
-  std::filesystem::remove_all(taken);
+  const std::string taken = dir + "/taken.db";
   std::filesystem::create_directories(taken + "/x");
   RobotLogWriter w(taken);
   w.Write(1, RobotInput{BumperState{0.1, false}});
@@ -171,6 +172,7 @@ TEST_F(RobotLogTest, ALogThatCannotBeCreatedOrRenamedIsAnIoErrorNamingIt) {
   } catch (const IoError& e) {
     EXPECT_THAT(e.what(), ::testing::StartsWith(taken + ": cannot rename the finished log into place: "));
   }
+  std::filesystem::remove_all(dir);
 }
 
 TEST_F(RobotLogTest, MissingFileIsAClearError) {

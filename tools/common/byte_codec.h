@@ -92,7 +92,8 @@ class ByteReader {
     const uint64_t n = Get<uint64_t>();
     if (n > remaining() / sizeof(T)) throw std::out_of_range("truncated data");
     std::vector<T> v(n);
-    std::memcpy(v.data(), data_.data() + pos_, n * sizeof(T));
+    // An empty vector's data() may be null, which memcpy must not be given even for 0 bytes.
+    if (n > 0) std::memcpy(v.data(), data_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
     return v;
   }

@@ -108,7 +108,8 @@ class KeyChecker {
     }
     std::unordered_map<std::string, YAML::Mark> seen;
     for (auto it = node.begin(); it != node.end(); ++it) {
-      const YAML::Node& key = it->first;
+      // A copy: the iterator hands out its pair as a temporary.
+      const YAML::Node key = it->first;
       if (!key.IsScalar()) {
         throw ConfigError(fmt::format("{}: {}: a key must be a string, got {}", MarkString(file_, key.Mark()),
                                       at == nullptr ? "<top level>" : Path(at), ShortValue(key)));

@@ -101,12 +101,28 @@ void PutImage(ByteWriter& w, const ImageRgb8& img) {
   cv::imencode(".png", bgr, png, {cv::IMWRITE_PNG_COMPRESSION, 1});
   w.PutBytes(png);
 }
+// Whether a PNG says it is width x height (its IHDR chunk, first after the
+// signature): checked before decoding, so a corrupt log cannot make the
+// decoder allocate for an image larger than the message's.
+bool PngIsOfSize(const std::vector<uint8_t>& png, int32_t width, int32_t height) {
+  static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (png.size() < 24 || std::memcmp(png.data(), kSignature, 8) != 0 || std::memcmp(png.data() + 12, "IHDR", 4) != 0) {
+    return false;
+  }
+  const auto big_endian = [&](std::size_t at) {
+    return static_cast<uint32_t>(png[at]) << 24 | static_cast<uint32_t>(png[at + 1]) << 16 |
+           static_cast<uint32_t>(png[at + 2]) << 8 | static_cast<uint32_t>(png[at + 3]);
+  };
+  return big_endian(16) == static_cast<uint32_t>(width) && big_endian(20) == static_cast<uint32_t>(height);
+}
+
 ImageRgb8 GetImage(ByteReader& r) {
   ImageRgb8 img;
   img.width = GetImageSide(r);
   img.height = GetImageSide(r);
   if (img.width == 0 || img.height == 0) return img;
   const std::vector<uint8_t> png = r.GetBytes();
+  if (!PngIsOfSize(png, img.width, img.height)) throw std::out_of_range("corrupt image");
   cv::Mat bgr = cv::imdecode(png, cv::IMREAD_COLOR);
   if (bgr.empty() || bgr.cols != img.width || bgr.rows != img.height) throw std::out_of_range("corrupt image");
   cv::Mat rgb;
