@@ -96,7 +96,8 @@ class KeyChecker {
   void Walk(const YAML::Node& node, const Step* at) {
     if (!node.IsMap() && !node.IsSequence()) return;
     const YAML::Mark mark = node.Mark();
-    const uint64_t id = (static_cast<uint64_t>(static_cast<uint32_t>(mark.pos)) << 3) | static_cast<uint64_t>(node.Type());
+    const uint64_t id =
+        (static_cast<uint64_t>(static_cast<uint32_t>(mark.pos)) << 3) | static_cast<uint64_t>(node.Type());
     if (!walked_.insert(id).second) return;
     if (node.IsSequence()) {
       std::size_t index = 0;
