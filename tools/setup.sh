@@ -14,6 +14,7 @@ packages=(
   # `lagr sweep --slurm` is tested on a one-node cluster (tools/slurm/local_cluster.sh);
   # installing them starts no daemon.
   slurm-wlm munge
+  clang-14 libclang-rt-14-dev  # the sanitized build and the fuzzers (.ci/run, docs/fuzzing.md)
 )
 
 missing=()

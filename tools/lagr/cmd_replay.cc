@@ -3,6 +3,7 @@
 // reproduced the live run exactly. Exit 0 when identical, 3 when not.
 #include <fmt/format.h>
 
+#include "tools/common/exit_status.h"
 #include "tools/lagr/command_registry.h"
 #include "tools/replay/replay.h"
 
@@ -23,7 +24,7 @@ CommandRun SetUpReplay(CLI::App& app) {
                r.pose_mismatches);
     fmt::print("output digest {} (live run: {}): {}\n", r.digest, r.live_digest,
                r.identical() ? "identical to the live run" : "DIFFERS from the live run");
-    return r.identical() ? 0 : 3;
+    return r.identical() ? kExitOk : kExitCheckFailed;
   };
 }
 

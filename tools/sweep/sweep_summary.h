@@ -5,6 +5,8 @@
 // no date -- so the same cell results give the same bytes.
 #pragma once
 
+#include "tools/common/exit_status.h"
+
 #include <string>
 #include <vector>
 
@@ -70,8 +72,8 @@ std::string ToCsv(const SweepSummary& summary);
 // is complete and every expectation passed; kSweepIncomplete when a cell failed
 // or is missing (expectations then cannot be trusted); else
 // kSweepExpectationFailed when an expectation failed. (2 is bad input.)
-constexpr int kSweepExpectationFailed = 3;
-constexpr int kSweepIncomplete = 4;
+constexpr int kSweepExpectationFailed = kExitCheckFailed;
+constexpr int kSweepIncomplete = kExitCellsIncomplete;
 int SweepExitStatus(const SweepSummary& summary);
 
 // Writes DIR/summary.json, summary.csv, summary.html and junit.xml (when the
