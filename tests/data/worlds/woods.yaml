@@ -1,0 +1,77 @@
+# A wood: 70 trees, trunks at least 3 m apart, across a 50 m field (random
+# positions, seed 2). The planner's worst case before each informed sample's
+# rejection tries were bounded (docs/PERFORMANCE.md "Planner in a wood").
+name: woods
+terrain: {min: [-27, -25], max: [27, 25], resolution_m: 0.25, base_material: field_grass}
+obstacles:
+  - {kind: tree, position: [19.15, 14.93], trunk_diameter_m: 0.33, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-17.44, 11.18], trunk_diameter_m: 0.67, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [7.13, -6.40], trunk_diameter_m: 0.60, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [4.49, 2.71], trunk_diameter_m: 0.38, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-2.91, -3.55], trunk_diameter_m: 0.66, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [1.86, -1.84], trunk_diameter_m: 0.43, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-19.49, -15.75], trunk_diameter_m: 0.53, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-7.62, -4.00], trunk_diameter_m: 0.75, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [1.08, 2.02], trunk_diameter_m: 0.42, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-20.00, -5.83], trunk_diameter_m: 0.37, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [0.43, 16.62], trunk_diameter_m: 0.64, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-13.36, 13.12], trunk_diameter_m: 0.70, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [9.84, 13.55], trunk_diameter_m: 0.68, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [12.17, -4.87], trunk_diameter_m: 0.79, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [19.40, -11.29], trunk_diameter_m: 0.68, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [9.04, -1.29], trunk_diameter_m: 0.57, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [0.04, 11.05], trunk_diameter_m: 0.48, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [16.08, 13.32], trunk_diameter_m: 0.53, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [2.84, 14.01], trunk_diameter_m: 0.66, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-0.56, -9.27], trunk_diameter_m: 0.46, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [8.38, -11.13], trunk_diameter_m: 0.75, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-9.74, 13.71], trunk_diameter_m: 0.45, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [19.21, 6.87], trunk_diameter_m: 0.55, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [0.75, 5.05], trunk_diameter_m: 0.59, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-7.90, -9.74], trunk_diameter_m: 0.56, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-12.96, 8.16], trunk_diameter_m: 0.33, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-16.54, 0.75], trunk_diameter_m: 0.73, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [15.98, -2.57], trunk_diameter_m: 0.66, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-17.52, 15.15], trunk_diameter_m: 0.31, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [9.64, -15.96], trunk_diameter_m: 0.43, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [13.16, -11.43], trunk_diameter_m: 0.39, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-14.64, -15.46], trunk_diameter_m: 0.47, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [4.84, 8.08], trunk_diameter_m: 0.36, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-6.84, -15.64], trunk_diameter_m: 0.52, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [11.17, 8.00], trunk_diameter_m: 0.75, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-11.53, 5.36], trunk_diameter_m: 0.46, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [19.31, -8.03], trunk_diameter_m: 0.60, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-3.37, -16.07], trunk_diameter_m: 0.58, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-19.59, -11.29], trunk_diameter_m: 0.35, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [1.10, -16.51], trunk_diameter_m: 0.32, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-3.83, -12.96], trunk_diameter_m: 0.66, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-10.88, -13.34], trunk_diameter_m: 0.39, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-11.28, -9.42], trunk_diameter_m: 0.56, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-1.50, -6.34], trunk_diameter_m: 0.62, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-2.78, 0.38], trunk_diameter_m: 0.59, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-18.85, -2.73], trunk_diameter_m: 0.56, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [20.31, -4.26], trunk_diameter_m: 0.31, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [3.73, -14.21], trunk_diameter_m: 0.44, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-5.34, 14.51], trunk_diameter_m: 0.34, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-1.54, 8.45], trunk_diameter_m: 0.50, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-15.89, -12.61], trunk_diameter_m: 0.34, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [14.70, 4.70], trunk_diameter_m: 0.78, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-5.98, -1.43], trunk_diameter_m: 0.70, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-9.70, 0.88], trunk_diameter_m: 0.54, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [19.10, 10.14], trunk_diameter_m: 0.77, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-15.60, -6.79], trunk_diameter_m: 0.42, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [7.17, 6.04], trunk_diameter_m: 0.52, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [1.01, -12.93], trunk_diameter_m: 0.57, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-13.42, 0.34], trunk_diameter_m: 0.54, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-7.11, 8.19], trunk_diameter_m: 0.63, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-4.09, 5.57], trunk_diameter_m: 0.79, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [13.27, -16.10], trunk_diameter_m: 0.77, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [9.64, 3.55], trunk_diameter_m: 0.75, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [16.16, -13.32], trunk_diameter_m: 0.71, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-15.21, 3.74], trunk_diameter_m: 0.52, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [15.56, -6.39], trunk_diameter_m: 0.62, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [5.60, -3.63], trunk_diameter_m: 0.57, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [14.74, 9.93], trunk_diameter_m: 0.61, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-4.19, 10.78], trunk_diameter_m: 0.47, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+  - {kind: tree, position: [-4.62, -7.18], trunk_diameter_m: 0.62, trunk_height_m: 3.0, canopy_radius_m: 2.0}
+course: {start: [-24, 0], goal: [24, 0], goal_tolerance_m: 1.5, time_limit_s: 400, seed: 2}
