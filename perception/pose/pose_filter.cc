@@ -37,6 +37,12 @@ const Settings<PoseFilterOptions>& PoseFilterOptions::Declaration() {
             "initial position uncertainty");
     s.Field("initial_yaw_sigma_deg", &PoseFilterOptions::initial_yaw_sigma_deg, Range::LeftOpen(0, 180), "deg",
             "initial heading uncertainty");
+    s.Field("gps_gate_sigma", &PoseFilterOptions::gps_gate_sigma, Range::LeftOpen(0, 1e6), "σ",
+            "reject a GPS fix whose innovation is this many sigmas out (Mahalanobis)");
+    s.Field("gps_relock_s", &PoseFilterOptions::gps_relock_s, Range::LeftOpen(0, 1e6), "s",
+            "take a fix anyway after this long rejecting every one");
+    s.Field("sensor_gap_s", &PoseFilterOptions::sensor_gap_s, Range::LeftOpen(0, 1e3), "s",
+            "GPS or encoder readings further apart count as a gap (health figures only)");
     return s;
   }();
   return s;
@@ -65,6 +71,9 @@ void PoseFilter::Initialize(double t_s, const Eigen::Isometry3d& X_WV) {
   P_.setZero();
   P_.diagonal() << sp * sp, sp * sp, sy * sy, 0.01, 0.01;
   last_encoders_.reset();
+  health_ = PoseFilterHealth{};
+  last_fix_used_t_s_ = t_s;
+  rejecting_since_t_s_.reset();
   initialized_ = true;
 }
 
@@ -115,13 +124,40 @@ void PoseFilter::Update(const Eigen::Matrix<double, M, 1>& innovation, const Eig
 
 void PoseFilter::AddGps(const GpsFix& fix) {
   PredictTo(fix.t_s);
-  if (!fix.valid) return;
+  if (!fix.valid) {
+    ++health_.gps_fixes_invalid;
+    return;
+  }
   const double sigma = std::max(fix.sigma_m, options_.gps_sigma_floor_m);
   Eigen::Matrix<double, 2, 5> H = Eigen::Matrix<double, 2, 5>::Zero();
   H(0, kX) = 1.0;
   H(1, kY) = 1.0;
   const Eigen::Vector2d innovation(fix.east_m - x_[kX], fix.north_m - x_[kY]);
-  Update<2>(innovation, H, Eigen::Matrix2d::Identity() * sigma * sigma);
+  const Eigen::Matrix2d R = Eigen::Matrix2d::Identity() * sigma * sigma;
+  const Eigen::Matrix2d S = H * P_ * H.transpose() + R;
+  const double mahalanobis = std::sqrt(innovation.dot(S.ldlt().solve(innovation)));
+  health_.max_gps_mahalanobis = std::max(health_.max_gps_mahalanobis, mahalanobis);
+  if (mahalanobis > options_.gps_gate_sigma) {
+    if (!rejecting_since_t_s_) rejecting_since_t_s_ = fix.t_s;
+    if (fix.t_s - *rejecting_since_t_s_ < options_.gps_relock_s) {
+      ++health_.gps_fixes_rejected;
+      return;
+    }
+    // Relock: the fixes have disagreed with the estimate for gps_relock_s; the
+    // estimate is what drifted. Widen its position covariance to the innovation.
+    ++health_.gps_relocks;
+    P_(kX, kX) += innovation.x() * innovation.x();
+    P_(kY, kY) += innovation.y() * innovation.y();
+  }
+  rejecting_since_t_s_.reset();
+  ++health_.gps_fixes_used;
+  const double gap_s = fix.t_s - last_fix_used_t_s_;
+  if (gap_s > options_.sensor_gap_s) {
+    health_.coasting_s += gap_s;
+    health_.longest_coast_s = std::max(health_.longest_coast_s, gap_s);
+  }
+  last_fix_used_t_s_ = fix.t_s;
+  Update<2>(innovation, H, R);
 }
 
 void PoseFilter::AddImu(const ImuSample& imu) {
@@ -143,6 +179,10 @@ void PoseFilter::AddEncoders(const WheelEncoders& enc) {
   PredictTo(enc.t_s);
   if (last_encoders_ && enc.t_s > last_encoders_->t_s && enc.ticks_per_rev > 0) {
     const double dt = enc.t_s - last_encoders_->t_s;
+    if (dt > options_.sensor_gap_s) {
+      ++health_.encoder_gaps;
+      health_.encoder_gap_s += dt;
+    }
     const double ticks = 0.5 * static_cast<double>((enc.left_ticks - last_encoders_->left_ticks) +
                                                    (enc.right_ticks - last_encoders_->right_ticks));
     const double speed = ticks * 2.0 * std::numbers::pi * enc.wheel_radius_m / enc.ticks_per_rev / dt;
@@ -152,6 +192,16 @@ void PoseFilter::AddEncoders(const WheelEncoders& enc) {
     Update<1>(Eigen::Matrix<double, 1, 1>(speed - x_[kV]), H, Eigen::Matrix<double, 1, 1>(s * s));
   }
   last_encoders_ = enc;
+}
+
+PoseFilterHealth PoseFilter::health() const {
+  PoseFilterHealth h = health_;
+  const double gap_s = t_s_ - last_fix_used_t_s_;
+  if (gap_s > options_.sensor_gap_s) {
+    h.coasting_s += gap_s;
+    h.longest_coast_s = std::max(h.longest_coast_s, gap_s);
+  }
+  return h;
 }
 
 PoseEstimate PoseFilter::Estimate() const {

@@ -9,7 +9,13 @@
 //    acceleration and yaw acceleration as process noise (plus a little position
 //    and yaw noise for skid and slip the model does not capture);
 //  - GPS: east/north, variance from the fix's reported sigma (floored);
-//    invalid fixes (dropouts) are skipped;
+//    invalid fixes (dropouts) are skipped, and the filter coasts on INS and
+//    encoders. A fix whose innovation lies more than gps_gate_sigma standard
+//    deviations out (Mahalanobis distance in the innovation covariance S) is
+//    rejected as a jump (multipath). After gps_relock_s of nothing but rejected
+//    fixes the filter takes the next one anyway, its position covariance
+//    widened to the innovation, so that a filter that drifted away does not
+//    reject the truth for ever;
 //  - INS gyro: the world-vertical yaw rate (gyro rotated by the INS roll and
 //    pitch), a direct measurement of w;
 //  - encoders: forward speed from the tick increments, a measurement of v.
@@ -41,12 +47,28 @@ struct PoseFilterOptions {
   double gps_sigma_floor_m = 0.1;         // GPS variance is at least this squared
   double initial_position_sigma_m = 0.5;
   double initial_yaw_sigma_deg = 2.0;
+  double gps_gate_sigma = 5.0;            // reject a fix this many sigmas (Mahalanobis) out
+  double gps_relock_s = 10.0;             // accept again after this long rejecting every fix
+  double sensor_gap_s = 0.5;              // readings further apart than this: a gap (health counts)
 
   void Validate() const;  // throws ConfigError naming the key and value
   // Decodes the `pose_filter` section of a vehicle file's root mapping.
   static PoseFilterOptions FromYaml(YamlMap& root);
   static PoseFilterOptions LoadFile(const std::string& path);
   static const Settings<PoseFilterOptions>& Declaration();
+};
+
+// What the filter noticed of its sensors since Initialize (reported in results.json).
+struct PoseFilterHealth {
+  int gps_fixes_used = 0;
+  int gps_fixes_invalid = 0;     // the receiver reported no fix
+  int gps_fixes_rejected = 0;    // failed the innovation gate
+  int gps_relocks = 0;           // taken after gps_relock_s of rejections
+  double max_gps_mahalanobis = 0.0;  // largest innovation seen, in sigmas
+  double coasting_s = 0.0;       // time in gaps longer than sensor_gap_s between used fixes
+  double longest_coast_s = 0.0;
+  int encoder_gaps = 0;          // gaps longer than sensor_gap_s between encoder readings
+  double encoder_gap_s = 0.0;
 };
 
 class PoseFilter {
@@ -62,6 +84,9 @@ class PoseFilter {
   void AddGps(const GpsFix& fix);
   void AddImu(const ImuSample& imu);
   void AddEncoders(const WheelEncoders& encoders);
+
+  // Up to the time of the last measurement (a coast still going counts).
+  PoseFilterHealth health() const;
 
   // The estimate at the time of the last measurement.
   PoseEstimate Estimate() const;
@@ -85,6 +110,9 @@ class PoseFilter {
   double roll_rad_ = 0.0;
   double pitch_rad_ = 0.0;
   std::optional<WheelEncoders> last_encoders_;
+  PoseFilterHealth health_;
+  double last_fix_used_t_s_ = 0.0;   // Initialize counts as a fix (the start pose is known)
+  std::optional<double> rejecting_since_t_s_;
 };
 
 }  // namespace lagr::perception

@@ -72,6 +72,7 @@ class Navigator {
   // The latest cost map (null before the first step).
   const CostMap* cost_map() const { return cost_map_.get(); }
   const Replanner& replanner() const { return replanner_; }
+  const Reflexes& reflexes() const { return reflexes_; }
   int hit_count() const { return hit_count_; }
 
  private:

@@ -17,6 +17,8 @@ void Reflexes::StartBackup(const PoseEstimate& pose, ReflexEvent event, ReflexOu
   backup_start_W_m_ = pose.X_WV.translation().head<2>();
   backup_start_t_s_ = pose.t_s;
   anchor_W_m_.reset();
+  backup_event_ = event;
+  released_in_backup_ = false;
   out.event = event;
   const Eigen::Vector2d fwd(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad)), left(-fwd.y(), fwd.x());
   const Eigen::Vector2d hit = backup_start_W_m_ + hit_ahead_m_ * fwd;
@@ -34,7 +36,17 @@ ReflexOutput Reflexes::Update(const PoseEstimate& pose, const BumperState& bumpe
   ReflexOutput out;
   out.speed_limit_mps = max_speed_mps_;
   const Eigen::Vector2d p = pose.X_WV.translation().head<2>();
+  const double dt_s = last_t_s_ ? std::max(0.0, pose.t_s - *last_t_s_) : 0.0;
+  last_t_s_ = pose.t_s;
+  if (bumper_stuck_) {
+    if (bumper.pressed) {
+      bumper_ignored_s_ += dt_s;
+    } else {
+      bumper_stuck_ = false;  // it works again
+    }
+  }
   if (backing_up_) {
+    if (!bumper.pressed) released_in_backup_ = true;
     const bool done = (p - backup_start_W_m_).norm() >= options_.backup_distance_m ||
                       pose.t_s - backup_start_t_s_ >= options_.backup_timeout_s;
     if (!done) {
@@ -45,8 +57,12 @@ ReflexOutput Reflexes::Update(const PoseEstimate& pose, const BumperState& bumpe
     backing_up_ = false;
     out.backup_finished = true;
     anchor_W_m_.reset();
+    if (backup_event_ == ReflexEvent::kBumper && bumper.pressed && !released_in_backup_) {
+      bumper_stuck_ = true;
+      ++bumper_stuck_detections_;
+    }
   }
-  if (bumper.pressed) {
+  if (bumper.pressed && !bumper_stuck_) {
     StartBackup(pose, ReflexEvent::kBumper, out);
     return out;
   }

@@ -12,6 +12,11 @@
 //     limit down linearly, to zero at ir_stop_m (turning in place stays
 //     allowed). A vehicle held there by the IR counts as stuck after
 //     stuck_time_s and backs up like after a hit.
+//   - A stuck bumper: a press that held through a whole backup, never
+//     released while the vehicle backed away from what it touched, is taken
+//     for a stuck switch; the bumper is ignored until it reads released (the IR,
+//     stall and stuck reflexes still guard the vehicle), so a stuck bumper
+//     does not hold the vehicle backing up for ever.
 #pragma once
 
 #include <optional>
@@ -50,6 +55,10 @@ class Reflexes {
                       const MotorState& motor, bool driving_forward);
 
   bool backing_up() const { return backing_up_; }
+  // The bumper is taken for stuck now, and is being ignored.
+  bool bumper_stuck() const { return bumper_stuck_; }
+  int bumper_stuck_detections() const { return bumper_stuck_detections_; }
+  double bumper_ignored_s() const { return bumper_ignored_s_; }
   const ReflexOptions& options() const { return options_; }
 
  private:
@@ -64,6 +73,12 @@ class Reflexes {
   std::optional<Eigen::Vector2d> anchor_W_m_;  // where progress was last measured from
   std::optional<double> stall_since_t_s_;      // high current at low speed since then
   double anchor_t_s_ = 0.0;
+  ReflexEvent backup_event_ = ReflexEvent::kNone;  // what started the current backup
+  bool released_in_backup_ = false;                // the bumper read released during it
+  bool bumper_stuck_ = false;
+  int bumper_stuck_detections_ = 0;
+  double bumper_ignored_s_ = 0.0;
+  std::optional<double> last_t_s_;
 };
 
 }  // namespace lagr::planner

@@ -69,7 +69,11 @@ class Decoder {
   explicit Decoder(std::string file) : file_(std::move(file)) {}
 
   World Decode(YamlMap& root) {
-    root.RejectUnknownKeys({"name", "description", "materials", "terrain", "vegetation", "obstacles", "course"});
+    root.RejectUnknownKeys(
+        {"name", "description", "materials", "terrain", "vegetation", "obstacles", "course", "faults"});
+    // The sensor faults are the simulated robot's (vehicle/model/fault_schedule.h,
+    // which decodes them from the same file); the world only lets them stand.
+    if (root.Has("faults")) root.GetMapList("faults");
     World w;
     w.source_path = file_;
     w.name = root.GetString("name", fs::path(file_).stem().string());

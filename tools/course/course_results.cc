@@ -13,9 +13,59 @@ std::optional<double> CourseResults::RatioToRun1(int run) const {
   return runs[run - 1].time_s / runs.front().time_s;
 }
 
+namespace {
+
+nlohmann::json ToJson(const vehicle::FaultSpec& f) {
+  nlohmann::json j = {{"kind", vehicle::ToString(f.kind)}, {"run", f.run}};
+  if (f.at_s) j["at_s"] = *f.at_s;
+  if (f.rate_per_min) j["rate_per_min"] = *f.rate_per_min;
+  if (f.probability) j["probability"] = *f.probability;
+  if (!f.probability) j["duration_s"] = f.duration_s;
+  switch (f.kind) {
+    case vehicle::FaultKind::kGpsJump:
+      j["offset_east_m"] = f.offset_east_m;
+      j["offset_north_m"] = f.offset_north_m;
+      break;
+    case vehicle::FaultKind::kGyroBias: j["gyro_bias_radps"] = f.gyro_bias_radps; break;
+    case vehicle::FaultKind::kCameraLate: j["delay_s"] = f.delay_s; break;
+    case vehicle::FaultKind::kPairLost: j["pair"] = f.pair; break;
+    default: break;
+  }
+  return j;
+}
+
+nlohmann::json ToJson(const vehicle::InjectedFault& f) {
+  nlohmann::json j = {{"kind", vehicle::ToString(f.kind)}, {"entry", f.entry}, {"start_s", f.start_s}, {"end_s", f.end_s}};
+  if (vehicle::IsPerTick(f.kind)) j["ticks"] = f.ticks;
+  return j;
+}
+
+nlohmann::json ToJson(const onboard::SensorHealth& h) {
+  return {{"gps_fixes_used", h.pose.gps_fixes_used},
+          {"gps_fixes_invalid", h.pose.gps_fixes_invalid},
+          {"gps_fixes_rejected", h.pose.gps_fixes_rejected},
+          {"gps_relocks", h.pose.gps_relocks},
+          {"max_gps_innovation_sigma", h.pose.max_gps_mahalanobis},
+          {"coasting_s", h.pose.coasting_s},
+          {"longest_coast_s", h.pose.longest_coast_s},
+          {"encoder_gaps", h.pose.encoder_gaps},
+          {"encoder_gap_s", h.pose.encoder_gap_s},
+          {"camera_ticks", h.camera_ticks},
+          {"camera_ticks_missing", h.camera_ticks_missing},
+          {"camera_ticks_late", h.camera_ticks_late},
+          {"max_tick_age_s", h.max_tick_age_s},
+          {"pair_frames_missing", h.pair_frames_missing},
+          {"bumper_stuck_detections", h.bumper_stuck_detections},
+          {"bumper_ignored_s", h.bumper_ignored_s}};
+}
+
+}  // namespace
+
 nlohmann::json ToJson(const CourseResults& r) {
   nlohmann::json runs = nlohmann::json::array();
   for (const RunResult& run : r.runs) {
+    nlohmann::json injected = nlohmann::json::array();
+    for (const vehicle::InjectedFault& f : run.faults_injected) injected.push_back(ToJson(f));
     runs.push_back({{"run", run.run},
                     {"reached_goal", run.reached_goal},
                     {"time_s", run.time_s},
@@ -28,7 +78,12 @@ nlohmann::json ToJson(const CourseResults& r) {
                     {"models", run.models},
                     {"output_digest", run.output_digest},
                     {"wall_s", run.wall_s},
-                    {"realtime_factor", run.realtime_factor}});
+                    {"realtime_factor", run.realtime_factor},
+                    {"pose_error", {{"max_m", run.pose_error.max_m},
+                                    {"rms_m", run.pose_error.rms_m},
+                                    {"max_yaw_deg", run.pose_error.max_yaw_deg}}},
+                    {"faults_injected", injected},
+                    {"sensor_health", ToJson(run.sensor_health)}});
   }
   auto ratio = [&](int k) -> nlohmann::json {
     auto v = r.RatioToRun1(k);
@@ -39,6 +94,8 @@ nlohmann::json ToJson(const CourseResults& r) {
   for (std::size_t k = 0; k < onboard::ComponentNames().size(); ++k) components[onboard::ComponentNames()[k]] = on[k];
   nlohmann::json ratios = nlohmann::json::array();
   for (int k = 1; k <= static_cast<int>(r.runs.size()); ++k) ratios.push_back(ratio(k));
+  nlohmann::json faults = nlohmann::json::array();
+  for (const vehicle::FaultSpec& f : r.faults.faults) faults.push_back(ToJson(f));
   return {{"lagr_version", r.lagr_version},
           {"lagr_commit", r.lagr_commit},
           {"world", r.world},
@@ -51,6 +108,8 @@ nlohmann::json ToJson(const CourseResults& r) {
           {"no_stereo_runs", r.no_stereo_runs},
           {"straight_line_m", r.straight_line_m},
           {"output_digest", r.output_digest},
+          {"faults_file", r.faults_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.faults_path)},
+          {"faults", faults},
           {"runs", runs},
           {"ratio_run2_run1", ratio(2)},
           {"ratio_run3_run1", ratio(3)},

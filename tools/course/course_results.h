@@ -10,7 +10,11 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "tools/course/pose_error_meter.h"
+#include "vehicle/model/fault_schedule.h"
+#include "vehicle/model/sensor_faults.h"
 #include "vehicle/onboard/learning_components.h"
+#include "vehicle/onboard/sensor_health.h"
 
 namespace lagr::tools {
 
@@ -29,6 +33,9 @@ struct RunResult {
   int models = 0;                   // learner models at the end of the run
   std::string output_digest;        // the course's output digest so far, at the end of this run
   std::vector<Eigen::Vector2d> driven_path_W_m;  // true positions, subsampled (for reports)
+  PoseError pose_error;             // the robot's estimate against the truth, at control ticks
+  std::vector<vehicle::InjectedFault> faults_injected;  // what the simulator did to the sensors
+  onboard::SensorHealth sensor_health;                  // what the robot noticed
 };
 
 struct CourseResults {
@@ -45,6 +52,8 @@ struct CourseResults {
   std::vector<RunResult> runs;
   double straight_line_m = 0.0;     // start to goal
   std::string output_digest;        // hex FNV-1a of the onboard output (onboard::OnboardStack::output_digest)
+  vehicle::FaultSchedule faults;    // the world's faults: and --faults FILE's, in that order
+  std::string faults_path;          // --faults FILE
 
   // run k time / run 1 time, when both runs exist; nullopt otherwise.
   std::optional<double> RatioToRun1(int run) const;

@@ -100,10 +100,19 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
         *options.stereo_mode == "ideal" ? perception::StereoMode::kIdeal : perception::StereoMode::kSgbm;
   }
   const bool ideal_depth = onboard_config.stereo.mode == perception::StereoMode::kIdeal;
+  // The sensor faults: the world file's, then --faults FILE's.
+  vehicle::FaultSchedule faults = vehicle::FaultSchedule::LoadFromWorldFile(world_path);
+  if (!options.faults_path.empty()) {
+    for (vehicle::FaultSpec& f : vehicle::FaultSchedule::LoadFile(options.faults_path).faults) faults.faults.push_back(f);
+    if (faults.faults.size() > static_cast<std::size_t>(vehicle::kMaxFaults))
+      throw ConfigError(fmt::format("{}: faults: {} entries with the world's are too many: at most {}",
+                                    options.faults_path, faults.faults.size(), vehicle::kMaxFaults));
+  }
 
   // The oracle needs no cameras: it plans on the true map.
   CourseSimulation simulation(world, heightfield, vehicle_config, sensor_config, rig, seed,
-                              {!options.mode.oracle, options.render_threads, ideal_depth});
+                              {!options.mode.oracle, options.render_threads, ideal_depth, faults,
+                               world.course.time_limit_s});
   const CourseTask task = CourseTaskFromWorld(world, simulation.CourseStartPose(), seed);
   onboard::OnboardStack stack(onboard_config, task, options.mode);
   if (!options.memory_path.empty() && std::filesystem::exists(options.memory_path)) {
@@ -161,6 +170,9 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   results.seed = seed;
   results.no_stereo_runs = options.no_stereo_runs;
   results.straight_line_m = (world.course.goal_m - world.course.start_m).norm();
+  results.faults = faults;
+  results.faults_path = options.faults_path;
+  PoseErrorMeter pose_error;
 
   Referee referee(truth, task, simulation.step_s());
   const int control_steps = StepsPer(options.control_period_s, simulation.step_s());
@@ -180,6 +192,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
     const double t0_s = simulation.time_s();
     deliver(run, RunStart{t0_s, run, stereo_on});
     referee.StartRun(run, t0_s, simulation.true_pose());
+    pose_error.StartRun();
     const auto wall_start = Clock::now();
     WheelCommand command{t0_s, 0.0, 0.0};
     double t_s = t0_s;
@@ -208,6 +221,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
           o->OnOutput(run, stack.pose_estimate());
         }
         referee.OnNavigator(out);
+        pose_error.Add(X_WV_true, stack.pose_estimate());
         const ControlTickView view{run, t_s - t0_s, &out, X_WV_true, &stack};
         for (CourseObserver* o : observers) o->OnControlTick(view);
         // The robot stopped, believing it arrived (or gave up): the run ends.
@@ -227,6 +241,9 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
       rr.plan_failures = nav->replanner().failure_count();
     }
     rr.models = stack.learner().library().prime_count();
+    rr.pose_error = pose_error.Result();
+    rr.sensor_health = stack.sensor_health();
+    if (simulation.faults()) rr.faults_injected = simulation.faults()->Injected(t_s - t0_s);
     rr.output_digest = fmt::format("{:016x}", stack.output_digest());
     for (CourseObserver* o : observers) o->OnRunEnd(rr, stack);
     results.runs.push_back(rr);

@@ -37,6 +37,7 @@ struct CourseRunOptions {
   // course), an empty world model and no driven paths: learn here, drive there.
   std::string models_path;
   std::vector<int> no_stereo_runs;     // runs that navigate on learned models and memory alone
+  std::string faults_path;             // a file of `faults:` (docs/faults.md), after the world's own
   bool record = false;                 // write DIR/robot_log.db
   bool trace = false;                  // write DIR/trace.csv: one row per control tick (docs/course.md)
   double snapshot_period_s = 0.0;      // > 0: DIR/snapshots/ every this many simulated seconds (docs/course.md)

@@ -25,6 +25,8 @@ CourseSimulation::CourseSimulation(const sim::World& world, const sim::Heightfie
                                    const vehicle::CameraRigConfig& rig, uint64_t seed,
                                    const CourseSimulationOptions& options)
     : robot_(world, heightfield, vehicle, sensors, seed),
+      faults_(options.faults.empty() ? nullptr : std::make_unique<vehicle::SensorFaults>(options.faults, seed)),
+      fault_horizon_s_(options.fault_horizon_s),
       noise_{rig.noise_sigma, rig.exposure_gain},
       pair_models_(PairModels(rig)),
       seed_(seed),
@@ -33,12 +35,15 @@ CourseSimulation::CourseSimulation(const sim::World& world, const sim::Heightfie
   if (options.cameras) {
     renderer_ = std::make_unique<sim::ParallelStereoRenderer>(world, heightfield, options.render_threads);
   }
+  robot_.SetFaults(faults_.get());
 }
 
 void CourseSimulation::StartRun(int run, const Eigen::Isometry3d& X_WV_start) {
   if (run > 1) robot_.Reset(X_WV_start);
   run_ = run;
   run_step_ = 0;
+  late_.clear();  // a late tick of the previous run is lost with it
+  if (faults_) faults_->StartRun(run, fault_horizon_s_);
 }
 
 SimulationStep CourseSimulation::Step(const WheelCommand& command, bool with_truth, std::vector<RobotInput>& stream) {
@@ -56,21 +61,43 @@ SimulationStep CourseSimulation::Step(const WheelCommand& command, bool with_tru
   if (s.bumper) stream.emplace_back(*s.bumper);
   if (s.motors) stream.emplace_back(*s.motors);
   if (renderer_ && run_step_ % camera_steps_ == 0) {
-    const std::size_t n = pair_models_.size();
-    std::vector<uint64_t> noise_seeds(n);
-    for (std::size_t p = 0; p < n; ++p) {
-      noise_seeds[p] = MixSeed(seed_, (static_cast<uint64_t>(run_) << 40) + static_cast<uint64_t>(tick_) * n + p);
-    }
-    std::vector<sim::StereoRenderResult> rendered =
-        renderer_->Render(robot_.true_pose(), pair_models_, s.t_s, noise_, noise_seeds, with_truth, ideal_depth_);
-    CameraTick tick{s.t_s, {}};
-    for (sim::StereoRenderResult& r : rendered) {
-      tick.frames.push_back(std::move(r.frame));
-      if (with_truth) out.left_truth.push_back(std::move(r.left_truth));
+    const vehicle::CameraTickFate fate = faults_ ? faults_->CameraTick(s.t_s) : vehicle::CameraTickFate{};
+    if (!fate.dropped) {
+      const std::size_t n = pair_models_.size();
+      std::vector<uint64_t> noise_seeds(n);
+      for (std::size_t p = 0; p < n; ++p) {
+        noise_seeds[p] = MixSeed(seed_, (static_cast<uint64_t>(run_) << 40) + static_cast<uint64_t>(tick_) * n + p);
+      }
+      std::vector<sim::StereoRenderResult> rendered =
+          renderer_->Render(robot_.true_pose(), pair_models_, s.t_s, noise_, noise_seeds, with_truth, ideal_depth_);
+      CameraTick tick{s.t_s, {}};
+      std::vector<sim::RenderedView> truth;
+      for (sim::StereoRenderResult& r : rendered) {
+        if (faults_ && faults_->PairLost(s.t_s, r.frame.pair_index)) continue;
+        tick.frames.push_back(std::move(r.frame));
+        if (with_truth) truth.push_back(std::move(r.left_truth));
+      }
+      if (tick.frames.empty()) {
+        // Every pair lost: nothing to deliver.
+      } else if (fate.delay_s > 0.0) {
+        late_.push_back({run_step_ + StepsPer(fate.delay_s, robot_.step_s()), std::move(tick), std::move(truth)});
+      } else {
+        stream.emplace_back(std::move(tick));
+        out.left_truth = std::move(truth);
+        out.camera_tick = true;
+      }
     }
     ++tick_;
-    stream.emplace_back(std::move(tick));
-    out.camera_tick = true;
+  }
+  if (!out.camera_tick) {
+    for (auto it = late_.begin(); it != late_.end(); ++it) {
+      if (it->due_step > run_step_) continue;
+      stream.emplace_back(std::move(it->tick));
+      out.left_truth = std::move(it->left_truth);
+      out.camera_tick = true;
+      late_.erase(it);
+      break;
+    }
   }
   return out;
 }

@@ -8,9 +8,16 @@
 // rate (vehicle/model/sample_clock.h), the cameras every round(camera period /
 // step) steps of a run; a tick's four images get their pixel noise from a
 // stream of (seed, run, tick, pair) of their own.
+//
+// Sensor faults (vehicle/model/sensor_faults.h) act here and in the simulated
+// robot's sensors only: a dropped camera tick is not rendered, a late one is
+// delivered delay_s later with its capture stamp (never in the same step as
+// another tick), a lost pair's frame is left out of the tick (a tick with no
+// frame left is not delivered).
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,7 +31,9 @@
 #include "sim/world/world.h"
 #include "vehicle/interface/robot_stream.h"
 #include "vehicle/model/camera_rig_config.h"
+#include "vehicle/model/fault_schedule.h"
 #include "vehicle/model/sensor_config.h"
+#include "vehicle/model/sensor_faults.h"
 #include "vehicle/model/simulated_robot.h"
 #include "vehicle/model/vehicle_config.h"
 
@@ -37,6 +46,8 @@ struct CourseSimulationOptions {
   bool cameras = true;         // false: no renderer (the oracle plans on the true map)
   int render_threads = 1;      // sim/render/parallel_stereo_renderer.h; results do not depend on it
   bool ideal_depth = false;    // render depth into each frame (`stereo: ideal`)
+  vehicle::FaultSchedule faults;  // none by default
+  double fault_horizon_s = 0.0;   // random faults are drawn over this much of each run
 };
 
 // What one physics step produced besides the stream.
@@ -68,9 +79,20 @@ class CourseSimulation {
   double time_s() const { return robot_.time_s(); }
   double step_s() const { return robot_.step_s(); }
   std::size_t pair_count() const { return pair_models_.size(); }
+  // The faults at work; nullptr without a schedule.
+  const vehicle::SensorFaults* faults() const { return faults_.get(); }
 
  private:
+  struct LateTick {
+    int64_t due_step = 0;  // run step to deliver on (or after)
+    CameraTick tick;
+    std::vector<sim::RenderedView> left_truth;
+  };
+
   vehicle::SimulatedRobot robot_;
+  std::unique_ptr<vehicle::SensorFaults> faults_;
+  const double fault_horizon_s_;
+  std::deque<LateTick> late_;
   std::unique_ptr<sim::ParallelStereoRenderer> renderer_;
   const sim::CameraNoise noise_;
   const std::vector<StereoPairModel> pair_models_;

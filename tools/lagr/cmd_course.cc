@@ -1,6 +1,6 @@
 // `lagr course [WORLD] [--runs 3] [--out DIR] [--seed N] [--mode PRESET | --components LIST]
 //              [--memory FILE] [--models FILE] [--no-stereo RUNS] [--record] [--trace] [--snapshots PERIOD_S]
-//              [--stereo sgbm|ideal]`
+//              [--stereo sgbm|ideal] [--faults FILE]`
 // The main job: a course run three times from the same start, learning carried
 // from run to run (tools/course/course_runner.h).
 #include <fmt/format.h>
@@ -42,6 +42,8 @@ CommandRun SetUpCourse(CLI::App& app) {
                  "Runs without stereo, e.g. 2,3 (learned models and memory only)")
       ->delimiter(',')
       ->allow_extra_args(false);
+  app.add_option("--faults", args->options.faults_path,
+                 "A file of sensor faults (a `faults:` list, docs/faults.md), added to the world file's own");
   app.add_flag("--record", args->options.record, "Write DIR/robot_log.db (see docs/logs.md)");
   app.add_flag("--trace", args->options.trace,
                "Write DIR/trace.csv: per control tick the true and estimated pose, the command, reflexes, replans");

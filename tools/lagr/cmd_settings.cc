@@ -31,6 +31,7 @@
 #include "vehicle/interface/robot_description.h"
 #include "vehicle/interface/vehicle_file.h"
 #include "vehicle/model/camera_rig_config.h"
+#include "vehicle/model/fault_schedule.h"
 #include "vehicle/model/sensor_config.h"
 #include "vehicle/model/vehicle_config.h"
 
@@ -86,6 +87,7 @@ std::vector<FileTables> AllTables() {
                                             {"perception", TablesOf<perception::PerceptionOptions, perception::StereoOptions>()},
                                             {"calibration", TablesOf<RobotCalibration>()}}));
   files.push_back(Catalogue(planner::PlannerFile(), {{"planner", TablesOf<planner::PlannerOptions>()}}));
+  files.push_back(Catalogue(vehicle::FaultFile(), {{"faults", TablesOf<vehicle::FaultSpec>()}}));
   const SettingsFile code("code defaults (the simulator's options, in no file)",
                           {{"physics", "sim/physics/physics_world.h"},
                            {"renderer", "sim/render/renderer.h, sim/render/render_scene.h"},

@@ -28,6 +28,7 @@ ImuSample ImuSensor::Sample(double t_s, const Eigen::Matrix3d& R_WV, const Eigen
   const double sa = options_.accel_sigma_mps2, sg = options_.gyro_sigma_radps;
   for (int i = 0; i < 3; ++i) s.accel_mps2[i] = specific_force_V[i] + accel_bias_[i] + sa * normal_(rng_);
   for (int i = 0; i < 3; ++i) s.gyro_radps[i] = omega_V[i] + gyro_bias_[i] + sg * normal_(rng_);
+  if (!fault_gyro_bias_.isZero()) s.gyro_radps += fault_gyro_bias_;  // only then: no fault, no change to a bit
 
   // Strapdown integration of the measured rate (body-frame increment).
   const double dt = std::max(0.0, t_s - last_t_s_);

@@ -33,6 +33,10 @@ class ImuSensor {
   ImuSample Sample(double t_s, const Eigen::Matrix3d& R_WV, const Eigen::Vector3d& omega_V,
                    const Eigen::Vector3d& accel_W);
 
+  // A gyro bias step on top of the turn-on bias (a fault, vehicle/model/sensor_faults.h),
+  // in force for the samples after this call until changed; zero: none.
+  void SetFaultGyroBias(const Eigen::Vector3d& bias_radps) { fault_gyro_bias_ = bias_radps; }
+
   const Eigen::Vector3d& accel_bias() const { return accel_bias_; }
   const Eigen::Vector3d& gyro_bias() const { return gyro_bias_; }
 
@@ -43,6 +47,7 @@ class ImuSensor {
   std::normal_distribution<double> normal_{0.0, 1.0};
   Eigen::Vector3d accel_bias_;
   Eigen::Vector3d gyro_bias_;
+  Eigen::Vector3d fault_gyro_bias_ = Eigen::Vector3d::Zero();
   Eigen::Quaterniond q_WV_ = Eigen::Quaterniond::Identity();
   double last_t_s_ = 0.0;
 };

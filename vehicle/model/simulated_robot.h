@@ -30,8 +30,10 @@
 #include "vehicle/interface/sensor_msgs.h"
 #include "vehicle/model/ir_ranger_sensor.h"
 #include "vehicle/model/motor_state_sensor.h"
+#include "vehicle/model/local_tangent_plane.h"
 #include "vehicle/model/sample_clock.h"
 #include "vehicle/model/sensor_config.h"
+#include "vehicle/model/sensor_faults.h"
 #include "vehicle/model/skid_steer_vehicle.h"
 #include "vehicle/model/vehicle_config.h"
 #include "vehicle/model/wheel_encoder_sensor.h"
@@ -60,6 +62,11 @@ class SimulatedRobot {
                  const SensorConfig& sensors, uint64_t seed, sim::PhysicsOptions physics = {});
   ~SimulatedRobot();
 
+  // The faults its sensors suffer (not owned; must outlive the robot; nullptr:
+  // none). Each reading is sampled as without faults, then the faults at its
+  // time act on it: the sensors' noise streams are the same either way.
+  void SetFaults(const SensorFaults* faults) { faults_ = faults; }
+
   // Holds `command` for one physics step, advances it, samples what is due.
   RobotStepResult Step(const WheelCommand& command);
 
@@ -81,6 +88,7 @@ class SimulatedRobot {
 
  private:
   void Build(const Eigen::Isometry3d& X_WV_start);
+  void ApplyGpsFaults(GpsFix& fix);
 
   const sim::World& world_;
   const sim::Heightfield& heightfield_;
@@ -89,6 +97,9 @@ class SimulatedRobot {
   const sim::PhysicsOptions physics_options_;
   const uint64_t seed_;
   int run_index_ = 0;
+  const SensorFaults* faults_ = nullptr;
+  LocalTangentPlane plane_;
+  GpsFix last_delivered_fix_;  // the stale fields of a fix in a faulted outage
 
   std::unique_ptr<sim::PhysicsWorld> physics_;
   std::unique_ptr<SkidSteerVehicle> vehicle_;

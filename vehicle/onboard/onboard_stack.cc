@@ -88,6 +88,7 @@ void OnboardStack::MarkGeofence() {
 
 std::optional<planner::NavigatorOutput> OnboardStack::Receive(const RobotInput& input) {
   std::optional<planner::NavigatorOutput> out;
+  if (!std::holds_alternative<CameraTick>(input)) latest_reading_t_s_ = std::max(latest_reading_t_s_, TimeOf(input));
   std::visit(
       [&](const auto& m) {
         using T = std::decay_t<decltype(m)>;
@@ -106,7 +107,7 @@ std::optional<planner::NavigatorOutput> OnboardStack::Receive(const RobotInput& 
         } else if constexpr (std::is_same_v<T, MotorState>) {
           motor_ = m;
         } else if constexpr (std::is_same_v<T, CameraTick>) {
-          OnStereoFrames(m.frames);
+          OnCameraTick(m);
         } else if constexpr (std::is_same_v<T, ControlTick>) {
           out = StepNavigator(m.t_s);
         } else if constexpr (std::is_same_v<T, RunEnd>) {
@@ -145,14 +146,71 @@ void OnboardStack::BeginRun(const RunStart& start) {
                                                     task_.seed, t_s);
   pending_.clear();
   felt_hits_W_m_.clear();
+  camera_health_ = SensorHealth{};
+  latest_reading_t_s_ = t_s;
+  newest_tick_t_s_ = -1.0;
+  tick_period_s_ = 0.0;
+  pose_history_.clear();
   ir_ = IrRanges{};
   bumper_ = BumperState{};
   motor_ = MotorState{};
 }
 
-void OnboardStack::OnStereoFrames(std::span<const StereoFrame> frames) {
+void OnboardStack::OnCameraTick(const CameraTick& tick) {
+  SensorHealth& h = camera_health_;
+  ++h.camera_ticks;
+  // Missing ticks: a gap in the stamps of more than one tick period; a late
+  // tick arriving out of order fills one.
+  if (newest_tick_t_s_ >= 0.0 && tick.t_s > newest_tick_t_s_) {
+    const double gap_s = tick.t_s - newest_tick_t_s_;
+    if (tick_period_s_ > 0.0 && gap_s > 1.5 * tick_period_s_) {
+      h.camera_ticks_missing += static_cast<int>(std::lround(gap_s / tick_period_s_)) - 1;
+    }
+    tick_period_s_ = tick_period_s_ > 0.0 ? std::min(tick_period_s_, gap_s) : gap_s;
+  } else if (newest_tick_t_s_ >= 0.0 && h.camera_ticks_missing > 0) {
+    --h.camera_ticks_missing;
+  }
+  newest_tick_t_s_ = std::max(newest_tick_t_s_, tick.t_s);
+  std::vector<bool> in_tick(pairs_seen_.size(), false);
+  for (const StereoFrame& f : tick.frames) {
+    if (f.pair_index < 0) continue;  // OnStereoFrames rejects it
+    const auto k = static_cast<std::size_t>(f.pair_index);
+    if (pairs_seen_.size() <= k) pairs_seen_.resize(k + 1, false);
+    if (in_tick.size() <= k) in_tick.resize(k + 1, false);
+    pairs_seen_[k] = true;
+    in_tick[k] = true;
+  }
+  for (std::size_t k = 0; k < pairs_seen_.size(); ++k) h.pair_frames_missing += pairs_seen_[k] && !in_tick[k] ? 1 : 0;
+  const double age_s = latest_reading_t_s_ - tick.t_s;
+  h.max_tick_age_s = std::max(h.max_tick_age_s, age_s);
+  PoseEstimate pose = filter_->Estimate();
+  if (age_s > SensorHealth::kLateTick_s) {
+    ++h.camera_ticks_late;
+    // The frames show the world from where the vehicle was at capture: the
+    // estimate nearest that time (control ticks), if it is still kept.
+    double best = std::numeric_limits<double>::infinity();
+    for (const PoseEstimate& p : pose_history_) {
+      if (std::abs(p.t_s - tick.t_s) < best) {
+        best = std::abs(p.t_s - tick.t_s);
+        pose = p;
+      }
+    }
+  }
+  OnStereoFrames(tick.frames, pose);
+}
+
+SensorHealth OnboardStack::sensor_health() const {
+  SensorHealth h = camera_health_;
+  h.pose = filter_->health();
+  if (navigator_) {
+    h.bumper_stuck_detections = navigator_->reflexes().bumper_stuck_detections();
+    h.bumper_ignored_s = navigator_->reflexes().bumper_ignored_s();
+  }
+  return h;
+}
+
+void OnboardStack::OnStereoFrames(std::span<const StereoFrame> frames, const PoseEstimate& pose) {
   if (mode_.oracle) return;  // the oracle plans on the true map alone
-  const PoseEstimate pose = filter_->Estimate();
   // Each pair has its own matcher, so the pairs are matched side by side.
   for (std::size_t a = 0; a < frames.size(); ++a)
     for (std::size_t b = a + 1; b < frames.size(); ++b)
@@ -184,7 +242,10 @@ void OnboardStack::OnStereoFrames(std::span<const StereoFrame> frames) {
     for (std::size_t k = 0; k < frames.size(); ++k) {
       views.push_back({&frames[k].left, &ranges_[k], frames[k].model.intrinsics});
     }
-    perception::VehicleState state{pose, bumper_, motor_, std::move(felt_hits_W_m_), c.experience};
+    // A bumper the reflexes took for stuck tells the learner nothing.
+    BumperState bumper = bumper_;
+    if (navigator_ && navigator_->reflexes().bumper_stuck()) bumper.pressed = false;
+    perception::VehicleState state{pose, bumper, motor_, std::move(felt_hits_W_m_), c.experience};
     felt_hits_W_m_.clear();
     TraversabilityEvidence evidence = learner_->ProcessFrame(state, views);
     for (const auto& wc : learner_->last_classifications()) {
@@ -214,6 +275,8 @@ planner::NavigatorOutput OnboardStack::StepNavigator(double t_s) {
   planner::NavigatorInput in;
   in.pose = filter_->Estimate();
   in.pose.t_s = t_s;
+  pose_history_.push_back(in.pose);
+  while (pose_history_.size() > 100) pose_history_.pop_front();  // 5 s at the default control rate
   in.bumper = bumper_;
   in.ir = ir_;
   in.motor = motor_;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <span>
@@ -33,6 +34,7 @@
 #include "vehicle/interface/robot_stream.h"
 #include "vehicle/interface/sensor_msgs.h"
 #include "vehicle/onboard/learning_components.h"
+#include "vehicle/onboard/sensor_health.h"
 #include "perception/pose/pose_filter.h"
 
 namespace lagr::onboard {
@@ -77,6 +79,8 @@ class OnboardStack {
   // navigator fuses into the world model at the next one.
   const std::vector<TraversabilityEvidence>& pending_evidence() const { return pending_; }
   int frames_processed() const { return frames_processed_; }
+  // What the software noticed of its sensors in the current run.
+  SensorHealth sensor_health() const;
   // FNV-1a digest of everything the stack produced so far: each frame's
   // evidence cells and window classes, each navigator command. Equal digests
   // mean a replay reproduced the live run's learner output exactly.
@@ -97,7 +101,8 @@ class OnboardStack {
  private:
   void BeginRun(const RunStart& start);
   void EndRun();
-  void OnStereoFrames(std::span<const StereoFrame> frames);
+  void OnCameraTick(const CameraTick& tick);
+  void OnStereoFrames(std::span<const StereoFrame> frames, const PoseEstimate& pose);
   planner::NavigatorOutput StepNavigator(double t_s);
   void MarkGeofence();  // see CourseTask::geofence_m
 
@@ -119,6 +124,13 @@ class OnboardStack {
   int run_ = 0;
   int frames_processed_ = 0;
   Fnv1a64 digest_;
+  // Camera health of the run (SensorHealth) and the pose history that late ticks use.
+  SensorHealth camera_health_;
+  double latest_reading_t_s_ = 0.0;
+  double newest_tick_t_s_ = -1.0;
+  double tick_period_s_ = 0.0;     // the shortest interval seen between ticks
+  std::vector<bool> pairs_seen_;
+  std::deque<PoseEstimate> pose_history_;  // at control ticks, the last few seconds
   IrRanges ir_;
   BumperState bumper_;
   MotorState motor_;
