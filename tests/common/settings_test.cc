@@ -59,7 +59,7 @@ const Settings<Inner>& Inner::Declaration() {
 const Settings<Entry>& Entry::Declaration() {
   static const Settings<Entry> s = [] {
     Settings<Entry> s("outer.entries", "one entry");
-    s.Field("name", &Entry::name, "its name");
+    s.Field("name", &Entry::name, "its name").Required();
     s.Field("position_m", &Entry::position_m, {Range::Any(), Range::Any(), Range::LeftOpen(0, 5)}, "m", "where");
     return s;
   }();
@@ -168,6 +168,8 @@ TEST(SettingsTest, BadValuesNameTheKeyAndTheRule) {
   EXPECT_EQ(DecodeError("outer:\n  mode: slow\n"), "t.yaml:2:3: outer.mode: 'slow' is not one of: fast, careful");
   EXPECT_EQ(DecodeError("outer:\n  budget: 1.5\n"), "t.yaml:2:3: outer.budget: expected a whole number, got 1.5");
   EXPECT_EQ(DecodeError("outer:\n  entries: []\n"), "t.yaml:2:3: outer.entries: expected 1 to 3 entries, got 0");
+  EXPECT_EQ(DecodeError("outer:\n  entries:\n    - {name: x}\n    - {position_m: [0, 0, 1]}\n"),
+            "t.yaml:4:7: outer.entries[1]: missing required key 'name'");
   EXPECT_EQ(DecodeError("outer:\n  entries:\n    - {position_m: [0, 0, 0]}\n"),
             "t.yaml:3:8: outer.entries[0].position_m: element 2 (0) is out of range: must be (0, 5]");
   EXPECT_THAT(DecodeError("outer:\n  enabled: 1\n"), HasSubstr("t.yaml:2:3: outer.enabled: expected true or false"));
@@ -342,6 +344,9 @@ TEST(SettingsTest, TablesComeFromTheDeclaration) {
   EXPECT_EQ(tables[0].id, "outer");
   EXPECT_EQ(tables[1].id, "outer.inner");
   EXPECT_EQ(tables[2].id, "outer.entries[]");
+  ASSERT_FALSE(tables[2].rows.empty());
+  EXPECT_EQ(tables[2].rows[0].key, "name");
+  EXPECT_EQ(tables[2].rows[0].default_text, "required");
   std::vector<std::string> keys;
   for (const SettingRow& r : tables[0].rows) keys.push_back(r.key);
   EXPECT_THAT(keys, ::testing::ElementsAre("period_s", "window_px", "budget", "enabled", "heuristic", "mode", "cap_mps",

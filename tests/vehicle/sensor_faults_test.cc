@@ -82,6 +82,8 @@ TEST(FaultScheduleTest, BadInputNamesFileLineColumnAndKey) {
   const std::string per_tick = ErrorOf("faults:\n  - {kind: gps_outage, probability: 0.5}\n");
   EXPECT_NE(per_tick.find("faults.yaml:2:5: faults[0]: probability is for camera_drop"), std::string::npos)
       << per_tick;
+  EXPECT_EQ(ErrorOf("faults:\n  - {at_s: 1, duration_s: 3}\n"), "faults.yaml:2:5: faults[0]: missing required key 'kind'")
+      << "no kind is assumed";
   const std::string top = ErrorOf("faults: []\nfault: []\n");
   EXPECT_NE(top.find("faults.yaml:2:1: fault"), std::string::npos) << top;
 }

@@ -153,6 +153,9 @@ class Setting {
   virtual void AddRows(const T& defaults, const std::string& prefix, std::vector<SettingRow>* rows) const = 0;
   virtual void AddTables(const T& /*defaults*/, std::vector<SettingsTable>* /*tables*/) const {}
   virtual void AddNumeric(const std::string& /*prefix*/, std::vector<NumericSetting<T>>* /*out*/) const {}
+  // A field that must be given: throws naming the mapping when it is absent.
+  virtual void CheckPresent(const YamlMap& /*map*/) const {}
+  virtual bool MakeRequired() { return false; }  // false: not a named field
 };
 
 }  // namespace settings_internal
@@ -195,6 +198,14 @@ class Settings {
   Settings& Field(std::string name, std::optional<double> T::*m, Range range, std::string unit, std::string doc,
                   std::string absent) {
     return Add<OptionalNumberField>(std::move(name), std::move(unit), std::move(doc), m, range, std::move(absent));
+  }
+  // The field declared last must be given (its table shows "required"), for a
+  // setting no default stands for, such as what kind of thing an entry is.
+  Settings& Required() {
+    if (settings_.empty() || !settings_.back()->MakeRequired()) {
+      throw std::logic_error(fmt::format("settings: Required() in '{}' follows no field", path_));
+    }
+    return *this;
   }
   // One of a list of names.
   Settings& Choice(std::string name, std::string T::*m, std::vector<std::string> choices, std::string doc) {
@@ -336,12 +347,19 @@ class Settings {
     }
   }
   void DecodeSection(YamlMap& map, T& o, const std::string& location) const {
-    DecodeFields(map, o);
+    DecodeFields(map, o, /*check_required=*/false);
     if (!part()) map.Finish();
+    CheckRequired(map);
     CheckRules(o, map.key_path().empty() ? location + ": " : location + ": " + map.key_path() + ": ");
   }
-  void DecodeFields(YamlMap& map, T& o) const {
+  // check_required false: the caller checks them after the unknown keys, so
+  // that a misspelt key is named as such, not as a missing one.
+  void DecodeFields(YamlMap& map, T& o, bool check_required = true) const {
     for (const auto& s : settings_) s->Decode(map, o);
+    if (check_required) CheckRequired(map);
+  }
+  void CheckRequired(const YamlMap& map) const {
+    for (const auto& s : settings_) s->CheckPresent(map);
   }
   void ValidateAt(const T& o, const std::string& path) const {
     ValidateFields(o, path);
@@ -387,13 +405,18 @@ class Settings {
     Named(std::string name, std::string unit, std::string doc)
         : name_(std::move(name)), unit_(std::move(unit)), doc_(std::move(doc)) {}
     void AddRows(const T& defaults, const std::string& prefix, std::vector<SettingRow>* rows) const override {
-      rows->push_back({prefix + name_, unit_, DefaultText(defaults), RangeText(), doc_});
+      rows->push_back({prefix + name_, unit_, required_ ? "required" : DefaultText(defaults), RangeText(), doc_});
     }
+    void CheckPresent(const YamlMap& map) const override {
+      if (required_ && !map.Has(name_)) map.FailHere(fmt::format("missing required key '{}'", name_));
+    }
+    bool MakeRequired() override { return required_ = true; }
     virtual std::string DefaultText(const T& defaults) const = 0;
     virtual std::string RangeText() const = 0;
 
    protected:
     std::string name_, unit_, doc_;
+    bool required_ = false;
   };
 
   class NumberField : public Named {

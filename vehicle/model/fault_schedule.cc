@@ -20,7 +20,7 @@ const Settings<FaultSpec>& FaultSpec::Declaration() {
     std::vector<std::pair<std::string, FaultKind>> kinds;
     for (std::size_t k = 0; k < FaultKindNames().size(); ++k)
       kinds.emplace_back(FaultKindNames()[k], static_cast<FaultKind>(k));
-    s.Choice("kind", &FaultSpec::kind, kinds, "what fails (docs/faults.md: what each does to its sensor)");
+    s.Choice("kind", &FaultSpec::kind, kinds, "what fails (docs/faults.md: what each does to its sensor)").Required();
     s.Field("run", &FaultSpec::run, Range::Closed(0, 100), "", "the run it strikes; 0 = every run");
     s.Field("at_s", &FaultSpec::at_s, Range::Closed(0, 1e5), "s", "start, in run time", "absent: random");
     s.Field("rate_per_min", &FaultSpec::rate_per_min, Range::LeftOpen(0, 60), "1/min",
