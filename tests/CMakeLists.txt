@@ -35,7 +35,7 @@ function(lagr_add_test_suite name)
 endfunction()
 
 # Running programs from tests (tests/support/program_run.h), for the suites that run `lagr`.
-add_library(lagr_test_support STATIC support/program_run.cc)
+add_library(lagr_test_support STATIC support/program_run.cc support/background_program.cc)
 target_link_libraries(lagr_test_support PUBLIC GTest::gtest)
 lagr_include_root(lagr_test_support PUBLIC tests/support)
 target_compile_definitions(lagr_test_support PRIVATE LAGR_SOURCE_DIR="${LAGR_SOURCE_DIR}"
@@ -53,6 +53,10 @@ lagr_add_test_suite(course WHOLE COST_S 230 lagr_course lagr_eval lagr_replay LA
 # The default course in all three modes (tests/barrier/barrier_course_test.cc):
 # its own CTest test, so that `ctest -j2` runs it beside the course suite.
 lagr_add_test_suite(barrier WHOLE COST_S 400 lagr_course LABELS long)
+# Real `lagr course` processes killed with SIGKILL, a physics failure provoked
+# in a real Bullet world, a course's arrival judged by the truth (tests/durability/).
+lagr_add_test_suite(durability COST_S 120 lagr_course lagr_replay lagr_test_support LABELS long)
+add_dependencies(durability_tests lagr)
 # Learn mode finding out that tall grass is passable (tests/tall_grass/).
 lagr_add_test_suite(tall_grass WHOLE COST_S 300 lagr_course LABELS long)
 # Sweeps: the statistics (tests/stats/), the experiment files, cells and

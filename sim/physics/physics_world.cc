@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <btBulletDynamicsCommon.h>
@@ -283,6 +284,15 @@ Eigen::Vector3d PhysicsWorld::GrassDragForce(const Eigen::Vector3d& position_W,
                       (patch->density_per_m2 / kReferenceDensityPerM2) *
                       (patch->blade_height_m / kReferenceBladeHeightM);
   return -gain * (1.0 + speed) * v;
+}
+
+void PhysicsWorld::SetNanVelocityForTesting() {
+  const auto& objects = impl_->world->getCollisionObjectArray();
+  const btScalar nan = std::numeric_limits<btScalar>::quiet_NaN();
+  for (int i = 0; i < objects.size(); ++i) {
+    btRigidBody* body = btRigidBody::upcast(objects[i]);
+    if (body && !body->isStaticOrKinematicObject()) body->setLinearVelocity(btVector3(nan, nan, nan));
+  }
 }
 
 StepResult PhysicsWorld::Step() {

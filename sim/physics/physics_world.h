@@ -115,6 +115,10 @@ class PhysicsWorld {
   // Applies grass drag to the registered bodies, advances one fixed step and
   // checks every dynamic body. Once a step failed, every later call fails too.
   StepResult Step();
+  // Testing only: sets every dynamic body's linear velocity to NaN, as a
+  // diverged solver leaves it, so that the next Step() reports the failure.
+  // Lets a test provoke a physics failure in a real Bullet world on demand.
+  void SetNanVelocityForTesting();
 
   // Bodies that feel grass drag (the vehicle chassis). Non-owning; the caller
   // unregisters before deleting the body.

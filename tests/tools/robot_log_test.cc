@@ -1,12 +1,15 @@
 #include "tools/log/robot_log.h"
 
 #include <cstdio>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sqlite3.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "tools/common/config_error.h"
 #include "tools/common/io_error.h"
@@ -223,6 +226,47 @@ TEST_F(RobotLogTest, CorruptMessageIsAClearError) {
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("corrupt message on /gps"));
   }
+}
+
+// A writer whose process is killed (SIGKILL, no Close, no destructor) leaves
+// no log under the final name, and a partial file that reads back up to its
+// last commit (a camera tick or a run end): docs/logs.md.
+TEST(RobotLogKillTest, AKilledWritersPartialLogReadsBackToItsLastCommit) {
+  const std::string dir = ::testing::TempDir() + "/robot_log_kill_test";
+  std::filesystem::remove_all(dir);
+  const std::string path = dir + "/robot_log.db";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    RobotLogWriter w(path);
+    w.Write(1, RobotInput{RunStart{0.0, 1, true}});
+    w.Write(1, RobotInput{GpsFix{0.2, true, 39.1, -77.2, 1.0, 2.0, 0.7}});
+    w.Write(1, RobotInput{RunEnd{5.0, 1}});  // committed here
+    w.Write(2, RobotInput{RunStart{5.25, 2, true}});
+    w.Write(2, RobotInput{CameraTick{5.5, {}}});  // and here
+    w.Write(2, RobotInput{GpsFix{5.7, true, 39.1, -77.2, 3.0, 4.0, 0.7}});  // not committed
+    ::kill(::getpid(), SIGKILL);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << status;
+  EXPECT_FALSE(std::filesystem::exists(path));
+  ASSERT_TRUE(std::filesystem::exists(path + ".partial"));
+  RobotLogReader r(path + ".partial");
+  std::vector<std::string> topics;
+  while (auto m = r.Next()) topics.push_back(m->topic);
+  EXPECT_THAT(topics, ::testing::ElementsAre("/run_start", "/gps", "/run_end", "/run_start", "/cameras"));
+  // A new writer into the folder starts clean: the stale WAL is not replayed into it.
+  {
+    RobotLogWriter w(path);
+    w.Write(1, RobotInput{RunStart{0.0, 1, true}});
+    w.Close();
+  }
+  EXPECT_FALSE(std::filesystem::exists(path + ".partial-wal"));
+  RobotLogReader again(path);
+  int n = 0;
+  while (again.Next()) ++n;
+  EXPECT_EQ(n, 1);
 }
 
 }  // namespace

@@ -27,6 +27,8 @@ nlohmann::json ToJson(const CourseResults& r) {
                     {"plan_failures", run.plan_failures},
                     {"models", run.models},
                     {"output_digest", run.output_digest},
+                    {"final_to_goal_m", run.final_to_goal_m},
+                    {"failure", run.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(run.failure)},
                     {"wall_s", run.wall_s},
                     {"realtime_factor", run.realtime_factor}});
   }

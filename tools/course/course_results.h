@@ -28,6 +28,8 @@ struct RunResult {
   int plan_failures = 0;            // planner calls that found no path in budget
   int models = 0;                   // learner models at the end of the run
   std::string output_digest;        // the course's output digest so far, at the end of this run
+  double final_to_goal_m = 0.0;      // true distance from the goal when the run ended
+  std::string failure;              // why the simulation ended the run early (the physics diverged); empty if not
   std::vector<Eigen::Vector2d> driven_path_W_m;  // true positions, subsampled (for reports)
 };
 

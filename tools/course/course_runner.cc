@@ -17,6 +17,7 @@
 #include "tools/common/build_info.h"
 #include "tools/common/config_error.h"
 #include "tools/common/data_dir.h"
+#include "tools/common/file_lock.h"
 #include "tools/course/course_simulation.h"
 #include "tools/course/course_task_from_world.h"
 #include "tools/course/log_recorder.h"
@@ -75,6 +76,18 @@ void CourseRunOptions::Validate() const {
 
 CourseRunOutput RunCourse(const CourseRunOptions& options) {
   options.Validate();
+  // One course at a time per memory file, for the whole course: a second one
+  // would read a memory the first is about to replace, and the last writer's
+  // runs would silently drop the other's.
+  std::optional<FileLock> memory_lock;
+  if (!options.memory_path.empty()) {
+    memory_lock = FileLock::TryLock(options.memory_path);
+    if (!memory_lock) {
+      throw ConfigError(fmt::format("{}: memory file in use by another lagr course (it holds the lock on {}); "
+                                    "wait for it to finish or give another --memory",
+                                    options.memory_path, options.memory_path + ".lock"));
+    }
+  }
   const std::string world_path = sim::ResolveWorldPath(options.world);
   sim::World world = sim::LoadWorld(world_path);
   if (options.seed) world.course.seed = *options.seed;
@@ -183,10 +196,18 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
     const auto wall_start = Clock::now();
     WheelCommand command{t0_s, 0.0, 0.0};
     double t_s = t0_s;
+    std::string failure;  // the physics diverged: the run ends here, the course goes on
     for (int64_t step = 1; step <= max_steps; ++step) {
+      if (options.physics_fault_for_testing && options.physics_fault_for_testing->run == run &&
+          simulation.time_s() - t0_s >= options.physics_fault_for_testing->at_s) {
+        simulation.ProvokePhysicsFaultForTesting();
+      }
       stream.clear();
       const SimulationStep s = simulation.Step(command, with_truth, stream);
-      if (!s.ok) throw std::runtime_error(fmt::format("run {}: {}", run, s.error));
+      if (!s.ok) {
+        failure = s.error;
+        break;
+      }
       t_s = s.t_s;
       for (const RobotInput& input : stream) {
         deliver(run, input);
@@ -219,6 +240,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
       if (stopped) break;
     }
     RunResult rr = referee.EndRun(t_s);
+    rr.failure = failure;
     deliver(run, RunEnd{t_s, run});
     rr.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
     rr.realtime_factor = rr.time_s / std::max(rr.wall_s, 1e-9);

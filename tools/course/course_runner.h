@@ -56,6 +56,14 @@ struct CourseRunOptions {
   // Observers besides the ones the options above turn on (evaluation hooks),
   // called after them; not owned, and must outlive RunCourse.
   std::vector<CourseObserver*> observers;
+  // Testing only: at this time into this run the Bullet bodies' velocities are
+  // made NaN (sim::PhysicsWorld::SetNanVelocityForTesting), as a diverged
+  // solver would leave them, to check that the run ends with its failure recorded.
+  struct PhysicsFault {
+    int run = 1;
+    double at_s = 0.0;
+  };
+  std::optional<PhysicsFault> physics_fault_for_testing;
   // The learner's options, replacing the vehicle file's (ablations); may be empty.
   std::function<void(perception::PerceptionOptions&)> adjust_perception;
 
@@ -68,8 +76,11 @@ struct CourseRunOutput {
 };
 
 // Runs the course and writes DIR/results.json, results.csv, report.html (and
-// the log with `record`). Throws ConfigError for bad input files, and
-// std::runtime_error when the physics diverges.
+// the log with `record`). Throws ConfigError for bad input files and for a
+// memory file another course holds. When the physics diverges (a NaN, a body
+// flung off the terrain or beyond physical speeds) the run ends there with its
+// RunResult::failure set, and the course goes on with the next run on a fresh
+// physics world.
 CourseRunOutput RunCourse(const CourseRunOptions& options);
 
 }  // namespace lagr::tools

@@ -66,6 +66,8 @@ class CourseSimulation {
   Eigen::Isometry3d CourseStartPose() const { return robot_.CourseStartPose(); }
   Eigen::Isometry3d true_pose() const { return robot_.true_pose(); }
   double time_s() const { return robot_.time_s(); }
+  // Testing only (sim::PhysicsWorld::SetNanVelocityForTesting): the next Step() fails.
+  void ProvokePhysicsFaultForTesting() { robot_.ProvokePhysicsFaultForTesting(); }
   double step_s() const { return robot_.step_s(); }
   std::size_t pair_count() const { return pair_models_.size(); }
 

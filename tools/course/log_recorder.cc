@@ -11,6 +11,14 @@ LogRecorder::LogRecorder(const std::string& path, const LogRecorderSetup& setup)
   writer_.SetMetadata("vehicle_yaml", setup.vehicle_yaml_text);
   writer_.SetMetadata("planner_yaml", setup.planner_yaml_text);
   writer_.SetMetadata("stereo_mode", setup.ideal_stereo ? "ideal" : "sgbm");
+  writer_.SetMetadata("completed_runs", "0");  // marks a course's log unfinished until it ends (docs/logs.md)
+}
+
+void LogRecorder::OnRunEnd(const RunResult& rr, const onboard::OnboardStack& /*stack*/) {
+  // What a replay of an unfinished log checks: the runs up to this one.
+  writer_.SetMetadata("completed_runs", std::to_string(rr.run));
+  writer_.SetMetadata("completed_output_digest", rr.output_digest);
+  writer_.Commit();
 }
 
 void LogRecorder::OnCourseEnd(const CourseResults& results, const onboard::OnboardStack& /*stack*/) {

@@ -27,6 +27,9 @@ class LogRecorder : public CourseObserver {
   LogRecorder(const std::string& path, const LogRecorderSetup& setup);
   void OnInput(int run, const RobotInput& input) override { writer_.Write(run, input); }
   void OnOutput(int run, const RobotOutput& output) override { writer_.Write(run, output); }
+  // Stores the completed runs and the output digest so far and commits: what a
+  // replay of a log cut short by a killed course checks (docs/logs.md).
+  void OnRunEnd(const RunResult& rr, const onboard::OnboardStack& stack) override;
   // Stores the run count and the live output digest, and commits the log.
   void OnCourseEnd(const CourseResults& results, const onboard::OnboardStack& stack) override;
 

@@ -30,6 +30,7 @@ void ProgressPrinter::OnRunEnd(const RunResult& rr, const onboard::OnboardStack&
   fmt::print(stderr, "{}run {}/{}: {} in {:.1f} s, path {:.1f} m, bumper hits {}, {:.1f}x real time\n", tty_ ? "\r" : "",
              rr.run, runs_, rr.reached_goal ? "reached the goal" : "did NOT reach the goal", rr.time_s,
              rr.path_length_m, rr.bumper_hits, rr.realtime_factor);
+  if (!rr.failure.empty()) fmt::print(stderr, "run {}/{} ended early: {}\n", rr.run, runs_, rr.failure);
   step_ = 0;
 }
 

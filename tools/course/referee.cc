@@ -47,6 +47,7 @@ bool Referee::OnStep(double t_s, const Eigen::Isometry3d& X_WV_true) {
 
 RunResult Referee::EndRun(double t_s) {
   rr_.time_s = t_s - t0_s_;
+  rr_.final_to_goal_m = to_goal_m_;
   rr_.driven_path_W_m.push_back(last_xy_);
   return rr_;
 }

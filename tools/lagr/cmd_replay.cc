@@ -22,6 +22,7 @@ CommandRun SetUpReplay(CLI::App& app) {
     fmt::print("replayed {} messages: {} runs, {} camera ticks, {} commands ({} differ), {} pose estimates ({} differ)\n",
                r.messages, r.runs, r.frames, r.commands_compared, r.command_mismatches, r.poses_compared,
                r.pose_mismatches);
+    if (!r.log_complete) fmt::print("an unfinished log (its course was stopped): replayed its {} completed runs\n", r.runs);
     fmt::print("output digest {} (live run: {}): {}\n", r.digest, r.live_digest,
                r.identical() ? "identical to the live run" : "DIFFERS from the live run");
     return r.identical() ? kExitOk : kExitCheckFailed;

@@ -332,7 +332,8 @@ std::string TopicOf(const RobotOutput& message) { return TopicOfVariant(message)
 RobotLogWriter::RobotLogWriter(const std::string& path) : path_(path), partial_path_(path + ".partial") {
   namespace fs = std::filesystem;
   if (fs::path(path).has_parent_path()) CreateOutputDirectory(fs::path(path).parent_path().string());
-  std::remove(partial_path_.c_str());
+  // A killed course's leftovers: a stale WAL must not be replayed into the new file.
+  for (const char* suffix : {"", "-wal", "-shm"}) std::remove((partial_path_ + suffix).c_str());
   const int rc = sqlite3_open(partial_path_.c_str(), &db_);
   if (rc != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
@@ -341,8 +342,11 @@ RobotLogWriter::RobotLogWriter(const std::string& path) : path_(path), partial_p
     throw IoError(fmt::format("{}: cannot create log: {}", partial_path_, msg));
   }
   try {
-    // The partial file is renamed only when complete, so durability pragmas buy nothing here.
-    Sqlite::Exec(db_, "PRAGMA journal_mode=OFF; PRAGMA synchronous=OFF;", partial_path_);
+    // Write-ahead log with a commit at every camera tick and run end (Insert):
+    // a killed process leaves a partial file whose committed prefix reads back.
+    // synchronous=OFF: a commit survives the process dying (the OS holds the
+    // pages), not a power cut, and costs no fsync.
+    Sqlite::Exec(db_, "PRAGMA journal_mode=WAL; PRAGMA synchronous=OFF;", partial_path_);
     Sqlite::Exec(db_, kSchema, partial_path_);
     Sqlite::Exec(db_, "BEGIN", partial_path_);
     Sqlite::Check(db_, sqlite3_prepare_v2(db_, "INSERT INTO messages(topic_id, run, timestamp, data) VALUES(?,?,?,?)",
@@ -432,6 +436,12 @@ void RobotLogWriter::Write(int run, const RobotInput& message) {
   ByteWriter w;
   std::visit(Encoder{w}, message);
   Insert(run, TopicOfVariant(message), TypeOfVariant(message), TimeOf(message), w.bytes());
+  if (std::holds_alternative<CameraTick>(message) || std::holds_alternative<RunEnd>(message)) Commit();
+}
+
+void RobotLogWriter::Commit() {
+  if (db_ == nullptr) throw std::logic_error("RobotLogWriter::Commit after Close");
+  Sqlite::Exec(db_, "COMMIT; BEGIN", partial_path_);
 }
 
 void RobotLogWriter::Write(int run, const RobotOutput& message) {
@@ -444,7 +454,9 @@ void RobotLogWriter::Close() {
   if (db_ == nullptr) return;
   sqlite3_finalize(insert_);
   insert_ = nullptr;
-  Sqlite::Exec(db_, "COMMIT", partial_path_);
+  // Back to a rollback journal: the checkpoint folds the WAL into the file and
+  // removes it, so the finished log is one self-contained file.
+  Sqlite::Exec(db_, "COMMIT; PRAGMA journal_mode=DELETE;", partial_path_);
   sqlite3_close(db_);
   db_ = nullptr;
   if (std::rename(partial_path_.c_str(), path_.c_str()) != 0) {

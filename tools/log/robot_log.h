@@ -44,6 +44,9 @@ inline constexpr int kRobotLogFormatVersion = 2;
 
 // Writes a log. Messages go to `path`.partial; Close() commits and renames it
 // to `path`, so an interrupted run never leaves a half-written log at `path`.
+// Until then the partial file is a SQLite write-ahead-log database committed
+// after every camera tick and run end: if the process is killed, `path`.partial
+// (with its -wal and -shm files beside it) reads back up to the last commit.
 class RobotLogWriter {
  public:
   explicit RobotLogWriter(const std::string& path);
@@ -58,6 +61,9 @@ class RobotLogWriter {
   void SetCourseTask(const CourseTask& task);
   void Write(int run, const RobotInput& message);
   void Write(int run, const RobotOutput& message);
+  // Makes everything written so far durable against the process dying (Write
+  // calls it after camera ticks and run ends).
+  void Commit();
   void Close();
   int64_t message_count() const { return message_count_; }
 

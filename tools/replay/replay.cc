@@ -102,7 +102,20 @@ ReplayReport ReplayLog(const ReplayOptions& options) {
                                   log.path(), *models_digest));
   }
   ReplayReport report;
-  report.live_digest = log.metadata("learner_output_digest").value_or("");
+  // A log whose course was killed has completed_runs but no final digest:
+  // replay the runs that completed (up to the last committed run end) and
+  // check those against the digest committed with it.
+  report.log_complete = log.metadata("learner_output_digest").has_value() || !log.metadata("completed_runs");
+  int last_run = 0;
+  if (report.log_complete) {
+    report.live_digest = log.metadata("learner_output_digest").value_or("");
+  } else {
+    last_run = static_cast<int>(log.MetadataUint64("completed_runs"));
+    if (last_run == 0)
+      throw ConfigError(fmt::format("{}: an unfinished log (its course stopped before run 1 ended): no run to check",
+                                    log.path()));
+    report.live_digest = log.RequireMetadata("completed_output_digest");
+  }
   // The stack's output at the last control tick, compared with the outputs the
   // live run logged after it.
   std::optional<planner::NavigatorOutput> last_output;
@@ -112,6 +125,7 @@ ReplayReport ReplayLog(const ReplayOptions& options) {
       if (std::holds_alternative<RunStart>(*input)) ++report.runs;
       if (std::holds_alternative<CameraTick>(*input)) ++report.frames;
       if (auto out = stack.Receive(*input)) last_output = std::move(out);
+      if (const auto* end = std::get_if<RunEnd>(input); end && end->run == last_run) break;
       continue;
     }
     const RobotOutput& logged = std::get<RobotOutput>(msg->payload);
@@ -133,6 +147,7 @@ ReplayReport ReplayLog(const ReplayOptions& options) {
                             {"components", mode.components.ToString()},
                             {"messages", report.messages},
                             {"runs", report.runs},
+                            {"log_complete", report.log_complete},
                             {"frames", report.frames},
                             {"commands_compared", report.commands_compared},
                             {"command_mismatches", report.command_mismatches},

@@ -22,6 +22,9 @@ struct ReplayOptions {
 struct ReplayReport {
   int64_t messages = 0;
   int runs = 0;
+  // False for the partial log of a killed course: then only its completed runs
+  // were replayed and checked.
+  bool log_complete = true;
   int frames = 0;
   int64_t commands_compared = 0;
   int64_t command_mismatches = 0;

@@ -73,6 +73,8 @@ class SimulatedRobot {
   double time_s() const { return physics_->time_s(); }
   double step_s() const { return physics_options_.step_s; }
   int run_index() const { return run_index_; }
+  // Testing only (sim::PhysicsWorld::SetNanVelocityForTesting): the next Step() fails.
+  void ProvokePhysicsFaultForTesting() { physics_->SetNanVelocityForTesting(); }
 
   const SkidSteerVehicle& vehicle() const { return *vehicle_; }
   const sim::PhysicsWorld& physics() const { return *physics_; }
