@@ -71,5 +71,7 @@ planner:
     stall_time_s: 0.5
   navigator:
     goal_tolerance_m: 1.0
+    arrival_margin_m: 0.75
+    arrival_sigmas: 3.0
     time_limit_s: 600.0
     driven_mark_every_m: 0.2

@@ -181,7 +181,13 @@ const Settings<NavigatorOptions>& NavigatorOptions::Declaration() {
   static const Settings<O> s = [] {
     const Range pos = Range::Positive();
     Settings<O> s("planner.navigator", "the run");
-    s.Field("goal_tolerance_m", &O::goal_tolerance_m, pos, "m", "the run ends this close to the goal");
+    s.Field("goal_tolerance_m", &O::goal_tolerance_m, pos, "m",
+            "the goal circle's radius; a course replaces it with its own goal_tolerance_m");
+    s.Field("arrival_margin_m", &O::arrival_margin_m, Range::NonNegative(), "m",
+            "arrival is declared only this much inside the goal circle, plus arrival_sigmas: the GPS bias "
+            "budget the pose filter cannot see (docs/course.md)");
+    s.Field("arrival_sigmas", &O::arrival_sigmas, Range::NonNegative(), "",
+            "and this many times the pose estimate's own position sigma further inside");
     s.Field("time_limit_s", &O::time_limit_s, pos, "s", "the run ends after this much simulation time");
     s.Field("driven_mark_every_m", &O::driven_mark_every_m, pos, "m", "footprint marking spacing");
     return s;

@@ -158,7 +158,13 @@ struct ReflexOptions {
 
 // The run (planner/driving/navigator.h).
 struct NavigatorOptions {
-  double goal_tolerance_m = 1.0;
+  double goal_tolerance_m = 1.0;     // a course sets the course's own (vehicle/onboard/onboard_stack.cc)
+  // The robot declares arrival only within goal_tolerance_m minus a margin for
+  // the error of its own pose estimate (docs/course.md "Arrival"): this fixed
+  // part for what the filter cannot see (the GPS bias), plus arrival_sigmas
+  // times the estimate's own position sigma (its covariance).
+  double arrival_margin_m = 0.75;
+  double arrival_sigmas = 3.0;
   double time_limit_s = 600.0;
   double driven_mark_every_m = 0.2;  // stamp the footprint as driven-over this often
 

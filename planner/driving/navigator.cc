@@ -36,6 +36,17 @@ Navigator::Navigator(const PlannerOptions& options, const RobotDescription& robo
   if (world_model_ == nullptr) throw std::invalid_argument("Navigator: null world model");
 }
 
+double Navigator::ArrivalRadiusM(const PoseEstimate& pose) const {
+  // The position sigma along the estimate's worst direction: the larger
+  // eigenvalue of the east/north covariance.
+  const Eigen::Matrix2d P = pose.covariance_xy_yaw.topLeftCorner<2, 2>();
+  const double mid = 0.5 * (P(0, 0) + P(1, 1));
+  const double half = 0.5 * (P(0, 0) - P(1, 1));
+  const double sigma_m = std::sqrt(std::max(0.0, mid + std::hypot(half, 0.5 * (P(0, 1) + P(1, 0)))));
+  const NavigatorOptions& n = options_.navigator;
+  return n.goal_tolerance_m - n.arrival_margin_m - n.arrival_sigmas * sigma_m;
+}
+
 NavigatorOutput Navigator::Step(const NavigatorInput& in) {
   NavigatorOutput out;
   const double t = in.pose.t_s;
@@ -46,7 +57,7 @@ NavigatorOutput Navigator::Step(const NavigatorInput& in) {
     out.status = status_;
     return out;
   }
-  if ((p - goal_W_m_).norm() <= options_.navigator.goal_tolerance_m) {
+  if ((p - goal_W_m_).norm() <= ArrivalRadiusM(in.pose)) {
     status_ = out.status = NavigatorStatus::kReachedGoal;
     return out;
   }

@@ -2,7 +2,12 @@
 // Pure: it takes the robot-interface readings (PoseEstimate, BumperState,
 // IrRanges, MotorState) and the learner's TraversabilityEvidence, and returns
 // WheelCommands; it never sees the simulator. Each Step:
-//   1. ends the run at the goal (within goal_tolerance_m) or at time_limit_s;
+//   1. ends the run at the goal or at time_limit_s. At the goal means within
+//      ArrivalRadiusM of it by the pose estimate: the goal tolerance less a
+//      margin for the estimate's error (arrival_margin_m for the GPS bias it
+//      cannot see, arrival_sigmas times its own position sigma), so that the
+//      robot stops only where the referee, judging the truth against the
+//      whole tolerance, agrees it arrived;
 //   2. fuses the evidence, the footprint (driven over) and the IR rays into
 //      the world model (owned by the caller, so it outlives the run);
 //   3. runs the reflexes; a hit is marked in the world model and returned in
@@ -64,6 +69,9 @@ class Navigator {
             const Eigen::Vector2d& goal_W_m, uint64_t seed, double start_t_s);
 
   NavigatorOutput Step(const NavigatorInput& input);
+  // How close to the goal `pose` must be for the robot to declare arrival
+  // (may be <= 0: then it does not, however close).
+  double ArrivalRadiusM(const PoseEstimate& pose) const;
 
   NavigatorStatus status() const { return status_; }
   const PlannerOptions& options() const { return options_; }

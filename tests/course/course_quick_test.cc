@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "sim/world/world_loader.h"
 #include "tools/course/course_runner.h"
 #include "tools/replay/replay.h"
 #include "tools/common/atomic_file.h"
@@ -68,6 +69,24 @@ TEST_F(QuickCourseTest, AllThreeRunsReachTheGoal) {
                                 << r.path_length_m << " m, bumper hits " << r.bumper_hits;
     EXPECT_GT(r.path_length_m, 0.9 * output_->results.straight_line_m) << "run " << r.run;
     EXPECT_LT(r.time_s, 300.0) << "run " << r.run;
+  }
+}
+
+// Honest arrival: every run ends with the vehicle truly inside the goal
+// tolerance, whether the referee saw it arrive or the robot declared it (only
+// within the tolerance less its pose-error margin, planner/driving/navigator.h).
+TEST_F(QuickCourseTest, EveryRunEndsTrulyWithinTheGoalTolerance) {
+  const double tolerance_m = sim::LoadWorld(sim::ResolveWorldPath("quick")).course.goal_tolerance_m;
+  const nlohmann::json j = ResultsJson();
+  ASSERT_EQ(j["runs"].size(), 3u);
+  for (const auto& run : j["runs"]) {
+    const double d = run["final_to_goal_m"].get<double>();
+    std::printf("run %d: %.3f m from the goal (tolerance %.2f m), reached %d\n", run["run"].get<int>(), d, tolerance_m,
+                run["reached_goal"].get<bool>() ? 1 : 0);
+    EXPECT_LE(d, tolerance_m) << "run " << run["run"] << " stopped outside the goal circle";
+    EXPECT_GT(d, 0.0);
+    EXPECT_TRUE(run["reached_goal"].get<bool>());
+    EXPECT_TRUE(run["failure"].is_null());
   }
 }
 

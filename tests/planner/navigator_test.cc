@@ -170,6 +170,37 @@ TEST_F(NavigatorLoop, IrRaysStartAtTheRobotsMountsAndTurnOutward) {
   EXPECT_LT(*p_free, 0.5f);
 }
 
+// Arrival is declared only where the referee would agree: inside the goal
+// tolerance by more than the margin for the estimate's error. A pose estimate
+// 1.0 m from the goal (inside the 1.5 m tolerance) with a 0.1 m sigma lies
+// outside 1.5 - 0.75 - 3 x 0.1 = 0.45 m: the robot drives on; at 0.4 m it stops.
+TEST_F(NavigatorLoop, ArrivalNeedsTheToleranceLessTheMarginForThePoseError) {
+  PlannerOptions o;
+  o.navigator.goal_tolerance_m = 1.5;
+  o.navigator.arrival_margin_m = 0.75;
+  o.navigator.arrival_sigmas = 3.0;
+  const Eigen::Vector2d goal(25, 10);
+  Navigator nav(o, RobotDescription{}, &wm_, goal, 42, 0.0);
+  PoseEstimate pose = car_.Pose();
+  pose.covariance_xy_yaw = Eigen::Vector3d(0.01, 0.004, 1e-4).asDiagonal();  // sigma 0.1 m east, the worst axis
+  EXPECT_NEAR(nav.ArrivalRadiusM(pose), 0.45, 1e-12);
+  auto at = [&](double to_goal_m) {
+    NavigatorInput in;
+    in.pose = pose;
+    in.pose.X_WV.translation().head<2>() = goal - Eigen::Vector2d(to_goal_m, 0.0);
+    in.ir = {in.pose.t_s, 2.0, 2.0, 2.0};
+    return nav.Step(in).status;
+  };
+  EXPECT_NE(at(1.0), NavigatorStatus::kReachedGoal) << "inside the tolerance but not inside tolerance - margin";
+  EXPECT_NE(at(0.5), NavigatorStatus::kReachedGoal);
+  // A less certain estimate needs to be closer still: sigma 0.2 m leaves 0.15 m.
+  pose.covariance_xy_yaw(1, 1) = 0.04;
+  EXPECT_NEAR(nav.ArrivalRadiusM(pose), 0.15, 1e-12);
+  EXPECT_NE(at(0.4), NavigatorStatus::kReachedGoal);
+  pose.covariance_xy_yaw(1, 1) = 0.004;
+  EXPECT_EQ(at(0.4), NavigatorStatus::kReachedGoal);
+}
+
 TEST_F(NavigatorLoop, ReachesTheGoalAroundAKnownWall) {
   Navigator nav(PlannerOptions{}, RobotDescription{}, &wm_, {25, 10}, 42, 0.0);
   NavigatorOutput out = Step(nav, {WallEvidence()});

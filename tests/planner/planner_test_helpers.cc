@@ -48,6 +48,7 @@ PoseEstimate Unicycle::Pose() const {
   p.yaw_rad = yaw;
   p.speed_mps = v;
   p.yaw_rate_radps = w;
+  p.covariance_xy_yaw = 1e-8 * Eigen::Matrix3d::Identity();  // the pose is exact: a centimetre-free sigma
   return p;
 }
 

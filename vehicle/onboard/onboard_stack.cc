@@ -133,9 +133,10 @@ void OnboardStack::BeginRun(const RunStart& start) {
   filter_ = std::make_unique<perception::PoseFilter>(config_.pose_filter);
   filter_->Initialize(t_s, task_.X_WV_start);
   planner::PlannerOptions options = config_.planner;
-  // The robot aims well inside the goal circle: its estimate is off by a few
-  // decimetres, and the referee judges the true position against the tolerance.
-  options.navigator.goal_tolerance_m = 0.5 * task_.goal_tolerance_m;
+  // The course's goal circle; the navigator declares arrival only inside it by
+  // a margin for its pose error (planner/driving/navigator.h), and the referee
+  // judges the true position against the whole tolerance.
+  options.navigator.goal_tolerance_m = task_.goal_tolerance_m;
   options.navigator.time_limit_s = task_.time_limit_s;
   // Without probing every stereo obstacle is lethal, as the baseline treats
   // it; only a learning system can find out that one is not
