@@ -55,7 +55,7 @@ lagr_add_test_suite(course WHOLE COST_S 230 lagr_course lagr_eval lagr_replay LA
 lagr_add_test_suite(barrier WHOLE COST_S 400 lagr_course LABELS long)
 # Real `lagr course` processes killed with SIGKILL, a physics failure provoked
 # in a real Bullet world, a course's arrival judged by the truth (tests/durability/).
-lagr_add_test_suite(durability COST_S 120 lagr_course lagr_replay lagr_test_support LABELS long)
+lagr_add_test_suite(durability WHOLE COST_S 130 lagr_course lagr_replay lagr_test_support LABELS long)
 add_dependencies(durability_tests lagr)
 # Learn mode finding out that tall grass is passable (tests/tall_grass/).
 lagr_add_test_suite(tall_grass WHOLE COST_S 300 lagr_course LABELS long)

@@ -8,25 +8,12 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 
 #include "tests/support/program_run.h"
 
 namespace lagr::test_support {
-namespace {
-
-std::string ReadIfThere(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace
-
 BackgroundProgram::BackgroundProgram(const std::string& command, const std::string& capture_dir) {
   std::filesystem::create_directories(capture_dir);
   out_path_ = capture_dir + "/stdout.txt";
@@ -78,7 +65,7 @@ int BackgroundProgram::Wait() {
   return WIFSIGNALED(status_) ? -WTERMSIG(status_) : -1000;
 }
 
-std::string BackgroundProgram::out() const { return ReadIfThere(out_path_); }
-std::string BackgroundProgram::err() const { return ReadIfThere(err_path_); }
+std::string BackgroundProgram::out() const { return ReadFileIfThere(out_path_); }
+std::string BackgroundProgram::err() const { return ReadFileIfThere(err_path_); }
 
 }  // namespace lagr::test_support

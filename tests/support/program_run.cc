@@ -14,14 +14,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadIfThere(const std::string& path) {
+}  // namespace
+
+std::string ReadFileIfThere(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
 }
-
-}  // namespace
 
 std::string SourceDir() { return LAGR_SOURCE_DIR; }
 std::string BinaryDir() { return LAGR_BINARY_DIR; }
@@ -39,8 +39,8 @@ ProgramRun RunCommand(const std::string& command, const std::string& capture_dir
   const int raw = std::system(line.c_str());
   ProgramRun r;
   r.exit_status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = ReadIfThere(out_path);
-  r.err = ReadIfThere(err_path);
+  r.out = ReadFileIfThere(out_path);
+  r.err = ReadFileIfThere(err_path);
   return r;
 }
 

@@ -21,6 +21,8 @@ std::string LagrProgram();
 // Runs `lagr ARGS` (RunCommand of LagrProgram() and ARGS).
 ProgramRun RunLagr(const std::string& args, const std::string& capture_dir);
 std::string SourceDir();
+// A file's bytes, or "" when it cannot be read (a program's capture not yet written).
+std::string ReadFileIfThere(const std::string& path);
 std::string BinaryDir();
 
 // A fresh empty folder: LAGR_BINARY_DIR/test-tmp/NAME/SUITE.TEST (without
