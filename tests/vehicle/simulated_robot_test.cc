@@ -194,6 +194,22 @@ TEST(SimulatedRobotTest, DivergenceIsAnErrorValueNotAHang) {
   EXPECT_FALSE(robot.Step({robot.time_s(), 0, 0}).ok) << "a failed run stays failed";
 }
 
+// The test hook a course uses to provoke a failure: a NaN velocity on the real
+// Bullet bodies fails the next step, and a reset (the next run) builds a fresh
+// physics world that steps again.
+TEST(SimulatedRobotTest, ANanVelocityFailsTheStepAndAResetRecovers) {
+  RobotWorld rw(FlatCourse());
+  SimulatedRobot robot(rw.world, rw.heightfield, testing::DefaultVehicleConfig(), testing::DefaultSensorConfig(), 1);
+  for (int k = 0; k < 240; ++k) ASSERT_TRUE(robot.Step({robot.time_s(), 1.0, 1.0}).ok);
+  robot.ProvokePhysicsFaultForTesting();
+  const RobotStepResult r = robot.Step({robot.time_s(), 1.0, 1.0});
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("a body's state became NaN or infinite"), std::string::npos) << r.error;
+  robot.Reset(robot.CourseStartPose());
+  for (int k = 0; k < 240; ++k) ASSERT_TRUE(robot.Step({robot.time_s(), 1.0, 1.0}).ok) << "step " << k;
+  EXPECT_TRUE(robot.true_pose().translation().allFinite());
+}
+
 std::string DriveLog(const RobotWorld& rw, uint64_t seed) {
   SimulatedRobot robot(rw.world, rw.heightfield, testing::DefaultVehicleConfig(), testing::DefaultSensorConfig(), seed);
   const auto script = testing::Script("0,1.2,1.2\n4,1.2,0.4\n7,-0.5,0.5\n9,1.0,1.0\n12,0,0\n");
