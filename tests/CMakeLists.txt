@@ -9,6 +9,11 @@ include(GoogleTest)
 # that sets up what it needs (tools/slurm/local_cluster.sh). COST_S, its rough duration in seconds, makes a
 # parallel ctest start it first even on a fresh clone (no timings recorded yet), so
 # the long suites do not end up running last, side by side.
+# `lagr_short_checks` builds what the tests not labelled long need (their suites,
+# the fuzz targets and the program): the sanitized stage of .ci/run builds only it.
+add_custom_target(lagr_short_checks)
+add_dependencies(lagr_short_checks lagr)
+
 function(lagr_add_test_suite name)
   cmake_parse_arguments(PARSE_ARGV 1 SUITE "WHOLE" "COST_S;LAUNCHER" "LABELS")
   set(ARGN ${SUITE_UNPARSED_ARGUMENTS})
@@ -22,15 +27,22 @@ function(lagr_add_test_suite name)
   lagr_include_root(${name}_tests PRIVATE tests/${name})
   target_compile_definitions(${name}_tests PRIVATE LAGR_SOURCE_DIR="${LAGR_SOURCE_DIR}"
                              LAGR_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  set(labels ${name} ${SUITE_LABELS})
+  if(NOT "long" IN_LIST labels)
+    add_dependencies(lagr_short_checks ${name}_tests)
+  endif()
   if(SUITE_WHOLE)
     add_test(NAME ${name} COMMAND ${SUITE_LAUNCHER} $<TARGET_FILE:${name}_tests> WORKING_DIRECTORY ${LAGR_SOURCE_DIR})
-    set_tests_properties(${name} PROPERTIES TIMEOUT 1800 LABELS "${name};${SUITE_LABELS}")
+    set_tests_properties(${name} PROPERTIES TIMEOUT 1800 LABELS "${labels}")
     if(SUITE_COST_S)
       set_tests_properties(${name} PROPERTIES COST ${SUITE_COST_S})
     endif()
   else()
+    # PROPERTIES is a flat key-value list: a list value needs its ';' escaped,
+    # or its second label would be read as a property name and lost.
+    string(REPLACE ";" "\\;" labels "${labels}")
     gtest_discover_tests(${name}_tests WORKING_DIRECTORY ${LAGR_SOURCE_DIR}
-                         DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS "${name};${SUITE_LABELS}")
+                         DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS "${labels}")
   endif()
 endfunction()
 
@@ -89,6 +101,7 @@ add_dependencies(tools_tests lagr)
 # fuzzer once crashed on stays a regression test in every build.
 function(lagr_fuzz_target name)
   add_executable(fuzz_${name} fuzz/fuzz_${name}.cc)
+  add_dependencies(lagr_short_checks fuzz_${name})
   target_link_libraries(fuzz_${name} PRIVATE ${ARGN})
   lagr_include_root(fuzz_${name} PRIVATE tests/fuzz)
   if(LAGR_FUZZ)
