@@ -24,7 +24,7 @@ build=$(cd "$1" && pwd)
 seconds=$2
 shift 2
 targets=("$@")
-if [ ${#targets[@]} -eq 0 ]; then targets=(world config memory robot_log); fi
+if [ ${#targets[@]} -eq 0 ]; then targets=(world config memory robot_log experiment); fi
 src=$(cd "$(dirname "$0")/../.." && pwd)
 
 # The inputs a target starts from, besides its committed corpus.
@@ -32,8 +32,9 @@ seeds_of() {
   case "$1" in
     world) echo "$src/worlds" "$src/tests/data/worlds" "$src/tests/data/bad_worlds" ;;
     config) echo "$src/vehicle/lagr.yaml" "$src/planner/planner.yaml" ;;
+    experiment) echo "$src/experiments" ;;
     memory | robot_log) ;;
-    *) echo "unknown fuzz target '$1' (one of world, config, memory, robot_log)" >&2; return 2 ;;
+    *) echo "unknown fuzz target '$1' (one of world, config, memory, robot_log, experiment)" >&2; return 2 ;;
   esac
 }
 

@@ -1,7 +1,8 @@
 // Fuzz target: the loaders of vehicle/lagr.yaml and planner/planner.yaml, all
 // of them on the same bytes, as files (they take paths): the vehicle model's
 // (body, drive, sensors, camera rig) and the onboard software's
-// (OnboardConfig::Load: pose filter, perception, stereo, planner). Each reads
+// (OnboardConfig::Load: pose filter, perception, stereo, planner), and the
+// sensor-fault file of `lagr course --faults`. Each reads
 // only its own sections, so one input can be either file or both at once.
 // Seeds: vehicle/lagr.yaml, planner/planner.yaml and tests/fuzz/corpus/config/
 // (docs/fuzzing.md).
@@ -17,6 +18,7 @@
 #include "tests/fuzz/fuzz_contract.h"
 #include "tools/common/atomic_file.h"
 #include "vehicle/model/camera_rig_config.h"
+#include "vehicle/model/fault_schedule.h"
 #include "vehicle/model/sensor_config.h"
 #include "vehicle/model/vehicle_config.h"
 #include "vehicle/onboard/onboard_stack.h"
@@ -39,5 +41,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   ExpectOnlyConfigErrors("SensorConfig", [&] { (void)lagr::vehicle::SensorConfig::LoadFile(path); });
   ExpectOnlyConfigErrors("CameraRigConfig", [&] { (void)lagr::vehicle::CameraRigConfig::LoadFile(path); });
   ExpectOnlyConfigErrors("OnboardConfig", [&] { (void)lagr::onboard::OnboardConfig::Load(path, path); });
+  ExpectOnlyConfigErrors("FaultSchedule", [&] { (void)lagr::vehicle::FaultSchedule::LoadFile(path); });
   return 0;
 }

@@ -39,6 +39,7 @@ std::string ErrorOf(const std::string& text) {
 TEST(ExperimentTest, DecodesWorldsModesSeedsAndCourseOptions) {
   const std::string dir = lagr::test_support::FreshDir("experiment_full");
   Write(dir, "planner.yaml", "# a planner file\n");
+  Write(dir, "gps.yaml", "faults: [{kind: gps_outage, at_s: 5, duration_s: 10}]\n");
   std::filesystem::copy_file(lagr::test_support::SourceDir() + "/worlds/flat.yaml", dir + "/my-world.yaml");
   const std::string path = Write(dir, "exp.yaml", R"(
 name: full
@@ -49,7 +50,8 @@ timeout_s: 120
 modes:
   - learn
   - {name: geometry, seeds: [9, 1]}
-course_options: {report: false, no_stereo: [2], planner: planner.yaml, stereo: ideal, render_threads: 2, trace: true}
+course_options: {report: false, no_stereo: [2], planner: planner.yaml, faults: gps.yaml, stereo: ideal, render_threads: 2,
+                 trace: true}
 expect:
   - {world: quick, mode: learn, metric: run2_over_run1, at_most: 0.9, on: ci_upper}
   - {world: all, mode: learn, metric: time_ratio, baseline: geometry, run: 1, at_most: 1.5}
@@ -68,15 +70,16 @@ expect:
   EXPECT_DOUBLE_EQ(x.timeout_s, 120.0);
   // A fixed order, whatever the file's.
   const std::string planner = std::filesystem::absolute(dir + "/planner.yaml").lexically_normal().string();
+  const std::string faults = std::filesystem::absolute(dir + "/gps.yaml").lexically_normal().string();
   EXPECT_THAT(x.course_flags, ElementsAre("--stereo", "ideal", "--no-stereo", "2", "--render-threads", "2",
-                                          "--planner", planner, "--trace", "--no-report"));
+                                          "--planner", planner, "--faults", faults, "--trace", "--no-report"));
   ASSERT_EQ(x.expectations.size(), 2u);
   EXPECT_EQ(x.expectations[0].run, 2);
   EXPECT_EQ(x.expectations[0].on, "ci_upper");
   EXPECT_EQ(x.expectations[0].Describe(), "quick/learn: run2_over_run1 (ci_upper) <= 0.9");
   EXPECT_EQ(x.expectations[1].on, "iqm");  // the default for ratios
   EXPECT_EQ(x.expectations[1].Describe(), "all/learn: time_ratio run 1 vs geometry (iqm) <= 1.5");
-  EXPECT_THAT(x.expectations[1].location, StartsWith(path + ":13:5"));
+  EXPECT_THAT(x.expectations[1].location, StartsWith(path + ":14:5"));
 }
 
 TEST(ExperimentTest, ModeStringsAreNotCheckedHere) {
@@ -123,7 +126,7 @@ TEST(ExperimentTest, BadInputNamesFileLineAndKey) {
        "x.yaml:5:30: course_options.no_stereo[0]: 3 is out of range: must be [1, 2]"},
       {"worlds: [quick]\nmodes: [learn]\nseeds: [1]\ncourse_options: {seed: 3}\n",
        "x.yaml:4:18: course_options.seed: unknown key (expected one of: stereo, no_stereo, render_threads, "
-       "vehicle, planner, trace, record, snapshots, report)"},
+       "vehicle, planner, faults, trace, record, snapshots, report)"},
       {"worlds: [quick]\nmodes: [learn]\nseeds: [1]\nruns: 0\n",
        "x.yaml:4:1: runs: 0 is out of range: must be [1, 20]"},
   });

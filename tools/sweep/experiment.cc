@@ -128,8 +128,8 @@ std::vector<std::string> DecodeCourseOptions(YamlMap& root, int runs) {
   std::vector<std::string> flags;
   std::optional<YamlMap> o = root.GetMap("course_options");
   if (!o) return flags;
-  o->RejectUnknownKeys({"stereo", "no_stereo", "render_threads", "vehicle", "planner", "trace", "record",
-                        "snapshots", "report"});
+  o->RejectUnknownKeys({"stereo", "no_stereo", "render_threads", "vehicle", "planner", "faults", "trace",
+                        "record", "snapshots", "report"});
   if (o->Has("stereo")) flags.insert(flags.end(), {"--stereo", o->GetEnum("stereo", "sgbm", {"sgbm", "ideal"})});
   if (o->Has("no_stereo")) {
     const std::vector<int> r = o->GetIntList("no_stereo", Range::Closed(1, runs));
@@ -138,7 +138,7 @@ std::vector<std::string> DecodeCourseOptions(YamlMap& root, int runs) {
   if (o->Has("render_threads")) {
     flags.insert(flags.end(), {"--render-threads", std::to_string(o->GetInt("render_threads", 1, Range::Closed(1, 16)))});
   }
-  for (const char* key : {"vehicle", "planner"}) {
+  for (const char* key : {"vehicle", "planner", "faults"}) {
     if (!o->Has(key)) continue;
     const std::string path = ResolveBeside(root.file(), o->GetString(key, ""));
     if (!fs::is_regular_file(path)) o->Fail(key, fmt::format("no file {}", path));
