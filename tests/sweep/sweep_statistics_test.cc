@@ -229,7 +229,7 @@ TEST_F(SweepStatisticsTest, ExpectationsPassFailOrErr) {
   EXPECT_FALSE(s.expectations[4].passed);
   EXPECT_DOUBLE_EQ(s.expectations[4].measured, 0.8);
   EXPECT_TRUE(s.expectations[5].passed) << s.expectations[5].message;
-  EXPECT_EQ(SweepExitStatus(s), kSweepIncomplete);
+  EXPECT_EQ(SweepExitStatus(s), kExitCellsIncomplete);
 
   const std::string xml = JUnitXml("hand", s.expectations);
   EXPECT_THAT(xml, HasSubstr("<testsuite name=\"hand\" tests=\"6\" failures=\"2\" errors=\"1\" skipped=\"0\">"));

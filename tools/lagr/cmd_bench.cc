@@ -9,6 +9,7 @@
 #include <sys/utsname.h>
 
 #include "tools/bench/bench_registry.h"
+#include "tools/common/exit_status.h"
 #include "tools/lagr/command_registry.h"
 #include "tools/common/atomic_file.h"
 
@@ -62,9 +63,9 @@ CommandRun SetUpBench(CLI::App& app) {
       result["machine"] = MachineFacts();
       WriteFileAtomically(args->out, std::string_view(result.dump(2) + "\n"));
       fmt::print("{}\n", result.dump(2));
-      return 0;
+      return kExitOk;
     }
-    return 2;
+    return kExitBadInput;
   };
 }
 

@@ -56,5 +56,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "lagr: error: %s\n", e.what());
     return lagr::kExitInternalError;
   }
-  return 0;
+  return lagr::kExitOk;
 }

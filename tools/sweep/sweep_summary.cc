@@ -221,11 +221,11 @@ std::string ToCsv(const SweepSummary& s) {
 }
 
 int SweepExitStatus(const SweepSummary& s) {
-  if (s.complete < s.cells) return kSweepIncomplete;
+  if (s.complete < s.cells) return kExitCellsIncomplete;
   for (const ExpectationResult& r : s.expectations) {
-    if (!r.passed) return kSweepExpectationFailed;
+    if (!r.passed) return kExitCheckFailed;
   }
-  return 0;
+  return kExitOk;
 }
 
 void WriteSweepSummary(const SweepSummary& s, const std::string& sweep_dir) {

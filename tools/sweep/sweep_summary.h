@@ -68,12 +68,10 @@ SweepSummary Summarize(const SweepStatistics& statistics);
 nlohmann::json ToJson(const SweepSummary& summary);
 std::string ToCsv(const SweepSummary& summary);
 
-// `lagr sweep`'s exit status once the summary is written: 0 when every cell
-// is complete and every expectation passed; kSweepIncomplete when a cell failed
-// or is missing (expectations then cannot be trusted); else
-// kSweepExpectationFailed when an expectation failed. (2 is bad input.)
-constexpr int kSweepExpectationFailed = kExitCheckFailed;
-constexpr int kSweepIncomplete = kExitCellsIncomplete;
+// `lagr sweep`'s exit status once the summary is written: kExitOk when every
+// cell is complete and every expectation passed; kExitCellsIncomplete when a
+// cell failed or is missing (expectations then cannot be trusted); else
+// kExitCheckFailed when an expectation failed (tools/common/exit_status.h).
 int SweepExitStatus(const SweepSummary& summary);
 
 // Writes DIR/summary.json, summary.csv, summary.html and junit.xml (when the
