@@ -4,7 +4,7 @@
 //
 // One pass into a framebuffer with two colour targets: RGBA8 colour and an
 // RG16UI integer target holding (material id, TrueClass) of the surface that won
-// the depth test, so labels match the colour pixel for pixel (issue 3). Depth is
+// the depth test, so labels match the colour pixel for pixel. Depth is
 // a 32-bit float buffer, linearized to metres along the optical axis.
 //
 // Lighting: one sun (course.sun_azimuth/elevation) with Lambert diffuse plus an

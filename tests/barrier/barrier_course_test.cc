@@ -1,6 +1,6 @@
 // The default course, worlds/barrier.yaml (after the paper's Test 7), through
 // the whole stack — Bullet, OSMesa cameras, SGBM stereo, the learner, OMPL —
-// in the three modes (issue 6, Automated course tests):
+// in the three modes (automated course tests):
 //  - learn, three runs: every run reaches the goal, and run 3 takes at most
 //    half of run 1's time (runs 2 and 3 should take the road the robot saw
 //    over the barrier, run 1 having gone through the bushes), and at most

@@ -1,4 +1,4 @@
-// Automated course tests on worlds/quick.yaml (issue 6): the full system —
+// Automated course tests on worlds/quick.yaml: the full system —
 // Bullet, OSMesa, real stereo, the learner, OMPL — three runs in learn mode,
 // recorded; then determinism, replay and the report checked on that one run.
 #include <cmath>

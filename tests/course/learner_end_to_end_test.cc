@@ -1,4 +1,4 @@
-// The learner end to end (issue 4, Tests): one run of the whole stack —
+// The learner end to end: one run of the whole stack —
 // Bullet, OSMesa cameras, SGBM stereo, the learner, OMPL — on
 // tests/data/worlds/e2e_barrier_grass.yaml, driving past a long fence (its
 // near end within stereo range, its far part beyond) and a tall-grass patch.

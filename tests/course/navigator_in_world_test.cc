@@ -1,4 +1,4 @@
-// The navigator with the vehicle in a small world (issue 5): real Bullet
+// The navigator with the vehicle in a small world: real Bullet
 // physics (vehicle::SimulatedRobot), the real pose filter fed with the robot's
 // GPS, INS and encoder readings, and the real planner::Navigator over a
 // planner::WorldModel. No perception: the world model learns only what the

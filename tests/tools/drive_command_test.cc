@@ -1,4 +1,4 @@
-// End-to-end tests of the `lagr` program (issue 2): `lagr drive` on
+// End-to-end tests of the `lagr` program: `lagr drive` on
 // worlds/flat.yaml with a small command CSV writes DIR/trajectory.csv with a
 // header naming units and one row per physics step that has a reading; a
 // malformed CSV exits 2 naming the file and line; `lagr check` exits 2 with the

@@ -1,5 +1,5 @@
 // Real stereo (SGBM) on rendered pairs of textured ground, against the
-// renderer's own depth: issue 3's figures (median range error between 2 m and
+// renderer's own depth: the camera goals' figures (median range error between 2 m and
 // 6 m under 5 %, at least 80 % of those ground pixels with a disparity).
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // The vehicle's behaviour in minimal worlds: straight drive, turning in place,
-// barrier, grass, brush, slopes (issue 2's vehicle tests).
+// barrier, grass, brush, slopes (the vehicle's acceptance tests).
 #include "vehicle/model/skid_steer_vehicle.h"
 
 #include <cmath>
