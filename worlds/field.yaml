@@ -1,4 +1,4 @@
-# field: the first real course (issue 2). About 60 m from start to goal across
+# field: the first real course. About 60 m from start to goal across
 # an open field of field grass. On the straight line: an orange plastic
 # barrier, then a patch of passable tall grass; north of the line beyond the
 # barrier a patch of bushes (impassable brush). A few trees and rocks at the
