@@ -1,6 +1,7 @@
 // Scoring against true labels (tools/eval/evaluation.h) on synthetic label, class,
-// range and stereo-label images: counts, the error split, sky and NONE never
-// scored, within/beyond stereo, and seeded sampling.
+// range and stereo-label images: counts, the error split, per-class recall,
+// balanced accuracy and the baselines, sky and NONE never scored,
+// within/beyond stereo, and seeded sampling.
 #include "tools/eval/evaluation.h"
 
 #include <gmock/gmock.h>
@@ -97,6 +98,98 @@ TEST(EvaluationTest, AllPixelsCountsEveryScorablePixelOnce) {
   EXPECT_EQ(s.all.ground_for_obstacle, 0);
   EXPECT_EQ(s.all.incorrect(), 2 * 16 * 16);
   EXPECT_NEAR(s.all.percent_correct(), 100.0 * 511 / 1023, 1e-9);
+}
+
+// Truth in the synthetic view: 767 GROUND points (1023 minus the obstacle's
+// 16 x 16), 256 OBSTACLE. Learner: window column 0 right on ground (255),
+// column 1 right on the obstacle (256), columns 2 and 3 wrong on ground.
+TEST(EvaluationTest, CountsEachTrueClassAndItsRecall) {
+  const ScoreTally t = ScoreAll(SyntheticView()).all;
+  EXPECT_EQ(t.ground_points, 767);
+  EXPECT_EQ(t.obstacle_points, 256);
+  EXPECT_EQ(t.ground_points + t.obstacle_points, t.points);
+  EXPECT_EQ(t.ground_correct, 255);
+  EXPECT_EQ(t.obstacle_correct, 256);
+  EXPECT_EQ(t.ground_correct + t.obstacle_correct, t.correct);
+  EXPECT_NEAR(t.ground_recall().value(), 100.0 * 255 / 767, 1e-9);
+  EXPECT_NEAR(t.obstacle_recall().value(), 100.0, 1e-9);
+  EXPECT_NEAR(t.balanced_accuracy().value(), (100.0 * 255 / 767 + 100.0) / 2, 1e-9);
+  EXPECT_NEAR(t.obstacle_precision().value(), 50.0, 1e-9) << "columns 1 and 2 are called OBSTACLE";
+  EXPECT_NEAR(t.always_ground_percent(), 100.0 * 767 / 1023, 1e-9);
+  EXPECT_NEAR(t.majority_percent(), 100.0 * 767 / 1023, 1e-9);
+  EXPECT_STREQ(t.majority_class(), "GROUND");
+}
+
+// What the figures are for: a learner that calls everything GROUND scores the
+// always-GROUND baseline's percent correct, but only 50 % balanced accuracy
+// and no obstacle recall.
+TEST(EvaluationTest, AnAlwaysGroundLearnerIsTheBaselineAndHalfBalanced) {
+  SyntheticView view;
+  for (int row = 0; row < view.classes.rows; ++row) {
+    for (int col = 0; col < view.classes.cols; ++col) view.classes.at(col, row).cls = WindowClass::kGround;
+  }
+  const ScoreTally t = ScoreAll(view).all;
+  EXPECT_NEAR(t.percent_correct(), t.always_ground_percent(), 1e-9);
+  EXPECT_NEAR(t.percent_correct(), 75.0, 0.1) << t.correct << " of " << t.points;
+  EXPECT_NEAR(t.balanced_accuracy().value(), 50.0, 1e-9);
+  EXPECT_NEAR(t.obstacle_recall().value(), 0.0, 1e-9);
+  EXPECT_FALSE(t.obstacle_precision()) << "nothing was called OBSTACLE";
+}
+
+TEST(EvaluationTest, MajorityBaselineTakesTheLargerClass) {
+  ScoreTally t;
+  for (int k = 0; k < 3; ++k) t.Add(TrueClass::kObstacle, WindowClass::kUnknown);
+  t.Add(TrueClass::kGround, WindowClass::kGround);
+  EXPECT_STREQ(t.majority_class(), "OBSTACLE");
+  EXPECT_NEAR(t.majority_percent(), 75.0, 1e-9);
+  EXPECT_NEAR(t.always_ground_percent(), 25.0, 1e-9);
+  EXPECT_NEAR(t.balanced_accuracy().value(), 50.0, 1e-9) << "ground recall 100, obstacle recall 0";
+  ScoreTally sum = t;
+  sum += t;
+  EXPECT_EQ(sum.obstacle_points, 6);
+  EXPECT_EQ(sum.ground_correct, 2);
+  // One class only: its recall is defined, the other's and the balance are not.
+  ScoreTally ground_only;
+  ground_only.Add(TrueClass::kGround, WindowClass::kObstacle);
+  EXPECT_NEAR(ground_only.ground_recall().value(), 0.0, 1e-9);
+  EXPECT_FALSE(ground_only.obstacle_recall());
+  EXPECT_FALSE(ground_only.balanced_accuracy());
+}
+
+TEST(EvaluationTest, JsonCarriesClassesBaselinesAndThePapersRatio) {
+  const nlohmann::json j = ScoresToJson(ScoreAll(SyntheticView()));
+  const nlohmann::json& a = j["all"];
+  EXPECT_EQ(a["ground"]["points"], 767);
+  EXPECT_EQ(a["obstacle"]["points"], 256);
+  EXPECT_EQ(a["obstacle"]["correct"], 256);
+  EXPECT_NEAR(a["obstacle"]["recall"].get<double>(), 100.0, 1e-9);
+  EXPECT_NEAR(a["balanced_accuracy"].get<double>(), 66.62, 0.01);
+  EXPECT_NEAR(a["baselines"]["always_ground"].get<double>(), 74.98, 0.01);
+  EXPECT_EQ(a["baselines"]["majority_class"], "GROUND");
+  EXPECT_TRUE(j["beyond_stereo"]["balanced_accuracy"].is_null()) << "no point beyond stereo";
+  EXPECT_TRUE(j["beyond_stereo"]["ground"]["recall"].is_null());
+  // Stereo: 1023 points, all right but column 40's 16: 98.44 %; learner 49.95 %.
+  EXPECT_NEAR(j["stereo_obstacle_detection"]["percent_correct"].get<double>(), 100.0 * 1007 / 1023, 1e-9);
+  EXPECT_NEAR(j["learner_to_stereo"].get<double>(), (100.0 * 511 / 1023) / (100.0 * 1007 / 1023), 1e-9);
+  EXPECT_NEAR(j["within_stereo_share"].get<double>(), 100.0, 1e-9);
+  EXPECT_NEAR(j["paper"]["learner_percent_correct"].get<double>(), 86.0, 0.05);
+  EXPECT_NEAR(j["paper"]["stereo_percent_correct"].get<double>(), 90.9, 0.05);
+  EXPECT_NEAR(j["paper"]["learner_to_stereo"].get<double>(), 0.946, 0.001);
+  EXPECT_NEAR(j["paper"]["stereo_share"].get<double>(), 29.2, 0.05);
+}
+
+TEST(EvaluationTest, SummaryTableSetsThePapersFiguresBeside) {
+  const EvaluationScores s = ScoreAll(SyntheticView());
+  const std::string md = SummaryTableMarkdown(s);
+  EXPECT_THAT(md, ::testing::HasSubstr("| learner, all | 1023 | 256 | 50.0 | 33.2 | 100.0 | 66.6 | 75.0 | 75.0 | "
+                                       "86.0 of 5701 (Table 5) |"));
+  EXPECT_THAT(md, ::testing::HasSubstr("| learner, beyond stereo | 0 | 0 | 0.0 | n/a | n/a | n/a |"));
+  EXPECT_THAT(md, ::testing::HasSubstr("90.9 of 1663 (Table 6)"));
+  EXPECT_THAT(md, ::testing::HasSubstr("Learner / stereo (percent correct over Table 6's): 0.507 here, 0.946"));
+  const std::string row = Table7Row("no-color", FeatureSetting::kNoColor, s);
+  EXPECT_THAT(row, ::testing::HasSubstr("| no-color | 1023 | 256 | 50.0 | 50.0 | 0.0 | 66.6 | 100.0 | n/a | n/a |"));
+  EXPECT_THAT(row, ::testing::HasSubstr("| 53.3 / 76.1 |"));
+  EXPECT_THAT(SummaryLine(s), ::testing::HasSubstr("1023 points (256 obstacle), 50.0 % correct, balanced 66.6 %"));
 }
 
 TEST(EvaluationTest, SkyAndNoneAreNeverScored) {
@@ -201,6 +294,10 @@ TEST(EvaluationTest, TableHasThePapersColumns) {
   const std::string md = TallyTableMarkdown("T", ScoreAll(SyntheticView()).all);
   EXPECT_THAT(md, ::testing::HasSubstr("| 1023 | 511 | 50.0 | 512 | 50.0 |"));
   EXPECT_THAT(md, ::testing::HasSubstr("| percent of errors | 50.0 | 50.0 | 0.0 |"));
+  EXPECT_THAT(md, ::testing::HasSubstr("| GROUND | 767 | 255 | 33.2 | 256 | 256 |"));
+  EXPECT_THAT(md, ::testing::HasSubstr("| OBSTACLE | 256 | 256 | 100.0 | 0 | 0 |"));
+  EXPECT_THAT(md, ::testing::HasSubstr("Balanced accuracy 66.6 %; obstacle precision 50.0 %; baselines: always "
+                                       "GROUND 75.0 %, always the majority class (GROUND) 75.0 %"));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "tools/eval/evaluation.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -17,12 +18,14 @@ using perception::WindowClass;
 
 void ScoreTally::Add(sim::TrueClass truth, WindowClass predicted) {
   ++points;
+  const bool ground = truth == sim::TrueClass::kGround;
+  ++(ground ? ground_points : obstacle_points);
   if (predicted == WindowClass::kUnknown) {
     ++unknown;
-  } else if (truth == sim::TrueClass::kGround) {
-    if (predicted == WindowClass::kGround) ++correct; else ++obstacle_for_ground;
+  } else if (ground) {
+    if (predicted == WindowClass::kGround) ++correct, ++ground_correct; else ++obstacle_for_ground;
   } else {
-    if (predicted == WindowClass::kObstacle) ++correct; else ++ground_for_obstacle;
+    if (predicted == WindowClass::kObstacle) ++correct, ++obstacle_correct; else ++ground_for_obstacle;
   }
 }
 
@@ -32,7 +35,40 @@ ScoreTally& ScoreTally::operator+=(const ScoreTally& o) {
   unknown += o.unknown;
   obstacle_for_ground += o.obstacle_for_ground;
   ground_for_obstacle += o.ground_for_obstacle;
+  ground_points += o.ground_points;
+  obstacle_points += o.obstacle_points;
+  ground_correct += o.ground_correct;
+  obstacle_correct += o.obstacle_correct;
   return *this;
+}
+
+namespace {
+std::optional<double> Percent(int64_t part, int64_t whole) {
+  if (whole <= 0) return std::nullopt;
+  return 100.0 * static_cast<double>(part) / static_cast<double>(whole);
+}
+}  // namespace
+
+std::optional<double> ScoreTally::ground_recall() const { return Percent(ground_correct, ground_points); }
+std::optional<double> ScoreTally::obstacle_recall() const { return Percent(obstacle_correct, obstacle_points); }
+
+std::optional<double> ScoreTally::balanced_accuracy() const {
+  const auto g = ground_recall(), o = obstacle_recall();
+  if (!g || !o) return std::nullopt;
+  return (*g + *o) / 2.0;
+}
+
+std::optional<double> ScoreTally::obstacle_precision() const {
+  return Percent(obstacle_correct, obstacle_correct + obstacle_for_ground);
+}
+
+double ScoreTally::majority_percent() const {
+  return points > 0 ? 100.0 * static_cast<double>(std::max(ground_points, obstacle_points)) / points : 0.0;
+}
+
+std::optional<double> LearnerToStereoRatio(const ScoreTally& learner, const ScoreTally& stereo) {
+  if (stereo.points <= 0 || stereo.correct <= 0 || learner.points <= 0) return std::nullopt;
+  return learner.percent_correct() / stereo.percent_correct();
 }
 
 void EvaluationOptions::Validate() const {
@@ -114,6 +150,14 @@ void Evaluator::ScorePixel(const sim::LabelImage& truth, std::size_t i, int u, i
   }
 }
 
+namespace {
+nlohmann::json OrNull(std::optional<double> v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+
+// "n/a" where a figure is undefined (no point of the class).
+std::string Pct(std::optional<double> v) { return v ? fmt::format("{:.1f}", *v) : std::string("n/a"); }
+std::string Ratio(std::optional<double> v) { return v ? fmt::format("{:.3f}", *v) : std::string("n/a"); }
+}  // namespace
+
 nlohmann::json TallyToJson(const ScoreTally& t) {
   return {{"points", t.points},
           {"correct", t.correct},
@@ -122,7 +166,16 @@ nlohmann::json TallyToJson(const ScoreTally& t) {
           {"errors",
            {{"unknown", t.PercentOfErrors(t.unknown)},
             {"obstacle_for_ground", t.PercentOfErrors(t.obstacle_for_ground)},
-            {"ground_for_obstacle", t.PercentOfErrors(t.ground_for_obstacle)}}}};
+            {"ground_for_obstacle", t.PercentOfErrors(t.ground_for_obstacle)}}},
+          {"ground", {{"points", t.ground_points}, {"correct", t.ground_correct}, {"recall", OrNull(t.ground_recall())}}},
+          {"obstacle",
+           {{"points", t.obstacle_points}, {"correct", t.obstacle_correct}, {"recall", OrNull(t.obstacle_recall())}}},
+          {"balanced_accuracy", OrNull(t.balanced_accuracy())},
+          {"obstacle_precision", OrNull(t.obstacle_precision())},
+          {"baselines",
+           {{"always_ground", t.always_ground_percent()},
+            {"majority", t.majority_percent()},
+            {"majority_class", t.majority_class()}}}};
 }
 
 nlohmann::json ScoresToJson(const EvaluationScores& s) {
@@ -130,7 +183,17 @@ nlohmann::json ScoresToJson(const EvaluationScores& s) {
           {"within_stereo", TallyToJson(s.within_stereo)},
           {"beyond_stereo", TallyToJson(s.beyond_stereo)},
           {"stereo_obstacle_detection", TallyToJson(s.stereo_obstacle_detection)},
-          {"frames", s.frames}};
+          {"frames", s.frames},
+          {"within_stereo_share", OrNull(Percent(s.within_stereo.points, s.all.points))},
+          {"learner_to_stereo", OrNull(LearnerToStereoRatio(s.all, s.stereo_obstacle_detection))},
+          {"beyond_stereo_to_stereo", OrNull(LearnerToStereoRatio(s.beyond_stereo, s.stereo_obstacle_detection))},
+          {"paper",
+           {{"learner_percent_correct", PaperFigures::learner_percent()},
+            {"learner_points", PaperFigures::kLearnerPoints},
+            {"stereo_percent_correct", PaperFigures::stereo_percent()},
+            {"stereo_points", PaperFigures::kStereoPoints},
+            {"learner_to_stereo", PaperFigures::learner_to_stereo()},
+            {"stereo_share", PaperFigures::stereo_share_percent()}}}};
 }
 
 std::string TallyTableMarkdown(const std::string& title, const ScoreTally& t) {
@@ -143,7 +206,59 @@ std::string TallyTableMarkdown(const std::string& title, const ScoreTally& t) {
   md += "|---|---:|---:|---:|\n";
   md += fmt::format("| percent of errors | {:.1f} | {:.1f} | {:.1f} |\n\n", t.PercentOfErrors(t.unknown),
                     t.PercentOfErrors(t.obstacle_for_ground), t.PercentOfErrors(t.ground_for_obstacle));
+  md += "| True class | Points | Correct | Recall (%) | Unknown | Called the other class |\n";
+  md += "|---|---:|---:|---:|---:|---:|\n";
+  md += fmt::format("| GROUND | {} | {} | {} | {} | {} |\n", t.ground_points, t.ground_correct,
+                    Pct(t.ground_recall()), t.ground_points - t.ground_correct - t.obstacle_for_ground,
+                    t.obstacle_for_ground);
+  md += fmt::format("| OBSTACLE | {} | {} | {} | {} | {} |\n\n", t.obstacle_points, t.obstacle_correct,
+                    Pct(t.obstacle_recall()), t.obstacle_points - t.obstacle_correct - t.ground_for_obstacle,
+                    t.ground_for_obstacle);
+  md += fmt::format("Balanced accuracy {} %; obstacle precision {} %; baselines: always GROUND {:.1f} %, always "
+                    "the majority class ({}) {:.1f} % (balanced accuracy of either: 50 %).\n\n",
+                    Pct(t.balanced_accuracy()), Pct(t.obstacle_precision()), t.always_ground_percent(),
+                    t.majority_class(), t.majority_percent());
   return md;
+}
+
+std::string SummaryTableMarkdown(const EvaluationScores& s) {
+  std::string md = "### Summary, beside the paper\n\n";
+  md += "| Points | Number | Obstacle points | Percent correct | Ground recall | Obstacle recall | Balanced accuracy "
+        "| Always GROUND | Majority class | Paper (% correct, points) |\n";
+  md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  const auto row = [&md](const char* name, const ScoreTally& t, const std::string& paper) {
+    md += fmt::format("| {} | {} | {} | {:.1f} | {} | {} | {} | {:.1f} | {:.1f} | {} |\n", name, t.points,
+                      t.obstacle_points, t.percent_correct(), Pct(t.ground_recall()), Pct(t.obstacle_recall()),
+                      Pct(t.balanced_accuracy()), t.always_ground_percent(), t.majority_percent(), paper);
+  };
+  row("learner, all", s.all,
+      fmt::format("{:.1f} of {} (Table 5)", PaperFigures::learner_percent(), PaperFigures::kLearnerPoints));
+  row("learner, within stereo", s.within_stereo, "-");
+  row("learner, beyond stereo", s.beyond_stereo, "-");
+  row("stereo detection alone", s.stereo_obstacle_detection,
+      fmt::format("{:.1f} of {} (Table 6)", PaperFigures::stereo_percent(), PaperFigures::kStereoPoints));
+  md += fmt::format(
+      "\nLearner / stereo (percent correct over Table 6's): {} here, {:.3f} in the paper (86 % / 91 %: \"learning "
+      "performs 95% optimally\"); beyond stereo / stereo: {}. Points within stereo range: {} % here, {:.1f} % in the "
+      "paper (Table 6's points of Table 5's).\n\n",
+      Ratio(LearnerToStereoRatio(s.all, s.stereo_obstacle_detection)), PaperFigures::learner_to_stereo(),
+      Ratio(LearnerToStereoRatio(s.beyond_stereo, s.stereo_obstacle_detection)),
+      Pct(Percent(s.within_stereo.points, s.all.points)), PaperFigures::stereo_share_percent());
+  return md;
+}
+
+std::string SummaryLine(const EvaluationScores& s) {
+  const ScoreTally& a = s.all;
+  const ScoreTally& b = s.beyond_stereo;
+  return fmt::format(
+      "{} points ({} obstacle), {:.1f} % correct, balanced {} % (ground recall {} %, obstacle recall {} %); beyond "
+      "stereo {} points ({} obstacle): {:.1f} % correct, balanced {} %, obstacle recall {} %; baselines always GROUND "
+      "{:.1f} %, majority {:.1f} %; stereo detection {:.1f} % of {}; learner / stereo {} (paper {:.2f})",
+      a.points, a.obstacle_points, a.percent_correct(), Pct(a.balanced_accuracy()), Pct(a.ground_recall()),
+      Pct(a.obstacle_recall()), b.points, b.obstacle_points, b.percent_correct(), Pct(b.balanced_accuracy()),
+      Pct(b.obstacle_recall()), a.always_ground_percent(), a.majority_percent(),
+      s.stereo_obstacle_detection.percent_correct(), s.stereo_obstacle_detection.points,
+      Ratio(LearnerToStereoRatio(s.all, s.stereo_obstacle_detection)), PaperFigures::learner_to_stereo());
 }
 
 const char* ToString(FeatureSetting setting) {
@@ -171,6 +286,36 @@ void ApplyFeatureSetting(FeatureSetting setting, perception::FeatureWeights* w) 
     case FeatureSetting::kNoColor: w->rg = 0.0, w->gb = 0.0; break;
     case FeatureSetting::kOnlyColor: w->intensity = 0.0, w->lbp = 0.0, w->contrast = 0.0; break;
   }
+}
+
+PaperTable7 PaperTable7Of(FeatureSetting setting) {
+  switch (setting) {
+    case FeatureSetting::kAll: return {85.8, 80.3};  // Tables 3 and 4
+    case FeatureSetting::kNoTexture: return {83.52, 82.35};
+    case FeatureSetting::kNoColor: return {53.26, 76.12};
+    case FeatureSetting::kOnlyColor: return {86.25, 56.40};
+  }
+  return {};
+}
+
+std::string Table7Header() {
+  return "| Features | Points | Obstacle points | % correct | Within stereo | Beyond stereo | Balanced accuracy | "
+         "Obstacle recall | Beyond: balanced accuracy | Beyond: obstacle recall | Errors: unknown / O-for-G / G-for-O "
+         "(% of errors) | Paper Test 7 / Test 9 (% correct) |\n"
+         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|\n";
+}
+
+std::string Table7Row(const std::string& label, FeatureSetting setting, const EvaluationScores& s) {
+  const ScoreTally& a = s.all;
+  const ScoreTally& b = s.beyond_stereo;
+  const PaperTable7 paper = PaperTable7Of(setting);
+  return fmt::format("| {} | {} | {} | {:.1f} | {:.1f} | {:.1f} | {} | {} | {} | {} | {:.1f} / {:.1f} / {:.1f} | "
+                     "{:.1f} / {:.1f} |\n",
+                     label, a.points, a.obstacle_points, a.percent_correct(), s.within_stereo.percent_correct(),
+                     b.percent_correct(), Pct(a.balanced_accuracy()), Pct(a.obstacle_recall()),
+                     Pct(b.balanced_accuracy()), Pct(b.obstacle_recall()), a.PercentOfErrors(a.unknown),
+                     a.PercentOfErrors(a.obstacle_for_ground), a.PercentOfErrors(a.ground_for_obstacle), paper.test7,
+                     paper.test9);
 }
 
 CourseEvaluation EvaluateCourse(const CourseEvaluationOptions& options) {

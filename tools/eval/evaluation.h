@@ -38,18 +38,41 @@
 namespace lagr::tools {
 
 // One table of the paper: points scored, right and wrong, and how wrong.
+// Besides the paper's figures it counts the points of each true class and the
+// correct ones among them, so that a learner can be told from one that calls
+// everything GROUND: per-class recall, balanced accuracy and the trivial
+// baselines (the paper's tables give none of these; its truth was mostly ground).
 struct ScoreTally {
   int64_t points = 0;
   int64_t correct = 0;
   int64_t unknown = 0;              // no class where the truth has one
   int64_t obstacle_for_ground = 0;  // OBSTACLE where the truth is GROUND
   int64_t ground_for_obstacle = 0;  // GROUND where the truth is OBSTACLE
+  int64_t ground_points = 0;        // points whose truth is GROUND
+  int64_t obstacle_points = 0;      // points whose truth is OBSTACLE
+  int64_t ground_correct = 0;       // GROUND where the truth is GROUND
+  int64_t obstacle_correct = 0;     // OBSTACLE where the truth is OBSTACLE
 
   int64_t incorrect() const { return points - correct; }
   double percent_correct() const { return points > 0 ? 100.0 * correct / points : 0.0; }
   double percent_incorrect() const { return points > 0 ? 100.0 * incorrect() / points : 0.0; }
   // Share of the errors, in percent (0 when there are no errors).
   double PercentOfErrors(int64_t count) const { return incorrect() > 0 ? 100.0 * count / incorrect() : 0.0; }
+  // Recall of a class in percent (an unknown counts as missed); nullopt
+  // without a point of that class.
+  std::optional<double> ground_recall() const;
+  std::optional<double> obstacle_recall() const;
+  // Mean of the two recalls, in percent; nullopt unless both classes occur
+  // (a constant answer scores 50 % whatever the class balance).
+  std::optional<double> balanced_accuracy() const;
+  // Of the points called OBSTACLE, the share that are, in percent; nullopt
+  // when none was.
+  std::optional<double> obstacle_precision() const;
+  // Percent correct of the trivial baselines: always GROUND, and always the
+  // class most of the points have (ties: GROUND).
+  double always_ground_percent() const { return points > 0 ? 100.0 * ground_points / points : 0.0; }
+  double majority_percent() const;
+  const char* majority_class() const { return obstacle_points > ground_points ? "OBSTACLE" : "GROUND"; }
 
   // Tallies one point: `predicted` against `truth` (kGround or kObstacle).
   void Add(sim::TrueClass truth, perception::WindowClass predicted);
@@ -104,12 +127,42 @@ perception::WindowClass ToWindowClass(perception::PointLabel label);
 // eval.json: {"all": {...}, "within_stereo": ..., "beyond_stereo": ...,
 // "stereo_obstacle_detection": ...}, each with points, correct, incorrect,
 // percent_correct and errors {unknown, obstacle_for_ground,
-// ground_for_obstacle} in percent of the errors.
+// ground_for_obstacle} in percent of the errors; per class {ground, obstacle}
+// points, correct and recall; balanced_accuracy, obstacle_precision and
+// baselines {always_ground, majority, majority_class} (null where undefined).
+// ScoresToJson adds `within_stereo_share` (percent of the points) and
+// `paper`: the paper's figures and the learner / stereo ratios.
 nlohmann::json TallyToJson(const ScoreTally& tally);
 nlohmann::json ScoresToJson(const EvaluationScores& scores);
 
-// The paper's table layout (Tables 1-5, 6) for one tally, as Markdown.
+// The paper's cumulative figures (§5, Tables 5 and 6) that `lagr eval` sets
+// its own beside.
+struct PaperFigures {
+  static constexpr int64_t kLearnerPoints = 5701;  // Table 5
+  static constexpr int64_t kLearnerCorrect = 4905;
+  static constexpr int64_t kStereoPoints = 1663;   // Table 6
+  static constexpr int64_t kStereoCorrect = 1512;
+  static double learner_percent() { return 100.0 * kLearnerCorrect / kLearnerPoints; }  // 86.0
+  static double stereo_percent() { return 100.0 * kStereoCorrect / kStereoPoints; }     // 90.9
+  // "learning performs 95% optimally": the learner's share of stereo's score.
+  static double learner_to_stereo() { return learner_percent() / stereo_percent(); }   // 0.946
+  // "only about 30% of ground truth points could be classified" by stereo.
+  static double stereo_share_percent() { return 100.0 * kStereoPoints / kLearnerPoints; }  // 29.2
+};
+
+// Learner percent correct over stereo detection's (both on their own points,
+// as the paper's Table 5 over Table 6); nullopt without stereo points.
+std::optional<double> LearnerToStereoRatio(const ScoreTally& learner, const ScoreTally& stereo);
+
+// The paper's table layout (Tables 1-5, 6) for one tally, as Markdown, with
+// the per-class table after it.
 std::string TallyTableMarkdown(const std::string& title, const ScoreTally& tally);
+// One row per tally: points, obstacle share, percent correct, per-class
+// recall, balanced accuracy and the baselines, with the paper's figures (its
+// Tables 5 and 6) and the learner / stereo ratio.
+std::string SummaryTableMarkdown(const EvaluationScores& scores);
+// The one-line summary `lagr eval` prints per setting.
+std::string SummaryLine(const EvaluationScores& scores);
 
 }  // namespace lagr::tools
 
@@ -142,5 +195,20 @@ struct CourseEvaluation {
 };
 
 CourseEvaluation EvaluateCourse(const CourseEvaluationOptions& options);
+
+// The paper's Table 7 figures (percent correct, Test 7 and Test 9) of a
+// setting; `all` is Tables 3 and 4.
+struct PaperTable7 {
+  double test7 = 0.0;
+  double test9 = 0.0;
+};
+PaperTable7 PaperTable7Of(FeatureSetting setting);
+
+// The feature ablation as Markdown, one row per setting (`label` names it,
+// e.g. with its threshold): points, percent correct overall, within and
+// beyond stereo, balanced accuracy and obstacle recall overall and beyond
+// stereo, the error split, and the paper's figures for the setting.
+std::string Table7Header();
+std::string Table7Row(const std::string& label, FeatureSetting setting, const EvaluationScores& scores);
 
 }  // namespace lagr::tools

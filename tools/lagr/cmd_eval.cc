@@ -37,6 +37,7 @@ std::string TablesMarkdown(const std::string& world, FeatureSetting features, co
   md += TallyTableMarkdown("Learned classification beyond stereo range", s.beyond_stereo);
   md += TallyTableMarkdown("Stereo obstacle detection alone, within its range (cf. Table 6)",
                            s.stereo_obstacle_detection);
+  md += SummaryTableMarkdown(s);
   return md;
 }
 
@@ -96,9 +97,7 @@ CommandRun SetUpEval(CLI::App& app) {
       settings = {ParseFeatureSetting(args->features)};
     }
     CreateOutputDirectory(args->out);
-    std::string table7 =
-        "# Feature ablation (cf. Table 7)\n\n| Features | Points | Percent correct | Within stereo | Beyond stereo "
-        "| Unknown (% of errors) | Obstacle for Ground | Ground for Obstacle |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    std::string table7 = "# Feature ablation (cf. Table 7; each setting its own drive)\n\n" + Table7Header();
     nlohmann::json ablation_json;
     for (FeatureSetting f : settings) {
       CourseEvaluationOptions o;
@@ -112,16 +111,8 @@ CommandRun SetUpEval(CLI::App& app) {
       const CourseEvaluation e = EvaluateCourse(o);
       WriteOne(o.out_dir, args->world, f, scoring, e);
       const EvaluationScores& s = e.scores;
-      fmt::print("{} ({}): {} points, {:.1f} % correct (within stereo {:.1f} %, beyond {:.1f} %); stereo obstacle "
-                 "detection {:.1f} % of {}; wall {:.0f} s\n",
-                 args->world, ToString(f), s.all.points, s.all.percent_correct(), s.within_stereo.percent_correct(),
-                 s.beyond_stereo.percent_correct(), s.stereo_obstacle_detection.percent_correct(),
-                 s.stereo_obstacle_detection.points, e.wall_s);
-      table7 += fmt::format("| {} | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {:.1f} |\n", ToString(f),
-                            s.all.points, s.all.percent_correct(), s.within_stereo.percent_correct(),
-                            s.beyond_stereo.percent_correct(), s.all.PercentOfErrors(s.all.unknown),
-                            s.all.PercentOfErrors(s.all.obstacle_for_ground),
-                            s.all.PercentOfErrors(s.all.ground_for_obstacle));
+      fmt::print("{} ({}): {}; wall {:.0f} s\n", args->world, ToString(f), SummaryLine(s), e.wall_s);
+      table7 += Table7Row(ToString(f), f, s);
       ablation_json[ToString(f)] = ScoresToJson(s);
     }
     if (ablation) {
