@@ -48,6 +48,7 @@ TEST(CourseResultsTest, JsonRecordsTheComponentsInForce) {
   r.components = onboard::ParseOnboardMode("learn-no-far").components;
   r.models_path = "other.lagrmem";
   r.start_models = 12;
+  r.models_digest = "00112233445566ff";
   const nlohmann::json j = ToJson(r);
   EXPECT_EQ(j["mode"], "learn-no-far");
   const nlohmann::json expected = {{"memory", true}, {"appearance", true}, {"far", false},
@@ -55,7 +56,9 @@ TEST(CourseResultsTest, JsonRecordsTheComponentsInForce) {
   EXPECT_EQ(j["components"], expected);
   EXPECT_EQ(j["models_file"], "other.lagrmem");
   EXPECT_EQ(j["start_models"], 12);
+  EXPECT_EQ(j["models_digest"], "00112233445566ff");
   EXPECT_TRUE(ToJson(ThreeRuns(1, 1, 1))["models_file"].is_null());
+  EXPECT_TRUE(ToJson(ThreeRuns(1, 1, 1))["models_digest"].is_null());
 }
 
 TEST(CourseResultsTest, RatioIsNullWithOneRun) {

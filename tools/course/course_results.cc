@@ -106,6 +106,7 @@ nlohmann::json ToJson(const CourseResults& r) {
           {"components", components},
           {"models_file", r.models_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.models_path)},
           {"start_models", r.start_models},
+          {"models_digest", r.models_digest.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.models_digest)},
           {"seed", r.seed},
           {"no_stereo_runs", r.no_stereo_runs},
           {"straight_line_m", r.straight_line_m},

@@ -49,6 +49,7 @@ struct CourseResults {
   onboard::LearningComponents components = onboard::LearningComponents::All();  // in force
   std::string models_path;          // --models: run 1 started with this file's learner models
   int start_models = 0;             // learner models at the start of run 1 (from --models or --memory)
+  std::string models_digest;        // --models: hex FNV-1a 64 of the learner state taken from the file
   uint64_t seed = 0;
   std::vector<int> no_stereo_runs;
   std::vector<RunResult> runs;

@@ -139,6 +139,9 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
     stack.LoadModels(planner::LoadMemoryFile(options.models_path, onboard_config.planner.world_model),
                      options.models_path);
   }
+  // The models' identity, for the log and results.json (the file may be rewritten later).
+  const std::string models_digest =
+      options.models_path.empty() ? std::string() : fmt::format("{:016x}", stack.LearnerStateDigest());
   if (options.mode.oracle) FillWorldModelFromTruth(stack.world_model(), truth);
 
   // The observers, in the order they are called.
@@ -146,7 +149,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   if (options.record) {
     owned.push_back(std::make_unique<LogRecorder>(
         out_dir + "/robot_log.db",
-        LogRecorderSetup{world.name, options.mode, options.models_path.empty() ? "" : fmt::format("{:016x}", stack.LearnerStateDigest()), task,
+        LogRecorderSetup{world.name, options.mode, models_digest, task,
                          ReadFileToString(vehicle_yaml), ReadFileToString(planner_yaml), ideal_depth}));
   }
   if (options.trace) owned.push_back(std::make_unique<TraceWriter>(out_dir + "/trace.csv"));
@@ -180,6 +183,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   results.components = options.mode.components;
   results.models_path = options.models_path;
   results.start_models = stack.learner().library().prime_count();
+  results.models_digest = models_digest;
   results.seed = seed;
   results.no_stereo_runs = options.no_stereo_runs;
   results.straight_line_m = (world.course.goal_m - world.course.start_m).norm();
