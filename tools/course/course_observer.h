@@ -20,6 +20,15 @@
 
 namespace lagr::tools {
 
+// Before run 1, the onboard stack built: what the robot is told and how its
+// software is configured (an evaluation builds shadow stacks from these).
+struct CourseStartView {
+  const CourseTask* task = nullptr;
+  const onboard::OnboardConfig* config = nullptr;
+  const onboard::OnboardMode* mode = nullptr;
+  const onboard::OnboardStack* stack = nullptr;
+};
+
 // The stack right after it processed a camera tick.
 struct CameraTickView {
   int run = 1;
@@ -52,6 +61,7 @@ class CourseObserver {
   virtual ~CourseObserver() = default;
   // True if OnCameraTick needs the left eyes' truth (depth and labels).
   virtual bool wants_camera_truth() const { return false; }
+  virtual void OnCourseStart(const CourseStartView& /*view*/) {}
   // Every message of the input stream, as the stack receives it (after it has).
   virtual void OnInput(int /*run*/, const RobotInput& /*input*/) {}
   // Every output of the stack at a control tick (as a log records it).

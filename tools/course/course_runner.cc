@@ -172,6 +172,9 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   const bool with_truth = std::any_of(observers.begin(), observers.end(),
                                       [](const CourseObserver* o) { return o->wants_camera_truth(); });
 
+  const CourseStartView start{&task, &onboard_config, &options.mode, &stack};
+  for (CourseObserver* o : observers) o->OnCourseStart(start);
+
   CourseRunOutput output;
   output.out_dir = out_dir;
   CourseResults& results = output.results;

@@ -318,6 +318,20 @@ std::string Table7Row(const std::string& label, FeatureSetting setting, const Ev
                      paper.test9);
 }
 
+void ScoreCameraTick(const onboard::OnboardStack& stack, const std::vector<sim::RenderedView>& left_truth,
+                     Evaluator& evaluator) {
+  const auto& learner = stack.learner();
+  const auto& classes = learner.last_classifications();
+  const auto& labels = learner.last_labels();
+  const auto& ranges = stack.last_ranges();
+  const std::size_t pairs = left_truth.size();
+  if (classes.size() != pairs || labels.size() != pairs || ranges.size() != pairs) {
+    throw std::logic_error(fmt::format("evaluation: {} truth views but {} classifications, {} label images, {} ranges",
+                                       pairs, classes.size(), labels.size(), ranges.size()));
+  }
+  for (std::size_t k = 0; k < pairs; ++k) evaluator.ScoreView(left_truth[k].labels, classes[k], &ranges[k], &labels[k]);
+}
+
 CourseEvaluation EvaluateCourse(const CourseEvaluationOptions& options) {
   options.scoring.Validate();
   Evaluator evaluator(options.scoring);
@@ -333,20 +347,7 @@ CourseEvaluation EvaluateCourse(const CourseEvaluationOptions& options) {
   run.operator_views_per_run = 0;
   const FeatureSetting features = options.features;
   run.adjust_perception = [features](perception::PerceptionOptions& p) { ApplyFeatureSetting(features, &p.weights); };
-  CameraTickHook hook([&evaluator](const CameraTickView& obs) {
-    const auto& learner = obs.stack->learner();
-    const auto& classes = learner.last_classifications();
-    const auto& labels = learner.last_labels();
-    const auto& ranges = obs.stack->last_ranges();
-    const std::size_t pairs = obs.left_truth->size();
-    if (classes.size() != pairs || labels.size() != pairs || ranges.size() != pairs) {
-      throw std::logic_error(fmt::format("evaluation: {} truth views but {} classifications, {} label images, {} ranges",
-                                         pairs, classes.size(), labels.size(), ranges.size()));
-    }
-    for (std::size_t k = 0; k < pairs; ++k) {
-      evaluator.ScoreView((*obs.left_truth)[k].labels, classes[k], &ranges[k], &labels[k]);
-    }
-  });
+  CameraTickHook hook([&evaluator](const CameraTickView& obs) { ScoreCameraTick(*obs.stack, *obs.left_truth, evaluator); });
   run.observers = {&hook};
   const CourseRunOutput out = RunCourse(run);
   CourseEvaluation result;

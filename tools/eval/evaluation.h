@@ -25,6 +25,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -34,6 +35,7 @@
 #include "perception/stereo/range_image.h"
 #include "perception/learner/window_classifier.h"
 #include "sim/render/renderer.h"
+#include "vehicle/onboard/onboard_stack.h"
 
 namespace lagr::tools {
 
@@ -195,6 +197,13 @@ struct CourseEvaluation {
 };
 
 CourseEvaluation EvaluateCourse(const CourseEvaluationOptions& options);
+
+// Scores what `stack` made of the camera tick it just processed (its
+// learner's window classes and stereo labels) against the tick's left-eye
+// truth, one view per stereo pair. Throws std::logic_error when the counts
+// of views differ.
+void ScoreCameraTick(const onboard::OnboardStack& stack, const std::vector<sim::RenderedView>& left_truth,
+                     Evaluator& evaluator);
 
 // The paper's Table 7 figures (percent correct, Test 7 and Test 9) of a
 // setting; `all` is Tables 3 and 4.

@@ -1,16 +1,18 @@
 // `lagr eval WORLD --out DIR [--points-per-frame N|all] [--features all|no-texture|no-color|only-color|ablation]
-//             [--seed N] [--vehicle FILE]`
+//             [--seed N] [--vehicle FILE] [--fixed-drive [--thresholds T1,T2,...]]`
 // Evaluation against true labels (§5): the course driven once by the learner
 // from an empty start, N random scorable pixels of every left image compared
 // with the truth (tools/eval/evaluation.h). Writes DIR/eval.json and DIR/eval.md
 // (the paper's Tables 1-6; with --features ablation all four settings, each in
-// DIR/<setting>/, and Table 7).
+// DIR/<setting>/, and Table 7). With --fixed-drive the course is driven once
+// and every setting scored on its frames (tools/eval/fixed_drive.h).
 #include <chrono>
 
 #include <fmt/format.h>
 
 #include "tools/lagr/command_registry.h"
 #include "tools/eval/evaluation.h"
+#include "tools/eval/fixed_drive.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/config_error.h"
 
@@ -63,6 +65,8 @@ CommandRun SetUpEval(CLI::App& app) {
     uint64_t seed = 1;
     std::string vehicle;
     bool quiet = false;
+    bool fixed_drive = false;
+    std::vector<double> thresholds;
   };
   auto args = std::make_shared<Args>();
   app.add_option("world", args->world, "World file or name in worlds/")->required();
@@ -73,6 +77,14 @@ CommandRun SetUpEval(CLI::App& app) {
   app.add_option("--seed", args->seed, "Seed of the pixel sampling (default 1)");
   app.add_option("--vehicle", args->vehicle, "Vehicle file (default vehicle/lagr.yaml): the learner's perception: keys");
   app.add_flag("--quiet", args->quiet, "No progress lines");
+  auto* fixed = app.add_flag("--fixed-drive", args->fixed_drive,
+                             "Drive once (the vehicle file's learner, recorded) and score every --features setting "
+                             "(and --thresholds) on that drive's frames: Table 7 without route differences");
+  app.add_option("--thresholds", args->thresholds,
+                 "With --fixed-drive: accept thresholds to score each setting with, e.g. 0.25,0.35,0.45 "
+                 "(default: the vehicle file's)")
+      ->delimiter(',')
+      ->needs(fixed);
   return [args]() {
     EvaluationOptions scoring;
     scoring.seed = args->seed;
@@ -97,6 +109,25 @@ CommandRun SetUpEval(CLI::App& app) {
       settings = {ParseFeatureSetting(args->features)};
     }
     CreateOutputDirectory(args->out);
+    if (args->fixed_drive) {
+      FixedDriveOptions o;
+      o.world = args->world;
+      o.out_dir = args->out;
+      o.variants = VariantGrid(settings, args->thresholds);
+      o.scoring = scoring;
+      o.vehicle_yaml = args->vehicle;
+      o.progress = !args->quiet;
+      const FixedDriveEvaluation e = EvaluateFixedDrive(o);
+      fmt::print("{} drive (reached goal {}, {:.1f} s): {}\n", args->world, e.reached_goal ? "yes" : "no", e.time_s,
+                 SummaryLine(e.drive));
+      for (std::size_t k = 0; k < o.variants.size(); ++k) {
+        fmt::print("{} ({}): {}\n", args->world, o.variants[k].Label(), SummaryLine(e.variants[k]));
+      }
+      WriteFileAtomically(args->out + "/eval.json", FixedDriveToJson(o, e).dump(2) + "\n");
+      WriteFileAtomically(args->out + "/eval.md", FixedDriveMarkdown(o, e));
+      fmt::print("wrote {0}/eval.json, {0}/eval.md; the drive: {1}\n", args->out, e.log_path);
+      return 0;
+    }
     std::string table7 = "# Feature ablation (cf. Table 7; each setting its own drive)\n\n" + Table7Header();
     nlohmann::json ablation_json;
     for (FeatureSetting f : settings) {

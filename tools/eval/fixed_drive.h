@@ -1,0 +1,68 @@
+// Fixed-drive evaluation (§5 of Shneier et al., Table 7): the course is driven
+// once, by the learner with the vehicle file's settings, and every learner
+// setting to compare (a feature setting of Table 7, an accept threshold) is
+// scored on the frames of that one drive, so the differences between the
+// settings are theirs alone and not those of the routes each would have
+// driven. The paper did the same by playing its logs back through the learner.
+//
+// How: each setting is a shadow onboard stack, built from the course's task
+// and configuration with only its perception options changed, fed the
+// driving stack's input stream message by message (the same camera images,
+// navigation readings and ticks a replay of the drive's log would give it);
+// its commands are dropped. After each camera tick every shadow's window
+// classes are scored against the same left-eye truth of that tick, with the
+// same seeded pixel draw, so all settings score the same points. The drive
+// itself is recorded (robot_log.db, `lagr replay` checks it).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tools/eval/evaluation.h"
+
+namespace lagr::tools {
+
+// One learner setting to score.
+struct LearnerVariant {
+  FeatureSetting features = FeatureSetting::kAll;
+  std::optional<double> accept_threshold;  // default: the vehicle file's
+
+  std::string Label() const;  // "all", "no-color, accept 0.25"
+  // The variant's learner options from the drive's.
+  void Apply(perception::PerceptionOptions* perception) const;
+};
+
+// Every feature setting times every threshold (none: the vehicle file's).
+std::vector<LearnerVariant> VariantGrid(const std::vector<FeatureSetting>& features,
+                                        const std::vector<double>& accept_thresholds);
+
+struct FixedDriveOptions {
+  std::string world = "field";
+  std::string out_dir;        // the drive's results.json and robot_log.db
+  std::vector<LearnerVariant> variants;
+  EvaluationOptions scoring;
+  std::optional<uint64_t> course_seed;
+  std::string vehicle_yaml;
+  bool progress = false;
+
+  void Validate() const;  // throws ConfigError
+};
+
+struct FixedDriveEvaluation {
+  EvaluationScores drive;                 // the driving learner's own scores
+  std::vector<EvaluationScores> variants;  // per FixedDriveOptions::variants
+  bool reached_goal = false;
+  double time_s = 0.0;  // simulated, run 1
+  double wall_s = 0.0;
+  std::string log_path;
+};
+
+FixedDriveEvaluation EvaluateFixedDrive(const FixedDriveOptions& options);
+
+// eval.json of a fixed drive: the drive's scores and per variant its label,
+// features, threshold and scores; and the Table 7 layout as Markdown.
+nlohmann::json FixedDriveToJson(const FixedDriveOptions& options, const FixedDriveEvaluation& e);
+std::string FixedDriveMarkdown(const FixedDriveOptions& options, const FixedDriveEvaluation& e);
+
+}  // namespace lagr::tools
