@@ -28,10 +28,10 @@ TEST(FixedDriveCourseTest, EverySettingIsScoredOnTheSamePointsOfOneDrive) {
                 {FeatureSetting::kAll, 0.2}};
   const FixedDriveEvaluation e = EvaluateFixedDrive(o);
   ASSERT_EQ(e.variants.size(), 3u);
-  const EvaluationScores& d = e.drive;
+  const EvaluationScores& d = e.drive.scores;
   std::printf("drive: %s\n", SummaryLine(d).c_str());
   for (std::size_t k = 0; k < 3; ++k) std::printf("%s: %s\n", o.variants[k].Label().c_str(), SummaryLine(e.variants[k]).c_str());
-  EXPECT_TRUE(e.reached_goal);
+  EXPECT_TRUE(e.drive.reached_goal);
   EXPECT_GT(d.frames, 300);
   EXPECT_GT(d.all.points, 900);
   EXPECT_GT(d.all.obstacle_points, 30) << "quick has obstacles in view";

@@ -332,32 +332,43 @@ void ScoreCameraTick(const onboard::OnboardStack& stack, const std::vector<sim::
   for (std::size_t k = 0; k < pairs; ++k) evaluator.ScoreView(left_truth[k].labels, classes[k], &ranges[k], &labels[k]);
 }
 
-CourseEvaluation EvaluateCourse(const CourseEvaluationOptions& options) {
-  options.scoring.Validate();
-  Evaluator evaluator(options.scoring);
+CourseRunOptions EvaluationCourseRun(const std::string& world, const std::string& out_dir,
+                                     std::optional<uint64_t> course_seed, const std::string& vehicle_yaml,
+                                     bool progress) {
   CourseRunOptions run;
-  run.world = options.world;
+  run.world = world;
   run.runs = 1;
-  run.out_dir = options.out_dir;
-  run.seed = options.course_seed;
-  run.vehicle_yaml = options.vehicle_yaml;
+  run.out_dir = out_dir;
+  run.seed = course_seed;
+  run.vehicle_yaml = vehicle_yaml;
   run.mode = onboard::LearnMode();  // the learner from an empty start: no memory file
-  run.progress = options.progress;
+  run.progress = progress;
   run.write_report = false;
   run.operator_views_per_run = 0;
-  const FeatureSetting features = options.features;
-  run.adjust_perception = [features](perception::PerceptionOptions& p) { ApplyFeatureSetting(features, &p.weights); };
-  CameraTickHook hook([&evaluator](const CameraTickView& obs) { ScoreCameraTick(*obs.stack, *obs.left_truth, evaluator); });
-  run.observers = {&hook};
-  const CourseRunOutput out = RunCourse(run);
+  return run;
+}
+
+CourseEvaluation RunOneOf(const CourseRunOutput& out, const EvaluationScores& scores) {
   CourseEvaluation result;
-  result.scores = evaluator.scores();
+  result.scores = scores;
   if (!out.results.runs.empty()) {
     result.reached_goal = out.results.runs.front().reached_goal;
     result.time_s = out.results.runs.front().time_s;
     result.wall_s = out.results.runs.front().wall_s;
   }
   return result;
+}
+
+CourseEvaluation EvaluateCourse(const CourseEvaluationOptions& options) {
+  options.scoring.Validate();
+  Evaluator evaluator(options.scoring);
+  CourseRunOptions run = EvaluationCourseRun(options.world, options.out_dir, options.course_seed,
+                                             options.vehicle_yaml, options.progress);
+  const FeatureSetting features = options.features;
+  run.adjust_perception = [features](perception::PerceptionOptions& p) { ApplyFeatureSetting(features, &p.weights); };
+  CameraTickHook hook([&evaluator](const CameraTickView& obs) { ScoreCameraTick(*obs.stack, *obs.left_truth, evaluator); });
+  run.observers = {&hook};
+  return RunOneOf(RunCourse(run), evaluator.scores());
 }
 
 }  // namespace lagr::tools

@@ -35,6 +35,7 @@
 #include "perception/stereo/range_image.h"
 #include "perception/learner/window_classifier.h"
 #include "sim/render/renderer.h"
+#include "tools/course/course_runner.h"
 #include "vehicle/onboard/onboard_stack.h"
 
 namespace lagr::tools {
@@ -197,6 +198,14 @@ struct CourseEvaluation {
 };
 
 CourseEvaluation EvaluateCourse(const CourseEvaluationOptions& options);
+
+// The course an evaluation drives: run 1 only, in learn mode from an empty
+// start, no report.
+CourseRunOptions EvaluationCourseRun(const std::string& world, const std::string& out_dir,
+                                     std::optional<uint64_t> course_seed, const std::string& vehicle_yaml,
+                                     bool progress);
+// `scores` with run 1's outcome from `out`.
+CourseEvaluation RunOneOf(const CourseRunOutput& out, const EvaluationScores& scores);
 
 // Scores what `stack` made of the camera tick it just processed (its
 // learner's window classes and stereo labels) against the tick's left-eye

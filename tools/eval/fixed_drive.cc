@@ -94,28 +94,15 @@ class ShadowScorer : public CourseObserver {
 FixedDriveEvaluation EvaluateFixedDrive(const FixedDriveOptions& options) {
   options.Validate();
   ShadowScorer scorer(options.variants, options.scoring);
-  CourseRunOptions run;
-  run.world = options.world;
-  run.runs = 1;
-  run.out_dir = options.out_dir;
-  run.seed = options.course_seed;
-  run.vehicle_yaml = options.vehicle_yaml;
-  run.mode = onboard::LearnMode();  // the learner from an empty start, as in EvaluateCourse
-  run.record = true;                // the drive, for `lagr replay`
-  run.progress = options.progress;
-  run.write_report = false;
-  run.operator_views_per_run = 0;
+  CourseRunOptions run = EvaluationCourseRun(options.world, options.out_dir, options.course_seed,
+                                             options.vehicle_yaml, options.progress);
+  run.record = true;  // the drive, for `lagr replay`
   run.observers = {&scorer};
   const CourseRunOutput out = RunCourse(run);
   FixedDriveEvaluation result;
-  result.drive = scorer.drive().scores();
+  result.drive = RunOneOf(out, scorer.drive().scores());
   for (const Evaluator& e : scorer.evaluators()) result.variants.push_back(e.scores());
   result.log_path = out.out_dir + "/robot_log.db";
-  if (!out.results.runs.empty()) {
-    result.reached_goal = out.results.runs.front().reached_goal;
-    result.time_s = out.results.runs.front().time_s;
-    result.wall_s = out.results.runs.front().wall_s;
-  }
   return result;
 }
 
@@ -133,10 +120,10 @@ nlohmann::json FixedDriveToJson(const FixedDriveOptions& o, const FixedDriveEval
           {"fixed_drive", true},
           {"points_per_frame", o.scoring.all_pixels ? nlohmann::json("all") : nlohmann::json(o.scoring.points_per_frame)},
           {"seed", o.scoring.seed},
-          {"reached_goal", e.reached_goal},
-          {"time_s", e.time_s},
+          {"reached_goal", e.drive.reached_goal},
+          {"time_s", e.drive.time_s},
           {"log", e.log_path},
-          {"drive", ScoresToJson(e.drive)},
+          {"drive", ScoresToJson(e.drive.scores)},
           {"variants", variants}};
 }
 
@@ -146,17 +133,17 @@ std::string FixedDriveMarkdown(const FixedDriveOptions& o, const FixedDriveEvalu
       "One drive in learn mode from an empty start, by the vehicle file's learner ({} views scored; reached goal {}, "
       "{:.1f} s simulated; log {}). Every setting below learned and classified on the frames of that drive, from "
       "an empty start, and was scored on the same points ({}), so their differences are the settings' alone.\n\n",
-      e.drive.frames, e.reached_goal ? "yes" : "no", e.time_s, e.log_path,
+      e.drive.scores.frames, e.drive.reached_goal ? "yes" : "no", e.drive.time_s, e.log_path,
       o.scoring.all_pixels ? std::string("every scorable pixel")
                            : fmt::format("{} random scorable pixel(s) per left image and frame, seed {}",
                                          o.scoring.points_per_frame, o.scoring.seed));
   md += Table7Header();
-  md += Table7Row("(the drive's own learner)", FeatureSetting::kAll, e.drive);
+  md += Table7Row("(the drive's own learner)", FeatureSetting::kAll, e.drive.scores);
   for (std::size_t k = 0; k < o.variants.size(); ++k) {
     md += Table7Row(o.variants[k].Label(), o.variants[k].features, e.variants.at(k));
   }
   md += "\n";
-  md += SummaryTableMarkdown(e.drive);
+  md += SummaryTableMarkdown(e.drive.scores);
   return md;
 }
 

@@ -50,11 +50,8 @@ struct FixedDriveOptions {
 };
 
 struct FixedDriveEvaluation {
-  EvaluationScores drive;                 // the driving learner's own scores
+  CourseEvaluation drive;                  // the drive, and its learner's own scores
   std::vector<EvaluationScores> variants;  // per FixedDriveOptions::variants
-  bool reached_goal = false;
-  double time_s = 0.0;  // simulated, run 1
-  double wall_s = 0.0;
   std::string log_path;
 };
 

@@ -118,8 +118,8 @@ CommandRun SetUpEval(CLI::App& app) {
       o.vehicle_yaml = args->vehicle;
       o.progress = !args->quiet;
       const FixedDriveEvaluation e = EvaluateFixedDrive(o);
-      fmt::print("{} drive (reached goal {}, {:.1f} s): {}\n", args->world, e.reached_goal ? "yes" : "no", e.time_s,
-                 SummaryLine(e.drive));
+      fmt::print("{} drive (reached goal {}, {:.1f} s): {}\n", args->world, e.drive.reached_goal ? "yes" : "no",
+                 e.drive.time_s, SummaryLine(e.drive.scores));
       for (std::size_t k = 0; k < o.variants.size(); ++k) {
         fmt::print("{} ({}): {}\n", args->world, o.variants[k].Label(), SummaryLine(e.variants[k]));
       }
