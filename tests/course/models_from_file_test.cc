@@ -102,7 +102,7 @@ TEST(ModelsFromFileTest, RunOneStartsWithTheFilesModelsAndAnEmptyWorldModel) {
   EXPECT_EQ(b.start_models, n);
   ASSERT_TRUE(warm_tick.seen_ && cold_tick.seen_);
   EXPECT_GE(warm_tick.models_, n) << "the first tick can only add models to the file's";
-  EXPECT_EQ(cold_tick.models_ < n, true) << "the cold course had not learned all of them by its first tick";
+  EXPECT_LT(cold_tick.models_, n) << "the cold course had not learned all of them by its first tick";
   EXPECT_EQ(warm_tick.control_ticks_before_, cold_tick.control_ticks_before_);
   EXPECT_EQ(warm_tick.driven_paths_, 0u);
   EXPECT_TRUE(warm_tick.world_model_ == cold_tick.world_model_)
