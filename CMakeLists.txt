@@ -151,10 +151,13 @@ lagr_library(lagr_course tools/course
              PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 lagr_library(lagr_eval tools/eval PUBLIC lagr_course)
 lagr_library(lagr_drive tools/drive PUBLIC lagr_vehicle lagr_perception)
+# Course generators: LAGR-style worlds from a family and a seed, written as
+# world files; plain data and YAML, no simulator (sweeps generate worlds too).
+lagr_library(lagr_generate tools/generate PUBLIC lagr_common)
 # Sweeps: many courses as child processes, their statistics (bootstrap
 # intervals of few runs) and the summary; no simulator in them.
 lagr_library(lagr_stats tools/stats PUBLIC lagr_common)
-lagr_library(lagr_sweep tools/sweep PUBLIC lagr_stats lagr_common nlohmann_json::nlohmann_json)
+lagr_library(lagr_sweep tools/sweep PUBLIC lagr_stats lagr_common lagr_generate nlohmann_json::nlohmann_json)
 
 # The `lagr` program: main.cc, one file per subcommand (cmd_*.cc) and benchmark
 # (tools/bench/bench_*.cc), each registering itself, so adding one never touches main.cc.
@@ -162,7 +165,8 @@ file(GLOB LAGR_PROGRAM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/lagr/
 add_executable(lagr ${LAGR_PROGRAM_SOURCES})
 lagr_include_root(lagr PRIVATE tools/lagr)
 lagr_include_root(lagr PRIVATE tools/bench)
-target_link_libraries(lagr PRIVATE lagr_course lagr_eval lagr_replay lagr_drive lagr_sweep CLI11::CLI11 benchmark::benchmark)
+target_link_libraries(lagr PRIVATE lagr_course lagr_eval lagr_replay lagr_drive lagr_sweep lagr_generate CLI11::CLI11
+                      benchmark::benchmark)
 
 # ---- Data files and the install ------------------------------------------------
 # The program finds its data in share/lagr beside its bin/ (tools/common/data_dir.h).
