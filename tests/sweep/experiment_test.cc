@@ -4,12 +4,16 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "tests/support/program_run.h"
 #include "tools/common/config_error.h"
+#include "tools/generate/course_family.h"
+#include "tools/generate/world_yaml.h"
+#include "tools/sweep/sweep_cell.h"
 
 namespace lagr::tools {
 namespace {
@@ -99,6 +103,60 @@ void ExpectErrors(const std::vector<BadFile>& cases) {
     const std::string error = ErrorOf(c.yaml);
     EXPECT_EQ(c.prefix ? error.substr(0, c.error.size()) : error, c.error) << c.yaml;
   }
+}
+
+// `{family: F, seeds: S}` names generated worlds: one a seed, FAMILY-SEED,
+// written into the sweep folder's worlds/ with the generator's bytes.
+TEST(ExperimentTest, GeneratedWorldsAreNamedFamilyAndSeedAndWrittenIntoTheSweepFolder) {
+  const std::string dir = lagr::test_support::FreshDir("experiment_generated");
+  const std::string path = Write(dir, "exp.yaml",
+                                 "worlds: [quick, {family: barrier, seeds: {from: 1001, to: 1003}}, {family: lane, "
+                                 "seeds: [1500]}]\nmodes: [learn]\nseeds: [1, 2]\n");
+  Experiment x = LoadExperiment(path);
+  ASSERT_EQ(x.worlds.size(), 5u);
+  EXPECT_FALSE(x.worlds[0].generated());
+  EXPECT_EQ(x.worlds[1].name, "barrier-1001");
+  EXPECT_EQ(x.worlds[3].name, "barrier-1003");
+  EXPECT_EQ(x.worlds[3].generator_seed, 1003u);
+  EXPECT_EQ(x.worlds[4].name, "lane-1500");
+  EXPECT_EQ(x.worlds[4].family, "lane");
+  EXPECT_TRUE(x.worlds[4].argument.empty()) << "no file before the sweep folder is known";
+
+  const std::string sweep = dir + "/sweep";
+  PlaceGeneratedWorlds(x, sweep);
+  const std::string file = std::filesystem::absolute(sweep + "/worlds/barrier-1001.yaml").lexically_normal().string();
+  EXPECT_EQ(x.worlds[1].argument, file);
+  EXPECT_EQ(x.worlds[0].argument, "quick");
+  EXPECT_FALSE(std::filesystem::exists(file)) << "placing writes nothing";
+  WriteGeneratedWorlds(x);
+  std::ifstream in(file);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(bytes, generate::WorldYaml(generate::GenerateWorld("barrier", 1001)));
+  EXPECT_TRUE(std::filesystem::is_regular_file(sweep + "/worlds/lane-1500.yaml"));
+  // The cells run `lagr course` on that file: 5 worlds x 1 mode x 2 seeds.
+  const std::vector<SweepCell> cells = ExpandCells(x);
+  ASSERT_EQ(cells.size(), 10u);
+  EXPECT_EQ(cells[2].course_args.at(1), file);
+  EXPECT_EQ(cells[2].world, "barrier-1001");
+}
+
+TEST(ExperimentTest, BadGeneratedWorldsNameFileLineAndKey) {
+  ExpectErrors({
+      {"worlds: [{family: maze, seeds: [1]}]\nmodes: [learn]\nseeds: [1]\n",
+       "x.yaml:1:11: worlds[0].family: no course family 'maze'; the families are: barrier, cul-de-sac, lane, grass, "
+       "mixed"},
+      {"worlds: [{family: barrier}]\nmodes: [learn]\nseeds: [1]\n",
+       "x.yaml:1:10: worlds[0]: missing required key 'seeds' (the generator's seeds: [1001, 1002] or {from: 1001, "
+       "to: 1008})"},
+      {"worlds: [{family: barrier, seed: 3}]\nmodes: [learn]\nseeds: [1]\n",
+       "x.yaml:1:28: worlds[0].seed: unknown key (expected one of: family, seeds)"},
+      {"worlds: [{family: grass, seeds: {from: 9, to: 3}}]\nmodes: [learn]\nseeds: [1]\n",
+       "x.yaml:1:43: worlds[0].seeds.to: 3 is below from (9)"},
+      {"worlds: [{family: grass, seeds: [2000000001]}]\nmodes: [learn]\nseeds: [1]\n",
+       "x.yaml:1:34: worlds[0].seeds[0]: expected a whole number, got '2000000001'"},
+      {"worlds: [{family: grass, seeds: [4, 5]}, {family: grass, seeds: [5]}]\nmodes: [learn]\nseeds: [1]\n",
+       "x.yaml:1:42: worlds[1]: a second world named 'grass-5'"},
+  });
 }
 
 TEST(ExperimentTest, BadInputNamesFileLineAndKey) {

@@ -78,10 +78,12 @@ CommandRun SetUpSweep(CLI::App& app) {
     if (args->slurm && args->collect) throw ConfigError("--slurm and --collect: choose one");
     Experiment x = LoadExperiment(args->experiment, onboard::OnboardPresetNames());
     if (args->timeout_s > 0) x.timeout_s = args->timeout_s;
-    const std::vector<SweepCell> cells = ExpandCells(x);
     const std::string out = args->out;
+    PlaceGeneratedWorlds(x, out);
+    const std::vector<SweepCell> cells = ExpandCells(x);
     RefuseStaleCells(out, cells);  // before anything in DIR changes
     fs::create_directories(out);
+    WriteGeneratedWorlds(x);
     WriteFileAtomically(out + "/cells.tsv", std::string_view(CellsTsv(cells)));
     WriteFileAtomically(out + "/experiment.yaml", std::string_view(ReadFileToString(args->experiment)));
     if (args->slurm) {

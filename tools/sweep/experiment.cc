@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <filesystem>
 #include <regex>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "tools/common/data_dir.h"
 #include "tools/common/yaml_map.h"
+#include "tools/generate/course_family.h"
+#include "tools/generate/world_yaml.h"
 
 namespace lagr::tools {
 namespace {
@@ -49,14 +52,45 @@ std::vector<int> DecodeSeeds(YamlMap& m, const std::string& key) {
   return seeds;
 }
 
+// `{family: barrier, seeds: {from: 1001, to: 1008}}`: one world a seed, named FAMILY-SEED.
+std::vector<ExperimentWorld> DecodeGeneratedWorlds(YamlMap& m) {
+  m.RejectUnknownKeys({"family", "seeds"});
+  const std::string family = m.RequireString("family");
+  const std::vector<std::string> families = generate::CourseFamilyNames();
+  if (std::find(families.begin(), families.end(), family) == families.end()) {
+    m.Fail("family", fmt::format("no course family '{}'; the families are: {}", family, fmt::join(families, ", ")));
+  }
+  if (!m.Has("seeds")) m.FailHere("missing required key 'seeds' (the generator's seeds: [1001, 1002] or {from: 1001, to: 1008})");
+  std::vector<ExperimentWorld> worlds;
+  // Whole numbers decode up to 2e9, which is kMaxGeneratorSeed: every seed here generates.
+  for (int seed : DecodeSeeds(m, "seeds")) {
+    ExperimentWorld w;
+    w.family = family;
+    w.generator_seed = static_cast<uint64_t>(seed);
+    w.name = fmt::format("{}-{}", family, seed);
+    worlds.push_back(std::move(w));
+  }
+  m.Finish();
+  return worlds;
+}
+
 std::vector<ExperimentWorld> DecodeWorlds(YamlMap& root) {
   if (!root.Has("worlds")) root.FailHere("missing required key 'worlds'");
   std::vector<ExperimentWorld> worlds;
-  for (const YamlListItem& item : root.GetScalarOrMapList("worlds")) {
+  for (YamlListItem& item : root.GetScalarOrMapList("worlds")) {
     const auto fail = [&](const std::string& what) {
       throw ConfigError(fmt::format("{}: {}: {}", item.location, item.name, what));
     };
-    if (!item.scalar || item.scalar->empty()) fail("expected a world name or a world file");
+    if (item.map) {
+      for (ExperimentWorld& g : DecodeGeneratedWorlds(*item.map)) {
+        for (const ExperimentWorld& other : worlds) {
+          if (other.name == g.name) fail(fmt::format("a second world named '{}'", g.name));
+        }
+        worlds.push_back(std::move(g));
+      }
+      continue;
+    }
+    if (!item.scalar || item.scalar->empty()) fail("expected a world name, a world file or {family: F, seeds: S}");
     const std::string& w = *item.scalar;
     ExperimentWorld world;
     const bool bare = w.find('/') == std::string::npos && fs::path(w).extension() != ".yaml";
@@ -252,6 +286,25 @@ Experiment LoadExperiment(const std::string& path, const std::vector<std::string
   for (YamlMap& e : root.GetMapList("expect")) x.expectations.push_back(DecodeExpectation(e, x));
   root.Finish();
   return x;
+}
+
+void PlaceGeneratedWorlds(Experiment& x, const std::string& sweep_dir) {
+  const fs::path dir = fs::absolute(fs::path(sweep_dir) / "worlds").lexically_normal();
+  for (ExperimentWorld& w : x.worlds) {
+    if (!w.generated()) continue;
+    w.argument = (dir / (w.name + ".yaml")).string();
+    if (w.argument.find_first_of("\t\n") != std::string::npos) {
+      throw ConfigError(fmt::format("{}: a sweep folder whose path holds a tab or a line break", sweep_dir));
+    }
+  }
+}
+
+void WriteGeneratedWorlds(const Experiment& x) {
+  for (const ExperimentWorld& w : x.worlds) {
+    if (!w.generated()) continue;
+    if (w.argument.empty()) throw std::logic_error("WriteGeneratedWorlds before PlaceGeneratedWorlds");
+    generate::WriteGeneratedWorld(w.family, w.generator_seed, w.argument);
+  }
 }
 
 }  // namespace lagr::tools

@@ -20,8 +20,14 @@ struct ExperimentMode {
 };
 
 struct ExperimentWorld {
-  std::string name;      // the cell folder's name: the world's name, or its file's stem
+  std::string name;      // the cell folder's name: the world's name, its file's stem, or FAMILY-SEED
   std::string argument;  // what `lagr course` is given: a bare name, or an absolute path
+  // A generated world (`{family: F, seeds: ...}` in the file, tools/generate/):
+  // its family and generator seed. Its argument is DIR/worlds/NAME.yaml in the
+  // sweep's folder, set by PlaceGeneratedWorlds and written by WriteGeneratedWorlds.
+  std::string family{};  // empty for a world file
+  uint64_t generator_seed = 0;
+  bool generated() const { return !family.empty(); }
 };
 
 // One expectation on the summary; see docs/experiments.md for the metrics.
@@ -59,5 +65,14 @@ struct Experiment {
 // not empty (the sweep library does not know the onboard presets; the
 // program passes them, so a misspelt mode fails here, not in every cell).
 Experiment LoadExperiment(const std::string& path, const std::vector<std::string>& mode_names = {});
+
+// Gives each generated world of `x` its file in the sweep folder,
+// SWEEP_DIR/worlds/NAME.yaml (absolute), as its argument: before the cells are
+// expanded, so that cells.tsv and every cell.json name that file.
+void PlaceGeneratedWorlds(Experiment& x, const std::string& sweep_dir);
+
+// Writes the file of every generated world of `x` (after PlaceGeneratedWorlds),
+// whole; a file that is there is rewritten with the same bytes.
+void WriteGeneratedWorlds(const Experiment& x);
 
 }  // namespace lagr::tools
