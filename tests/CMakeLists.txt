@@ -73,8 +73,10 @@ add_dependencies(durability_tests lagr)
 lagr_add_test_suite(tall_grass WHOLE COST_S 300 lagr_course LABELS long)
 # Sweeps: the statistics (tests/stats/), the experiment files, cells and
 # summary (tests/sweep/, seconds; it runs `lagr` for refused and timed-out cells).
-# Generated worlds, loaded by the real loader and checked on their true maps (tests/generate/).
-lagr_add_test_suite(generate lagr_generate lagr_sim)
+# Generated worlds, loaded by the real loader and checked on their true maps
+# (tests/generate/; it also runs `lagr generate` and `lagr check`).
+lagr_add_test_suite(generate lagr_generate lagr_sim lagr_test_support)
+add_dependencies(generate_tests lagr)
 lagr_add_test_suite(stats lagr_stats)
 lagr_add_test_suite(sweep lagr_sweep lagr_test_support)
 add_dependencies(sweep_tests lagr)
