@@ -10,10 +10,8 @@
 namespace lagr::generate {
 namespace {
 
-// Salts of the family's streams.
-constexpr uint64_t kLayoutSalt = 0x62617272;  // "barr"
-constexpr uint64_t kMaterialSalt = kLayoutSalt + 1;
-constexpr uint64_t kScenerySalt = kLayoutSalt + 2;
+// The salt of the family's streams.
+constexpr uint64_t kSalt = 0x62617272;  // "barr"
 
 PatchSpec Bushes(const std::string& name, Polygon polygon, GeneratorRandom& random) {
   return {name, false, "brush", std::move(polygon), random.Uniform(1.2, 1.4, 0.05), random.Uniform(450, 600, 10)};
@@ -22,7 +20,8 @@ PatchSpec Bushes(const std::string& name, Polygon polygon, GeneratorRandom& rand
 }  // namespace
 
 GeneratedWorld BarrierFamily::Layout(uint64_t seed) const {
-  GeneratorRandom random(seed, kLayoutSalt);
+  FamilyStreams streams(seed, kSalt);
+  GeneratorRandom& random = streams.layout;
   GeneratedWorld world;
   WorldSpec& s = world.spec;
   // The block of bushes, x a..b, y ys..top (the terrain's north edge); the
@@ -96,11 +95,11 @@ GeneratedWorld BarrierFamily::Layout(uint64_t seed) const {
   fence.height_m = random.Uniform(0.6, 0.8, 0.05);
   s.obstacles.push_back(fence);
 
-  GeneratorRandom materials(seed, kMaterialSalt);
+  GeneratorRandom& materials = streams.materials;
   s.base_material = materials.Chance(0.7) ? "field_grass" : "mown_grass";
   s.materials = DrawMaterials(materials, materials.Chance(0.25),
                               {s.base_material, road, floor, "brush", "fence", "canopy", "bark", "rock"});
-  GeneratorRandom scenery(seed, kScenerySalt);
+  GeneratorRandom& scenery = streams.scenery;
   const std::vector<Zone> zones = {{-11.0, w / 2 + 3.0, a - 3.0, top - 1.0},
                                    {a, s.min[1] + 1.0, goal_x + 9.0, road_y - road_half - 3.0},
                                    {-11.0, s.min[1] + 1.0, fence_west[0] - 2.0, fence_west[1] - 5.0}};

@@ -9,9 +9,8 @@
 namespace lagr::generate {
 namespace {
 
-constexpr uint64_t kLayoutSalt = 0x63756c64;  // "culd"
-constexpr uint64_t kMaterialSalt = kLayoutSalt + 1;
-constexpr uint64_t kScenerySalt = kLayoutSalt + 2;
+// The salt of the family's streams.
+constexpr uint64_t kSalt = 0x63756c64;  // "culd"
 
 }  // namespace
 
@@ -44,25 +43,22 @@ CourseStage AddPocketStage(GeneratedWorld& world, GeneratorRandom& random, doubl
 }
 
 GeneratedWorld CulDeSacFamily::Layout(uint64_t seed) const {
-  GeneratorRandom random(seed, kLayoutSalt);
+  FamilyStreams streams(seed, kSalt);
+  GeneratorRandom& random = streams.layout;
   GeneratedWorld world;
   WorldSpec& s = world.spec;
   const double y_max = std::ceil(random.Uniform(18.0, 26.0));
   const double y_min = -std::ceil(random.Uniform(18.0, 26.0));
   const CourseStage pocket = AddPocketStage(world, random, 0.0, y_min, y_max);
   const double goal_x = pocket.x_end + random.Uniform(6.0, 12.0, 0.5);
-  s.course.start = {0.0, 0.0};
-  s.course.goal = {goal_x, 0.0};
-  s.course.time_limit_s = 400.0;
-  s.min = {-12.0, y_min};
-  s.max = {std::ceil(goal_x + 12.0), y_max};
+  SetStraightCourse(s, goal_x, 400.0, y_min, y_max);
   world.checks.push_back(SightBlocked{"the goal is hidden behind the pocket's end", s.course.start, s.course.goal});
 
-  GeneratorRandom materials(seed, kMaterialSalt);
+  GeneratorRandom& materials = streams.materials;
   s.base_material = materials.Chance(0.7) ? "field_grass" : "mown_grass";
   s.materials = DrawMaterials(materials, materials.Chance(0.25),
                               {s.base_material, "dirt", "leaf_litter", "brush", "tall_grass", "canopy", "bark", "rock"});
-  GeneratorRandom scenery(seed, kScenerySalt);
+  GeneratorRandom& scenery = streams.scenery;
   std::vector<Zone> zones = pocket.zones;
   zones.push_back({pocket.x_end + 2.0, y_min + 1.0, s.max[0] - 1.0, -4.0});
   zones.push_back({pocket.x_end + 2.0, 4.0, s.max[0] - 1.0, y_max - 1.0});

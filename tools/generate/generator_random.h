@@ -34,4 +34,13 @@ class GeneratorRandom {
   std::mt19937_64 engine_;
 };
 
+// A family's streams, salted apart from one salt of its own: the layout, the
+// materials and the scenery (relief, trees, sun) each draw from their own.
+struct FamilyStreams {
+  FamilyStreams(uint64_t seed, uint64_t salt) : layout(seed, salt), materials(seed, salt + 1), scenery(seed, salt + 2) {}
+  GeneratorRandom layout;
+  GeneratorRandom materials;
+  GeneratorRandom scenery;
+};
+
 }  // namespace lagr::generate

@@ -10,9 +10,8 @@
 namespace lagr::generate {
 namespace {
 
-constexpr uint64_t kLayoutSalt = 0x67726173;  // "gras"
-constexpr uint64_t kMaterialSalt = kLayoutSalt + 1;
-constexpr uint64_t kScenerySalt = kLayoutSalt + 2;
+// The salt of the family's streams.
+constexpr uint64_t kSalt = 0x67726173;  // "gras"
 
 // Impassable vegetation: brush, or tall grass too dense to drive.
 PatchSpec Wall(const std::string& name, Polygon polygon, GeneratorRandom& random) {
@@ -64,18 +63,15 @@ CourseStage AddGrassStage(GeneratedWorld& world, GeneratorRandom& random, double
 }
 
 GeneratedWorld GrassFamily::Layout(uint64_t seed) const {
-  GeneratorRandom random(seed, kLayoutSalt);
+  FamilyStreams streams(seed, kSalt);
+  GeneratorRandom& random = streams.layout;
   GeneratedWorld world;
   WorldSpec& s = world.spec;
   const double y_max = std::ceil(random.Uniform(22.0, 30.0));
   const double y_min = -std::ceil(random.Uniform(34.0, 40.0));
   const CourseStage band = AddGrassStage(world, random, 0.0, y_min, y_max, 1.4);
   const double goal_x = band.x_end + random.Uniform(12.0, 20.0, 0.5);
-  s.course.start = {0.0, 0.0};
-  s.course.goal = {goal_x, 0.0};
-  s.course.time_limit_s = 400.0;
-  s.min = {-12.0, y_min};
-  s.max = {std::ceil(goal_x + 12.0), y_max};
+  SetStraightCourse(s, goal_x, 400.0, y_min, y_max);
   // Tufts of the same passable grass in the start field, off the straight line.
   const int tufts = random.Int(2, 4);
   for (int i = 0; i < tufts; ++i) {
@@ -85,11 +81,11 @@ GeneratedWorld GrassFamily::Layout(uint64_t seed) const {
     s.vegetation.push_back({fmt::format("tuft_{}", i + 1), true, "tall_grass", Rect(x, y, x + side, y + side),
                             random.Uniform(0.7, 0.9, 0.05), random.Uniform(200, 300, 10)});
   }
-  GeneratorRandom materials(seed, kMaterialSalt);
+  GeneratorRandom& materials = streams.materials;
   s.base_material = materials.Chance(0.5) ? "field_grass" : "mown_grass";
   s.materials = DrawMaterials(materials, materials.Chance(0.25),
                               {s.base_material, "tall_grass", "brush", "canopy", "bark", "rock"});
-  GeneratorRandom scenery(seed, kScenerySalt);
+  GeneratorRandom& scenery = streams.scenery;
   std::vector<Zone> zones = {{band.x_end + 3.0, 3.0, s.max[0] - 1.0, y_max - 1.0},
                              {band.x_end + 3.0, y_min + 1.0, s.max[0] - 1.0, -3.0}};
   // The start field's zones hold the tufts: scenery keeps to their outer parts.

@@ -11,14 +11,14 @@
 namespace lagr::generate {
 namespace {
 
-constexpr uint64_t kLayoutSalt = 0x6c616e65;  // "lane"
-constexpr uint64_t kMaterialSalt = kLayoutSalt + 1;
-constexpr uint64_t kScenerySalt = kLayoutSalt + 2;
+// The salt of the family's streams.
+constexpr uint64_t kSalt = 0x6c616e65;  // "lane"
 
 }  // namespace
 
 GeneratedWorld LaneFamily::Layout(uint64_t seed) const {
-  GeneratorRandom random(seed, kLayoutSalt);
+  FamilyStreams streams(seed, kSalt);
+  GeneratorRandom& random = streams.layout;
   GeneratedWorld world;
   WorldSpec& s = world.spec;
   const double lw = random.Uniform(3.6, 4.4, 0.1);  // lane width
@@ -101,12 +101,12 @@ GeneratedWorld LaneFamily::Layout(uint64_t seed) const {
                             random.Uniform(0.7, 0.9, 0.05), random.Uniform(200, 300, 10)});
   }
 
-  GeneratorRandom materials(seed, kMaterialSalt);
+  GeneratorRandom& materials = streams.materials;
   s.base_material = "field_grass";
   const bool dry = materials.Chance(0.7);
   s.materials = DrawMaterials(materials, dry,
                               {"mown_grass", "field_grass", "tall_grass", "brush", "canopy", "leaf_litter", "bark", "rock"});
-  GeneratorRandom scenery(seed, kScenerySalt);
+  GeneratorRandom& scenery = streams.scenery;
   const std::vector<Zone> zones = {{-14.0, half + bw + 2.0, c - bw - 2.0, y_max - 1.0},
                                    {-14.0, y_min + 1.0, c - bw - 2.0, -half - bw - 2.0},
                                    {c + cw + bw + 2.0, y_min + 1.0, s.max[0] - 1.0, -half - bw - 14.0}};

@@ -11,9 +11,8 @@
 namespace lagr::generate {
 namespace {
 
-constexpr uint64_t kLayoutSalt = 0x6d697865;  // "mixe"
-constexpr uint64_t kMaterialSalt = kLayoutSalt + 1;
-constexpr uint64_t kScenerySalt = kLayoutSalt + 2;
+// The salt of the family's streams.
+constexpr uint64_t kSalt = 0x6d697865;  // "mixe"
 
 // A fence 7 to 10 m wide across the straight line, 8 to 12 m east of x0, one
 // end closed by bushes, passed by the other.
@@ -45,7 +44,8 @@ CourseStage AddFenceStage(GeneratedWorld& world, GeneratorRandom& random, double
 }  // namespace
 
 GeneratedWorld MixedFamily::Layout(uint64_t seed) const {
-  GeneratorRandom random(seed, kLayoutSalt);
+  FamilyStreams streams(seed, kSalt);
+  GeneratorRandom& random = streams.layout;
   GeneratedWorld world;
   WorldSpec& s = world.spec;
   const double y_max = std::ceil(random.Uniform(24.0, 30.0));
@@ -68,19 +68,15 @@ GeneratedWorld MixedFamily::Layout(uint64_t seed) const {
     x = stage.x_end + random.Uniform(2.0, 5.0, 0.5);
   }
   const double goal_x = x + random.Uniform(8.0, 14.0, 0.5);
-  s.course.start = {0.0, 0.0};
-  s.course.goal = {goal_x, 0.0};
-  s.course.time_limit_s = 600.0;
-  s.min = {-12.0, y_min};
-  s.max = {std::ceil(goal_x + 12.0), y_max};
+  SetStraightCourse(s, goal_x, 600.0, y_min, y_max);
   world.checks.push_back(SightBlocked{"the straight line is blocked", s.course.start, s.course.goal});
 
-  GeneratorRandom materials(seed, kMaterialSalt);
+  GeneratorRandom& materials = streams.materials;
   s.base_material = materials.Chance(0.6) ? "field_grass" : "mown_grass";
   s.materials = DrawMaterials(materials, materials.Chance(0.3),
                               {s.base_material, "dirt", "leaf_litter", "tall_grass", "brush", "fence", "canopy", "bark",
                                "rock"});
-  GeneratorRandom scenery(seed, kScenerySalt);
+  GeneratorRandom& scenery = streams.scenery;
   zones.push_back({x, 4.0, s.max[0] - 1.0, y_max - 1.0});
   zones.push_back({x, y_min + 1.0, s.max[0] - 1.0, -4.0});
   DrawRelief(s, scenery, zones);

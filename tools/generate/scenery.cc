@@ -122,6 +122,15 @@ void ScatterScenery(WorldSpec& spec, GeneratorRandom& random, const std::vector<
   }
 }
 
+void SetStraightCourse(WorldSpec& spec, double goal_x, double time_limit_s, double y_min, double y_max) {
+  spec.course.start = {0.0, 0.0};
+  spec.course.start_yaw_deg = 0.0;
+  spec.course.goal = {goal_x, 0.0};
+  spec.course.time_limit_s = time_limit_s;
+  spec.min = {-12.0, y_min};
+  spec.max = {std::ceil(goal_x + 12.0), y_max};
+}
+
 void DrawSunAndSeed(WorldSpec& spec, GeneratorRandom& random) {
   spec.course.sun_azimuth_deg = random.Uniform(0.0, 360.0, 0.5);
   spec.course.sun_elevation_deg = random.Uniform(25.0, 65.0, 0.5);

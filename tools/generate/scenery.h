@@ -35,6 +35,10 @@ void DrawRelief(WorldSpec& spec, GeneratorRandom& random, const std::vector<Zone
 void ScatterScenery(WorldSpec& spec, GeneratorRandom& random, const std::vector<Zone>& zones, int trees, int rocks,
                     int bales);
 
+// The course of a layout along the line y = 0: start (0, 0) facing east, goal
+// (goal_x, 0); the terrain from x = -12 to 12 m past the goal, y_min to y_max.
+void SetStraightCourse(WorldSpec& spec, double goal_x, double time_limit_s, double y_min, double y_max);
+
 // Sun azimuth anywhere, elevation 25 to 65 degrees; the course's seed.
 void DrawSunAndSeed(WorldSpec& spec, GeneratorRandom& random);
 
