@@ -218,7 +218,7 @@ TEST(ExperimentTest, BadExpectationsNameTheItem) {
 }
 
 TEST(ExperimentTest, TheCommittedExperimentsDecode) {
-  for (const char* name : {"smoke", "attribution"}) {
+  for (const char* name : {"smoke", "attribution", "heldout_barrier"}) {
     const Experiment x = LoadExperiment(lagr::test_support::SourceDir() + "/experiments/" + name + ".yaml");
     EXPECT_EQ(x.name, name);
   }
@@ -228,6 +228,10 @@ TEST(ExperimentTest, TheCommittedExperimentsDecode) {
   EXPECT_EQ(a.modes[2].seeds.size(), 8u);
   EXPECT_EQ(a.modes[5].name, "learn-no-probing");
   EXPECT_EQ(a.modes[5].seeds.size(), 5u);
+  const Experiment h = LoadExperiment(lagr::test_support::SourceDir() + "/experiments/heldout_barrier.yaml");
+  ASSERT_EQ(h.worlds.size(), 8u);
+  EXPECT_EQ(h.worlds[0].name, "barrier-1001");
+  EXPECT_EQ(h.worlds[7].name, "barrier-1008");
 }
 
 }  // namespace
