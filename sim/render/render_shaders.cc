@@ -8,13 +8,39 @@
 
 namespace lagr::sim {
 
-// Shared lighting: Lambert sun plus ambient, as a function in every fragment shader.
+// Shared lighting, a function in every fragment shader: the sky's diffuse
+// light plus the sun's direct light where the shadow map says the sun is seen
+// (Renderer::SetLighting). u_plain_light keeps the expression of the white sun
+// and sky without shadows that worlds without sky or shadow keys have, so
+// their images stay byte for byte what they were.
 #define LAGR_LIGHTING                                                   \
   "uniform vec3 u_sun_dir;\n"                                           \
   "uniform float u_ambient;\n"                                          \
-  "vec3 Shade(vec3 albedo, vec3 n) {\n"                                 \
-  "  float diffuse = max(dot(normalize(n), u_sun_dir), 0.0);\n"         \
-  "  return albedo * (u_ambient + (1.0 - u_ambient) * diffuse);\n"      \
+  "uniform bool u_plain_light;\n"                                       \
+  "uniform vec3 u_sky_light;\n"                                         \
+  "uniform vec3 u_sun_light;\n"                                         \
+  "uniform bool u_shadows;\n"                                           \
+  "uniform sampler2DShadow u_shadow_map;\n"                             \
+  "uniform mat4 u_light_view_proj;\n"                                   \
+  "uniform vec2 u_shadow_step;\n"                                       \
+  "uniform float u_shadow_bias;\n"                                      \
+  "float SunVisibility(vec3 p_W) {\n"                                   \
+  "  if (!u_shadows) return 1.0;\n"                                     \
+  "  vec3 s = (u_light_view_proj * vec4(p_W, 1.0)).xyz * 0.5 + 0.5;\n"  \
+  "  if (s.x <= 0.0 || s.x >= 1.0 || s.y <= 0.0 || s.y >= 1.0) return 1.0;\n" \
+  "  float z = s.z - u_shadow_bias;\n"                                  \
+  "  vec2 d = u_shadow_step;\n"                                         \
+  "  return 0.25 * (texture(u_shadow_map, vec3(s.xy + d * vec2(-0.25, -0.75), z)) +\n" \
+  "                 texture(u_shadow_map, vec3(s.xy + d * vec2(0.75, -0.25), z)) +\n"  \
+  "                 texture(u_shadow_map, vec3(s.xy + d * vec2(0.25, 0.75), z)) +\n"   \
+  "                 texture(u_shadow_map, vec3(s.xy + d * vec2(-0.75, 0.25), z)));\n" \
+  "}\n"                                                                 \
+  "vec3 ShadeLit(vec3 albedo, float diffuse, vec3 p_W) {\n"             \
+  "  if (u_plain_light) return albedo * (u_ambient + (1.0 - u_ambient) * diffuse);\n" \
+  "  return albedo * (u_sky_light + u_sun_light * (diffuse * SunVisibility(p_W)));\n" \
+  "}\n"                                                                 \
+  "vec3 Shade(vec3 albedo, vec3 n, vec3 p_W) {\n"                       \
+  "  return ShadeLit(albedo, max(dot(normalize(n), u_sun_dir), 0.0), p_W);\n" \
   "}\n"                                                                 \
   "layout(location = 0) out vec4 o_color;\n"                            \
   "layout(location = 1) out uvec2 o_label;\n"
@@ -57,7 +83,7 @@ void main() {
   vec3 albedo = texture(u_textures, vec3(v_pos.xy * u_tex_scale, float(id))).rgb;
   vec3 j = v_jitter;
   albedo *= max(vec3(0.1), 1.0 + jitter * (1.5 * j.r + 0.6 * (j - j.r)));
-  o_color = vec4(Shade(albedo, v_normal), 1.0);
+  o_color = vec4(Shade(albedo, v_normal, v_pos), 1.0);
   o_label = ground.rg;
 }
 )"};
@@ -74,6 +100,7 @@ out vec3 v_color;
 out vec2 v_uv;
 out float v_t;
 out vec3 v_normal;
+out vec3 v_world;
 void main() {
   // A tapered, bent strip of 5 vertices (3 triangles) made from gl_VertexID:
   // two levels and a tip. Triangle setup dominates llvmpipe's cost for thin
@@ -93,6 +120,7 @@ void main() {
   v_uv = vec2(0.5 + 0.5 * side + 7.0 * fract(i_shape.x), t * h);
   v_t = t;
   v_normal = vec3(dir * 0.5, 1.0);
+  v_world = p;
   gl_Position = u_view_proj * vec4(p, 1.0);
 }
 )",
@@ -101,13 +129,14 @@ in vec3 v_color;
 in vec2 v_uv;
 in float v_t;
 in vec3 v_normal;
+in vec3 v_world;
 uniform sampler2DArray u_textures;
 uniform float u_layer;
 uniform uvec2 u_label;
 void main() {
   vec3 albedo = texture(u_textures, vec3(v_uv * vec2(0.1, 1.0), u_layer)).rgb * v_color;
   albedo *= 0.55 + 0.45 * v_t;  // self-shadowing toward the base of the stand
-  o_color = vec4(Shade(albedo, v_normal), 1.0);
+  o_color = vec4(Shade(albedo, v_normal, v_world), 1.0);
   o_label = u_label;
 }
 )"};
@@ -130,6 +159,7 @@ out float v_t;
 flat out float v_layer;
 flat out float v_core;
 flat out uvec2 v_label;
+out vec3 v_world;
 void main() {
   vec3 local = a_pos * i_size_layer.xyz;
   float c = cos(i_center_yaw.w), s = sin(i_center_yaw.w);
@@ -154,6 +184,7 @@ void main() {
   } else {
     v_t = 1.0;
   }
+  v_world = world;
   gl_Position = u_view_proj * vec4(world, 1.0);
 }
 )",
@@ -165,6 +196,7 @@ in float v_t;
 flat in float v_layer;
 flat in float v_core;
 flat in uvec2 v_label;
+in vec3 v_world;
 uniform sampler2DArray u_textures;
 void main() {
   if (v_core > 0.0) {
@@ -172,10 +204,10 @@ void main() {
     // elevation term over random yaw; darkened toward the base like them.
     vec3 albedo = texture(u_textures, vec3(v_uv, v_layer)).rgb * v_color * (0.55 + 0.45 * v_t);
     float diffuse = max(u_sun_dir.z, 0.0) / 1.118034;
-    o_color = vec4(albedo * (u_ambient + (1.0 - u_ambient) * diffuse), 1.0);
+    o_color = vec4(ShadeLit(albedo, diffuse, v_world), 1.0);
   } else {
     vec3 albedo = texture(u_textures, vec3(v_uv, v_layer)).rgb * v_color;
-    o_color = vec4(Shade(albedo, v_normal), 1.0);
+    o_color = vec4(Shade(albedo, v_normal, v_world), 1.0);
   }
   o_label = v_label;
 }
@@ -195,6 +227,8 @@ uniform mat3 u_R_WC;
 uniform vec4 u_intrinsics;  // fx, fy, cx, cy
 uniform float u_height_px;
 uniform vec3 u_sun_dir;
+uniform float u_sky_brightness;
+uniform float u_overcast;
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out uvec2 o_label;
 void main() {
@@ -205,7 +239,9 @@ void main() {
   vec3 horizon = vec3(0.78, 0.84, 0.90);
   vec3 zenith = vec3(0.32, 0.50, 0.80);
   vec3 sky = mix(horizon, zenith, sqrt(e));
-  sky += vec3(0.25, 0.22, 0.15) * pow(max(dot(ray, u_sun_dir), 0.0), 48.0);
+  // Clouds grey the sky and hide the sun's glow.
+  sky = mix(sky, vec3(0.74, 0.76, 0.79), u_overcast) * u_sky_brightness;
+  sky += vec3(0.25, 0.22, 0.15) * pow(max(dot(ray, u_sun_dir), 0.0), 48.0) * (1.0 - u_overcast);
   o_color = vec4(min(sky, vec3(1.0)), 1.0);
   o_label = uvec2(65535u, 0u);
 }

@@ -25,6 +25,15 @@ namespace {
 
 const void* Offset(size_t bytes) { return reinterpret_cast<const void*>(bytes); }
 
+// Texture unit of the shadow map (0, 1 and 3 hold the material textures, the
+// ground ids and the jitter field).
+constexpr int kShadowUnit = 4;
+
+// Under a full overcast, the share of the sun's direct light that reaches a
+// level surface as the sky's diffuse light (the rest is absorbed and sent back
+// up by the clouds): an overcast day is dimmer than a clear one.
+constexpr double kOvercastSkyShare = 0.6;
+
 // Projection of the OpenCV pinhole camera into GL clip space, with pixel centres
 // at integer (u, v) and rows top-down in the image (so GL's bottom-up rows flip
 // on read-back). Acts on camera-frame points (x right, y down, z forward).
@@ -109,6 +118,11 @@ const Settings<RendererOptions>& RendererOptions::Declaration() {
     s.Field("max_blades", &O::max_blades, Range::Positive(), "blades", "densities are thinned beyond this");
     s.Field("draw_vegetation", &O::draw_vegetation, "draw grass and brush blades");
     s.Section(&O::vegetation_cores);
+    s.Field("shadow_map_px", &O::shadow_map_px, Range::Closed(256, 8192), "px",
+            "shadow map side, when the lighting has shadows", IntRule::PowerOfTwo());
+    s.Field("shadow_softness_m", &O::shadow_softness_m, Range::Closed(0, 1), "m",
+            "width of a shadow's soft edge on the ground");
+    s.Field("shadow_bias_m", &O::shadow_bias_m, Range::Closed(0, 1), "m", "depth bias against self-shadowing");
     s.Rules([](const O& o, const SettingsRules& r) {
       r.Require(o.far_m > o.near_m, fmt::format("far_m ({}) must exceed near_m ({})", o.far_m, o.near_m));
     });
@@ -157,6 +171,156 @@ struct Renderer::Gpu {
   std::vector<float> depth_buffer;
   std::vector<std::pair<double, size_t>> draw_order;
   int core_boxes = 0;
+
+  // Light, and the shadow map of the static scene for its sun.
+  Lighting lighting;
+  Eigen::AlignedBox3f scene_box;  // everything drawn, world frame
+  GLuint shadow_fbo = 0, shadow_map = 0;
+  bool shadow_map_valid = false;
+  Eigen::Vector3d shadow_sun_dir_W = Eigen::Vector3d::Zero();  // the sun the map was drawn for
+  Eigen::Matrix4f light_view_proj = Eigen::Matrix4f::Identity();
+  Eigen::Vector2f shadow_step = Eigen::Vector2f::Zero();
+  float shadow_bias = 0.0f;
+
+  // Sets every program's light uniforms, redrawing the shadow map first when
+  // it is needed for a sun it was not drawn for.
+  void ApplyLighting(const Lighting& l, const RendererOptions& options) {
+    lighting = l;
+    const Eigen::Vector3d sun_W = l.sun_dir_W();
+    if (l.shadows && (!shadow_map_valid || sun_W != shadow_sun_dir_W)) DrawShadowMap(sun_W, options);
+    const bool plain = !l.shadows && l.sky_brightness == 1.0 && l.overcast == 0.0 && l.sky_color_rgb == Eigen::Vector3d::Ones();
+    const double a = options.ambient;
+    const Eigen::Vector3f sky = (l.sky_color_rgb * l.sky_brightness * (a + l.overcast * (1.0 - a) * kOvercastSkyShare)).cast<float>();
+    const Eigen::Vector3f sun = Eigen::Vector3f::Constant(static_cast<float>((1.0 - l.overcast) * (1.0 - a)));
+    const Eigen::Vector3f sun_dir = sun_W.cast<float>();
+    for (GLuint p : {terrain_program, blade_program, solid_program}) {
+      glUseProgram(p);
+      glUniform3fv(glGetUniformLocation(p, "u_sun_dir"), 1, sun_dir.data());
+      glUniform1i(glGetUniformLocation(p, "u_plain_light"), plain ? 1 : 0);
+      glUniform3fv(glGetUniformLocation(p, "u_sky_light"), 1, sky.data());
+      glUniform3fv(glGetUniformLocation(p, "u_sun_light"), 1, sun.data());
+      glUniform1i(glGetUniformLocation(p, "u_shadows"), l.shadows ? 1 : 0);
+      glUniformMatrix4fv(glGetUniformLocation(p, "u_light_view_proj"), 1, GL_FALSE, light_view_proj.data());
+      glUniform2fv(glGetUniformLocation(p, "u_shadow_step"), 1, shadow_step.data());
+      glUniform1f(glGetUniformLocation(p, "u_shadow_bias"), shadow_bias);
+    }
+    glUseProgram(sky_program);
+    glUniform3fv(glGetUniformLocation(sky_program, "u_sun_dir"), 1, sun_dir.data());
+    glUniform1f(glGetUniformLocation(sky_program, "u_sky_brightness"), static_cast<float>(l.sky_brightness));
+    glUniform1f(glGetUniformLocation(sky_program, "u_overcast"), static_cast<float>(l.overcast));
+    glUseProgram(0);
+  }
+
+  // The static scene's depth seen from the sun: an orthographic view along
+  // -sun_W fitted to the scene's box, every blade and the finest terrain.
+  void DrawShadowMap(const Eigen::Vector3d& sun_W, const RendererOptions& options) {
+    const int n = options.shadow_map_px;
+    if (shadow_fbo == 0) {
+      glGenFramebuffers(1, &shadow_fbo);
+      glGenTextures(1, &shadow_map);
+      glBindTexture(GL_TEXTURE_2D, shadow_map);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, n, n, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+      glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_map, 0);
+      glDrawBuffer(GL_NONE);
+      glReadBuffer(GL_NONE);
+      const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+      if (status != GL_FRAMEBUFFER_COMPLETE) {
+        throw std::runtime_error(fmt::format("shadow framebuffer incomplete: 0x{:x}", status));
+      }
+    }
+    // Light frame L: z toward the sun, x level.
+    const Eigen::Vector3d z = sun_W.normalized();
+    const Eigen::Vector3d up = std::abs(z.z()) > 0.999 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d x = up.cross(z).normalized();
+    const Eigen::Vector3d y = z.cross(x);
+    Eigen::Matrix3d R_LW;
+    R_LW.row(0) = x.transpose();
+    R_LW.row(1) = y.transpose();
+    R_LW.row(2) = z.transpose();
+    const Eigen::AlignedBox3d box = scene_box.cast<double>();
+    const Eigen::Vector3d center = box.center();
+    Eigen::AlignedBox3d box_L;
+    for (int k = 0; k < 8; ++k) box_L.extend(R_LW * (box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)) - center));
+    const Eigen::Vector3d lo = box_L.min() - Eigen::Vector3d::Constant(0.5), hi = box_L.max() + Eigen::Vector3d::Constant(0.5);
+    Eigen::Matrix4d V = Eigen::Matrix4d::Identity();
+    V.topLeftCorner<3, 3>() = R_LW;
+    V.topRightCorner<3, 1>() = -R_LW * center;
+    // Depth 0 nearest the sun (highest z in L), 1 farthest.
+    Eigen::Matrix4d P = Eigen::Matrix4d::Identity();
+    P(0, 0) = 2 / (hi.x() - lo.x());
+    P(0, 3) = -(hi.x() + lo.x()) / (hi.x() - lo.x());
+    P(1, 1) = 2 / (hi.y() - lo.y());
+    P(1, 3) = -(hi.y() + lo.y()) / (hi.y() - lo.y());
+    P(2, 2) = -2 / (hi.z() - lo.z());
+    P(2, 3) = 2 * hi.z() / (hi.z() - lo.z()) - 1;
+    const Eigen::Matrix4d M = P * V;
+    light_view_proj = M.cast<float>();
+    shadow_step = Eigen::Vector2f(static_cast<float>(options.shadow_softness_m / (hi.x() - lo.x())),
+                                  static_cast<float>(options.shadow_softness_m / (hi.y() - lo.y())));
+    shadow_bias = static_cast<float>(options.shadow_bias_m / (hi.z() - lo.z()));
+
+    const Eigen::Matrix4f view_proj = light_view_proj;
+    glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+    glBindTexture(GL_TEXTURE_2D, 0);  // the map is the target: no program samples it meanwhile
+    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+    glViewport(0, 0, n, n);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDisable(GL_CULL_FACE);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.5f, 2.0f);
+    const GLfloat clear_depth = 1.0f;
+    glClearBufferfv(GL_DEPTH, 0, &clear_depth);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, texture_array);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, ground_ids);
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_2D, jitter_field);
+    for (GLuint p : {terrain_program, blade_program, solid_program}) {
+      glUseProgram(p);
+      glUniform1i(glGetUniformLocation(p, "u_shadows"), 0);
+      glUniform1i(glGetUniformLocation(p, "u_plain_light"), 1);
+      glUniformMatrix4fv(glGetUniformLocation(p, "u_view_proj"), 1, GL_FALSE, view_proj.data());
+    }
+    glUseProgram(solid_program);
+    glBindVertexArray(solid_vao);
+    for (const SolidBatch& b : solids.batches) {
+      const UnitMeshes::Range& r = unit_meshes.ranges[static_cast<int>(b.mesh)];
+      glDrawElementsInstancedBaseVertexBaseInstance(GL_TRIANGLES, static_cast<GLsizei>(r.index_count), GL_UNSIGNED_INT,
+                                                    Offset(r.first_index * sizeof(uint32_t)),
+                                                    static_cast<GLsizei>(b.count), r.base_vertex, b.first);
+    }
+    glUseProgram(blade_program);
+    glUniform1f(glGetUniformLocation(blade_program, "u_width_scale"), 1.0f);
+    glBindVertexArray(blade_vao);
+    for (const VegetationTile& t : vegetation.tiles) {
+      glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 5, static_cast<GLsizei>(t.count), t.first);
+    }
+    glUseProgram(terrain_program);
+    glBindVertexArray(terrain_vao);
+    for (const TerrainMesh::Chunk& c : terrain.chunks) {
+      glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(c.count[0]), GL_UNSIGNED_INT,
+                               Offset(c.first[0] * sizeof(uint32_t)), c.base_vertex[0]);
+    }
+    glBindVertexArray(0);
+    glUseProgram(0);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glFinish();
+    const GLenum err = glGetError();
+    if (err != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x} while drawing the shadow map", err));
+    shadow_map_valid = true;
+    shadow_sun_dir_W = sun_W;
+  }
 
   Target& EnsureTarget(int slot, int w, int h) {
     if (slot >= static_cast<int>(targets.size())) targets.resize(static_cast<std::size_t>(slot) + 1);
@@ -318,15 +482,22 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   glGenVertexArrays(1, &g.sky_vao);  // a core profile needs a bound VAO even for gl_VertexID draws
   glBindVertexArray(0);
 
-  const double az = world.course.sun_azimuth_rad, el = world.course.sun_elevation_rad;
-  g.sun_dir_W = Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)).cast<float>();
+  // What the shadow map must cover: everything drawn.
+  for (const TerrainMesh::Chunk& c : g.terrain.chunks) g.scene_box.extend(c.box);
+  for (const VegetationTile& t : g.vegetation.tiles) g.scene_box.extend(t.box);
+  for (const SolidInstance& i : g.solids.instances) {
+    const float r = 0.5f * std::hypot(i.size_layer[0], i.size_layer[1]);
+    const Eigen::Vector3f base(i.center_yaw[0], i.center_yaw[1], i.center_yaw[2]);
+    g.scene_box.extend(base - Eigen::Vector3f(r, r, 0.0f));
+    g.scene_box.extend(base + Eigen::Vector3f(r, r, i.size_layer[2]));
+  }
 
   // Constant uniforms.
   auto common = [&](GLuint p) {
     glUseProgram(p);
-    glUniform3fv(glGetUniformLocation(p, "u_sun_dir"), 1, g.sun_dir_W.data());
     glUniform1f(glGetUniformLocation(p, "u_ambient"), static_cast<float>(options_.ambient));
     glUniform1i(glGetUniformLocation(p, "u_textures"), 0);
+    glUniform1i(glGetUniformLocation(p, "u_shadow_map"), kShadowUnit);
   };
   common(g.terrain_program);
   glUniform1i(glGetUniformLocation(g.terrain_program, "u_ground_ids"), 1);
@@ -339,9 +510,8 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   common(g.blade_program);
   common(g.solid_program);
   glUniform1f(glGetUniformLocation(g.solid_program, "u_tex_scale"), static_cast<float>(1.0 / options_.solid_texture_m));
-  glUseProgram(g.sky_program);
-  glUniform3fv(glGetUniformLocation(g.sky_program, "u_sun_dir"), 1, g.sun_dir_W.data());
   glUseProgram(0);
+  g.ApplyLighting(world.course.lighting, options_);
 
   const GLenum err = glGetError();
   if (err != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x} while building the renderer", err));
@@ -366,8 +536,9 @@ Renderer::~Renderer() {
   glDeleteVertexArrays(4, vaos);
   GLuint buffers[] = {g.terrain_vbo, g.terrain_ibo, g.blade_vbo, g.solid_vbo, g.solid_ibo, g.solid_instances};
   glDeleteBuffers(6, buffers);
-  GLuint textures[] = {g.texture_array, g.ground_ids, g.jitter_field};
-  glDeleteTextures(3, textures);
+  GLuint textures[] = {g.texture_array, g.ground_ids, g.jitter_field, g.shadow_map};
+  glDeleteTextures(4, textures);
+  if (g.shadow_fbo != 0) glDeleteFramebuffers(1, &g.shadow_fbo);
   for (const Gpu::Target& t : g.targets) {
     if (t.fbo == 0) continue;
     GLuint rbs[] = {t.color_rb, t.label_rb, t.depth_rb};
@@ -375,6 +546,16 @@ Renderer::~Renderer() {
     glDeleteFramebuffers(1, &t.fbo);
   }
 }
+
+void Renderer::SetLighting(const Lighting& lighting) {
+  if (gpu_->AnyInFlight()) throw std::logic_error("SetLighting: views are in flight");
+  if (lighting == gpu_->lighting) return;
+  const auto gl = LockGl();
+  context_->MakeCurrent();
+  gpu_->ApplyLighting(lighting, options_);
+}
+
+const Lighting& Renderer::lighting() const { return gpu_->lighting; }
 
 int64_t Renderer::blade_count() const {
   int64_t n = 0;
@@ -445,6 +626,9 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
   glBindTexture(GL_TEXTURE_2D, g.ground_ids);
   glActiveTexture(GL_TEXTURE3);
   glBindTexture(GL_TEXTURE_2D, g.jitter_field);
+  glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+  glBindTexture(GL_TEXTURE_2D, g.lighting.shadows ? g.shadow_map : 0);
+  glActiveTexture(GL_TEXTURE0);
 
   // Solids first: they occlude the most, and early depth rejects what is behind.
   if (!g.solids.batches.empty()) {

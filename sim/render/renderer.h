@@ -7,8 +7,14 @@
 // the depth test, so labels match the colour pixel for pixel. Depth is
 // a 32-bit float buffer, linearized to metres along the optical axis.
 //
-// Lighting: one sun (course.sun_azimuth/elevation) with Lambert diffuse plus an
-// ambient term, and a sky gradient. Appearance comes from seeded procedural
+// Lighting (sim/world/world.h Lighting): one sun with Lambert diffuse, the
+// sky's diffuse light (the ambient term, scaled by sky_brightness, tinted by
+// sky_color, raised by overcast) and a sky gradient. With shadows on, a
+// shadow map of the static scene is drawn once per sun direction (an
+// orthographic depth image seen from the sun, over the whole world) and kept
+// between frames; each fragment then looks the sun up in it with four
+// bilinear depth comparisons (a soft edge `shadow_softness_m` wide), so a
+// frame pays only the look-ups. The vehicle casts no shadow: it is not drawn. Appearance comes from seeded procedural
 // textures (sim/render/procedural_texture.h) with per-instance colour jitter.
 //
 // Cost control (llvmpipe draws about 13 ms a frame at 320x240 without it): the
@@ -59,6 +65,9 @@ struct RendererOptions {
   bool draw_vegetation = true;
   // Dense impassable patches: boundary band of blades + opaque core (render_scene.h).
   VegetationCoreOptions vegetation_cores;
+  int shadow_map_px = 4096;             // shadow map side, when the lighting has shadows
+  double shadow_softness_m = 0.06;      // width of a shadow's soft edge on the ground
+  double shadow_bias_m = 0.04;          // depth bias against self-shadowing
 
   // Throws ConfigError naming the key and value.
   void Validate() const;
@@ -129,6 +138,13 @@ class Renderer {
   void Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrinsics& K,
             const std::optional<Eigen::Vector3d>& lod_origin_W = std::nullopt, const RenderOutputs& outputs = {});
   RenderedView ReadBack(int slot);
+
+  // The light of the views drawn from now on (the world's course.lighting at
+  // construction). A new sun direction with shadows on redraws the shadow
+  // map (about as costly as a few frames); only then. Not while views are in
+  // flight (std::logic_error).
+  void SetLighting(const Lighting& lighting);
+  const Lighting& lighting() const;
 
   const RenderStats& last_stats() const { return stats_; }  // of the last Draw
   int64_t blade_count() const;

@@ -1,8 +1,14 @@
 #include "sim/world/world.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace lagr::sim {
+
+Eigen::Vector3d Lighting::sun_dir_W() const {
+  const double az = sun_azimuth_rad, el = sun_elevation_rad;
+  return {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+}
 
 const Material& World::material(const std::string& name) const {
   for (const Material& m : materials) {

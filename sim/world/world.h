@@ -114,6 +114,24 @@ struct SolidObstacle {
   uint16_t canopy_material_id = 0;
 };
 
+// The light of the scene (sim/render/renderer.h): a sun, the sky's diffuse
+// light, and whether what stands casts shadows. The defaults are the look of
+// worlds that predate sky and shadow keys.
+struct Lighting {
+  double sun_azimuth_rad = 2.4;    // direction to the sun, from east, CCW
+  double sun_elevation_rad = 0.9;  // above the horizon
+  double sky_brightness = 1.0;     // scales the sky's (ambient) light
+  // 0 clear .. 1 overcast: the share of the sun's direct light the clouds
+  // scatter into the sky's diffuse light (weaker, softer shadows).
+  double overcast = 0.0;
+  Eigen::Vector3d sky_color_rgb = Eigen::Vector3d::Ones();  // tint of the sky's light on surfaces
+  bool shadows = false;            // everything that stands casts a shadow of the sun
+
+  // Unit vector toward the sun, world frame (x east, y north, z up).
+  Eigen::Vector3d sun_dir_W() const;
+  bool operator==(const Lighting&) const = default;
+};
+
 struct Course {
   Eigen::Vector2d start_m = Eigen::Vector2d::Zero();
   double start_yaw_rad = 0.0;
@@ -122,8 +140,7 @@ struct Course {
   double time_limit_s = 600.0;
   double origin_latitude_deg = 39.1357;   // NIST Gaithersburg
   double origin_longitude_deg = -77.2165;
-  double sun_azimuth_rad = 2.4;          // from east, CCW
-  double sun_elevation_rad = 0.9;
+  Lighting lighting;
   uint64_t seed = 1;
 };
 

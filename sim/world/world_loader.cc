@@ -373,7 +373,8 @@ class Decoder {
 
   void DecodeCourse(YamlMap& c, Course& course) {
     c.RejectUnknownKeys({"start", "start_yaw_deg", "goal", "goal_tolerance_m", "time_limit_s", "origin_latitude_deg",
-                         "origin_longitude_deg", "sun_azimuth_deg", "sun_elevation_deg", "seed"});
+                         "origin_longitude_deg", "sun_azimuth_deg", "sun_elevation_deg", "sky_brightness",
+                         "overcast", "sky_color", "shadows", "seed"});
     course.start_m = c.RequireVector2("start");
     course.start_yaw_rad = c.Get("start_yaw_deg", 0.0, Range::Closed(-360, 360)) * kDegToRad;
     course.goal_m = c.RequireVector2("goal");
@@ -381,9 +382,14 @@ class Decoder {
     course.time_limit_s = c.Get("time_limit_s", course.time_limit_s, Range::LeftOpen(0, 100000));
     course.origin_latitude_deg = c.Get("origin_latitude_deg", course.origin_latitude_deg, Range::Closed(-89, 89));
     course.origin_longitude_deg = c.Get("origin_longitude_deg", course.origin_longitude_deg, Range::Closed(-180, 180));
-    course.sun_azimuth_rad = c.Get("sun_azimuth_deg", course.sun_azimuth_rad / kDegToRad, Range::Closed(-360, 360)) * kDegToRad;
-    course.sun_elevation_rad =
-        c.Get("sun_elevation_deg", course.sun_elevation_rad / kDegToRad, Range::LeftOpen(0, 90)) * kDegToRad;
+    Lighting& light = course.lighting;
+    light.sun_azimuth_rad = c.Get("sun_azimuth_deg", light.sun_azimuth_rad / kDegToRad, Range::Closed(-360, 360)) * kDegToRad;
+    light.sun_elevation_rad =
+        c.Get("sun_elevation_deg", light.sun_elevation_rad / kDegToRad, Range::LeftOpen(0, 90)) * kDegToRad;
+    light.sky_brightness = c.Get("sky_brightness", light.sky_brightness, Range::Closed(0, 4));
+    light.overcast = c.Get("overcast", light.overcast, Range::Closed(0, 1));
+    light.sky_color_rgb = c.GetVector3("sky_color", light.sky_color_rgb, Range::Closed(0, 2));
+    light.shadows = c.GetBool("shadows", light.shadows);
     course.seed = static_cast<uint64_t>(c.GetInt("seed", static_cast<int>(course.seed), Range::Closed(0, 2e9)));
     c.Finish();
     CheckPointClear(c, "start", course.start_m);

@@ -408,7 +408,7 @@ TEST(MaterialAppearanceTest, GroundAndObstacleMaterialsDifferInTheLearnersStatis
                 a.true_class == TrueClass::kGround ? "GROUND" : "OBSTACLE", a.r_over_g, a.g_over_b, a.intensity, a.fine_texture);
   }
   // Lit by the sun: flat dirt at its albedo times (ambient + (1 - ambient) sin(elevation)).
-  const double dirt_albedo = (0.46 + 0.37 + 0.26) / 3, light = 0.4 + 0.6 * std::sin(Course().sun_elevation_rad);
+  const double dirt_albedo = (0.46 + 0.37 + 0.26) / 3, light = 0.4 + 0.6 * std::sin(Lighting().sun_elevation_rad);
   EXPECT_NEAR(table[0].intensity, dirt_albedo * light, 0.1 * dirt_albedo * light);
   for (const Appearance& a : table) {
     for (const Appearance& b : table) {

@@ -66,8 +66,8 @@ obstacles:
 course: {start: [-5, 0], start_yaw_deg: 90, goal: [5, 0], sun_azimuth_deg: 180, sun_elevation_deg: 45}
 )", "angles.yaml");
   EXPECT_NEAR(w.course.start_yaw_rad, std::numbers::pi / 2, 1e-12);
-  EXPECT_NEAR(w.course.sun_azimuth_rad, std::numbers::pi, 1e-12);
-  EXPECT_NEAR(w.course.sun_elevation_rad, 45 * kDeg, 1e-12);
+  EXPECT_NEAR(w.course.lighting.sun_azimuth_rad, std::numbers::pi, 1e-12);
+  EXPECT_NEAR(w.course.lighting.sun_elevation_rad, 45 * kDeg, 1e-12);
   ASSERT_EQ(w.solids.size(), 1u);
   EXPECT_NEAR(w.solids[0].yaw_rad, 30 * kDeg, 1e-12);
   EXPECT_EQ(w.solids[0].material, "wall") << "a box defaults to the wall material";

@@ -16,6 +16,9 @@
 //    parts of ComputeRange then overlap too.
 //  - frame_cpu_ms_mean, sgbm_cpu_ms_median: the same in process CPU time (all
 //    threads), which a loaded machine inflates far less than wall time.
+//  - shadows_*: the same frames with the world's lighting and with shadows on,
+//    alternately; shadows_cost_ratio_median is the median per-frame ratio,
+//    shadow_map_ms the cost of drawing the shadow map for a sun.
 //  - setup_ms and first_frame_ms: building the renderer (texture generation,
 //    uploads, shader compiles) and the first frame, reported separately.
 //  - barrier_*: the same rig on worlds/barrier.yaml (dense brush, ~575,000
@@ -231,6 +234,30 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
   }
   const double frame_cpu_ms_mean = CpuMsSince(c0) / frames;
 
+  // Shadows: the same poses drawn with and without them, one after the other
+  // (so load falls on both alike); the cost ratio is the median over poses of
+  // with / without. shadow_map_ms: drawing the shadow map for a new sun.
+  sim::Lighting shadowed = world.course.lighting;
+  shadowed.shadows = true;
+  t0 = Clock::now();
+  renderer.SetLighting(shadowed);
+  const double shadow_map_ms = MsSince(t0);
+  std::vector<double> plain_ms, shadow_ms, shadow_ratio;
+  const int shadow_frames = std::max(8, frames / 2);
+  for (int i = 0; i < shadow_frames; ++i) {
+    const Eigen::Isometry3d X_WC = camera_pose(i / 4, i % 4);
+    renderer.SetLighting(world.course.lighting);
+    t0 = Clock::now();
+    renderer.Render(X_WC, K);
+    plain_ms.push_back(MsSince(t0));
+    renderer.SetLighting(shadowed);
+    t0 = Clock::now();
+    renderer.Render(X_WC, K);
+    shadow_ms.push_back(MsSince(t0));
+    shadow_ratio.push_back(shadow_ms.back() / plain_ms.back());
+  }
+  renderer.SetLighting(world.course.lighting);
+
   // Stereo on real rendered pairs: each pair alone, and both pairs of one
   // camera tick side by side (one on a worker thread).
   perception::StereoRange stereo, stereo_other;
@@ -303,6 +330,11 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
           {"frame_ms_median", Median(frame_ms)},
           {"frame_cpu_ms_mean", frame_cpu_ms_mean},
           {"four_camera_tick_ms_median", 4 * Median(frame_ms)},
+          {"shadow_map_ms", shadow_map_ms},
+          {"shadow_map_px", renderer.options().shadow_map_px},
+          {"shadows_off_frame_ms_median", Median(plain_ms)},
+          {"shadows_on_frame_ms_median", Median(shadow_ms)},
+          {"shadows_cost_ratio_median", Median(shadow_ratio)},
           {"num_disparities", nd},
           {"opencv_threads", cv::getNumThreads()},
           {"sgbm_ms_median", Median(sgbm_ms)},

@@ -79,9 +79,12 @@ int RunCheck(const std::string& world_arg, const std::string& true_map_png) {
   fmt::print("course: start ({:g}, {:g}) yaw {:g} deg -> goal ({:g}, {:g}), straight line {:.1f} m, tolerance {:g} m\n",
              c.start_m.x(), c.start_m.y(), c.start_yaw_rad * kRadToDeg, c.goal_m.x(), c.goal_m.y(),
              (c.goal_m - c.start_m).norm(), c.goal_tolerance_m);
+  const sim::Lighting& light = c.lighting;
   fmt::print("  time limit {:g} s, origin {:.6f}, {:.6f} deg, sun azimuth {:.1f} deg elevation {:.1f} deg, seed {}\n",
-             c.time_limit_s, c.origin_latitude_deg, c.origin_longitude_deg, c.sun_azimuth_rad * kRadToDeg,
-             c.sun_elevation_rad * kRadToDeg, c.seed);
+             c.time_limit_s, c.origin_latitude_deg, c.origin_longitude_deg, light.sun_azimuth_rad * kRadToDeg,
+             light.sun_elevation_rad * kRadToDeg, c.seed);
+  fmt::print("  sky brightness {:g}, overcast {:g}, shadows {}\n", light.sky_brightness, light.overcast,
+             light.shadows ? "on" : "off");
   const double total = static_cast<double>(truth.width()) * truth.height();
   fmt::print("true map: {} x {} cells at {:g} m, {:.1f} % obstacle\n", truth.width(), truth.height(), truth.cell_m(),
              100.0 * static_cast<double>(truth.CountObstacleCells()) / total);
