@@ -81,6 +81,21 @@ class ParallelStereoRenderer::Worker {
     return result;
   }
 
+  // Runs fn on the renderer's thread, in order with the views submitted.
+  std::future<std::vector<EyeResult>> Run(std::function<void(Renderer&)> fn) {
+    std::packaged_task<std::vector<EyeResult>()> task([this, fn = std::move(fn)] {
+      fn(*renderer_);
+      return std::vector<EyeResult>{};
+    });
+    std::future<std::vector<EyeResult>> result = task.get_future();
+    {
+      std::lock_guard lock(mutex_);
+      jobs_.push_back(std::move(task));
+    }
+    wake_.notify_one();
+    return result;
+  }
+
  private:
   void Loop() {
     for (;;) {
@@ -112,6 +127,12 @@ ParallelStereoRenderer::ParallelStereoRenderer(const World& world, const Heightf
 }
 
 ParallelStereoRenderer::~ParallelStereoRenderer() = default;
+
+void ParallelStereoRenderer::SetLighting(const Lighting& lighting) {
+  std::vector<std::future<std::vector<EyeResult>>> done;
+  for (auto& w : workers_) done.push_back(w->Run([lighting](Renderer& r) { r.SetLighting(lighting); }));
+  for (auto& d : done) d.get();
+}
 
 std::vector<StereoRenderResult> ParallelStereoRenderer::Render(const Eigen::Isometry3d& X_WV,
                                                                std::span<const StereoPairModel> models, double t_s,

@@ -49,6 +49,9 @@ class ParallelStereoRenderer {
                                          double t_s, const CameraNoise& noise, std::span<const uint64_t> noise_seeds,
                                          bool with_truth, bool with_ideal_depth);
 
+  // Every renderer's light from now on (Renderer::SetLighting); returns once set.
+  void SetLighting(const Lighting& lighting);
+
  private:
   class Worker;
   std::vector<std::unique_ptr<Worker>> workers_;

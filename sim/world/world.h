@@ -141,7 +141,13 @@ struct Course {
   double origin_latitude_deg = 39.1357;   // NIST Gaithersburg
   double origin_longitude_deg = -77.2165;
   Lighting lighting;
+  // course.lighting: run k's light is entry k - 1 (the last entry for later
+  // runs); empty: every run has `lighting`.
+  std::vector<Lighting> run_lighting;
   uint64_t seed = 1;
+
+  // The light of run `run` (1-based).
+  const Lighting& LightingOfRun(int run) const;
 };
 
 struct World {

@@ -9,6 +9,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
@@ -16,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "sim/world/polygon.h"
+#include "sim/world/solar_position.h"
 #include "tools/common/config_error.h"
 #include "tools/common/yaml_map.h"
 #include "tools/common/data_dir.h"
@@ -25,6 +27,9 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr int kMaxLightingEntries = 20;  // as many as a course has runs at most
+const std::vector<std::string> kLightingKeys = {"sun_azimuth_deg", "sun_elevation_deg", "solar_time", "day_of_year",
+                                                "sky_brightness", "overcast", "sky_color", "shadows"};
 
 Material Builtin(const char* name, const char* texture, Eigen::Vector3d rgb, double jitter, TrueClass cls,
                  double friction, double rolling) {
@@ -371,10 +376,47 @@ class Decoder {
     }
   }
 
+  // The light keys of `course` and of each entry of `course.lighting`, over
+  // `light` (the course's own, for an entry). The sun is given by angles or
+  // by a local solar time (and day of the year) at the origin's latitude.
+  static void DecodeLighting(YamlMap& m, double latitude_deg, Lighting& light) {
+    if (m.Has("solar_time")) {
+      for (const char* key : {"sun_azimuth_deg", "sun_elevation_deg"}) {
+        if (m.Has(key)) m.Fail(key, "give the sun by solar_time or by angles, not both");
+      }
+      const std::string text = m.GetString("solar_time", "");
+      int hours = -1, minutes = -1;
+      char colon = 0, extra = 0;
+      if (std::sscanf(text.c_str(), "%d%c%d%c", &hours, &colon, &minutes, &extra) != 3 || colon != ':' ||
+          hours < 0 || hours > 23 || minutes < 0 || minutes > 59) {
+        m.Fail("solar_time", fmt::format("'{}' is not a time of day HH:MM (00:00 to 23:59)", text));
+      }
+      const int day = m.GetInt("day_of_year", 172, Range::Closed(1, 366));
+      const SunAngles sun = SolarPosition(latitude_deg, day, hours + minutes / 60.0);
+      if (sun.elevation_rad < 2.0 * kDegToRad) {
+        m.Fail("solar_time", fmt::format("at {} on day {} at latitude {:g} deg the sun stands {:.1f} deg high; "
+                                         "lighting needs it at least 2 deg above the horizon",
+                                         text, day, latitude_deg, sun.elevation_rad / kDegToRad));
+      }
+      light.sun_azimuth_rad = sun.azimuth_rad;
+      light.sun_elevation_rad = sun.elevation_rad;
+    } else {
+      if (m.Has("day_of_year")) m.Fail("day_of_year", "goes with solar_time");
+      light.sun_azimuth_rad =
+          m.Get("sun_azimuth_deg", light.sun_azimuth_rad / kDegToRad, Range::Closed(-360, 360)) * kDegToRad;
+      light.sun_elevation_rad =
+          m.Get("sun_elevation_deg", light.sun_elevation_rad / kDegToRad, Range::LeftOpen(0, 90)) * kDegToRad;
+    }
+    light.sky_brightness = m.Get("sky_brightness", light.sky_brightness, Range::Closed(0, 4));
+    light.overcast = m.Get("overcast", light.overcast, Range::Closed(0, 1));
+    light.sky_color_rgb = m.GetVector3("sky_color", light.sky_color_rgb, Range::Closed(0, 2));
+    light.shadows = m.GetBool("shadows", light.shadows);
+  }
+
   void DecodeCourse(YamlMap& c, Course& course) {
     c.RejectUnknownKeys({"start", "start_yaw_deg", "goal", "goal_tolerance_m", "time_limit_s", "origin_latitude_deg",
-                         "origin_longitude_deg", "sun_azimuth_deg", "sun_elevation_deg", "sky_brightness",
-                         "overcast", "sky_color", "shadows", "seed"});
+                         "origin_longitude_deg", "sun_azimuth_deg", "sun_elevation_deg", "solar_time",
+                         "day_of_year", "sky_brightness", "overcast", "sky_color", "shadows", "lighting", "seed"});
     course.start_m = c.RequireVector2("start");
     course.start_yaw_rad = c.Get("start_yaw_deg", 0.0, Range::Closed(-360, 360)) * kDegToRad;
     course.goal_m = c.RequireVector2("goal");
@@ -382,14 +424,16 @@ class Decoder {
     course.time_limit_s = c.Get("time_limit_s", course.time_limit_s, Range::LeftOpen(0, 100000));
     course.origin_latitude_deg = c.Get("origin_latitude_deg", course.origin_latitude_deg, Range::Closed(-89, 89));
     course.origin_longitude_deg = c.Get("origin_longitude_deg", course.origin_longitude_deg, Range::Closed(-180, 180));
-    Lighting& light = course.lighting;
-    light.sun_azimuth_rad = c.Get("sun_azimuth_deg", light.sun_azimuth_rad / kDegToRad, Range::Closed(-360, 360)) * kDegToRad;
-    light.sun_elevation_rad =
-        c.Get("sun_elevation_deg", light.sun_elevation_rad / kDegToRad, Range::LeftOpen(0, 90)) * kDegToRad;
-    light.sky_brightness = c.Get("sky_brightness", light.sky_brightness, Range::Closed(0, 4));
-    light.overcast = c.Get("overcast", light.overcast, Range::Closed(0, 1));
-    light.sky_color_rgb = c.GetVector3("sky_color", light.sky_color_rgb, Range::Closed(0, 2));
-    light.shadows = c.GetBool("shadows", light.shadows);
+    DecodeLighting(c, course.origin_latitude_deg, course.lighting);
+    if (c.Has("lighting")) {
+      for (YamlMap& entry : c.GetMapList("lighting", kMaxLightingEntries)) {
+        entry.RejectUnknownKeys(kLightingKeys);
+        Lighting l = course.lighting;
+        DecodeLighting(entry, course.origin_latitude_deg, l);
+        entry.Finish();
+        course.run_lighting.push_back(l);
+      }
+    }
     course.seed = static_cast<uint64_t>(c.GetInt("seed", static_cast<int>(course.seed), Range::Closed(0, 2e9)));
     c.Finish();
     CheckPointClear(c, "start", course.start_m);

@@ -1,6 +1,7 @@
 #include "tools/course/course_results.h"
 
 #include <array>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -59,6 +60,16 @@ nlohmann::json ToJson(const onboard::SensorHealth& h) {
           {"bumper_ignored_s", h.bumper_ignored_s}};
 }
 
+nlohmann::json ToJson(const sim::Lighting& l) {
+  constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+  return {{"sun_azimuth_deg", l.sun_azimuth_rad * kRadToDeg},
+          {"sun_elevation_deg", l.sun_elevation_rad * kRadToDeg},
+          {"sky_brightness", l.sky_brightness},
+          {"overcast", l.overcast},
+          {"sky_color", {l.sky_color_rgb.x(), l.sky_color_rgb.y(), l.sky_color_rgb.z()}},
+          {"shadows", l.shadows}};
+}
+
 }  // namespace
 
 nlohmann::json ToJson(const CourseResults& r) {
@@ -85,7 +96,8 @@ nlohmann::json ToJson(const CourseResults& r) {
                                     {"rms_m", run.pose_error.rms_m},
                                     {"max_yaw_deg", run.pose_error.max_yaw_deg}}},
                     {"faults_injected", injected},
-                    {"sensor_health", ToJson(run.sensor_health)}});
+                    {"sensor_health", ToJson(run.sensor_health)},
+                    {"lighting", ToJson(run.lighting)}});
   }
   auto ratio = [&](int k) -> nlohmann::json {
     auto v = r.RatioToRun1(k);

@@ -12,6 +12,7 @@
 
 #include "tools/course/pose_error_meter.h"
 #include "vehicle/model/fault_schedule.h"
+#include "sim/world/world.h"
 #include "vehicle/model/sensor_faults.h"
 #include "vehicle/onboard/learning_components.h"
 #include "vehicle/onboard/sensor_health.h"
@@ -38,6 +39,7 @@ struct RunResult {
   PoseError pose_error;             // the robot's estimate against the truth, at control ticks
   std::vector<vehicle::InjectedFault> faults_injected;  // what the simulator did to the sensors
   onboard::SensorHealth sensor_health;                  // what the robot noticed
+  sim::Lighting lighting;                               // the run's light (the course's lighting schedule)
 };
 
 struct CourseResults {

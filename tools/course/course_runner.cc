@@ -20,6 +20,7 @@
 #include "tools/common/file_lock.h"
 #include "tools/course/course_simulation.h"
 #include "tools/course/course_task_from_world.h"
+#include "tools/course/lighting_option.h"
 #include "tools/course/log_recorder.h"
 #include "tools/course/progress_printer.h"
 #include "tools/course/referee.h"
@@ -91,6 +92,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   const std::string world_path = sim::ResolveWorldPath(options.world);
   sim::World world = sim::LoadWorld(world_path);
   if (options.seed) world.course.seed = *options.seed;
+  if (!options.lighting.empty()) world.course.run_lighting = ParseLightingOption(options.lighting, world.course);
   const uint64_t seed = world.course.seed;
   const std::string vehicle_yaml = options.vehicle_yaml.empty() ? DataPath("vehicle/lagr.yaml") : options.vehicle_yaml;
   const std::string planner_yaml = options.planner_yaml.empty() ? DataPath("planner/planner.yaml") : options.planner_yaml;
@@ -255,6 +257,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
     }
     RunResult rr = referee.EndRun(t_s);
     rr.failure = failure;
+    rr.lighting = world.course.LightingOfRun(run);
     deliver(run, RunEnd{t_s, run});
     rr.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
     rr.realtime_factor = rr.time_s / std::max(rr.wall_s, 1e-9);

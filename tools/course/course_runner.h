@@ -38,6 +38,7 @@ struct CourseRunOptions {
   std::string models_path;
   std::vector<int> no_stereo_runs;     // runs that navigate on learned models and memory alone
   std::string faults_path;             // a file of `faults:` (docs/faults.md), after the world's own
+  std::string lighting;                // a lighting schedule in place of the world's (tools/course/lighting_option.h)
   bool record = false;                 // write DIR/robot_log.db
   bool trace = false;                  // write DIR/trace.csv: one row per control tick (docs/course.md)
   double snapshot_period_s = 0.0;      // > 0: DIR/snapshots/ every this many simulated seconds (docs/course.md)

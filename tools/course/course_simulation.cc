@@ -24,7 +24,8 @@ CourseSimulation::CourseSimulation(const sim::World& world, const sim::Heightfie
                                    const vehicle::VehicleConfig& vehicle, const vehicle::SensorConfig& sensors,
                                    const vehicle::CameraRigConfig& rig, uint64_t seed,
                                    const CourseSimulationOptions& options)
-    : robot_(world, heightfield, vehicle, sensors, seed),
+    : course_(world.course),
+      robot_(world, heightfield, vehicle, sensors, seed),
       faults_(options.faults.empty() ? nullptr : std::make_unique<vehicle::SensorFaults>(options.faults, seed)),
       fault_horizon_s_(options.fault_horizon_s),
       noise_{rig.noise_sigma, rig.exposure_gain},
@@ -42,6 +43,7 @@ void CourseSimulation::StartRun(int run, const Eigen::Isometry3d& X_WV_start) {
   if (run > 1) robot_.Reset(X_WV_start);
   run_ = run;
   run_step_ = 0;
+  if (renderer_) renderer_->SetLighting(course_.LightingOfRun(run));
   late_.clear();  // a late tick of the previous run is lost with it
   if (faults_) faults_->StartRun(run, fault_horizon_s_);
 }

@@ -67,7 +67,8 @@ class CourseSimulation {
                    const vehicle::VehicleConfig& vehicle, const vehicle::SensorConfig& sensors,
                    const vehicle::CameraRigConfig& rig, uint64_t seed, const CourseSimulationOptions& options);
 
-  // A new run from X_WV_start (run 1 starts where the robot was built).
+  // A new run from X_WV_start (run 1 starts where the robot was built), in
+  // the light the world's course gives run `run` (sim::Course::LightingOfRun).
   void StartRun(int run, const Eigen::Isometry3d& X_WV_start);
   // Holds `command` for one physics step and appends, in order, the readings
   // that fell due and the camera tick if one did. Truth for the tick's left
@@ -91,6 +92,7 @@ class CourseSimulation {
     std::vector<sim::RenderedView> left_truth;
   };
 
+  const sim::Course& course_;
   vehicle::SimulatedRobot robot_;
   std::unique_ptr<vehicle::SensorFaults> faults_;
   const double fault_horizon_s_;

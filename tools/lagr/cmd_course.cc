@@ -1,6 +1,6 @@
 // `lagr course [WORLD] [--runs 3] [--out DIR] [--seed N] [--mode PRESET | --components LIST]
 //              [--memory FILE] [--models FILE] [--no-stereo RUNS] [--record] [--trace] [--snapshots PERIOD_S]
-//              [--stereo sgbm|ideal] [--faults FILE]`
+//              [--stereo sgbm|ideal] [--faults FILE] [--lighting SPEC]`
 // The main job: a course run three times from the same start, learning carried
 // from run to run (tools/course/course_runner.h).
 #include <fmt/format.h>
@@ -42,6 +42,9 @@ CommandRun SetUpCourse(CLI::App& app) {
                  "Runs without stereo, e.g. 2,3 (learned models and memory only)")
       ->delimiter(',')
       ->allow_extra_args(false);
+  app.add_option("--lighting", args->options.lighting,
+                 "Light of each run, in place of the world's course.lighting: HH:MM (solar time) or AZ/EL (deg) per "
+                 "run, separated by commas, e.g. 09:00,15:00 (docs/worlds.md)");
   app.add_option("--faults", args->options.faults_path,
                  "A file of sensor faults (a `faults:` list, docs/faults.md), added to the world file's own");
   app.add_flag("--record", args->options.record, "Write DIR/robot_log.db (see docs/logs.md)");

@@ -1,0 +1,52 @@
+#include "tools/course/lighting_option.h"
+
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "sim/world/solar_position.h"
+#include "tools/common/config_error.h"
+
+namespace lagr::tools {
+
+std::vector<sim::Lighting> ParseLightingOption(const std::string& spec, const sim::Course& course, int day_of_year) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  std::vector<sim::Lighting> out;
+  std::stringstream entries(spec);
+  std::string entry;
+  auto fail = [&](const std::string& what) {
+    throw ConfigError(fmt::format("--lighting: '{}': {} (give HH:MM or AZIMUTH/ELEVATION in degrees per run, "
+                                  "separated by commas)", entry, what));
+  };
+  while (std::getline(entries, entry, ',')) {
+    sim::Lighting l = course.lighting;
+    int hours = 0, minutes = 0;
+    double azimuth_deg = 0, elevation_deg = 0;
+    char sep = 0, extra = 0;
+    if (std::sscanf(entry.c_str(), "%d:%d%c", &hours, &minutes, &extra) == 2) {
+      if (hours < 0 || hours > 23 || minutes < 0 || minutes > 59) fail("not a time of day (00:00 to 23:59)");
+      const sim::SunAngles sun = sim::SolarPosition(course.origin_latitude_deg, day_of_year, hours + minutes / 60.0);
+      if (sun.elevation_rad < 2.0 * kDeg) {
+        fail(fmt::format("the sun stands {:.1f} deg high then; lighting needs it at least 2 deg above the horizon",
+                         sun.elevation_rad / kDeg));
+      }
+      l.sun_azimuth_rad = sun.azimuth_rad;
+      l.sun_elevation_rad = sun.elevation_rad;
+    } else if (std::sscanf(entry.c_str(), "%lf%c%lf%c", &azimuth_deg, &sep, &elevation_deg, &extra) == 3 &&
+               sep == '/') {
+      if (azimuth_deg < -360 || azimuth_deg > 360) fail("azimuth outside [-360, 360] deg");
+      if (elevation_deg <= 0 || elevation_deg > 90) fail("elevation outside (0, 90] deg");
+      l.sun_azimuth_rad = azimuth_deg * kDeg;
+      l.sun_elevation_rad = elevation_deg * kDeg;
+    } else {
+      fail("neither HH:MM nor AZIMUTH/ELEVATION");
+    }
+    out.push_back(l);
+  }
+  if (out.empty()) throw ConfigError("--lighting: no entries (give HH:MM or AZIMUTH/ELEVATION per run, separated by commas)");
+  return out;
+}
+
+}  // namespace lagr::tools
