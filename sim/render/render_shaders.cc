@@ -8,46 +8,57 @@
 
 namespace lagr::sim {
 
-// Shared lighting, a function in every fragment shader: the sky's diffuse
-// light plus the sun's direct light where the shadow map says the sun is seen
-// (Renderer::SetLighting). u_plain_light keeps the expression of the white sun
-// and sky without shadows that worlds without sky or shadow keys have, so
-// their images stay byte for byte what they were.
-#define LAGR_LIGHTING                                                   \
-  "uniform vec3 u_sun_dir;\n"                                           \
-  "uniform float u_ambient;\n"                                          \
-  "uniform bool u_plain_light;\n"                                       \
-  "uniform vec3 u_sky_light;\n"                                         \
-  "uniform vec3 u_sun_light;\n"                                         \
+// The sun's visibility from the shadow map (Renderer::SetLighting), in any
+// stage: ShadowCoord maps a world point into the map (an orthographic view,
+// so it interpolates linearly: vertex shaders compute it), SunVisibilityAt
+// gives the share of the sun seen there, from two bilinear depth comparisons
+// a soft edge apart.
+#define LAGR_SHADOW                                                     \
   "uniform bool u_shadows;\n"                                           \
   "uniform sampler2DShadow u_shadow_map;\n"                             \
   "uniform mat4 u_light_view_proj;\n"                                   \
   "uniform vec2 u_shadow_step;\n"                                       \
   "uniform float u_shadow_bias;\n"                                      \
-  "float SunVisibility(vec3 p_W) {\n"                                   \
+  "vec3 ShadowCoord(vec3 p_W) {\n"                                      \
+  "  return (u_light_view_proj * vec4(p_W, 1.0)).xyz * 0.5 + 0.5;\n"    \
+  "}\n"                                                                 \
+  "float SunVisibilityAt(vec3 s) {\n"                                   \
   "  if (!u_shadows) return 1.0;\n"                                     \
-  "  vec3 s = (u_light_view_proj * vec4(p_W, 1.0)).xyz * 0.5 + 0.5;\n"  \
   "  if (s.x <= 0.0 || s.x >= 1.0 || s.y <= 0.0 || s.y >= 1.0) return 1.0;\n" \
   "  float z = s.z - u_shadow_bias;\n"                                  \
   "  vec2 d = u_shadow_step;\n"                                         \
-  "  return 0.25 * (texture(u_shadow_map, vec3(s.xy + d * vec2(-0.25, -0.75), z)) +\n" \
-  "                 texture(u_shadow_map, vec3(s.xy + d * vec2(0.75, -0.25), z)) +\n"  \
-  "                 texture(u_shadow_map, vec3(s.xy + d * vec2(0.25, 0.75), z)) +\n"   \
-  "                 texture(u_shadow_map, vec3(s.xy + d * vec2(-0.75, 0.25), z)));\n" \
-  "}\n"                                                                 \
-  "vec3 ShadeLit(vec3 albedo, float diffuse, vec3 p_W) {\n"             \
+  "  return 0.5 * (texture(u_shadow_map, vec3(s.xy + d * vec2(-0.5, -0.25), z)) +\n" \
+  "                texture(u_shadow_map, vec3(s.xy + d * vec2(0.5, 0.25), z)));\n"    \
+  "}\n"
+
+// Shared lighting, in every fragment shader: the sky's diffuse light plus the
+// sun's direct light as far as the sun is seen. u_plain_light keeps the
+// expression of the white sun and sky without shadows that worlds without sky
+// or shadow keys have, so their images stay byte for byte what they were.
+#define LAGR_LIGHTING                                                   \
+  LAGR_SHADOW                                                           \
+  "uniform vec3 u_sun_dir;\n"                                           \
+  "uniform float u_ambient;\n"                                          \
+  "uniform bool u_plain_light;\n"                                       \
+  "uniform vec3 u_sky_light;\n"                                         \
+  "uniform vec3 u_sun_light;\n"                                         \
+  "vec3 ShadeVisible(vec3 albedo, float diffuse, float visibility) {\n" \
   "  if (u_plain_light) return albedo * (u_ambient + (1.0 - u_ambient) * diffuse);\n" \
-  "  return albedo * (u_sky_light + u_sun_light * (diffuse * SunVisibility(p_W)));\n" \
+  "  return albedo * (u_sky_light + u_sun_light * (diffuse * visibility));\n" \
   "}\n"                                                                 \
-  "vec3 Shade(vec3 albedo, vec3 n, vec3 p_W) {\n"                       \
-  "  return ShadeLit(albedo, max(dot(normalize(n), u_sun_dir), 0.0), p_W);\n" \
+  "vec3 ShadeAt(vec3 albedo, float diffuse, vec3 shadow_coord) {\n"     \
+  "  if (u_plain_light || diffuse <= 0.0) return ShadeVisible(albedo, diffuse, 0.0);\n" \
+  "  return ShadeVisible(albedo, diffuse, SunVisibilityAt(shadow_coord));\n" \
+  "}\n"                                                                 \
+  "vec3 Shade(vec3 albedo, vec3 n, vec3 shadow_coord) {\n"              \
+  "  return ShadeAt(albedo, max(dot(normalize(n), u_sun_dir), 0.0), shadow_coord);\n" \
   "}\n"                                                                 \
   "layout(location = 0) out vec4 o_color;\n"                            \
   "layout(location = 1) out uvec2 o_label;\n"
 
 const ShaderSource kTerrainShader = {
     "terrain",
-    R"(#version 330 core
+    "#version 330 core\n" LAGR_SHADOW R"(
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 uniform mat4 u_view_proj;
@@ -56,8 +67,10 @@ uniform float u_jitter_scale;
 out vec3 v_pos;
 out vec3 v_normal;
 out vec3 v_jitter;
+out vec3 v_shadow;
 void main() {
   v_pos = a_pos;
+  v_shadow = ShadowCoord(a_pos);
   v_normal = a_normal;
   // The colour variation is metres-long: sampled per vertex, not per pixel.
   v_jitter = textureLod(u_jitter_field, a_pos.xy * u_jitter_scale, 0.0).rgb * 2.0 - 1.0;
@@ -68,6 +81,7 @@ void main() {
 in vec3 v_pos;
 in vec3 v_normal;
 in vec3 v_jitter;
+in vec3 v_shadow;
 uniform usampler2D u_ground_ids;   // per heightfield vertex: material id, true class, jitter x 1000
 uniform vec2 u_grid_min;
 uniform float u_grid_res;
@@ -83,14 +97,14 @@ void main() {
   vec3 albedo = texture(u_textures, vec3(v_pos.xy * u_tex_scale, float(id))).rgb;
   vec3 j = v_jitter;
   albedo *= max(vec3(0.1), 1.0 + jitter * (1.5 * j.r + 0.6 * (j - j.r)));
-  o_color = vec4(Shade(albedo, v_normal, v_pos), 1.0);
+  o_color = vec4(Shade(albedo, v_normal, v_shadow), 1.0);
   o_label = ground.rg;
 }
 )"};
 
 const ShaderSource kBladeShader = {
     "blade",
-    R"(#version 330 core
+    "#version 330 core\n" LAGR_SHADOW R"(
 layout(location = 0) in vec4 i_base;   // x, y, ground z, height
 layout(location = 1) in vec4 i_shape;  // yaw, lean, width, first t drawn
 layout(location = 2) in vec4 i_color;
@@ -100,7 +114,7 @@ out vec3 v_color;
 out vec2 v_uv;
 out float v_t;
 out vec3 v_normal;
-out vec3 v_world;
+out float v_visibility;
 void main() {
   // A tapered, bent strip of 5 vertices (3 triangles) made from gl_VertexID:
   // two levels and a tip. Triangle setup dominates llvmpipe's cost for thin
@@ -120,7 +134,9 @@ void main() {
   v_uv = vec2(0.5 + 0.5 * side + 7.0 * fract(i_shape.x), t * h);
   v_t = t;
   v_normal = vec3(dir * 0.5, 1.0);
-  v_world = p;
+  // Blades are thin: the sun's visibility per vertex is fine enough, and
+  // spares a look-up per fragment of the densest geometry.
+  v_visibility = SunVisibilityAt(ShadowCoord(p));
   gl_Position = u_view_proj * vec4(p, 1.0);
 }
 )",
@@ -129,21 +145,21 @@ in vec3 v_color;
 in vec2 v_uv;
 in float v_t;
 in vec3 v_normal;
-in vec3 v_world;
+in float v_visibility;
 uniform sampler2DArray u_textures;
 uniform float u_layer;
 uniform uvec2 u_label;
 void main() {
   vec3 albedo = texture(u_textures, vec3(v_uv * vec2(0.1, 1.0), u_layer)).rgb * v_color;
   albedo *= 0.55 + 0.45 * v_t;  // self-shadowing toward the base of the stand
-  o_color = vec4(Shade(albedo, v_normal, v_world), 1.0);
+  o_color = vec4(ShadeVisible(albedo, max(dot(normalize(v_normal), u_sun_dir), 0.0), v_visibility), 1.0);
   o_label = u_label;
 }
 )"};
 
 const ShaderSource kSolidShader = {
     "solid",
-    R"(#version 330 core
+    "#version 330 core\n" LAGR_SHADOW R"(
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 i_center_yaw;
@@ -159,7 +175,7 @@ out float v_t;
 flat out float v_layer;
 flat out float v_core;
 flat out uvec2 v_label;
-out vec3 v_world;
+out vec3 v_shadow;
 void main() {
   vec3 local = a_pos * i_size_layer.xyz;
   float c = cos(i_center_yaw.w), s = sin(i_center_yaw.w);
@@ -184,7 +200,7 @@ void main() {
   } else {
     v_t = 1.0;
   }
-  v_world = world;
+  v_shadow = ShadowCoord(world);
   gl_Position = u_view_proj * vec4(world, 1.0);
 }
 )",
@@ -196,7 +212,7 @@ in float v_t;
 flat in float v_layer;
 flat in float v_core;
 flat in uvec2 v_label;
-in vec3 v_world;
+in vec3 v_shadow;
 uniform sampler2DArray u_textures;
 void main() {
   if (v_core > 0.0) {
@@ -204,10 +220,10 @@ void main() {
     // elevation term over random yaw; darkened toward the base like them.
     vec3 albedo = texture(u_textures, vec3(v_uv, v_layer)).rgb * v_color * (0.55 + 0.45 * v_t);
     float diffuse = max(u_sun_dir.z, 0.0) / 1.118034;
-    o_color = vec4(ShadeLit(albedo, diffuse, v_world), 1.0);
+    o_color = vec4(ShadeAt(albedo, diffuse, v_shadow), 1.0);
   } else {
     vec3 albedo = texture(u_textures, vec3(v_uv, v_layer)).rgb * v_color;
-    o_color = vec4(Shade(albedo, v_normal, v_world), 1.0);
+    o_color = vec4(Shade(albedo, v_normal, v_shadow), 1.0);
   }
   o_label = v_label;
 }

@@ -219,7 +219,7 @@ struct Renderer::Gpu {
       glGenFramebuffers(1, &shadow_fbo);
       glGenTextures(1, &shadow_map);
       glBindTexture(GL_TEXTURE_2D, shadow_map);
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, n, n, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, n, n, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, nullptr);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);

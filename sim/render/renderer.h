@@ -12,8 +12,8 @@
 // sky_color, raised by overcast) and a sky gradient. With shadows on, a
 // shadow map of the static scene is drawn once per sun direction (an
 // orthographic depth image seen from the sun, over the whole world) and kept
-// between frames; each fragment then looks the sun up in it with four
-// bilinear depth comparisons (a soft edge `shadow_softness_m` wide), so a
+// between frames; each fragment facing the sun then looks the sun up in it
+// with two bilinear depth comparisons (a soft edge `shadow_softness_m` wide), so a
 // frame pays only the look-ups. The vehicle casts no shadow: it is not drawn. Appearance comes from seeded procedural
 // textures (sim/render/procedural_texture.h) with per-instance colour jitter.
 //
@@ -65,7 +65,7 @@ struct RendererOptions {
   bool draw_vegetation = true;
   // Dense impassable patches: boundary band of blades + opaque core (render_scene.h).
   VegetationCoreOptions vegetation_cores;
-  int shadow_map_px = 4096;             // shadow map side, when the lighting has shadows
+  int shadow_map_px = 2048;             // shadow map side, when the lighting has shadows
   double shadow_softness_m = 0.06;      // width of a shadow's soft edge on the ground
   double shadow_bias_m = 0.04;          // depth bias against self-shadowing
 

@@ -242,18 +242,22 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
   t0 = Clock::now();
   renderer.SetLighting(shadowed);
   const double shadow_map_ms = MsSince(t0);
-  std::vector<double> plain_ms, shadow_ms, shadow_ratio;
+  std::vector<double> plain_ms, shadow_ms, shadow_ratio, plain_cpu_ms, shadow_cpu_ms;
   const int shadow_frames = std::max(8, frames / 2);
   for (int i = 0; i < shadow_frames; ++i) {
     const Eigen::Isometry3d X_WC = camera_pose(i / 4, i % 4);
     renderer.SetLighting(world.course.lighting);
     t0 = Clock::now();
+    std::clock_t cpu0 = std::clock();
     renderer.Render(X_WC, K);
     plain_ms.push_back(MsSince(t0));
+    plain_cpu_ms.push_back(CpuMsSince(cpu0));
     renderer.SetLighting(shadowed);
     t0 = Clock::now();
+    cpu0 = std::clock();
     renderer.Render(X_WC, K);
     shadow_ms.push_back(MsSince(t0));
+    shadow_cpu_ms.push_back(CpuMsSince(cpu0));
     shadow_ratio.push_back(shadow_ms.back() / plain_ms.back());
   }
   renderer.SetLighting(world.course.lighting);
@@ -335,6 +339,9 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
           {"shadows_off_frame_ms_median", Median(plain_ms)},
           {"shadows_on_frame_ms_median", Median(shadow_ms)},
           {"shadows_cost_ratio_median", Median(shadow_ratio)},
+          {"shadows_off_frame_cpu_ms_median", Median(plain_cpu_ms)},
+          {"shadows_on_frame_cpu_ms_median", Median(shadow_cpu_ms)},
+          {"shadows_cpu_cost_ratio", Median(shadow_cpu_ms) / Median(plain_cpu_ms)},
           {"num_disparities", nd},
           {"opencv_threads", cv::getNumThreads()},
           {"sgbm_ms_median", Median(sgbm_ms)},
