@@ -82,9 +82,12 @@ in vec3 v_pos;
 in vec3 v_normal;
 in vec3 v_jitter;
 in vec3 v_shadow;
-uniform usampler2D u_ground_ids;   // per heightfield vertex: material id, true class, jitter x 1000
+uniform usampler2D u_ground_ids;   // per heightfield vertex: material id, 0, jitter x 1000
 uniform vec2 u_grid_min;
 uniform float u_grid_res;
+uniform usampler2D u_true_classes; // per true-map cell: TrueClass
+uniform vec2 u_true_min;
+uniform float u_true_cell;
 uniform sampler2DArray u_textures;
 uniform float u_tex_scale;
 void main() {
@@ -98,7 +101,10 @@ void main() {
   vec3 j = v_jitter;
   albedo *= max(vec3(0.1), 1.0 + jitter * (1.5 * j.r + 0.6 * (j - j.r)));
   o_color = vec4(Shade(albedo, v_normal, v_shadow), 1.0);
-  o_label = ground.rg;
+  // The class the true map gives this place (one truth), the material seen.
+  ivec2 cell = clamp(ivec2(floor((v_pos.xy - u_true_min) / u_true_cell)), ivec2(0),
+                     textureSize(u_true_classes, 0) - 1);
+  o_label = uvec2(ground.r, texelFetch(u_true_classes, cell, 0).r);
 }
 )"};
 

@@ -15,6 +15,7 @@
 #include "sim/render/procedural_texture.h"
 #include "sim/render/render_scene.h"
 #include "sim/render/render_shaders.h"
+#include "sim/truth/ground_truth.h"
 
 namespace lagr::sim {
 namespace {
@@ -25,9 +26,9 @@ namespace {
 
 const void* Offset(size_t bytes) { return reinterpret_cast<const void*>(bytes); }
 
-// Texture unit of the shadow map (0, 1 and 3 hold the material textures, the
-// ground ids and the jitter field).
-constexpr int kShadowUnit = 4;
+// Texture unit of the shadow map (0, 1, 3 and 4 hold the material textures,
+// the ground ids, the jitter field and the true classes).
+constexpr int kShadowUnit = 5;
 
 // Under a full overcast, the share of the sun's direct light that reaches a
 // level surface as the sky's diffuse light (the rest is absorbed and sent back
@@ -142,7 +143,7 @@ struct Renderer::Gpu {
   GLuint solid_vao = 0, solid_vbo = 0, solid_ibo = 0, solid_instances = 0;
   GLuint sky_vao = 0;
   // Textures.
-  GLuint texture_array = 0, ground_ids = 0, jitter_field = 0;
+  GLuint texture_array = 0, ground_ids = 0, jitter_field = 0, true_classes = 0;
   // Draw targets (one framebuffer each), made and resized on demand, with
   // what was drawn into each and not yet read back.
   struct Target {
@@ -166,6 +167,8 @@ struct Renderer::Gpu {
   Eigen::Vector3f sun_dir_W = Eigen::Vector3f::UnitZ();
   Eigen::Vector2f grid_min = Eigen::Vector2f::Zero();
   float grid_res = 0.2f;
+  Eigen::Vector2f true_min = Eigen::Vector2f::Zero();  // the true map's south-west corner
+  float true_cell = 0.2f;
   std::vector<uint8_t> rgba, depth_scratch;
   std::vector<uint16_t> label_scratch;
   std::vector<float> depth_buffer;
@@ -285,6 +288,8 @@ struct Renderer::Gpu {
     glBindTexture(GL_TEXTURE_2D, ground_ids);
     glActiveTexture(GL_TEXTURE3);
     glBindTexture(GL_TEXTURE_2D, jitter_field);
+    glActiveTexture(GL_TEXTURE4);
+    glBindTexture(GL_TEXTURE_2D, true_classes);
     for (GLuint p : {terrain_program, blade_program, solid_program}) {
       glUseProgram(p);
       glUniform1i(glGetUniformLocation(p, "u_shadows"), 0);
@@ -393,14 +398,27 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_REPEAT);
 
-  // Per heightfield vertex: (material id, true class, colour jitter x 1000, 0),
-  // one integer fetch per terrain fragment.
+  // Per heightfield vertex: (material id, 0, colour jitter x 1000, 0), one
+  // integer fetch per terrain fragment.
   std::vector<uint16_t> ground(static_cast<size_t>(hf.nx()) * hf.ny() * 4, 0);
   for (size_t i = 0; i < hf.vertex_materials().size(); ++i) {
     const Material& m = world.materials.at(hf.vertex_materials()[i]);
     ground[i * 4 + 0] = m.id;
-    ground[i * 4 + 1] = static_cast<uint16_t>(m.true_class);
     ground[i * 4 + 2] = static_cast<uint16_t>(std::lround(std::clamp(m.color_jitter, 0.0, 1.0) * 1000));
+  }
+  // One truth: a ground pixel's class is the true map's class of the cell it
+  // lies in (its material, slope, impassable vegetation, solid footprints), not
+  // its material's alone, so per-pixel labels and the map never disagree about
+  // the ground. The map with its code defaults, as the course runner builds it.
+  {
+    const TrueMap truth = TrueMap::Build(world, hf);
+    std::vector<uint8_t> classes(truth.classes().size());
+    std::transform(truth.classes().begin(), truth.classes().end(), classes.begin(),
+                   [](TrueClass c) { return static_cast<uint8_t>(c); });
+    g.true_classes = MakeTexture2D(GL_R8UI, truth.width(), truth.height(), GL_RED_INTEGER, GL_UNSIGNED_BYTE,
+                                   classes.data(), GL_NEAREST, GL_CLAMP_TO_EDGE);
+    g.true_min = truth.min_m().cast<float>();
+    g.true_cell = static_cast<float>(truth.cell_m());
   }
   const ImageRgb8 jitter = GenerateJitterField(MixSeed(world.course.seed, 0x717), 64);
   g.jitter_field = MakeTexture2D(GL_RGB8, 64, 64, GL_RGB, GL_UNSIGNED_BYTE, jitter.data.data(), GL_LINEAR, GL_REPEAT);
@@ -504,6 +522,9 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   glUniform1i(glGetUniformLocation(g.terrain_program, "u_jitter_field"), 3);
   glUniform2fv(glGetUniformLocation(g.terrain_program, "u_grid_min"), 1, g.grid_min.data());
   glUniform1f(glGetUniformLocation(g.terrain_program, "u_grid_res"), g.grid_res);
+  glUniform1i(glGetUniformLocation(g.terrain_program, "u_true_classes"), 4);
+  glUniform2fv(glGetUniformLocation(g.terrain_program, "u_true_min"), 1, g.true_min.data());
+  glUniform1f(glGetUniformLocation(g.terrain_program, "u_true_cell"), g.true_cell);
   glUniform1f(glGetUniformLocation(g.terrain_program, "u_tex_scale"), static_cast<float>(1.0 / options_.ground_texture_m));
   glUniform1f(glGetUniformLocation(g.terrain_program, "u_jitter_scale"),
               static_cast<float>(1.0 / (4.0 * options_.ground_jitter_wavelength_m)));
@@ -536,8 +557,8 @@ Renderer::~Renderer() {
   glDeleteVertexArrays(4, vaos);
   GLuint buffers[] = {g.terrain_vbo, g.terrain_ibo, g.blade_vbo, g.solid_vbo, g.solid_ibo, g.solid_instances};
   glDeleteBuffers(6, buffers);
-  GLuint textures[] = {g.texture_array, g.ground_ids, g.jitter_field, g.shadow_map};
-  glDeleteTextures(4, textures);
+  GLuint textures[] = {g.texture_array, g.ground_ids, g.jitter_field, g.true_classes, g.shadow_map};
+  glDeleteTextures(5, textures);
   if (g.shadow_fbo != 0) glDeleteFramebuffers(1, &g.shadow_fbo);
   for (const Gpu::Target& t : g.targets) {
     if (t.fbo == 0) continue;
@@ -626,6 +647,8 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
   glBindTexture(GL_TEXTURE_2D, g.ground_ids);
   glActiveTexture(GL_TEXTURE3);
   glBindTexture(GL_TEXTURE_2D, g.jitter_field);
+  glActiveTexture(GL_TEXTURE4);
+  glBindTexture(GL_TEXTURE_2D, g.true_classes);
   glActiveTexture(GL_TEXTURE0 + kShadowUnit);
   glBindTexture(GL_TEXTURE_2D, g.lighting.shadows ? g.shadow_map : 0);
   glActiveTexture(GL_TEXTURE0);

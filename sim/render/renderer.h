@@ -4,7 +4,11 @@
 //
 // One pass into a framebuffer with two colour targets: RGBA8 colour and an
 // RG16UI integer target holding (material id, TrueClass) of the surface that won
-// the depth test, so labels match the colour pixel for pixel. Depth is
+// the depth test, so labels match the colour pixel for pixel. A terrain
+// pixel's class is the true map's class of its cell (sim/truth/ground_truth.h:
+// slope, solid footprints and impassable vegetation included), so labels and
+// map agree on the ground; canopies (OBSTACLE overhead, ignored by the map)
+// are the one difference (docs/cameras.md). Depth is
 // a 32-bit float buffer, linearized to metres along the optical axis.
 //
 // Lighting (sim/world/world.h Lighting): one sun with Lambert diffuse, the

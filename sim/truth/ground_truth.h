@@ -12,6 +12,8 @@
 //     beyond what the LAGR vehicle climbs);
 // and GROUND otherwise (passable grass included). Each cell also keeps the id
 // of its top material: the solid's, else the vegetation's, else the ground's.
+// The renderer labels every ground pixel with its cell's class from this map
+// (one truth: sim/render/renderer.h), so labels and map agree on the ground.
 #pragma once
 
 #include <cstdint>

@@ -16,6 +16,7 @@
 #include "sim/render/gl_context.h"
 #include "sim/world/heightfield.h"
 #include "sim/render/render_scene.h"
+#include "sim/truth/ground_truth.h"
 #include "sim/world/world_loader.h"
 #include "tests/sim/render_test_helpers.h"
 
@@ -398,6 +399,64 @@ bool Distinguishable(const Appearance& a, const Appearance& b) {
   return std::abs(a.r_over_g - b.r_over_g) > 0.08 || std::abs(a.g_over_b - b.g_over_b) > 0.15 ||
          std::abs(a.intensity - b.intensity) > 0.05 ||
          std::max(a.fine_texture, b.fine_texture) > 1.3 * std::min(a.fine_texture, b.fine_texture);
+}
+
+// One truth: every terrain pixel takes the class the true map gives the place
+// it shows, whatever the cause: here a 35° ramp (grass, a GROUND material, but
+// too steep), the footprint of a box and a brush patch, all in view.
+TEST(RendererLabelsTest, GroundPixelsTakeTheTrueMapsClass) {
+  unsetenv("DISPLAY");
+  const World world = LoadWorldFromString(R"(
+name: steep_ramp
+terrain:
+  min: [-10, -12]
+  max: [22, 12]
+  base_material: field_grass
+  ramps:
+    - {start: [7, 0], heading_deg: 0, length_m: 4, width_m: 10, slope_deg: 35}
+vegetation:
+  - {name: thicket, passable: false, polygon: [[3, -4], [5, -4], [5, -2], [3, -2]], blade_height_m: 0.3, density_per_m2: 15}
+obstacles:
+  - {kind: box, name: crate, position: [4, 2], size: [0.5, 0.5, 0.3]}
+course: {start: [-5, 0], goal: [20, 0], seed: 4}
+)", "steep_ramp.yaml");
+  const Heightfield hf = Heightfield::Build(world);
+  const TrueMap truth = TrueMap::Build(world, hf);
+  Renderer renderer(world, hf);
+  const PinholeIntrinsics K = Intrinsics(320, 240, 80);
+  const Eigen::Isometry3d X_WC = Camera({0, 0, 1.5}, 0, 12);
+  const RenderedView v = renderer.Render(X_WC, K);
+  const uint16_t grass = world.material("field_grass").id;
+  int ground_px = 0, agree = 0, slope_px = 0, slope_obstacle = 0, other_cause_obstacle = 0;
+  for (int r = 0; r < K.height; ++r) {
+    for (int c = 0; c < K.width; ++c) {
+      const size_t i = v.labels.index(c, r);
+      if (v.labels.material_id[i] != grass) continue;  // the terrain (blades and box have their own)
+      const double z = v.depth_m.data[i];
+      const Eigen::Vector3d p_W = X_WC * Eigen::Vector3d((c - K.cx_px) / K.fx_px * z, (r - K.cy_px) / K.fy_px * z, z);
+      const auto cell = truth.CellAt(p_W.x(), p_W.y());
+      ASSERT_TRUE(cell.has_value());
+      ++ground_px;
+      const TrueClass map_class = truth.cell_class(cell->x(), cell->y());
+      agree += v.labels.true_class[i] == map_class;
+      const TrueCause cause = truth.cell_cause(cell->x(), cell->y());
+      if (cause == TrueCause::kSlope) {
+        ++slope_px;
+        slope_obstacle += v.labels.true_class[i] == TrueClass::kObstacle;
+      } else if (cause == TrueCause::kSolid || cause == TrueCause::kVegetation) {
+        other_cause_obstacle += v.labels.true_class[i] == TrueClass::kObstacle;
+      }
+    }
+  }
+  std::printf("[ figures  ] %d terrain px, %d agree with the true map; %d on >25 deg ground (%d OBSTACLE); "
+              "%d OBSTACLE by a solid's or brush's cell\n",
+              ground_px, agree, slope_px, slope_obstacle, other_cause_obstacle);
+  EXPECT_GT(ground_px, 30000);
+  EXPECT_GT(slope_px, 5000);  // the face fills a good part of the view
+  // Pixels within millimetres of a cell edge may fall either side.
+  EXPECT_GE(agree, 0.999 * ground_px);
+  EXPECT_GE(slope_obstacle, 0.999 * slope_px);
+  EXPECT_GT(other_cause_obstacle, 500);
 }
 
 TEST(MaterialAppearanceTest, GroundAndObstacleMaterialsDifferInTheLearnersStatistics) {
