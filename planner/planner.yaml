@@ -75,3 +75,5 @@ planner:
     arrival_sigmas: 3.0
     time_limit_s: 600.0
     driven_mark_every_m: 0.2
+    tip_angle_deg: 60.0
+    tip_time_s: 2.0

@@ -190,6 +190,10 @@ const Settings<NavigatorOptions>& NavigatorOptions::Declaration() {
             "and this many times the pose estimate's own position sigma further inside");
     s.Field("time_limit_s", &O::time_limit_s, pos, "s", "the run ends after this much simulation time");
     s.Field("driven_mark_every_m", &O::driven_mark_every_m, pos, "m", "footprint marking spacing");
+    s.Field("tip_angle_deg", &O::tip_angle_deg, Range::LeftOpen(0, 180), "deg",
+            "INS tilt (body up axis from the vertical) beyond which the vehicle counts as tipping");
+    s.Field("tip_time_s", &O::tip_time_s, Range::NonNegative(), "s",
+            "tilted past `tip_angle_deg` this long = tipped: the run ends");
     return s;
   }();
   return s;

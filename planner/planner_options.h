@@ -167,6 +167,13 @@ struct NavigatorOptions {
   double arrival_sigmas = 3.0;
   double time_limit_s = 600.0;
   double driven_mark_every_m = 0.2;  // stamp the footprint as driven-over this often
+  // Tipped: the INS tilt (the body's up axis from the vertical) past
+  // tip_angle_deg for tip_time_s; the vehicle cannot go on and the run ends.
+  // 60 deg lies well past the default body's static tipping angle (41 deg:
+  // atan(track / 2 / cg height)) and any grade it can drive; the time lets a
+  // bounce or a brief lurch over a ledge pass.
+  double tip_angle_deg = 60.0;
+  double tip_time_s = 2.0;
 
   void Validate() const;
   static const Settings<NavigatorOptions>& Declaration();

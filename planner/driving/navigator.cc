@@ -12,8 +12,13 @@ const char* ToString(NavigatorStatus s) {
     case NavigatorStatus::kNoPath: return "no_path";
     case NavigatorStatus::kReachedGoal: return "reached_goal";
     case NavigatorStatus::kTimedOut: return "timed_out";
+    case NavigatorStatus::kTipped: return "tipped";
   }
   return "?";
+}
+
+bool Navigator::Ended(NavigatorStatus s) {
+  return s == NavigatorStatus::kReachedGoal || s == NavigatorStatus::kTimedOut || s == NavigatorStatus::kTipped;
 }
 
 PlannerOptions Navigator::WithSeed(PlannerOptions options, uint64_t seed) {
@@ -53,8 +58,19 @@ NavigatorOutput Navigator::Step(const NavigatorInput& in) {
   out.command.t_s = t;
   const Eigen::Vector2d p = in.pose.X_WV.translation().head<2>();
   const double yaw = in.pose.yaw_rad;
-  if (status_ == NavigatorStatus::kReachedGoal || status_ == NavigatorStatus::kTimedOut) {
+  if (Ended(status_)) {
     out.status = status_;
+    return out;
+  }
+  // The body's up axis against the vertical, from the INS roll and pitch.
+  const double tilt_rad = std::acos(std::clamp(in.pose.X_WV.linear()(2, 2), -1.0, 1.0));
+  if (tilt_rad * 180.0 / M_PI <= options_.navigator.tip_angle_deg) {
+    tilted_since_t_s_.reset();
+  } else if (!tilted_since_t_s_) {
+    tilted_since_t_s_ = t;
+  }
+  if (tilted_since_t_s_ && t - *tilted_since_t_s_ >= options_.navigator.tip_time_s) {
+    status_ = out.status = NavigatorStatus::kTipped;
     return out;
   }
   if ((p - goal_W_m_).norm() <= ArrivalRadiusM(in.pose)) {

@@ -2,7 +2,9 @@
 // Pure: it takes the robot-interface readings (PoseEstimate, BumperState,
 // IrRanges, MotorState) and the learner's TraversabilityEvidence, and returns
 // WheelCommands; it never sees the simulator. Each Step:
-//   1. ends the run at the goal or at time_limit_s. At the goal means within
+//   1. ends the run at the goal, at time_limit_s, or tipped: the INS tilt
+//      (in the pose estimate) past tip_angle_deg for tip_time_s, when the
+//      vehicle lies on its side or roof and cannot go on. At the goal means within
 //      ArrivalRadiusM of it by the pose estimate: the goal tolerance less a
 //      margin for the estimate's error (arrival_margin_m for the GPS bias it
 //      cannot see, arrival_sigmas times its own position sigma), so that the
@@ -48,7 +50,7 @@ struct NavigatorInput {
   std::vector<TraversabilityEvidence> evidence;  // since the previous step
 };
 
-enum class NavigatorStatus { kDriving, kBackingUp, kNoPath, kReachedGoal, kTimedOut };
+enum class NavigatorStatus { kDriving, kBackingUp, kNoPath, kReachedGoal, kTimedOut, kTipped };
 const char* ToString(NavigatorStatus status);
 
 struct NavigatorOutput {
@@ -74,6 +76,8 @@ class Navigator {
   double ArrivalRadiusM(const PoseEstimate& pose) const;
 
   NavigatorStatus status() const { return status_; }
+  // The run is over: at the goal, timed out or tipped.
+  static bool Ended(NavigatorStatus status);
   const PlannerOptions& options() const { return options_; }
   const Path& planned_path() const { return replanner_.path(); }
   const Path& driven_path() const { return driven_; }
@@ -108,6 +112,7 @@ class Navigator {
   bool driving_forward_ = false;
   bool force_replan_ = false;
   int hit_count_ = 0;
+  std::optional<double> tilted_since_t_s_;  // INS tilt past tip_angle_deg since then
   NavigatorStatus status_ = NavigatorStatus::kDriving;
 };
 

@@ -236,6 +236,39 @@ TEST_F(NavigatorLoop, SameSeedDrivesTheSameRunAndTheTimeLimitEndsIt) {
   EXPECT_GT(a.first.Length(), 7.0);
 }
 
+// A tilt past tip_angle_deg held for tip_time_s ends the run (tipped, no more
+// commands); a shorter lurch, or a steep grade under the limit, does not.
+TEST_F(NavigatorLoop, TiltPastTheTipAngleForTheTipTimeEndsTheRunTipped) {
+  Navigator nav(PlannerOptions{}, RobotDescription{}, &wm_, {25, 10}, 42, 0.0);
+  const auto step = [&](double t, double roll_deg, double pitch_deg) {
+    NavigatorInput in;
+    car_.t = t;
+    in.pose = car_.Pose();
+    in.pose.X_WV.linear() = (Eigen::AngleAxisd(car_.yaw, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(pitch_deg * M_PI / 180.0, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(roll_deg * M_PI / 180.0, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+    in.bumper = {t, false};
+    in.ir = {t, 2.0, 2.0, 2.0};
+    in.motor = {t, 2.0, 2.0, 0.0};
+    return nav.Step(in);
+  };
+  double t = 0.0;
+  for (; t < 3.0; t += 0.05) EXPECT_NE(step(t, 40.0, 20.0).status, NavigatorStatus::kTipped) << "a 40/20 deg grade at " << t;
+  for (double t1 = t + 1.5; t < t1; t += 0.05) EXPECT_NE(step(t, 80.0, 0.0).status, NavigatorStatus::kTipped) << "a 1.5 s lurch";
+  step(t, 10.0, 0.0);
+  t += 0.05;
+  const double over_s = t;
+  NavigatorOutput out;
+  for (; t < over_s + 3.0 && out.status != NavigatorStatus::kTipped; t += 0.05) out = step(t, 5.0, 95.0);
+  EXPECT_EQ(out.status, NavigatorStatus::kTipped);
+  EXPECT_NEAR(t - 0.05 - over_s, 2.0, 0.051) << "tipped after tip_time_s on its end";
+  EXPECT_EQ(out.command.left_mps, 0.0);
+  EXPECT_TRUE(Navigator::Ended(out.status));
+  EXPECT_EQ(step(t, 0.0, 0.0).status, NavigatorStatus::kTipped) << "the run stays over";
+  EXPECT_STREQ(ToString(NavigatorStatus::kTipped), "tipped");
+}
+
 TEST_F(NavigatorLoop, BumperHitBacksUpAboutAMetreAndTheNextPlanAvoidsTheHitCell) {
   Navigator nav(PlannerOptions{}, RobotDescription{}, &wm_, {25, 10}, 42, 0.0);
   NavigatorOutput out;

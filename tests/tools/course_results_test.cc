@@ -35,7 +35,8 @@ TEST(CourseResultsTest, JsonHasTheDocumentedKeysAndRatios) {
   }
   ASSERT_EQ(j["runs"].size(), 3u);
   for (const char* key : {"run", "reached_goal", "time_s", "path_length_m", "bumper_hits", "wall_s", "stalls",
-                          "time_in_untraversable_s", "realtime_factor"}) {
+                          "time_in_untraversable_s", "realtime_factor", "tipped", "max_roll_deg", "max_pitch_deg",
+                          "tip_detected"}) {
     EXPECT_TRUE(j["runs"][0].contains(key)) << "missing runs[].'" << key << "'";
   }
   EXPECT_THAT(j["ratio_run2_run1"].get<double>(), DoubleNear(0.6, 1e-12));
@@ -71,6 +72,21 @@ TEST(CourseResultsTest, CsvHasHeaderAndOneRowPerRun) {
   const std::string csv = ToCsv(ThreeRuns(100.0, 60.0, 40.0));
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;
   EXPECT_THAT(csv, HasSubstr("\n2,1,60.000,32.000,"));
+}
+
+TEST(CourseResultsTest, CsvAndJsonCarryTheTipRecord) {
+  CourseResults r = ThreeRuns(100.0, 60.0, 40.0);
+  r.runs[1].tipped = true;
+  r.runs[1].tip_detected = true;
+  r.runs[1].max_roll_deg = 87.25;
+  r.runs[1].max_pitch_deg = 12.5;
+  const std::string csv = ToCsv(r);
+  EXPECT_THAT(csv, HasSubstr(",tipped,max_roll_deg,max_pitch_deg,tip_detected,output_digest\n"));
+  EXPECT_THAT(csv, HasSubstr(",1,87.2,12.5,1,")) << csv;
+  const nlohmann::json j = ToJson(r);
+  EXPECT_TRUE(j["runs"][1]["tipped"].get<bool>());
+  EXPECT_FALSE(j["runs"][0]["tipped"].get<bool>());
+  EXPECT_DOUBLE_EQ(j["runs"][1]["max_roll_deg"].get<double>(), 87.25);
 }
 
 TEST(CourseReportTest, Base64MatchesRfc4648Vectors) {

@@ -84,6 +84,10 @@ nlohmann::json ToJson(const CourseResults& r) {
                     {"bumper_hits", run.bumper_hits},
                     {"stalls", run.stalls},
                     {"time_in_untraversable_s", run.time_in_untraversable_s},
+                    {"tipped", run.tipped},
+                    {"max_roll_deg", run.max_roll_deg},
+                    {"max_pitch_deg", run.max_pitch_deg},
+                    {"tip_detected", run.tip_detected},
                     {"plans", run.plans},
                     {"plan_failures", run.plan_failures},
                     {"models", run.models},
@@ -134,12 +138,13 @@ nlohmann::json ToJson(const CourseResults& r) {
 std::string ToCsv(const CourseResults& r) {
   std::string out =
       "run,reached_goal,time_s,path_length_m,bumper_hits,stalls,time_in_untraversable_s,plans,plan_failures,"
-      "models,wall_s,realtime_factor,output_digest\n";
+      "models,wall_s,realtime_factor,tipped,max_roll_deg,max_pitch_deg,tip_detected,output_digest\n";
   for (const RunResult& run : r.runs) {
-    out += fmt::format("{},{},{:.3f},{:.3f},{},{},{:.3f},{},{},{},{:.3f},{:.2f},{}\n", run.run,
+    out += fmt::format("{},{},{:.3f},{:.3f},{},{},{:.3f},{},{},{},{:.3f},{:.2f},{},{:.1f},{:.1f},{},{}\n", run.run,
                        run.reached_goal ? 1 : 0, run.time_s, run.path_length_m, run.bumper_hits, run.stalls,
                        run.time_in_untraversable_s, run.plans, run.plan_failures, run.models, run.wall_s,
-                       run.realtime_factor, run.output_digest);
+                       run.realtime_factor, run.tipped ? 1 : 0, run.max_roll_deg, run.max_pitch_deg,
+                       run.tip_detected ? 1 : 0, run.output_digest);
   }
   return out;
 }

@@ -27,6 +27,10 @@ struct RunResult {
   int bumper_hits = 0;              // rising edges of the bumper
   int stalls = 0;                   // stuck events handled by the reflexes
   double time_in_untraversable_s = 0.0;  // time the footprint centre spent in truly OBSTACLE cells
+  bool tipped = false;              // the true tilt passed Referee::kTippedTiltDeg (the vehicle went over)
+  double max_roll_deg = 0.0;        // largest true |roll| of the run (Z-Y-X)
+  double max_pitch_deg = 0.0;       // largest true |pitch|
+  bool tip_detected = false;        // the robot itself ended the run tipped (INS attitude)
   double wall_s = 0.0;
   double realtime_factor = 0.0;     // time_s / wall_s
   int plans = 0;                    // planner calls

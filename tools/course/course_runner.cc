@@ -254,9 +254,8 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
         pose_error.Add(X_WV_true, stack.pose_estimate());
         const ControlTickView view{run, t_s - t0_s, &out, X_WV_true, &stack};
         for (CourseObserver* o : observers) o->OnControlTick(view);
-        // The robot stopped, believing it arrived (or gave up): the run ends.
-        stopped = out.status == planner::NavigatorStatus::kReachedGoal ||
-                  out.status == planner::NavigatorStatus::kTimedOut;
+        // The robot stopped, believing it arrived (or gave up, or tipped): the run ends.
+        stopped = planner::Navigator::Ended(out.status);
       }
       const StepView view{run, t_s - t0_s, &referee.run(), referee.to_goal_m()};
       for (CourseObserver* o : observers) o->OnStep(view);

@@ -1,7 +1,8 @@
 // Referee: judges a run from the ground truth, as LAGR's evaluators did from
 // theirs. It watches the true pose every physics step and the robot's own
 // reports (bumper, reflex events), keeps the run's metrics (path length, time
-// in truly untraversable cells, bumper hits, stalls, the driven path) and says
+// in truly untraversable cells, bumper hits, stalls, the driven path, the
+// largest true roll and pitch and whether the vehicle tipped) and says
 // when the vehicle is at the goal: within the course's goal tolerance of it, by
 // its true position. Nothing it knows reaches the robot.
 #pragma once
@@ -19,6 +20,11 @@ namespace lagr::tools {
 
 class Referee {
  public:
+  // Tipped: the true tilt (the body's up axis from the vertical) reached this.
+  // Well past the default body's static tipping angle (41 deg, atan(track / 2
+  // / cg height)): a vehicle this far over is falling onto its side or roof.
+  static constexpr double kTippedTiltDeg = 60.0;
+
   // `truth` must outlive the referee. The driven path keeps a true position
   // every path_sample_period_s of simulation time (for reports).
   Referee(const sim::TrueMap& truth, const CourseTask& task, double step_s, double path_sample_period_s = 0.1);
