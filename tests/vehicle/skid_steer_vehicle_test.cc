@@ -135,5 +135,53 @@ TEST(SkidSteerVehicleTest, ClimbsFifteenDegreesNotThirtyFive) {
   EXPECT_LT(z35, 1.0) << "climbed the 35 deg ramp to " << z35 << " m";
 }
 
+// The largest |roll| of a vehicle set down facing east across a side slope of
+// `slope_deg` (the ground rises north over the whole terrain), on ground of
+// friction `mu`, while it drives slowly along the slope for 8 s (or until it
+// has rolled over, before it tumbles off the terrain).
+double MaxRollOnSideSlope(double slope_deg, double mu) {
+  sim::World world = testing::FlatWorld(20.0);
+  world.materials[0].friction = mu;
+  const double slope_rad = slope_deg * std::numbers::pi / 180.0;
+  sim::RampSpec r;
+  r.start_m = Eigen::Vector2d(0.0, -19.0);
+  r.heading_rad = 0.5 * std::numbers::pi;
+  r.length_m = 38.0;
+  r.width_m = 40.0;
+  r.slope_rad = slope_rad;
+  world.terrain.ramps.push_back(r);
+  Eigen::Isometry3d X_WV = Eigen::Isometry3d::Identity();
+  X_WV.linear() = Eigen::AngleAxisd(slope_rad, Eigen::Vector3d::UnitX()).toRotationMatrix();  // left side uphill
+  X_WV.translation() = Eigen::Vector3d(-5.0, 0.0, 19.0 * std::tan(slope_rad) + 0.01);
+  VehicleRig rig(world, testing::DefaultVehicleConfig(), X_WV);
+  double max_roll = 0.0;
+  for (int k = 0; k < 32 && max_roll < 0.5 * std::numbers::pi; ++k) {
+    rig.Drive(0.3, 0.3, 0.25, [&](const VehicleRig& v) {
+      const Eigen::Matrix3d R = v.vehicle().X_WV().linear();
+      max_roll = std::max(max_roll, std::abs(std::atan2(R(2, 1), R(2, 2))));
+    });
+  }
+  return max_roll * 180.0 / std::numbers::pi;
+}
+
+// Rollover where the geometry says: the static tipping angle of the default
+// body is atan((track / 2) / cg height) = atan(0.3 / 0.35) = 40.6 deg, and the
+// downhill suspension's compression rolls the body about 3.7 deg further than
+// the slope (37.7 deg of roll on a 34 deg slope), so it goes over from about
+// 37 deg of slope. On grippy ground (mu 3: lateral 1.35, no sideways slide
+// before 53 deg) 33 deg leaves it upright and 42 deg, past even the static
+// angle of the 0.7 m body width (45 deg of roll), rolls it over.
+TEST(SkidSteerVehicleTest, RollsOverOnASideSlopePastTheTippingAngleOnly) {
+  const double tipping_deg = std::atan(0.5 * testing::DefaultVehicleConfig().drive.track_width_m /
+                                       testing::DefaultVehicleConfig().body.cg_height_m) *
+                             180.0 / std::numbers::pi;
+  EXPECT_NEAR(tipping_deg, 40.6, 0.05);
+  const double roll33 = MaxRollOnSideSlope(33.0, 3.0);
+  const double roll42 = MaxRollOnSideSlope(42.0, 3.0);
+  EXPECT_GT(roll33, 33.0) << "not on the slope";
+  EXPECT_LT(roll33, tipping_deg) << "went past the tipping angle on a 33 deg side slope";
+  EXPECT_GT(roll42, 90.0) << "did not roll over on a 42 deg side slope (max roll " << roll42 << " deg)";
+}
+
 }  // namespace
 }  // namespace lagr::vehicle

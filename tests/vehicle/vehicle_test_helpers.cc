@@ -83,6 +83,12 @@ VehicleRig::VehicleRig(sim::World world, const VehicleConfig& config, double sta
   vehicle_ = std::make_unique<SkidSteerVehicle>(*physics_, config, X_WV);
 }
 
+VehicleRig::VehicleRig(sim::World world, const VehicleConfig& config, const Eigen::Isometry3d& X_WV)
+    : world_(std::move(world)), heightfield_(sim::Heightfield::Build(world_)) {
+  physics_ = std::make_unique<sim::PhysicsWorld>(world_, heightfield_);
+  vehicle_ = std::make_unique<SkidSteerVehicle>(*physics_, config, X_WV, /*on_ground=*/false);
+}
+
 void VehicleRig::Drive(double left_mps, double right_mps, double seconds,
                        const std::function<void(const VehicleRig&)>& each_step) {
   vehicle_->SetCommand({time_s(), left_mps, right_mps});

@@ -48,6 +48,8 @@ class VehicleRig {
  public:
   explicit VehicleRig(sim::World world, const VehicleConfig& config = DefaultVehicleConfig(),
                       double start_x_m = 0.0, double start_yaw_rad = 0.0);
+  // Starts at the full pose X_WV (e.g. tilted to lie on a slope), not dropped to the ground.
+  VehicleRig(sim::World world, const VehicleConfig& config, const Eigen::Isometry3d& X_WV);
   // Steps for `seconds` with a constant command; `each_step` (optional) sees
   // the rig after every step. Fails the test if the physics diverged.
   void Drive(double left_mps, double right_mps, double seconds,
