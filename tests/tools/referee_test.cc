@@ -10,6 +10,7 @@
 
 #include "sim/world/heightfield.h"
 #include "sim/world/world.h"
+#include "sim/world/world_loader.h"
 
 namespace lagr::tools {
 namespace {
@@ -26,24 +27,13 @@ Eigen::Isometry3d Pose(double x_m, double yaw_deg, double pitch_deg, double roll
   return X;
 }
 
-sim::World FlatDirt() {
-  sim::World w;
-  sim::Material dirt;
-  dirt.name = "dirt";
-  dirt.texture = "dirt";
-  dirt.id = 0;
-  w.materials.push_back(dirt);
-  w.terrain.min_m = Eigen::Vector2d(-10, -10);
-  w.terrain.max_m = Eigen::Vector2d(10, 10);
-  w.terrain.resolution_m = 0.25;
-  w.terrain.base_material = "dirt";
-  return w;
-}
-
 class RefereeTest : public ::testing::Test {
  protected:
   RefereeTest() { task_.goal_W_m = Eigen::Vector2d(8, 0); }
-  sim::World world_ = FlatDirt();
+  sim::World world_ = sim::LoadWorldFromString(
+      "name: flat\nterrain: {min: [-10, -10], max: [10, 10], base_material: dirt}\n"
+      "course: {start: [0, 0], goal: [8, 0]}\n",
+      "flat.yaml");
   sim::Heightfield heightfield_ = sim::Heightfield::Build(world_);
   sim::TrueMap truth_ = sim::TrueMap::Build(world_, heightfield_);
   CourseTask task_;
