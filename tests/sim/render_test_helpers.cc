@@ -1,5 +1,8 @@
 #include "tests/sim/render_test_helpers.h"
 
+#include <cstdlib>
+#include <utility>
+
 namespace lagr::sim::testing {
 
 uint16_t AddMaterial(World& w, const std::string& name, const std::string& texture, const Eigen::Vector3d& rgb,
@@ -22,6 +25,11 @@ uint16_t FlatDirtTerrain(World& w) {
   w.terrain.base_material = "dirt";
   w.terrain.base_material_id = dirt;
   return dirt;
+}
+
+RenderedWorld::RenderedWorld(World w) : world(std::move(w)), heightfield(Heightfield::Build(world)) {
+  unsetenv("DISPLAY");
+  renderer = std::make_unique<Renderer>(world, heightfield);
 }
 
 }  // namespace lagr::sim::testing

@@ -2,10 +2,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include <Eigen/Core>
 
+#include "sim/render/renderer.h"
+#include "sim/world/heightfield.h"
 #include "sim/world/world.h"
 
 namespace lagr::sim::testing {
@@ -17,5 +20,14 @@ uint16_t AddMaterial(World& w, const std::string& name, const std::string& textu
 // A flat 40 m x 40 m terrain at 0.2 m, centred on the origin, of a new "dirt"
 // material (ground); returns the dirt material's id.
 uint16_t FlatDirtTerrain(World& w);
+
+// A world, its heightfield and a renderer of it (off-screen: DISPLAY is
+// unset first), built once for a test suite's fixture.
+struct RenderedWorld {
+  explicit RenderedWorld(World w);
+  World world;
+  Heightfield heightfield;
+  std::unique_ptr<Renderer> renderer;
+};
 
 }  // namespace lagr::sim::testing

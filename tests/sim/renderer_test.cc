@@ -3,6 +3,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -101,23 +102,21 @@ Eigen::Isometry3d Camera(const Eigen::Vector3d& p, double yaw_deg, double pitch_
 class RendererTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    unsetenv("DISPLAY");
-    world_ = new World(TestWorld());
-    heightfield_ = new Heightfield(Heightfield::Build(*world_));
-    renderer_ = new Renderer(*world_, *heightfield_);
+    scene_ = std::make_unique<testing::RenderedWorld>(TestWorld());
+    world_ = &scene_->world;
+    heightfield_ = &scene_->heightfield;
+    renderer_ = scene_->renderer.get();
   }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    delete heightfield_;
-    delete world_;
-  }
+  static void TearDownTestSuite() { scene_.reset(); }
   static RenderedView View(double yaw_deg, double pitch_deg, int w = 320, int h = 240, double z = 0.5) {
     return renderer_->Render(Camera({0, 0, z}, yaw_deg, pitch_deg), Intrinsics(w, h));
   }
+  static std::unique_ptr<testing::RenderedWorld> scene_;
   static World* world_;
   static Heightfield* heightfield_;
   static Renderer* renderer_;
 };
+std::unique_ptr<testing::RenderedWorld> RendererTest::scene_;
 World* RendererTest::world_ = nullptr;
 Heightfield* RendererTest::heightfield_ = nullptr;
 Renderer* RendererTest::renderer_ = nullptr;

@@ -5,6 +5,7 @@
 // ground is ambient / (ambient + (1 - ambient) sin 45 deg); an overcast sky
 // removes the shadow; labels never change.
 #include <cmath>
+#include <memory>
 #include <cstdlib>
 #include <numbers>
 #include <vector>
@@ -66,16 +67,12 @@ Eigen::Isometry3d CameraAbove() {
 class ShadowTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    unsetenv("DISPLAY");
-    world_ = new World(WallWorld());
-    heightfield_ = new Heightfield(Heightfield::Build(*world_));
-    renderer_ = new Renderer(*world_, *heightfield_);
+    scene_ = std::make_unique<testing::RenderedWorld>(WallWorld());
+    world_ = &scene_->world;
+    heightfield_ = &scene_->heightfield;
+    renderer_ = scene_->renderer.get();
   }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    delete heightfield_;
-    delete world_;
-  }
+  static void TearDownTestSuite() { scene_.reset(); }
   static Lighting Light(bool shadows, double overcast = 0.0, double sun_azimuth_deg = 180) {
     Lighting l = world_->course.lighting;
     l.shadows = shadows;
@@ -104,10 +101,12 @@ class ShadowTest : public ::testing::Test {
     }
     return sum / n;
   }
+  static std::unique_ptr<testing::RenderedWorld> scene_;
   static World* world_;
   static Heightfield* heightfield_;
   static Renderer* renderer_;
 };
+std::unique_ptr<testing::RenderedWorld> ShadowTest::scene_;
 World* ShadowTest::world_ = nullptr;
 Heightfield* ShadowTest::heightfield_ = nullptr;
 Renderer* ShadowTest::renderer_ = nullptr;
