@@ -148,7 +148,8 @@ std::string WorldYaml(const GeneratedWorld& world) {
                                    "than edit it.\n",
                                    s.name, world.family, world.seed, SeedSplitName(world.seed));
   if (family) header += fmt::format("# {}\n", family->summary());
-  header += fmt::format("# layout: {}\n", world.layout);
+  header += fmt::format("# layout, in the family's frame (start to goal is east; the course heading then turns it): {}\n",
+                        world.layout);
   return header + out.c_str() + "\n";
 }
 

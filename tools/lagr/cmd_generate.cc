@@ -30,7 +30,7 @@ CommandRun SetUpGenerate(CLI::App& app) {
   app.add_option("--out", args->out, "World file to write (whole, atomically)")->required();
   return [args]() {
     const generate::GeneratedWorld w = generate::WriteGeneratedWorld(args->family, args->seed, args->out);
-    fmt::print("wrote {}: {} ({} seed)\n  {}\n", args->out, w.spec.name, generate::SeedSplitName(w.seed), w.layout);
+    fmt::print("wrote {}: {} ({} seed)\n  layout (start to goal is east, before the course heading): {}\n", args->out, w.spec.name, generate::SeedSplitName(w.seed), w.layout);
     return 0;
   };
 }
