@@ -72,21 +72,19 @@ class ParallelStereoRenderer::Worker {
       }
       return eyes;
     });
-    std::future<std::vector<EyeResult>> result = task.get_future();
-    {
-      std::lock_guard lock(mutex_);
-      jobs_.push_back(std::move(task));
-    }
-    wake_.notify_one();
-    return result;
+    return Enqueue(std::move(task));
   }
 
   // Runs fn on the renderer's thread, in order with the views submitted.
   std::future<std::vector<EyeResult>> Run(std::function<void(Renderer&)> fn) {
-    std::packaged_task<std::vector<EyeResult>()> task([this, fn = std::move(fn)] {
+    return Enqueue(std::packaged_task<std::vector<EyeResult>()>([this, fn = std::move(fn)] {
       fn(*renderer_);
       return std::vector<EyeResult>{};
-    });
+    }));
+  }
+
+ private:
+  std::future<std::vector<EyeResult>> Enqueue(std::packaged_task<std::vector<EyeResult>()> task) {
     std::future<std::vector<EyeResult>> result = task.get_future();
     {
       std::lock_guard lock(mutex_);
@@ -96,7 +94,6 @@ class ParallelStereoRenderer::Worker {
     return result;
   }
 
- private:
   void Loop() {
     for (;;) {
       std::packaged_task<std::vector<EyeResult>()> job;

@@ -164,7 +164,6 @@ struct Renderer::Gpu {
   std::vector<uint32_t> patch_layer;     // texture layer per vegetation patch
   std::vector<uint32_t> patch_material;  // material id per vegetation patch
   std::vector<uint32_t> patch_class;     // TrueClass per vegetation patch
-  Eigen::Vector3f sun_dir_W = Eigen::Vector3f::UnitZ();
   Eigen::Vector2f grid_min = Eigen::Vector2f::Zero();
   float grid_res = 0.2f;
   Eigen::Vector2f true_min = Eigen::Vector2f::Zero();  // the true map's south-west corner
@@ -184,6 +183,38 @@ struct Renderer::Gpu {
   Eigen::Matrix4f light_view_proj = Eigen::Matrix4f::Identity();
   Eigen::Vector2f shadow_step = Eigen::Vector2f::Zero();
   float shadow_bias = 0.0f;
+
+  // The scene's textures on their units, for a view or the shadow map (which
+  // is the target of its own pass: `with_shadow_map` false leaves its unit empty).
+  void BindSceneTextures(bool with_shadow_map) const {
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, texture_array);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, ground_ids);
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_2D, jitter_field);
+    glActiveTexture(GL_TEXTURE4);
+    glBindTexture(GL_TEXTURE_2D, true_classes);
+    glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+    glBindTexture(GL_TEXTURE_2D, with_shadow_map ? shadow_map : 0);
+    glActiveTexture(GL_TEXTURE0);
+  }
+
+  // Every solid instance, with the solid program's view already set; returns
+  // how many were drawn.
+  int DrawSolidBatches() const {
+    glUseProgram(solid_program);
+    glBindVertexArray(solid_vao);
+    int drawn = 0;
+    for (const SolidBatch& b : solids.batches) {
+      const UnitMeshes::Range& r = unit_meshes.ranges[static_cast<int>(b.mesh)];
+      glDrawElementsInstancedBaseVertexBaseInstance(GL_TRIANGLES, static_cast<GLsizei>(r.index_count), GL_UNSIGNED_INT,
+                                                    Offset(r.first_index * sizeof(uint32_t)),
+                                                    static_cast<GLsizei>(b.count), r.base_vertex, b.first);
+      drawn += static_cast<int>(b.count);
+    }
+    return drawn;
+  }
 
   // Sets every program's light uniforms, redrawing the shadow map first when
   // it is needed for a sun it was not drawn for.
@@ -270,8 +301,7 @@ struct Renderer::Gpu {
     shadow_bias = static_cast<float>(options.shadow_bias_m / (hi.z() - lo.z()));
 
     const Eigen::Matrix4f view_proj = light_view_proj;
-    glActiveTexture(GL_TEXTURE0 + kShadowUnit);
-    glBindTexture(GL_TEXTURE_2D, 0);  // the map is the target: no program samples it meanwhile
+    BindSceneTextures(false);  // the map is the target: no program samples it meanwhile
     glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
     glViewport(0, 0, n, n);
     glEnable(GL_DEPTH_TEST);
@@ -282,28 +312,13 @@ struct Renderer::Gpu {
     glPolygonOffset(1.5f, 2.0f);
     const GLfloat clear_depth = 1.0f;
     glClearBufferfv(GL_DEPTH, 0, &clear_depth);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D_ARRAY, texture_array);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, ground_ids);
-    glActiveTexture(GL_TEXTURE3);
-    glBindTexture(GL_TEXTURE_2D, jitter_field);
-    glActiveTexture(GL_TEXTURE4);
-    glBindTexture(GL_TEXTURE_2D, true_classes);
     for (GLuint p : {terrain_program, blade_program, solid_program}) {
       glUseProgram(p);
       glUniform1i(glGetUniformLocation(p, "u_shadows"), 0);
       glUniform1i(glGetUniformLocation(p, "u_plain_light"), 1);
       glUniformMatrix4fv(glGetUniformLocation(p, "u_view_proj"), 1, GL_FALSE, view_proj.data());
     }
-    glUseProgram(solid_program);
-    glBindVertexArray(solid_vao);
-    for (const SolidBatch& b : solids.batches) {
-      const UnitMeshes::Range& r = unit_meshes.ranges[static_cast<int>(b.mesh)];
-      glDrawElementsInstancedBaseVertexBaseInstance(GL_TRIANGLES, static_cast<GLsizei>(r.index_count), GL_UNSIGNED_INT,
-                                                    Offset(r.first_index * sizeof(uint32_t)),
-                                                    static_cast<GLsizei>(b.count), r.base_vertex, b.first);
-    }
+    DrawSolidBatches();
     glUseProgram(blade_program);
     glUniform1f(glGetUniformLocation(blade_program, "u_width_scale"), 1.0f);
     glBindVertexArray(blade_vao);
@@ -641,30 +656,13 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
   if (outputs.labels) glClearBufferuiv(GL_COLOR, 1, clear_label);
   glClearBufferfv(GL_DEPTH, 0, &clear_depth);
 
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D_ARRAY, g.texture_array);
-  glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, g.ground_ids);
-  glActiveTexture(GL_TEXTURE3);
-  glBindTexture(GL_TEXTURE_2D, g.jitter_field);
-  glActiveTexture(GL_TEXTURE4);
-  glBindTexture(GL_TEXTURE_2D, g.true_classes);
-  glActiveTexture(GL_TEXTURE0 + kShadowUnit);
-  glBindTexture(GL_TEXTURE_2D, g.lighting.shadows ? g.shadow_map : 0);
-  glActiveTexture(GL_TEXTURE0);
+  g.BindSceneTextures(g.lighting.shadows);
 
   // Solids first: they occlude the most, and early depth rejects what is behind.
   if (!g.solids.batches.empty()) {
     glUseProgram(g.solid_program);
     glUniformMatrix4fv(glGetUniformLocation(g.solid_program, "u_view_proj"), 1, GL_FALSE, view_proj.data());
-    glBindVertexArray(g.solid_vao);
-    for (const SolidBatch& b : g.solids.batches) {
-      const UnitMeshes::Range& r = g.unit_meshes.ranges[static_cast<int>(b.mesh)];
-      glDrawElementsInstancedBaseVertexBaseInstance(GL_TRIANGLES, static_cast<GLsizei>(r.index_count), GL_UNSIGNED_INT,
-                                                    Offset(r.first_index * sizeof(uint32_t)), static_cast<GLsizei>(b.count),
-                                                    r.base_vertex, b.first);
-      stats_.solid_instances += static_cast<int>(b.count);
-    }
+    stats_.solid_instances += g.DrawSolidBatches();
   }
 
   // Vegetation tiles: culled, thinned with distance.
