@@ -5,7 +5,15 @@
 // or refraction): within about a degree, which is all lighting needs.
 #pragma once
 
+#include <optional>
+#include <string>
+
 namespace lagr::sim {
+
+inline constexpr int kDefaultDayOfYear = 172;  // 21 June
+// Lighting wants the sun at least this high (rad, 2 deg): lower, the light is
+// dusk, which the renderer does not model.
+inline constexpr double kMinLightingSunElevationRad = 0.034906585039886591;
 
 struct SunAngles {
   double azimuth_rad = 0.0;    // direction to the sun, from east, CCW (as World's Lighting)
@@ -14,5 +22,8 @@ struct SunAngles {
 
 // latitude_deg in [-90, 90], day_of_year in [1, 366], solar_time_h in [0, 24).
 SunAngles SolarPosition(double latitude_deg, int day_of_year, double solar_time_h);
+
+// "HH:MM" (00:00 to 23:59) in hours; nullopt for anything else.
+std::optional<double> ParseTimeOfDayH(const std::string& text);
 
 }  // namespace lagr::sim

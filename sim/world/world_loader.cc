@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -28,6 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr int kMaxLightingEntries = 20;  // as many as a course has runs at most
+// The light keys, of `course` and of each `course.lighting` entry.
 const std::vector<std::string> kLightingKeys = {"sun_azimuth_deg", "sun_elevation_deg", "solar_time", "day_of_year",
                                                 "sky_brightness", "overcast", "sky_color", "shadows"};
 
@@ -385,18 +387,15 @@ class Decoder {
         if (m.Has(key)) m.Fail(key, "give the sun by solar_time or by angles, not both");
       }
       const std::string text = m.GetString("solar_time", "");
-      int hours = -1, minutes = -1;
-      char colon = 0, extra = 0;
-      if (std::sscanf(text.c_str(), "%d%c%d%c", &hours, &colon, &minutes, &extra) != 3 || colon != ':' ||
-          hours < 0 || hours > 23 || minutes < 0 || minutes > 59) {
-        m.Fail("solar_time", fmt::format("'{}' is not a time of day HH:MM (00:00 to 23:59)", text));
-      }
-      const int day = m.GetInt("day_of_year", 172, Range::Closed(1, 366));
-      const SunAngles sun = SolarPosition(latitude_deg, day, hours + minutes / 60.0);
-      if (sun.elevation_rad < 2.0 * kDegToRad) {
+      const std::optional<double> hours = ParseTimeOfDayH(text);
+      if (!hours) m.Fail("solar_time", fmt::format("'{}' is not a time of day HH:MM (00:00 to 23:59)", text));
+      const int day = m.GetInt("day_of_year", kDefaultDayOfYear, Range::Closed(1, 366));
+      const SunAngles sun = SolarPosition(latitude_deg, day, *hours);
+      if (sun.elevation_rad < kMinLightingSunElevationRad) {
         m.Fail("solar_time", fmt::format("at {} on day {} at latitude {:g} deg the sun stands {:.1f} deg high; "
-                                         "lighting needs it at least 2 deg above the horizon",
-                                         text, day, latitude_deg, sun.elevation_rad / kDegToRad));
+                                         "lighting needs it at least {:g} deg above the horizon",
+                                         text, day, latitude_deg, sun.elevation_rad / kDegToRad,
+                                         kMinLightingSunElevationRad / kDegToRad));
       }
       light.sun_azimuth_rad = sun.azimuth_rad;
       light.sun_elevation_rad = sun.elevation_rad;
@@ -414,9 +413,11 @@ class Decoder {
   }
 
   void DecodeCourse(YamlMap& c, Course& course) {
-    c.RejectUnknownKeys({"start", "start_yaw_deg", "goal", "goal_tolerance_m", "time_limit_s", "origin_latitude_deg",
-                         "origin_longitude_deg", "sun_azimuth_deg", "sun_elevation_deg", "solar_time",
-                         "day_of_year", "sky_brightness", "overcast", "sky_color", "shadows", "lighting", "seed"});
+    std::vector<std::string> keys = {"start",        "start_yaw_deg",        "goal",     "goal_tolerance_m",
+                                     "time_limit_s", "origin_latitude_deg", "origin_longitude_deg", "lighting",
+                                     "seed"};
+    keys.insert(keys.end(), kLightingKeys.begin(), kLightingKeys.end());
+    c.RejectUnknownKeys(keys);
     course.start_m = c.RequireVector2("start");
     course.start_yaw_rad = c.Get("start_yaw_deg", 0.0, Range::Closed(-360, 360)) * kDegToRad;
     course.goal_m = c.RequireVector2("goal");

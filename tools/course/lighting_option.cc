@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -22,15 +23,15 @@ std::vector<sim::Lighting> ParseLightingOption(const std::string& spec, const si
   };
   while (std::getline(entries, entry, ',')) {
     sim::Lighting l = course.lighting;
-    int hours = 0, minutes = 0;
     double azimuth_deg = 0, elevation_deg = 0;
     char sep = 0, extra = 0;
-    if (std::sscanf(entry.c_str(), "%d:%d%c", &hours, &minutes, &extra) == 2) {
-      if (hours < 0 || hours > 23 || minutes < 0 || minutes > 59) fail("not a time of day (00:00 to 23:59)");
-      const sim::SunAngles sun = sim::SolarPosition(course.origin_latitude_deg, day_of_year, hours + minutes / 60.0);
-      if (sun.elevation_rad < 2.0 * kDeg) {
-        fail(fmt::format("the sun stands {:.1f} deg high then; lighting needs it at least 2 deg above the horizon",
-                         sun.elevation_rad / kDeg));
+    if (entry.find(':') != std::string::npos) {
+      const std::optional<double> hours = sim::ParseTimeOfDayH(entry);
+      if (!hours) fail("not a time of day (00:00 to 23:59)");
+      const sim::SunAngles sun = sim::SolarPosition(course.origin_latitude_deg, day_of_year, *hours);
+      if (sun.elevation_rad < sim::kMinLightingSunElevationRad) {
+        fail(fmt::format("the sun stands {:.1f} deg high then; lighting needs it at least {:g} deg above the horizon",
+                         sun.elevation_rad / kDeg, sim::kMinLightingSunElevationRad / kDeg));
       }
       l.sun_azimuth_rad = sun.azimuth_rad;
       l.sun_elevation_rad = sun.elevation_rad;

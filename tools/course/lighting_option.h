@@ -1,8 +1,8 @@
 // `lagr course --lighting SPEC`: a lighting schedule on the command line, in
 // place of the world's `course.lighting`. SPEC is one entry a run, separated
 // by commas (the last entry holds for later runs); an entry is a local solar
-// time `HH:MM` (at the world origin's latitude, on the course's day of the
-// year, default 172) or sun angles `AZIMUTH/ELEVATION` in degrees (azimuth
+// time `HH:MM` (at the world origin's latitude, on `day_of_year`, 21 June
+// unless given) or sun angles `AZIMUTH/ELEVATION` in degrees (azimuth
 // from east, CCW). Sky, overcast and shadows stay the course's own.
 //   --lighting 09:00,15:00      run 1 in the morning, runs 2 and later in the afternoon
 #pragma once
@@ -10,12 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "sim/world/solar_position.h"
 #include "sim/world/world.h"
 
 namespace lagr::tools {
 
 // Throws ConfigError naming --lighting and the entry that is wrong.
 std::vector<sim::Lighting> ParseLightingOption(const std::string& spec, const sim::Course& course,
-                                               int day_of_year = 172);
+                                               int day_of_year = sim::kDefaultDayOfYear);
 
 }  // namespace lagr::tools
