@@ -1,6 +1,8 @@
 #include "tests/sim/render_test_helpers.h"
 
+#include <cmath>
 #include <cstdlib>
+#include <numbers>
 #include <utility>
 
 namespace lagr::sim::testing {
@@ -25,6 +27,16 @@ uint16_t FlatDirtTerrain(World& w) {
   w.terrain.base_material = "dirt";
   w.terrain.base_material_id = dirt;
   return dirt;
+}
+
+PinholeIntrinsics Intrinsics(int width, int height, double hfov_deg) {
+  PinholeIntrinsics K;
+  K.width = width;
+  K.height = height;
+  K.fx_px = K.fy_px = 0.5 * width / std::tan(0.5 * hfov_deg * std::numbers::pi / 180);
+  K.cx_px = 0.5 * (width - 1);
+  K.cy_px = 0.5 * (height - 1);
+  return K;
 }
 
 RenderedWorld::RenderedWorld(World w) : world(std::move(w)), heightfield(Heightfield::Build(world)) {

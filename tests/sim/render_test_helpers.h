@@ -21,6 +21,10 @@ uint16_t AddMaterial(World& w, const std::string& name, const std::string& textu
 // material (ground); returns the dirt material's id.
 uint16_t FlatDirtTerrain(World& w);
 
+// A centred pinhole camera of `width` x `height` pixels and this horizontal
+// field of view.
+PinholeIntrinsics Intrinsics(int width, int height, double hfov_deg = 65);
+
 // A world, its heightfield and a renderer of it (off-screen: DISPLAY is
 // unset first), built once for a test suite's fixture.
 struct RenderedWorld {

@@ -74,15 +74,7 @@ World TestWorld() {
   return w;
 }
 
-PinholeIntrinsics Intrinsics(int width, int height, double hfov_deg = 65) {
-  PinholeIntrinsics K;
-  K.width = width;
-  K.height = height;
-  K.fx_px = K.fy_px = 0.5 * width / std::tan(0.5 * hfov_deg * kPi / 180);
-  K.cx_px = 0.5 * (width - 1);
-  K.cy_px = 0.5 * (height - 1);
-  return K;
-}
+using testing::Intrinsics;
 
 // Camera at p looking along yaw (from east, CCW), pitched down by pitch.
 Eigen::Isometry3d Camera(const Eigen::Vector3d& p, double yaw_deg, double pitch_down_deg) {

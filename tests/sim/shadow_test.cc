@@ -44,15 +44,7 @@ World WallWorld() {
   return w;
 }
 
-PinholeIntrinsics Intrinsics() {
-  PinholeIntrinsics K;
-  K.width = 320;
-  K.height = 240;
-  K.fx_px = K.fy_px = 0.5 * K.width / std::tan(0.5 * 65 * kDeg);
-  K.cx_px = 0.5 * (K.width - 1);
-  K.cy_px = 0.5 * (K.height - 1);
-  return K;
-}
+PinholeIntrinsics Intrinsics() { return testing::Intrinsics(320, 240); }
 
 // 8 m above (1, 0), looking straight down, image x toward south.
 Eigen::Isometry3d CameraAbove() {
