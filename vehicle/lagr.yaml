@@ -95,6 +95,7 @@ cameras:
   baseline_m: 0.12
   noise_sigma: 2.0       # Gaussian pixel noise, 8-bit grey levels
   exposure_gain: 1.0
+  exposure: fixed        # or auto: each pair adapts its gain (docs/cameras.md, "Exposure")
   pairs:
     - name: left         # looks right of the heading
       position_m: [0.3, 0.1, 1.05]   # its left camera, vehicle frame, z above ground

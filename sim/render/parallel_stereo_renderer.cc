@@ -49,13 +49,15 @@ class ParallelStereoRenderer::Worker {
   // Draws the eyes one after another into slots 0, 1, ... (each eye's binning
   // overlapping the previous eye's rasterization), then reads each back and
   // exposes it.
-  std::future<std::vector<EyeResult>> Submit(std::vector<EyeRequest> requests, const CameraNoise& noise,
+  // noise[i] is eye i's.
+  std::future<std::vector<EyeResult>> Submit(std::vector<EyeRequest> requests, std::vector<CameraNoise> noise,
                                              bool keep_clean_rgb) {
     if (requests.size() > static_cast<std::size_t>(Renderer::kMaxDrawSlots)) {
       throw std::invalid_argument(fmt::format("{} eyes for one renderer (at most {})", requests.size(),
                                               Renderer::kMaxDrawSlots));
     }
-    std::packaged_task<std::vector<EyeResult>()> task([this, requests = std::move(requests), noise, keep_clean_rgb] {
+    std::packaged_task<std::vector<EyeResult>()> task([this, requests = std::move(requests), noise = std::move(noise),
+                                                       keep_clean_rgb] {
       std::size_t drawn = 0;
       try {
         for (; drawn < requests.size(); ++drawn) {
@@ -68,7 +70,7 @@ class ParallelStereoRenderer::Worker {
       }
       std::vector<EyeResult> eyes;
       for (std::size_t i = 0; i < requests.size(); ++i) {
-        eyes.push_back(ExposeEye(renderer_->ReadBack(static_cast<int>(i)), requests[i], noise, keep_clean_rgb));
+        eyes.push_back(ExposeEye(renderer_->ReadBack(static_cast<int>(i)), requests[i], noise[i], keep_clean_rgb));
       }
       return eyes;
     });
@@ -133,17 +135,22 @@ void ParallelStereoRenderer::SetLighting(const Lighting& lighting) {
 
 std::vector<StereoRenderResult> ParallelStereoRenderer::Render(const Eigen::Isometry3d& X_WV,
                                                                std::span<const StereoPairModel> models, double t_s,
-                                                               const CameraNoise& noise,
+                                                               std::span<const CameraNoise> noise,
                                                                std::span<const uint64_t> noise_seeds, bool with_truth,
                                                                bool with_ideal_depth) {
   if (noise_seeds.size() != models.size()) {
     throw std::invalid_argument(fmt::format("{} noise seeds for {} stereo pairs", noise_seeds.size(), models.size()));
   }
+  if (noise.size() != models.size()) {
+    throw std::invalid_argument(fmt::format("{} camera noises for {} stereo pairs", noise.size(), models.size()));
+  }
   // The eyes in order, in contiguous runs, one run per worker.
   std::vector<EyeRequest> requests;
+  std::vector<CameraNoise> eye_noise;
   for (std::size_t k = 0; k < models.size(); ++k) {
     for (const EyeRequest& eye : StereoEyeRequests(X_WV, models[k], noise_seeds[k], with_truth, with_ideal_depth)) {
       requests.push_back(eye);
+      eye_noise.push_back(noise[k]);  // both eyes of a pair alike
     }
   }
   std::vector<std::future<std::vector<EyeResult>>> runs;
@@ -151,7 +158,8 @@ std::vector<StereoRenderResult> ParallelStereoRenderer::Render(const Eigen::Isom
   for (std::size_t w = 0, begin = 0; w < n_workers; ++w) {
     const std::size_t end = (w + 1) * requests.size() / n_workers;
     if (end == begin) continue;
-    runs.push_back(workers_[w]->Submit({requests.begin() + begin, requests.begin() + end}, noise, with_truth));
+    runs.push_back(workers_[w]->Submit({requests.begin() + begin, requests.begin() + end},
+                                       {eye_noise.begin() + begin, eye_noise.begin() + end}, with_truth));
     begin = end;
   }
   std::vector<EyeResult> eyes;

@@ -10,7 +10,7 @@
 // held while a renderer has views in flight), because llvmpipe (Mesa 22.3.6)
 // crashed with two contexts drawing at once; so one worker is the fastest on
 // a 2-core machine (docs/PERFORMANCE.md), and more only overlap one's
-// read-back and noise with another's drawing. Each eye's pixels are the same
+// read-back, metering and noise with another's drawing. Each eye's pixels are the same
 // whichever worker draws it (the renderers are built identically from the
 // same world), so the thread count never changes a result.
 #pragma once
@@ -40,14 +40,14 @@ class ParallelStereoRenderer {
   ParallelStereoRenderer(const ParallelStereoRenderer&) = delete;
   ParallelStereoRenderer& operator=(const ParallelStereoRenderer&) = delete;
 
-  // Renders pair k = models[k] of a vehicle at X_WV with noise seed
+  // Renders pair k = models[k] of a vehicle at X_WV with camera noise
+  // noise[k] (its gain: each pair has its own exposure) and noise seed
   // noise_seeds[k] (as RenderStereoFrame does, pair_index k), and returns
-  // once all are done. Truth
-  // (depth, labels, clean colour) is read back only `with_truth`. Rethrows a
-  // worker's exception.
+  // once all are done. Truth (depth, labels, clean colour) is read back only
+  // `with_truth`. Rethrows a worker's exception.
   std::vector<StereoRenderResult> Render(const Eigen::Isometry3d& X_WV, std::span<const StereoPairModel> models,
-                                         double t_s, const CameraNoise& noise, std::span<const uint64_t> noise_seeds,
-                                         bool with_truth, bool with_ideal_depth);
+                                         double t_s, std::span<const CameraNoise> noise,
+                                         std::span<const uint64_t> noise_seeds, bool with_truth, bool with_ideal_depth);
 
   // Every renderer's light from now on (Renderer::SetLighting); returns once set.
   void SetLighting(const Lighting& lighting);

@@ -6,6 +6,8 @@
 #include <random>
 #include <vector>
 
+#include "sim/render/auto_exposure.h"
+
 namespace lagr::sim {
 
 namespace {
@@ -112,6 +114,7 @@ EyeResult RenderEye(Renderer& renderer, const EyeRequest& request, const CameraN
 EyeResult ExposeEye(RenderedView clean, const EyeRequest& request, const CameraNoise& noise, bool keep_clean_rgb) {
   EyeResult out;
   out.truth = std::move(clean);
+  out.metered_grey = MeterGrey(out.truth.rgb);
   if (keep_clean_rgb) {
     out.image = out.truth.rgb;
   } else {
@@ -132,6 +135,7 @@ StereoRenderResult AssembleStereoFrame(const StereoPairModel& model, int pair_in
   f.left = std::move(left.image);
   f.right = std::move(right.image);
   if (with_ideal_depth) f.ideal_depth_m = left.truth.depth_m;
+  out.metered_grey = 0.5 * (left.metered_grey + right.metered_grey);
   out.left_truth = std::move(left.truth);
   out.right_truth = std::move(right.truth);
   return out;

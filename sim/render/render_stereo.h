@@ -1,8 +1,9 @@
 // Rendering one stereo pair into the robot's StereoFrame: both eyes rendered
-// with the same level of detail (chosen from the pair's midpoint), then an
-// exposure gain and seeded Gaussian pixel noise applied to each image, as a
-// camera's sensor would. Optionally the left eye's rendered depth for
-// `stereo: ideal`, and the left eye's truth for evaluation.
+// with the same level of detail (chosen from the pair's midpoint), metered for
+// auto exposure (sim/render/auto_exposure.h), then an exposure gain and seeded
+// Gaussian pixel noise applied to each image, as a camera's sensor would.
+// Optionally the left eye's rendered depth for `stereo: ideal`, and the left
+// eye's truth for evaluation.
 #pragma once
 
 #include <array>
@@ -25,6 +26,9 @@ struct StereoRenderResult {
   StereoFrame frame;
   RenderedView left_truth;   // the left eye's clean render: rgb, depth, labels
   RenderedView right_truth;  // the right eye's
+  // The pair's metered brightness at unit gain (MeterGrey of both clean
+  // renders, averaged): what auto exposure reads.
+  double metered_grey = 0.0;
 };
 
 // The two eyes of a pair on a vehicle at X_WV: the left camera at X_VC, the
@@ -48,13 +52,14 @@ struct EyeRequest {
 struct EyeResult {
   RenderedView truth;  // the clean render (rgb empty unless `keep_clean_rgb`)
   ImageRgb8 image;     // what the camera delivers: gain and noise applied
+  double metered_grey = 0.0;  // MeterGrey of the clean render
 };
 
 // The left and right eye requests of one pair. `with_truth` reads back depth
 // and labels for both eyes; `with_ideal_depth` the left eye's depth.
 std::array<EyeRequest, 2> StereoEyeRequests(const Eigen::Isometry3d& X_WV, const StereoPairModel& model,
                                             uint64_t noise_seed, bool with_truth, bool with_ideal_depth);
-// Renders one eye and applies the camera noise to a copy (`keep_clean_rgb`) or
+// Renders one eye, meters it and applies the camera noise to a copy (`keep_clean_rgb`) or
 // in place, moving the colour into EyeResult::image.
 EyeResult RenderEye(Renderer& renderer, const EyeRequest& request, const CameraNoise& noise, bool keep_clean_rgb);
 // The second half of RenderEye, for a view drawn and read back already.

@@ -59,15 +59,16 @@ course: {start: [0, 0], goal: [-10, 0], seed: 4}
     delete world_;
   }
 
-  static constexpr CameraNoise kNoise{2.0, 1.1};
+  // Each pair its own gain, as auto exposure gives them.
+  static constexpr std::array<CameraNoise, 2> kNoise{{{2.0, 1.1}, {2.0, 0.8}}};
   static Eigen::Isometry3d Pose() { return StandingPose(*hf_, 0.5, 0.2, 0.1); }
 
   // What one renderer gives, one eye after another.
   static std::array<StereoRenderResult, 2> Serial() {
     Renderer renderer(*world_, *hf_);
     const auto pairs = TwoPairs();
-    return {RenderStereoFrame(renderer, Pose(), pairs[0], 0, 1.0, kNoise, 11, false),
-            RenderStereoFrame(renderer, Pose(), pairs[1], 1, 1.0, kNoise, 12, false)};
+    return {RenderStereoFrame(renderer, Pose(), pairs[0], 0, 1.0, kNoise[0], 11, false),
+            RenderStereoFrame(renderer, Pose(), pairs[1], 1, 1.0, kNoise[1], 12, false)};
   }
   static std::vector<StereoRenderResult> Parallel(int threads, bool with_truth) {
     ParallelStereoRenderer renderer(*world_, *hf_, threads);
@@ -98,6 +99,7 @@ void ExpectSameFrames(const std::array<StereoRenderResult, 2>& serial, const std
     EXPECT_DOUBLE_EQ(parallel[p].frame.t_s, 1.0);
     EXPECT_EQ(DifferingBytes(parallel[p].frame.left, serial[p].frame.left), 0) << "pair " << p << ", " << threads << " threads";
     EXPECT_EQ(DifferingBytes(parallel[p].frame.right, serial[p].frame.right), 0) << "pair " << p << ", " << threads << " threads";
+    EXPECT_DOUBLE_EQ(parallel[p].metered_grey, serial[p].metered_grey) << "pair " << p << ", " << threads << " threads";
   }
 }
 
@@ -155,7 +157,7 @@ TEST_F(ParallelStereoRendererTest, IdealDepthComesFromTheLeftEye) {
   const std::array<uint64_t, 2> seeds = {11, 12};
   const std::vector<StereoRenderResult> r = renderer.Render(Pose(), pairs, 1.0, kNoise, seeds, false, true);
   Renderer serial(*world_, *hf_);
-  const StereoRenderResult s = RenderStereoFrame(serial, Pose(), pairs[0], 0, 1.0, kNoise, 11, true);
+  const StereoRenderResult s = RenderStereoFrame(serial, Pose(), pairs[0], 0, 1.0, kNoise[0], 11, true);
   ASSERT_EQ(s.frame.ideal_depth_m.data.size(), 320u * 240u);
   ASSERT_EQ(r[0].frame.ideal_depth_m.data.size(), s.frame.ideal_depth_m.data.size());
   int differ = 0;
@@ -178,6 +180,14 @@ TEST_F(ParallelStereoRendererTest, MismatchedSeedsAreAnError) {
   const auto pairs = TwoPairs();
   const std::array<uint64_t, 1> seeds = {11};
   EXPECT_THROW(renderer.Render(Pose(), pairs, 1.0, kNoise, seeds, false, false), std::invalid_argument);
+}
+
+TEST_F(ParallelStereoRendererTest, MismatchedNoisesAreAnError) {
+  ParallelStereoRenderer renderer(*world_, *hf_, 1);
+  const auto pairs = TwoPairs();
+  const std::array<uint64_t, 2> seeds = {11, 12};
+  EXPECT_THROW(renderer.Render(Pose(), pairs, 1.0, std::span(kNoise).first(1), seeds, false, false),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -19,6 +19,11 @@
 //  - shadows_*: the same frames with the world's lighting and with shadows on,
 //    alternately; shadows_cost_ratio_median is the median per-frame ratio,
 //    shadow_map_ms the cost of drawing the shadow map for a sun.
+//  - auto_exposure_meter_us_median: metering one camera's frame for auto
+//    exposure (sim/render/auto_exposure.h: MeterGrey, every 4th pixel of every
+//    4th row), on the frames above; auto_exposure_tick_us_median: what auto
+//    exposure adds to a four-camera tick (four meterings, two gain updates);
+//    auto_exposure_share_of_tick: that over four_camera_tick_ms_median.
 //  - setup_ms and first_frame_ms: building the renderer (texture generation,
 //    uploads, shader compiles) and the first frame, reported separately.
 //  - barrier_*: the same rig on worlds/barrier.yaml (dense brush, ~575,000
@@ -55,6 +60,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "perception/stereo/stereo_range.h"
+#include "sim/render/auto_exposure.h"
 #include "sim/render/gl_context.h"
 #include "sim/world/heightfield.h"
 #include "sim/render/parallel_stereo_renderer.h"
@@ -155,7 +161,8 @@ nlohmann::json BarrierFigures(const vehicle::CameraRigConfig& rig, const BenchOp
     std::vector<double> ms;
     sim::ParallelStereoRenderer course_renderer(world, heightfield, renderers);
     const std::array<StereoPairModel, 2> models = {rig.PairModel(0), rig.PairModel(1)};
-    const sim::CameraNoise noise{rig.noise_sigma, rig.exposure_gain};
+    const sim::CameraNoise pair_noise{rig.noise_sigma, rig.exposure_gain};
+    const std::array<sim::CameraNoise, 2> noise = {pair_noise, pair_noise};
     uint64_t frame = 0;
     auto course_tick = [&](const BarrierPose& p) {
       const Eigen::Isometry3d X_WV = sim::StandingPose(heightfield, p.x, p.y, p.yaw);
@@ -222,17 +229,45 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
 
   for (int i = 0; i < warmup; ++i) renderer.Render(camera_pose(i / 4, i % 4), K);
   std::vector<double> frame_ms;
+  std::vector<sim::RenderedView> views;  // a tick's four, for the metering below
   int64_t blades = 0, chunks = 0;
   std::clock_t c0 = std::clock();
   for (int i = 0; i < frames; ++i) {
     const Eigen::Isometry3d X_WC = camera_pose(i / 4, i % 4);
     t0 = Clock::now();
-    const sim::RenderedView v = renderer.Render(X_WC, K);
+    sim::RenderedView v = renderer.Render(X_WC, K);
     frame_ms.push_back(MsSince(t0));
     blades += renderer.last_stats().blades_drawn;
     chunks += renderer.last_stats().terrain_chunks_drawn;
+    if (views.size() < 4) views.push_back(std::move(v));
   }
   const double frame_cpu_ms_mean = CpuMsSince(c0) / frames;
+
+  // Auto exposure: each tick meters its four frames and updates two gains.
+  // Timed 100 ticks at a time (one metering takes microseconds).
+  const sim::AutoExposureOptions exposure_options = rig.auto_exposure;
+  std::array<sim::AutoExposure, 2> exposure = {
+      sim::AutoExposure(exposure_options, rig.period_s(), rig.exposure_gain),
+      sim::AutoExposure(exposure_options, rig.period_s(), rig.exposure_gain)};
+  std::vector<double> meter_us, exposure_tick_us;
+  double metered_sum = 0;  // reported, so the metering is not optimized away
+  int64_t meterings = 0;
+  for (int rep = 0; rep < (options.quick ? 20 : 200); ++rep) {
+    constexpr int kTicks = 100;
+    t0 = Clock::now();
+    for (int k = 0; k < kTicks; ++k) metered_sum += sim::MeterGrey(views[static_cast<std::size_t>(k) % 4].rgb);
+    meterings += kTicks;
+    meter_us.push_back(1000.0 * MsSince(t0) / kTicks);
+    t0 = Clock::now();
+    for (int k = 0; k < kTicks; ++k) {
+      for (int pair = 0; pair < 2; ++pair) {
+        const std::size_t eye = 2 * static_cast<std::size_t>(pair);
+        const double grey = 0.5 * (sim::MeterGrey(views[eye].rgb) + sim::MeterGrey(views[eye + 1].rgb));
+        exposure[static_cast<std::size_t>(pair)].Update(grey);
+      }
+    }
+    exposure_tick_us.push_back(1000.0 * MsSince(t0) / kTicks);
+  }
 
   // Shadows: the same poses drawn with and without them, one after the other
   // (so load falls on both alike); the cost ratio is the median over poses of
@@ -334,6 +369,11 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
           {"frame_ms_median", Median(frame_ms)},
           {"frame_cpu_ms_mean", frame_cpu_ms_mean},
           {"four_camera_tick_ms_median", 4 * Median(frame_ms)},
+          {"auto_exposure_meter_us_median", Median(meter_us)},
+          {"auto_exposure_tick_us_median", Median(exposure_tick_us)},
+          {"auto_exposure_share_of_tick", Median(exposure_tick_us) / (1000.0 * 4 * Median(frame_ms))},
+          {"auto_exposure_metered_grey_mean", metered_sum / static_cast<double>(meterings)},
+          {"auto_exposure_gains", {exposure[0].gain(), exposure[1].gain()}},
           {"shadow_map_ms", shadow_map_ms},
           {"shadow_map_px", renderer.options().shadow_map_px},
           {"shadows_off_frame_ms_median", Median(plain_ms)},

@@ -36,6 +36,9 @@ CourseSimulation::CourseSimulation(const sim::World& world, const sim::Heightfie
   if (options.cameras) {
     renderer_ = std::make_unique<sim::ParallelStereoRenderer>(world, heightfield, options.render_threads);
   }
+  if (rig.exposure == sim::ExposureMode::kAuto) {
+    exposure_.assign(pair_models_.size(), sim::AutoExposure(rig.auto_exposure, rig.period_s(), rig.exposure_gain));
+  }
   robot_.SetFaults(faults_.get());
 }
 
@@ -45,6 +48,7 @@ void CourseSimulation::StartRun(int run, const Eigen::Isometry3d& X_WV_start) {
   run_step_ = 0;
   if (renderer_) renderer_->SetLighting(course_.LightingOfRun(run));
   late_.clear();  // a late tick of the previous run is lost with it
+  for (sim::AutoExposure& e : exposure_) e.Reset();
   if (faults_) faults_->StartRun(run, fault_horizon_s_);
 }
 
@@ -70,11 +74,15 @@ SimulationStep CourseSimulation::Step(const WheelCommand& command, bool with_tru
       for (std::size_t p = 0; p < n; ++p) {
         noise_seeds[p] = MixSeed(seed_, (static_cast<uint64_t>(run_) << 40) + static_cast<uint64_t>(tick_) * n + p);
       }
+      std::vector<sim::CameraNoise> noise(n, noise_);
+      for (std::size_t p = 0; p < exposure_.size(); ++p) noise[p].exposure_gain = exposure_[p].gain();
       std::vector<sim::StereoRenderResult> rendered =
-          renderer_->Render(robot_.true_pose(), pair_models_, s.t_s, noise_, noise_seeds, with_truth, ideal_depth_);
+          renderer_->Render(robot_.true_pose(), pair_models_, s.t_s, noise, noise_seeds, with_truth, ideal_depth_);
       CameraTick tick{s.t_s, {}};
       std::vector<sim::RenderedView> truth;
       for (sim::StereoRenderResult& r : rendered) {
+        // The camera meters every frame it takes, delivered or not.
+        if (!exposure_.empty()) exposure_[static_cast<std::size_t>(r.frame.pair_index)].Update(r.metered_grey);
         if (faults_ && faults_->PairLost(s.t_s, r.frame.pair_index)) continue;
         tick.frames.push_back(std::move(r.frame));
         if (with_truth) truth.push_back(std::move(r.left_truth));

@@ -7,7 +7,9 @@
 // Cadence on the physics clock (SimulatedRobot::step_s): each sensor at its own
 // rate (vehicle/model/sample_clock.h), the cameras every round(camera period /
 // step) steps of a run; a tick's four images get their pixel noise from a
-// stream of (seed, run, tick, pair) of their own.
+// stream of (seed, run, tick, pair) of their own. With `cameras.exposure:
+// auto` each pair has its own gain (sim/render/auto_exposure.h), back at the
+// start gain at each run's start, updated by every tick it renders.
 //
 // Sensor faults (vehicle/model/sensor_faults.h) act here and in the simulated
 // robot's sensors only: a dropped camera tick is not rendered, a late one is
@@ -25,6 +27,7 @@
 
 #include <Eigen/Geometry>
 
+#include "sim/render/auto_exposure.h"
 #include "sim/render/parallel_stereo_renderer.h"
 #include "sim/render/renderer.h"
 #include "sim/world/heightfield.h"
@@ -99,6 +102,7 @@ class CourseSimulation {
   std::deque<LateTick> late_;
   std::unique_ptr<sim::ParallelStereoRenderer> renderer_;
   const sim::CameraNoise noise_;
+  std::vector<sim::AutoExposure> exposure_;  // one per pair with auto exposure, else none
   const std::vector<StereoPairModel> pair_models_;
   const uint64_t seed_;
   const bool ideal_depth_;

@@ -4,7 +4,9 @@
 // camera rgb, depth (colour-mapped), labels (colour-coded true classes) and per
 // pair disparity PNGs, plus operator_view.png like Fig. 7 of the paper: each
 // pair's left image side by side (the last pair, which looks left, on the
-// left) with its labels beneath.
+// left) with its labels beneath. With `cameras.exposure: auto` each pair is
+// shown as a camera that has stood still long enough: at the gain its
+// auto exposure settles to for the view.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -17,6 +19,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "perception/stereo/stereo_range.h"
+#include "sim/render/auto_exposure.h"
 #include "sim/render/gl_context.h"
 #include "sim/world/heightfield.h"
 #include "sim/render/procedural_texture.h"
@@ -151,8 +154,19 @@ int RunRender(const RenderArgs& args) {
   std::vector<cv::Mat> composite_top(pairs), composite_bottom(pairs);
   for (int p = 0; p < pairs; ++p) {
     const StereoPairModel model = rig.PairModel(p);
-    const sim::StereoRenderResult r =
-        sim::RenderStereoFrame(renderer, X_WV, model, p, 0.0, noise, MixSeed(world.course.seed, p), args.ideal);
+    const auto render = [&](const sim::CameraNoise& n) {
+      return sim::RenderStereoFrame(renderer, X_WV, model, p, 0.0, n, MixSeed(world.course.seed, p), args.ideal);
+    };
+    sim::StereoRenderResult r = render(noise);
+    if (rig.exposure == sim::ExposureMode::kAuto) {
+      // A still view's gain converges to the wanted gain of what it sees.
+      const sim::AutoExposure exposure(rig.auto_exposure, rig.period_s(), rig.exposure_gain);
+      sim::CameraNoise settled = noise;
+      settled.exposure_gain = exposure.WantedGain(r.metered_grey);
+      r = render(settled);
+      fmt::print("  {} pair: auto exposure settled at gain {:.3f} (metered grey {:.1f} at unit gain)\n",
+                 rig.pairs[p].name, settled.exposure_gain, r.metered_grey);
+    }
     const perception::RangeImage range = stereo.ComputeRange(r.frame, X_WV);
     const std::string& name = rig.pairs[p].name;
     const sim::RenderedView* views[2] = {&r.left_truth, &r.right_truth};

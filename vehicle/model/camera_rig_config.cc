@@ -44,7 +44,13 @@ const Settings<CameraRigConfig>& CameraRigConfig::Declaration() {
     s.Field("noise_sigma", &CameraRigConfig::noise_sigma, Range::Closed(0, 50), "8-bit grey levels",
             "Gaussian noise added to every channel of every pixel, seeded per frame");
     s.Field("exposure_gain", &CameraRigConfig::exposure_gain, Range::LeftOpen(0, 4), "factor",
-            "multiplies every channel before the noise, then clamped to [0, 255]");
+            "multiplies every channel before the noise, then clamped to [0, 255]; with `exposure: auto` the "
+            "gain each run starts from (within `auto_exposure`'s limits)");
+    s.Choice("exposure", &CameraRigConfig::exposure,
+             {{"fixed", sim::ExposureMode::kFixed}, {"auto", sim::ExposureMode::kAuto}},
+             "`fixed`: `exposure_gain` on every frame; `auto`: each pair adapts its gain to its images "
+             "(`auto_exposure`)");
+    s.Section(&CameraRigConfig::auto_exposure);
     s.List(&CameraRigConfig::pairs, 1, 4,
            "the stereo pairs; the default, the robot's two: `pairs[0]` the LEFT pair (looks right, yaw -20), "
            "`pairs[1]` the RIGHT pair (looks left, yaw +20), at [0.3, ±0.1, 1.05]");

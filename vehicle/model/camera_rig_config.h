@@ -7,7 +7,8 @@
 // the RIGHT pair to the LEFT, so their views cross and overlap ahead; both are
 // pitched down so the ground from about 1 m to the horizon is in view. Images
 // are rendered at rate_hz of simulation time, with Gaussian pixel noise and an
-// exposure gain applied to both images of a pair.
+// exposure gain applied to both images of a pair: a fixed gain, or with
+// `exposure: auto` one each pair adapts to what it sees (sim/render/auto_exposure.h).
 #pragma once
 
 #include <string>
@@ -16,6 +17,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "sim/render/auto_exposure.h"
 #include "tools/common/settings.h"
 #include "vehicle/interface/sensor_msgs.h"
 
@@ -41,6 +43,9 @@ struct CameraRigConfig {
   double baseline_m = 0.12;
   double noise_sigma = 2.0;    // Gaussian pixel noise, in 8-bit grey levels
   double exposure_gain = 1.0;  // multiplies every channel before noise and clamping
+  // kAuto: each pair's gain follows its images (from exposure_gain at each run start).
+  sim::ExposureMode exposure = sim::ExposureMode::kFixed;
+  sim::AutoExposureOptions auto_exposure;
   // 1 to 4 pairs. The default, the robot's: pairs[0] the left pair (looks
   // right), pairs[1] the right pair (looks left).
   std::vector<StereoPairMount> pairs = DefaultPairs();
