@@ -21,7 +21,7 @@
 //    shadow_map_ms the cost of drawing the shadow map for a sun.
 //  - auto_exposure_meter_us_median: metering one camera's frame for auto
 //    exposure (sim/render/auto_exposure.h: MeterGrey, every 4th pixel of every
-//    4th row), on the frames above; auto_exposure_tick_us_median: what auto
+//    4th row), on a tick's four frames; auto_exposure_tick_us_median: what auto
 //    exposure adds to a four-camera tick (four meterings, two gain updates);
 //    auto_exposure_share_of_tick: that over four_camera_tick_ms_median.
 //  - setup_ms and first_frame_ms: building the renderer (texture generation,
@@ -229,26 +229,26 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
 
   for (int i = 0; i < warmup; ++i) renderer.Render(camera_pose(i / 4, i % 4), K);
   std::vector<double> frame_ms;
-  std::vector<sim::RenderedView> views;  // a tick's four, for the metering below
   int64_t blades = 0, chunks = 0;
   std::clock_t c0 = std::clock();
   for (int i = 0; i < frames; ++i) {
     const Eigen::Isometry3d X_WC = camera_pose(i / 4, i % 4);
     t0 = Clock::now();
-    sim::RenderedView v = renderer.Render(X_WC, K);
+    const sim::RenderedView v = renderer.Render(X_WC, K);
     frame_ms.push_back(MsSince(t0));
     blades += renderer.last_stats().blades_drawn;
     chunks += renderer.last_stats().terrain_chunks_drawn;
-    if (views.size() < 4) views.push_back(std::move(v));
   }
   const double frame_cpu_ms_mean = CpuMsSince(c0) / frames;
 
-  // Auto exposure: each tick meters its four frames and updates two gains.
+  // Auto exposure: each tick meters its four frames (the first tick's here:
+  // left and right eye of pair 0, then of pair 1) and updates two gains.
   // Timed 100 ticks at a time (one metering takes microseconds).
-  const sim::AutoExposureOptions exposure_options = rig.auto_exposure;
+  std::vector<sim::RenderedView> views;
+  for (int camera = 0; camera < 4; ++camera) views.push_back(renderer.Render(camera_pose(0, camera), K));
   std::array<sim::AutoExposure, 2> exposure = {
-      sim::AutoExposure(exposure_options, rig.period_s(), rig.exposure_gain),
-      sim::AutoExposure(exposure_options, rig.period_s(), rig.exposure_gain)};
+      sim::AutoExposure(rig.auto_exposure, rig.period_s(), rig.exposure_gain),
+      sim::AutoExposure(rig.auto_exposure, rig.period_s(), rig.exposure_gain)};
   std::vector<double> meter_us, exposure_tick_us;
   double metered_sum = 0;  // reported, so the metering is not optimized away
   int64_t meterings = 0;
