@@ -38,14 +38,7 @@ World DarkWallWorld() {
   w.name = "auto_exposure_test";
   testing::FlatDirtTerrain(w);
   const uint16_t bush = testing::AddMaterial(w, "bush", "wall", {0.18, 0.22, 0.12}, TrueClass::kObstacle);
-  SolidObstacle s;
-  s.name = "bush_wall";
-  s.kind = SolidKind::kBox;
-  s.position_m = {2.5, 0};
-  s.size_m = {1, 16, 4};
-  s.material = "bush";
-  s.material_id = bush;
-  w.solids.push_back(s);
+  testing::AddBox(w, "bush_wall", bush, {2.5, 0}, {1, 16, 4});
   w.course.seed = 5;
   return w;
 }

@@ -19,6 +19,18 @@ uint16_t AddMaterial(World& w, const std::string& name, const std::string& textu
   return m.id;
 }
 
+void AddBox(World& w, const std::string& name, uint16_t material_id, const Eigen::Vector2d& position_m,
+            const Eigen::Vector3d& size_m) {
+  SolidObstacle s;
+  s.name = name;
+  s.kind = SolidKind::kBox;
+  s.position_m = position_m;
+  s.size_m = size_m;
+  s.material = w.materials.at(material_id).name;
+  s.material_id = material_id;
+  w.solids.push_back(s);
+}
+
 uint16_t FlatDirtTerrain(World& w) {
   const uint16_t dirt = AddMaterial(w, "dirt", "dirt", {0.45, 0.36, 0.26}, TrueClass::kGround);
   w.terrain.min_m = {-20, -20};

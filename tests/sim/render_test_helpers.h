@@ -17,6 +17,11 @@ namespace lagr::sim::testing {
 uint16_t AddMaterial(World& w, const std::string& name, const std::string& texture, const Eigen::Vector3d& rgb,
                      TrueClass true_class);
 
+// Appends a box solid named `name` of material `material_id`, centred at
+// `position_m` on the ground, `size_m` = (x, y, height) metres.
+void AddBox(World& w, const std::string& name, uint16_t material_id, const Eigen::Vector2d& position_m,
+            const Eigen::Vector3d& size_m);
+
 // A flat 40 m x 40 m terrain at 0.2 m, centred on the origin, of a new "dirt"
 // material (ground); returns the dirt material's id.
 uint16_t FlatDirtTerrain(World& w);

@@ -40,14 +40,7 @@ World TestWorld() {
   const uint16_t fence = add("fence", "fence", {0.95, 0.45, 0.08}, TrueClass::kObstacle);
   const uint16_t grass = add("tall_grass", "tall_grass", {0.45, 0.52, 0.22}, TrueClass::kGround);
   const uint16_t brush = add("brush", "brush", {0.2, 0.3, 0.1}, TrueClass::kObstacle);
-  SolidObstacle box;
-  box.name = "box";
-  box.kind = SolidKind::kBox;
-  box.position_m = {10, 0};
-  box.size_m = {1, 1, 1};
-  box.material = "wall";
-  box.material_id = wall;
-  w.solids.push_back(box);
+  testing::AddBox(w, "box", wall, {10, 0}, {1, 1, 1});
   SolidObstacle f;
   f.name = "fence";
   f.kind = SolidKind::kFence;

@@ -30,14 +30,7 @@ World WallWorld() {
   w.name = "shadow_test";
   testing::FlatDirtTerrain(w);
   const uint16_t wall = testing::AddMaterial(w, "wall", "wall", {0.55, 0.5, 0.48}, TrueClass::kObstacle);
-  SolidObstacle s;
-  s.name = "wall";
-  s.kind = SolidKind::kBox;
-  s.position_m = {0, 0};
-  s.size_m = {2 * kWallHalfThicknessM, 4, kWallHeightM};
-  s.material = "wall";
-  s.material_id = wall;
-  w.solids.push_back(s);
+  testing::AddBox(w, "wall", wall, {0, 0}, {2 * kWallHalfThicknessM, 4, kWallHeightM});
   w.course.seed = 9;
   w.course.lighting.sun_azimuth_rad = 180 * kDeg;  // west
   w.course.lighting.sun_elevation_rad = 45 * kDeg;
