@@ -2,11 +2,13 @@
 // known obstacles appear in the rendered labels), what ground is in view, the
 // YAML section, and seeded, reproducible pixel noise.
 #include <cmath>
+#include <utility>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "perception/stereo/stereo_options.h"
+#include "sim/render/auto_exposure.h"
 #include "sim/world/heightfield.h"
 #include "sim/render/render_stereo.h"
 #include "sim/render/renderer.h"
@@ -157,6 +159,33 @@ TEST(CameraRigConfigTest, BadValueNamesFileLineAndKey) {
   }
   YamlMap typo = YamlMap::LoadString("cameras:\n  hfov: 60\n", "rig.yaml");
   EXPECT_THROW(vehicle::CameraRigConfig::FromYaml(typo), ConfigError);
+}
+
+// Fixed exposure unless asked; the auto exposure keys decode and are checked.
+TEST(CameraRigConfigTest, ExposureIsFixedUnlessAskedAndItsKeysAreChecked) {
+  EXPECT_EQ(vehicle::CameraRigConfig{}.exposure, sim::ExposureMode::kFixed);
+  EXPECT_EQ(vehicle::CameraRigConfig::LoadFile(std::string(LAGR_SOURCE_DIR) + "/vehicle/lagr.yaml").exposure,
+            sim::ExposureMode::kFixed);
+  YamlMap on = YamlMap::LoadString("cameras:\n  exposure: auto\n  auto_exposure: {target_grey: 90, gain_max: 2}\n",
+                                   "rig.yaml");
+  const vehicle::CameraRigConfig rig = vehicle::CameraRigConfig::FromYaml(on);
+  EXPECT_EQ(rig.exposure, sim::ExposureMode::kAuto);
+  EXPECT_DOUBLE_EQ(rig.auto_exposure.target_grey, 90.0);
+  EXPECT_DOUBLE_EQ(rig.auto_exposure.gain_max, 2.0);
+  EXPECT_DOUBLE_EQ(rig.auto_exposure.gain_min, sim::AutoExposureOptions{}.gain_min);
+  for (const auto& [bad, where] : {std::pair{"cameras:\n  exposure: bright\n", "rig.yaml:2:3: cameras.exposure: "},
+                                   std::pair{"cameras:\n  auto_exposure:\n    gain_max: 0.5\n",
+                                             "rig.yaml:3:5: cameras.auto_exposure.gain_max: 0.5 is out of range"},
+                                   std::pair{"cameras:\n  auto_exposure:\n    speed: 2\n",
+                                             "rig.yaml:3:5: cameras.auto_exposure.speed"}}) {
+    YamlMap m = YamlMap::LoadString(bad, "rig.yaml");
+    try {
+      vehicle::CameraRigConfig::FromYaml(m);
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+    }
+  }
 }
 
 // One to four pairs; each listed pair starts from a pair's defaults.
