@@ -218,10 +218,17 @@ TEST(ExperimentTest, BadExpectationsNameTheItem) {
 }
 
 TEST(ExperimentTest, TheCommittedExperimentsDecode) {
-  for (const char* name : {"smoke", "attribution", "heldout_barrier"}) {
-    const Experiment x = LoadExperiment(lagr::test_support::SourceDir() + "/experiments/" + name + ".yaml");
-    EXPECT_EQ(x.name, name);
+  // Every file in experiments/ decodes, and is named after its file.
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(lagr::test_support::SourceDir() + "/experiments")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    EXPECT_EQ(LoadExperiment(entry.path().string()).name, entry.path().stem().string()) << entry.path();
   }
+  EXPECT_GE(files, 4) << "experiments/ holds " << files << " experiment files";
+  const Experiment q = LoadExperiment(lagr::test_support::SourceDir() + "/experiments/attribution_quick.yaml");
+  EXPECT_EQ(q.modes.size(), 9u);
+  EXPECT_EQ(q.modes[0].seeds.size(), 8u);
   const Experiment a = LoadExperiment(lagr::test_support::SourceDir() + "/experiments/attribution.yaml");
   ASSERT_EQ(a.modes.size(), 6u);
   EXPECT_EQ(a.modes[2].name, "learn");
