@@ -62,7 +62,7 @@ class ParallelStereoRenderer::Worker {
       try {
         for (; drawn < requests.size(); ++drawn) {
           const EyeRequest& r = requests[drawn];
-          renderer_->Draw(static_cast<int>(drawn), r.X_WC, r.K, r.lod_origin_W, r.outputs);
+          renderer_->Draw(static_cast<int>(drawn), r.X_WC, r.K, r.lod_origin_W, r.outputs, r.caster);
         }
       } catch (...) {
         for (std::size_t i = 0; i < drawn; ++i) renderer_->ReadBack(static_cast<int>(i));  // gives the GL lock back
@@ -137,7 +137,8 @@ std::vector<StereoRenderResult> ParallelStereoRenderer::Render(const Eigen::Isom
                                                                std::span<const StereoPairModel> models, double t_s,
                                                                std::span<const CameraNoise> noise,
                                                                std::span<const uint64_t> noise_seeds, bool with_truth,
-                                                               bool with_ideal_depth) {
+                                                               bool with_ideal_depth,
+                                                               const std::optional<ShadowCaster>& caster) {
   if (noise_seeds.size() != models.size()) {
     throw std::invalid_argument(fmt::format("{} noise seeds for {} stereo pairs", noise_seeds.size(), models.size()));
   }
@@ -148,7 +149,8 @@ std::vector<StereoRenderResult> ParallelStereoRenderer::Render(const Eigen::Isom
   std::vector<EyeRequest> requests;
   std::vector<CameraNoise> eye_noise;
   for (std::size_t k = 0; k < models.size(); ++k) {
-    for (const EyeRequest& eye : StereoEyeRequests(X_WV, models[k], noise_seeds[k], with_truth, with_ideal_depth)) {
+    for (const EyeRequest& eye :
+         StereoEyeRequests(X_WV, models[k], noise_seeds[k], with_truth, with_ideal_depth, caster)) {
       requests.push_back(eye);
       eye_noise.push_back(noise[k]);  // both eyes of a pair alike
     }

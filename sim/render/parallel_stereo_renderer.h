@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -25,6 +26,7 @@
 #include "sim/world/heightfield.h"
 #include "sim/render/render_stereo.h"
 #include "sim/render/renderer.h"
+#include "sim/render/shadow_caster.h"
 #include "sim/world/world.h"
 #include "vehicle/interface/sensor_msgs.h"
 
@@ -44,10 +46,13 @@ class ParallelStereoRenderer {
   // noise[k] (its gain: each pair has its own exposure) and noise seed
   // noise_seeds[k] (as RenderStereoFrame does, pair_index k), and returns
   // once all are done. Truth (depth, labels, clean colour) is read back only
-  // `with_truth`. Rethrows a worker's exception.
+  // `with_truth`. Every eye gets `caster` (the vehicle's box at X_WV, its
+  // shadow: ChassisShadowCaster), a value copied into each eye's request, so
+  // the workers share nothing. Rethrows a worker's exception.
   std::vector<StereoRenderResult> Render(const Eigen::Isometry3d& X_WV, std::span<const StereoPairModel> models,
                                          double t_s, std::span<const CameraNoise> noise,
-                                         std::span<const uint64_t> noise_seeds, bool with_truth, bool with_ideal_depth);
+                                         std::span<const uint64_t> noise_seeds, bool with_truth, bool with_ideal_depth,
+                                         const std::optional<ShadowCaster>& caster = std::nullopt);
 
   // Every renderer's light from now on (Renderer::SetLighting); returns once set.
   void SetLighting(const Lighting& lighting);

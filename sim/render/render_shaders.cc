@@ -8,6 +8,36 @@
 
 namespace lagr::sim {
 
+// The sun's visibility past the shadow caster box (sim/render/shadow_caster.h,
+// set per view by Renderer::Draw), in any stage. The box's shadow outline,
+// seen along the sun, is a hexagon whose sides are square to the three
+// n_j = sun x box axis j (u_caster_normals' columns, unit), reaching
+// u_caster_reach[j] from the centre: the largest |n_j . x| - reach_j is the
+// point's signed distance from the outline (exact off the corners), and a
+// smoothstep over it softens the edge. The ray toward the sun must also
+// leave the box ahead of the point (the slab exit distance, u_caster_face =
+// sign(d) * half extents over u_caster_inv_dir, d the sun in the box frame),
+// or the box lies behind it.
+#define LAGR_CASTER                                                     \
+  "uniform bool u_caster;\n"                                            \
+  "uniform vec3 u_caster_center;\n"                                     \
+  "uniform mat3 u_caster_normals;\n"                                    \
+  "uniform vec3 u_caster_reach;\n"                                      \
+  "uniform mat3 u_caster_R_BW;\n"                                       \
+  "uniform vec3 u_caster_face;\n"                                       \
+  "uniform vec3 u_caster_inv_dir;\n"                                    \
+  "uniform float u_caster_soft;\n"                                      \
+  "float CasterVisibility(vec3 p_W) {\n"                                \
+  "  if (!u_caster) return 1.0;\n"                                      \
+  "  vec3 x = p_W - u_caster_center;\n"                                 \
+  "  vec3 out_by = abs(x * u_caster_normals) - u_caster_reach;\n"       \
+  "  float outside = max(out_by.x, max(out_by.y, out_by.z));\n"         \
+  "  vec3 exits = (u_caster_face - u_caster_R_BW * x) * u_caster_inv_dir;\n" \
+  "  float exit_t = min(exits.x, min(exits.y, exits.z));\n"             \
+  "  return 1.0 - (1.0 - smoothstep(-u_caster_soft, u_caster_soft, outside)) *\n" \
+  "               smoothstep(-u_caster_soft, u_caster_soft, exit_t);\n" \
+  "}\n"
+
 // The sun's visibility from the shadow map (Renderer::SetLighting), in any
 // stage: ShadowCoord maps a world point into the map (an orthographic view,
 // so it interpolates linearly: vertex shaders compute it), SunVisibilityAt
@@ -29,6 +59,10 @@ namespace lagr::sim {
   "  vec2 d = u_shadow_step;\n"                                         \
   "  return 0.5 * (texture(u_shadow_map, vec3(s.xy + d * vec2(-0.5, -0.25), z)) +\n" \
   "                texture(u_shadow_map, vec3(s.xy + d * vec2(0.5, 0.25), z)));\n"    \
+  "}\n"                                                                 \
+  LAGR_CASTER                                                           \
+  "float SunVisibility(vec3 p_W, vec3 s) {\n"                           \
+  "  return SunVisibilityAt(s) * CasterVisibility(p_W);\n"             \
   "}\n"
 
 // Shared lighting, in every fragment shader: the sky's diffuse light plus the
@@ -46,12 +80,12 @@ namespace lagr::sim {
   "  if (u_plain_light) return albedo * (u_ambient + (1.0 - u_ambient) * diffuse);\n" \
   "  return albedo * (u_sky_light + u_sun_light * (diffuse * visibility));\n" \
   "}\n"                                                                 \
-  "vec3 ShadeAt(vec3 albedo, float diffuse, vec3 shadow_coord) {\n"     \
+  "vec3 ShadeAt(vec3 albedo, float diffuse, vec3 p_W, vec3 shadow_coord) {\n" \
   "  if (u_plain_light || diffuse <= 0.0) return ShadeVisible(albedo, diffuse, 0.0);\n" \
-  "  return ShadeVisible(albedo, diffuse, SunVisibilityAt(shadow_coord));\n" \
+  "  return ShadeVisible(albedo, diffuse, SunVisibility(p_W, shadow_coord));\n" \
   "}\n"                                                                 \
-  "vec3 Shade(vec3 albedo, vec3 n, vec3 shadow_coord) {\n"              \
-  "  return ShadeAt(albedo, max(dot(normalize(n), u_sun_dir), 0.0), shadow_coord);\n" \
+  "vec3 Shade(vec3 albedo, vec3 n, vec3 p_W, vec3 shadow_coord) {\n"    \
+  "  return ShadeAt(albedo, max(dot(normalize(n), u_sun_dir), 0.0), p_W, shadow_coord);\n" \
   "}\n"                                                                 \
   "layout(location = 0) out vec4 o_color;\n"                            \
   "layout(location = 1) out uvec2 o_label;\n"
@@ -100,7 +134,7 @@ void main() {
   vec3 albedo = texture(u_textures, vec3(v_pos.xy * u_tex_scale, float(id))).rgb;
   vec3 j = v_jitter;
   albedo *= max(vec3(0.1), 1.0 + jitter * (1.5 * j.r + 0.6 * (j - j.r)));
-  o_color = vec4(Shade(albedo, v_normal, v_shadow), 1.0);
+  o_color = vec4(Shade(albedo, v_normal, v_pos, v_shadow), 1.0);
   // The class the true map gives this place (one truth), the material seen.
   ivec2 cell = clamp(ivec2(floor((v_pos.xy - u_true_min) / u_true_cell)), ivec2(0),
                      textureSize(u_true_classes, 0) - 1);
@@ -142,7 +176,7 @@ void main() {
   v_normal = vec3(dir * 0.5, 1.0);
   // Blades are thin: the sun's visibility per vertex is fine enough, and
   // spares a look-up per fragment of the densest geometry.
-  v_visibility = SunVisibilityAt(ShadowCoord(p));
+  v_visibility = SunVisibility(p, ShadowCoord(p));
   gl_Position = u_view_proj * vec4(p, 1.0);
 }
 )",
@@ -181,6 +215,7 @@ out float v_t;
 flat out float v_layer;
 flat out float v_core;
 flat out uvec2 v_label;
+out vec3 v_pos;
 out vec3 v_shadow;
 void main() {
   vec3 local = a_pos * i_size_layer.xyz;
@@ -206,6 +241,7 @@ void main() {
   } else {
     v_t = 1.0;
   }
+  v_pos = world;
   v_shadow = ShadowCoord(world);
   gl_Position = u_view_proj * vec4(world, 1.0);
 }
@@ -218,6 +254,7 @@ in float v_t;
 flat in float v_layer;
 flat in float v_core;
 flat in uvec2 v_label;
+in vec3 v_pos;
 in vec3 v_shadow;
 uniform sampler2DArray u_textures;
 void main() {
@@ -226,10 +263,10 @@ void main() {
     // elevation term over random yaw; darkened toward the base like them.
     vec3 albedo = texture(u_textures, vec3(v_uv, v_layer)).rgb * v_color * (0.55 + 0.45 * v_t);
     float diffuse = max(u_sun_dir.z, 0.0) / 1.118034;
-    o_color = vec4(ShadeAt(albedo, diffuse, v_shadow), 1.0);
+    o_color = vec4(ShadeAt(albedo, diffuse, v_pos, v_shadow), 1.0);
   } else {
     vec3 albedo = texture(u_textures, vec3(v_uv, v_layer)).rgb * v_color;
-    o_color = vec4(Shade(albedo, v_normal, v_shadow), 1.0);
+    o_color = vec4(Shade(albedo, v_normal, v_pos, v_shadow), 1.0);
   }
   o_label = v_label;
 }

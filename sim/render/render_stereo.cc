@@ -88,7 +88,8 @@ StereoEyePoses EyePoses(const Eigen::Isometry3d& X_WV, const StereoPairModel& mo
 }
 
 std::array<EyeRequest, 2> StereoEyeRequests(const Eigen::Isometry3d& X_WV, const StereoPairModel& model,
-                                            uint64_t noise_seed, bool with_truth, bool with_ideal_depth) {
+                                            uint64_t noise_seed, bool with_truth, bool with_ideal_depth,
+                                            const std::optional<ShadowCaster>& caster) {
   const StereoEyePoses eyes = EyePoses(X_WV, model);
   // Two independent noise streams from one seed.
   std::seed_seq seq{static_cast<uint32_t>(noise_seed), static_cast<uint32_t>(noise_seed >> 32)};
@@ -101,14 +102,15 @@ std::array<EyeRequest, 2> StereoEyeRequests(const Eigen::Isometry3d& X_WV, const
     r.lod_origin_W = eyes.midpoint_W();
     r.outputs = {.depth = with_truth, .labels = with_truth};
     r.noise_seed = split();
+    r.caster = caster;
   }
   requests[0].outputs.depth = with_truth || with_ideal_depth;
   return requests;
 }
 
 EyeResult RenderEye(Renderer& renderer, const EyeRequest& request, const CameraNoise& noise, bool keep_clean_rgb) {
-  return ExposeEye(renderer.Render(request.X_WC, request.K, request.lod_origin_W, request.outputs), request, noise,
-                   keep_clean_rgb);
+  return ExposeEye(renderer.Render(request.X_WC, request.K, request.lod_origin_W, request.outputs, request.caster),
+                   request, noise, keep_clean_rgb);
 }
 
 EyeResult ExposeEye(RenderedView clean, const EyeRequest& request, const CameraNoise& noise, bool keep_clean_rgb) {
@@ -143,8 +145,8 @@ StereoRenderResult AssembleStereoFrame(const StereoPairModel& model, int pair_in
 
 StereoRenderResult RenderStereoFrame(Renderer& renderer, const Eigen::Isometry3d& X_WV, const StereoPairModel& model,
                                      int pair_index, double t_s, const CameraNoise& noise, uint64_t noise_seed,
-                                     bool with_ideal_depth) {
-  const std::array<EyeRequest, 2> eyes = StereoEyeRequests(X_WV, model, noise_seed, true, with_ideal_depth);
+                                     bool with_ideal_depth, const std::optional<ShadowCaster>& caster) {
+  const std::array<EyeRequest, 2> eyes = StereoEyeRequests(X_WV, model, noise_seed, true, with_ideal_depth, caster);
   EyeResult left = RenderEye(renderer, eyes[0], noise, true);
   EyeResult right = RenderEye(renderer, eyes[1], noise, true);
   return AssembleStereoFrame(model, pair_index, t_s, std::move(left), std::move(right), with_ideal_depth);

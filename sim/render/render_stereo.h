@@ -8,11 +8,13 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 
 #include <Eigen/Geometry>
 
 #include "sim/world/heightfield.h"
 #include "sim/render/renderer.h"
+#include "sim/render/shadow_caster.h"
 #include "vehicle/interface/sensor_msgs.h"
 
 namespace lagr::sim {
@@ -48,6 +50,7 @@ struct EyeRequest {
   Eigen::Vector3d lod_origin_W = Eigen::Vector3d::Zero();
   RenderOutputs outputs;
   uint64_t noise_seed = 0;
+  std::optional<ShadowCaster> caster;  // the vehicle's shadow (Renderer::Draw)
 };
 struct EyeResult {
   RenderedView truth;  // the clean render (rgb empty unless `keep_clean_rgb`)
@@ -56,9 +59,11 @@ struct EyeResult {
 };
 
 // The left and right eye requests of one pair. `with_truth` reads back depth
-// and labels for both eyes; `with_ideal_depth` the left eye's depth.
+// and labels for both eyes; `with_ideal_depth` the left eye's depth. Both
+// eyes get `caster` (the vehicle's box at X_WV: ChassisShadowCaster).
 std::array<EyeRequest, 2> StereoEyeRequests(const Eigen::Isometry3d& X_WV, const StereoPairModel& model,
-                                            uint64_t noise_seed, bool with_truth, bool with_ideal_depth);
+                                            uint64_t noise_seed, bool with_truth, bool with_ideal_depth,
+                                            const std::optional<ShadowCaster>& caster = std::nullopt);
 // Renders one eye, meters it and applies the camera noise to a copy (`keep_clean_rgb`) or
 // in place, moving the colour into EyeResult::image.
 EyeResult RenderEye(Renderer& renderer, const EyeRequest& request, const CameraNoise& noise, bool keep_clean_rgb);
@@ -72,10 +77,11 @@ StereoRenderResult AssembleStereoFrame(const StereoPairModel& model, int pair_in
 // seeds the pixel noise; pass a different one per frame (e.g. MixSeed(world
 // seed, frame number * 2 + pair)) so noise is independent over time yet the run
 // is reproducible. With `with_ideal_depth` the frame carries the left eye's
-// depth (StereoFrame::ideal_depth_m).
+// depth (StereoFrame::ideal_depth_m). `caster`: the vehicle's shadow caster
+// (ChassisShadowCaster at X_WV), or none.
 StereoRenderResult RenderStereoFrame(Renderer& renderer, const Eigen::Isometry3d& X_WV, const StereoPairModel& model,
                                      int pair_index, double t_s, const CameraNoise& noise, uint64_t noise_seed,
-                                     bool with_ideal_depth);
+                                     bool with_ideal_depth, const std::optional<ShadowCaster>& caster = std::nullopt);
 
 // The pose X_WV of a vehicle standing at (x, y) with heading yaw (from east,
 // CCW): origin on the heightfield, z along the terrain normal there. For

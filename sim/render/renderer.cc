@@ -1,6 +1,7 @@
 #include "sim/render/renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -245,6 +246,60 @@ struct Renderer::Gpu {
     glUseProgram(0);
   }
 
+  // The shadow caster's uniforms (render_shaders.cc LAGR_CASTER) for the views
+  // drawn next, or none. Uniforms are taken at each draw call, so views in
+  // flight keep theirs.
+  void ApplyCaster(const std::optional<ShadowCaster>& caster, const RendererOptions& options) const {
+    if (!caster) {
+      for (GLuint p : {terrain_program, blade_program, solid_program}) {
+        glUseProgram(p);
+        glUniform1i(glGetUniformLocation(p, "u_caster"), 0);
+      }
+      return;
+    }
+    const Eigen::Vector3d s = lighting.sun_dir_W().normalized();
+    const Eigen::Matrix3d R_WB = caster->X_WB.linear();
+    const Eigen::Vector3d& h = caster->half_extents_m;
+    // The outline's side normals; one is degenerate when the sun lies along
+    // a box axis, and then repeats another (the outline is a rectangle).
+    Eigen::Matrix3d normals;
+    std::array<bool, 3> valid{};
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Vector3d n = s.cross(R_WB.col(j));
+      valid[j] = n.norm() > 1e-6;
+      normals.col(j) = valid[j] ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();
+    }
+    for (int j = 0; j < 3; ++j) {
+      if (!valid[j]) normals.col(j) = normals.col((j + 1) % 3);
+    }
+    Eigen::Vector3d reach;
+    for (int j = 0; j < 3; ++j) reach[j] = (normals.col(j).transpose() * R_WB).cwiseAbs().dot(h);
+    const Eigen::Matrix3d R_BW = R_WB.transpose();
+    const Eigen::Vector3d d_B = R_BW * s;
+    Eigen::Vector3d face, inv_dir;
+    for (int i = 0; i < 3; ++i) {
+      face[i] = d_B[i] < 0 ? -h[i] : h[i];
+      // A sun square to an axis never leaves that slab: a huge exit distance.
+      inv_dir[i] = std::abs(d_B[i]) > 1e-9 ? 1.0 / d_B[i] : 1e9;
+    }
+    const Eigen::Vector3f center = caster->X_WB.translation().cast<float>(), reach_f = reach.cast<float>();
+    const Eigen::Vector3f face_f = face.cast<float>(), inv_dir_f = inv_dir.cast<float>();
+    const Eigen::Matrix3f normals_f = normals.cast<float>(), R_BW_f = R_BW.cast<float>();
+    // Half the soft edge: the shadow map's width (smoothstep needs it positive).
+    const float soft = static_cast<float>(std::max(0.5 * options.shadow_softness_m, 1e-4));
+    for (GLuint p : {terrain_program, blade_program, solid_program}) {
+      glUseProgram(p);
+      glUniform1i(glGetUniformLocation(p, "u_caster"), 1);
+      glUniform3fv(glGetUniformLocation(p, "u_caster_center"), 1, center.data());
+      glUniformMatrix3fv(glGetUniformLocation(p, "u_caster_normals"), 1, GL_FALSE, normals_f.data());
+      glUniform3fv(glGetUniformLocation(p, "u_caster_reach"), 1, reach_f.data());
+      glUniformMatrix3fv(glGetUniformLocation(p, "u_caster_R_BW"), 1, GL_FALSE, R_BW_f.data());
+      glUniform3fv(glGetUniformLocation(p, "u_caster_face"), 1, face_f.data());
+      glUniform3fv(glGetUniformLocation(p, "u_caster_inv_dir"), 1, inv_dir_f.data());
+      glUniform1f(glGetUniformLocation(p, "u_caster_soft"), soft);
+    }
+  }
+
   // The static scene's depth seen from the sun: an orthographic view along
   // -sun_W fitted to the scene's box, every blade and the finest terrain.
   void DrawShadowMap(const Eigen::Vector3d& sun_W, const RendererOptions& options) {
@@ -315,6 +370,7 @@ struct Renderer::Gpu {
     for (GLuint p : {terrain_program, blade_program, solid_program}) {
       glUseProgram(p);
       glUniform1i(glGetUniformLocation(p, "u_shadows"), 0);
+      glUniform1i(glGetUniformLocation(p, "u_caster"), 0);
       glUniform1i(glGetUniformLocation(p, "u_plain_light"), 1);
       glUniformMatrix4fv(glGetUniformLocation(p, "u_view_proj"), 1, GL_FALSE, view_proj.data());
     }
@@ -606,13 +662,15 @@ int64_t Renderer::blades_dropped_for_cores() const { return gpu_->vegetation.bla
 int Renderer::vegetation_core_boxes() const { return gpu_->core_boxes; }
 
 RenderedView Renderer::Render(const Eigen::Isometry3d& X_WC, const PinholeIntrinsics& K,
-                              const std::optional<Eigen::Vector3d>& lod_origin_W, const RenderOutputs& outputs) {
-  Draw(0, X_WC, K, lod_origin_W, outputs);
+                              const std::optional<Eigen::Vector3d>& lod_origin_W, const RenderOutputs& outputs,
+                              const std::optional<ShadowCaster>& caster) {
+  Draw(0, X_WC, K, lod_origin_W, outputs, caster);
   return ReadBack(0);
 }
 
 void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrinsics& K,
-                    const std::optional<Eigen::Vector3d>& lod_origin_W, const RenderOutputs& outputs) {
+                    const std::optional<Eigen::Vector3d>& lod_origin_W, const RenderOutputs& outputs,
+                    const std::optional<ShadowCaster>& caster) {
   if (K.width <= 0 || K.height <= 0 || K.fx_px <= 0 || K.fy_px <= 0) {
     throw std::invalid_argument(fmt::format("Render: bad intrinsics {}x{} fx {} fy {}", K.width, K.height, K.fx_px, K.fy_px));
   }
@@ -657,6 +715,7 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
   glClearBufferfv(GL_DEPTH, 0, &clear_depth);
 
   g.BindSceneTextures(g.lighting.shadows);
+  g.ApplyCaster(g.lighting.shadows ? caster : std::nullopt, options_);
 
   // Solids first: they occlude the most, and early depth rejects what is behind.
   if (!g.solids.batches.empty()) {

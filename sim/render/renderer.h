@@ -18,7 +18,11 @@
 // orthographic depth image seen from the sun, over the whole world) and kept
 // between frames; each fragment facing the sun then looks the sun up in it
 // with two bilinear depth comparisons (a soft edge `shadow_softness_m` wide), so a
-// frame pays only the look-ups. The vehicle casts no shadow: it is not drawn. Appearance comes from seeded procedural
+// frame pays only the look-ups. The vehicle is not drawn, and so is not in the
+// map; its shadow comes from a box given with each view (ShadowCaster, its
+// chassis at that frame's pose: sim/render/shadow_caster.h) that every
+// fragment facing the sun tests its sun ray against, a few ALU operations
+// and no look-up. Appearance comes from seeded procedural
 // textures (sim/render/procedural_texture.h) with per-instance colour jitter.
 //
 // Cost control (llvmpipe draws about 13 ms a frame at 320x240 without it): the
@@ -42,6 +46,7 @@
 
 #include "sim/world/heightfield.h"
 #include "sim/render/render_scene.h"
+#include "sim/render/shadow_caster.h"
 #include "sim/world/world.h"
 #include "vehicle/interface/sensor_msgs.h"
 
@@ -122,10 +127,13 @@ class Renderer {
   // z forward) with pinhole intrinsics K. Level of detail is chosen from
   // `lod_origin_W` (default: the camera's position); a stereo pair passes its
   // midpoint so both eyes see the same blades. Outputs left out stay empty.
+  // With shadows on, `caster` (the vehicle's box at this frame, never drawn)
+  // shadows what the sun ray from a fragment meets it on, like the static
+  // shadow; without shadows, or with no caster, it changes nothing.
   // Draw(0, ...) then ReadBack(0).
   RenderedView Render(const Eigen::Isometry3d& X_WC, const PinholeIntrinsics& K,
                       const std::optional<Eigen::Vector3d>& lod_origin_W = std::nullopt,
-                      const RenderOutputs& outputs = {});
+                      const RenderOutputs& outputs = {}, const std::optional<ShadowCaster>& caster = std::nullopt);
 
   // Rendering in two steps, so that several views are in flight: Draw issues a
   // view's draw calls into target `slot` (its own framebuffer) and returns
@@ -140,7 +148,8 @@ class Renderer {
   // slots are 0 to kMaxDrawSlots - 1. The pixels are those Render gives.
   static constexpr int kMaxDrawSlots = 8;
   void Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrinsics& K,
-            const std::optional<Eigen::Vector3d>& lod_origin_W = std::nullopt, const RenderOutputs& outputs = {});
+            const std::optional<Eigen::Vector3d>& lod_origin_W = std::nullopt, const RenderOutputs& outputs = {},
+            const std::optional<ShadowCaster>& caster = std::nullopt);
   RenderedView ReadBack(int slot);
 
   // The light of the views drawn from now on (the world's course.lighting at

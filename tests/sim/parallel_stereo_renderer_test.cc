@@ -13,7 +13,9 @@
 #include "sim/world/heightfield.h"
 #include "sim/render/render_stereo.h"
 #include "sim/render/renderer.h"
+#include "sim/render/shadow_caster.h"
 #include "sim/world/world_loader.h"
+#include "vehicle/interface/robot_description.h"
 
 namespace lagr::sim {
 namespace {
@@ -169,6 +171,30 @@ TEST_F(ParallelStereoRendererTest, IdealDepthComesFromTheLeftEye) {
 
 TEST_F(ParallelStereoRendererTest, FourThreadsForFourEyesGiveTheSerialImages) {
   ExpectSameFrames(Serial(), Parallel(4, false), 4);
+}
+
+// The vehicle's shadow (shadows on, a low sun behind it): each eye draws it
+// from the caster in its own request, so two workers give the serial bytes.
+TEST_F(ParallelStereoRendererTest, TheVehiclesShadowIsTheSameOnEveryThreadCount) {
+  Lighting light = world_->course.lighting;
+  light.shadows = true;
+  light.sun_azimuth_rad = kPi;  // west, behind a vehicle facing east
+  light.sun_elevation_rad = 15 * kPi / 180;
+  const ShadowCaster caster = ChassisShadowCaster(RobotBody{}, Pose());
+  const auto pairs = TwoPairs();
+  Renderer serial_renderer(*world_, *hf_);
+  serial_renderer.SetLighting(light);
+  const std::array<StereoRenderResult, 2> serial = {
+      RenderStereoFrame(serial_renderer, Pose(), pairs[0], 0, 1.0, kNoise[0], 11, false, caster),
+      RenderStereoFrame(serial_renderer, Pose(), pairs[1], 1, 1.0, kNoise[1], 12, false, caster)};
+  ParallelStereoRenderer parallel(*world_, *hf_, 2);
+  parallel.SetLighting(light);
+  const std::array<uint64_t, 2> seeds = {11, 12};
+  ExpectSameFrames(serial, parallel.Render(Pose(), pairs, 1.0, kNoise, seeds, false, false, caster), 2);
+  const std::vector<StereoRenderResult> no_caster = parallel.Render(Pose(), pairs, 1.0, kNoise, seeds, false, false);
+  for (int p = 0; p < 2; ++p) {
+    EXPECT_GT(DifferingBytes(no_caster[p].frame.left, serial[p].frame.left), 1000) << "pair " << p << ": no shadow seen";
+  }
 }
 
 TEST_F(ParallelStereoRendererTest, ZeroThreadsIsAnError) {

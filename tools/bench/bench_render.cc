@@ -16,7 +16,8 @@
 //    parts of ComputeRange then overlap too.
 //  - frame_cpu_ms_mean, sgbm_cpu_ms_median: the same in process CPU time (all
 //    threads), which a loaded machine inflates far less than wall time.
-//  - shadows_*: the same frames with the world's lighting and with shadows on,
+//  - shadows_*: the same frames with the world's lighting and with shadows on
+//    (the static shadow map and the vehicle's chassis box as a caster),
 //    alternately; shadows_cost_ratio_median is the median per-frame ratio,
 //    shadow_map_ms the cost of drawing the shadow map for a sun.
 //  - auto_exposure_meter_us_median: metering one camera's frame for auto
@@ -52,6 +53,7 @@
 #include <ctime>
 #include <future>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -67,9 +69,11 @@
 #include "sim/render/procedural_texture.h"
 #include "sim/render/render_stereo.h"
 #include "sim/render/renderer.h"
+#include "sim/render/shadow_caster.h"
 #include "sim/world/world_loader.h"
 #include "tools/bench/bench_registry.h"
 #include "tools/lagr/command_registry.h"
+#include "vehicle/interface/robot_description.h"
 #include "vehicle/model/camera_rig_config.h"
 #include "tools/common/data_dir.h"
 
@@ -205,6 +209,7 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
   const sim::World world = sim::LoadWorld(world_path);
   const sim::Heightfield heightfield = sim::Heightfield::Build(world);
   const vehicle::CameraRigConfig rig = vehicle::CameraRigConfig::LoadFile(DataPath("vehicle/lagr.yaml"));
+  const RobotDescription robot = RobotDescription::LoadFile(DataPath("vehicle/lagr.yaml"));
   const int warmup = options.quick ? 10 : 200;
   const int frames = options.repetitions > 0 ? options.repetitions : (options.quick ? 20 : 400);
 
@@ -215,11 +220,13 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
   // The vehicle drives from the start toward the goal, 5 cm per tick.
   const Eigen::Vector2d start = world.course.start_m, goal = world.course.goal_m;
   const double yaw = std::atan2(goal.y() - start.y(), goal.x() - start.x());
-  auto camera_pose = [&](int tick, int camera) {
+  auto vehicle_pose = [&](int tick) {
     const double s = std::fmod(0.05 * tick, (goal - start).norm() - 1.0);
     const Eigen::Vector2d p = start + s * (goal - start).normalized();
-    const Eigen::Isometry3d X_WV = sim::StandingPose(heightfield, p.x(), p.y(), yaw);
-    const sim::StereoEyePoses eyes = sim::EyePoses(X_WV, rig.PairModel(camera / 2));
+    return sim::StandingPose(heightfield, p.x(), p.y(), yaw);
+  };
+  auto camera_pose = [&](int tick, int camera) {
+    const sim::StereoEyePoses eyes = sim::EyePoses(vehicle_pose(tick), rig.PairModel(camera / 2));
     return camera % 2 == 0 ? eyes.X_WL : eyes.X_WR;
   };
   const PinholeIntrinsics K = rig.Intrinsics();
@@ -287,10 +294,11 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
     renderer.Render(X_WC, K);
     plain_ms.push_back(MsSince(t0));
     plain_cpu_ms.push_back(CpuMsSince(cpu0));
+    const sim::ShadowCaster caster = sim::ChassisShadowCaster(robot.body, vehicle_pose(i / 4));
     renderer.SetLighting(shadowed);
     t0 = Clock::now();
     cpu0 = std::clock();
-    renderer.Render(X_WC, K);
+    renderer.Render(X_WC, K, std::nullopt, {}, caster);
     shadow_ms.push_back(MsSince(t0));
     shadow_cpu_ms.push_back(CpuMsSince(cpu0));
     shadow_ratio.push_back(shadow_ms.back() / plain_ms.back());

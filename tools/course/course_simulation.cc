@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/render/shadow_caster.h"
 #include "tools/common/seed_stream.h"
 
 namespace lagr::tools {
@@ -30,6 +31,7 @@ CourseSimulation::CourseSimulation(const sim::World& world, const sim::Heightfie
       fault_horizon_s_(options.fault_horizon_s),
       noise_{rig.noise_sigma, rig.exposure_gain},
       pair_models_(PairModels(rig)),
+      body_(vehicle.body),
       seed_(seed),
       ideal_depth_(options.ideal_depth),
       camera_steps_(StepsPer(rig.period_s(), robot_.step_s())) {
@@ -77,7 +79,8 @@ SimulationStep CourseSimulation::Step(const WheelCommand& command, bool with_tru
       std::vector<sim::CameraNoise> noise(n, noise_);
       for (std::size_t p = 0; p < exposure_.size(); ++p) noise[p].exposure_gain = exposure_[p].gain();
       std::vector<sim::StereoRenderResult> rendered =
-          renderer_->Render(robot_.true_pose(), pair_models_, s.t_s, noise, noise_seeds, with_truth, ideal_depth_);
+          renderer_->Render(robot_.true_pose(), pair_models_, s.t_s, noise, noise_seeds, with_truth, ideal_depth_,
+                            sim::ChassisShadowCaster(body_, robot_.true_pose()));
       CameraTick tick{s.t_s, {}};
       std::vector<sim::RenderedView> truth;
       for (sim::StereoRenderResult& r : rendered) {

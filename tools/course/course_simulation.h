@@ -104,6 +104,7 @@ class CourseSimulation {
   const sim::CameraNoise noise_;
   std::vector<sim::AutoExposure> exposure_;  // one per pair with auto exposure, else none
   const std::vector<StereoPairModel> pair_models_;
+  const RobotBody body_;  // its chassis casts the vehicle's shadow
   const uint64_t seed_;
   const bool ideal_depth_;
   const int camera_steps_;

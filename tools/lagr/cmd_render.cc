@@ -26,12 +26,14 @@
 #include "sim/render/render_scene.h"
 #include "sim/render/render_stereo.h"
 #include "sim/render/renderer.h"
+#include "sim/render/shadow_caster.h"
 #include "sim/world/world_loader.h"
 #include "tools/lagr/command_registry.h"
 #include "vehicle/model/camera_rig_config.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/config_error.h"
 #include "tools/common/yaml_map.h"
+#include "vehicle/interface/robot_description.h"
 #include "vehicle/interface/vehicle_file.h"
 #include "tools/common/data_dir.h"
 
@@ -135,6 +137,7 @@ int RunRender(const RenderArgs& args) {
   const std::string vehicle_yaml = args.vehicle_yaml.empty() ? DataPath("vehicle/lagr.yaml") : args.vehicle_yaml;
   YamlMap root = VehicleFile().Load(vehicle_yaml);
   const vehicle::CameraRigConfig rig = vehicle::CameraRigConfig::FromYaml(root);
+  const RobotDescription robot = RobotDescription::FromYaml(root);
   Eigen::Vector3d pose(world.course.start_m.x(), world.course.start_m.y(), world.course.start_yaw_rad * 180 / std::numbers::pi);
   if (!args.at_start) {
     if (args.pose.empty()) throw ConfigError("lagr render: give --pose X,Y,YAW_DEG or --at-start");
@@ -143,6 +146,8 @@ int RunRender(const RenderArgs& args) {
   const sim::Heightfield heightfield = sim::Heightfield::Build(world);
   sim::Renderer renderer(world, heightfield);
   const Eigen::Isometry3d X_WV = sim::StandingPose(heightfield, pose.x(), pose.y(), pose.z() * std::numbers::pi / 180);
+  // The vehicle is not drawn, but with shadows on it casts its shadow, standing there.
+  const sim::ShadowCaster caster = sim::ChassisShadowCaster(robot.body, X_WV);
   perception::StereoOptions stereo_options;
   stereo_options.mode = args.ideal ? perception::StereoMode::kIdeal : perception::StereoMode::kSgbm;
   perception::StereoRange stereo(stereo_options);
@@ -155,7 +160,8 @@ int RunRender(const RenderArgs& args) {
   for (int p = 0; p < pairs; ++p) {
     const StereoPairModel model = rig.PairModel(p);
     const auto render = [&](const sim::CameraNoise& n) {
-      return sim::RenderStereoFrame(renderer, X_WV, model, p, 0.0, n, MixSeed(world.course.seed, p), args.ideal);
+      return sim::RenderStereoFrame(renderer, X_WV, model, p, 0.0, n, MixSeed(world.course.seed, p), args.ideal,
+                                    caster);
     };
     sim::StereoRenderResult r = render(noise);
     if (rig.exposure == sim::ExposureMode::kAuto) {
