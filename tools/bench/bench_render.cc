@@ -19,7 +19,9 @@
 //  - shadows_*: the same frames with the world's lighting and with shadows on
 //    (the static shadow map and the vehicle's chassis box as a caster),
 //    alternately; shadows_cost_ratio_median is the median per-frame ratio,
-//    shadow_map_ms the cost of drawing the shadow map for a sun.
+//    shadow_map_ms the cost of drawing the shadow map for a sun;
+//    vehicle_shadow_cost_ratio_median the same frame with the caster over
+//    without it (static shadow only), drawn right after.
 //  - auto_exposure_meter_us_median: metering one camera's frame for auto
 //    exposure (sim/render/auto_exposure.h: MeterGrey, every 4th pixel of every
 //    4th row), on a tick's four frames; auto_exposure_tick_us_median: what auto
@@ -284,7 +286,7 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
   t0 = Clock::now();
   renderer.SetLighting(shadowed);
   const double shadow_map_ms = MsSince(t0);
-  std::vector<double> plain_ms, shadow_ms, shadow_ratio, plain_cpu_ms, shadow_cpu_ms;
+  std::vector<double> plain_ms, shadow_ms, shadow_ratio, plain_cpu_ms, shadow_cpu_ms, static_ms, caster_ratio;
   const int shadow_frames = std::max(8, frames / 2);
   for (int i = 0; i < shadow_frames; ++i) {
     const Eigen::Isometry3d X_WC = camera_pose(i / 4, i % 4);
@@ -302,6 +304,11 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
     shadow_ms.push_back(MsSince(t0));
     shadow_cpu_ms.push_back(CpuMsSince(cpu0));
     shadow_ratio.push_back(shadow_ms.back() / plain_ms.back());
+    // The vehicle's shadow alone: the same frame with the static shadow only.
+    t0 = Clock::now();
+    renderer.Render(X_WC, K);
+    static_ms.push_back(MsSince(t0));
+    caster_ratio.push_back(shadow_ms.back() / static_ms.back());
   }
   renderer.SetLighting(world.course.lighting);
 
@@ -387,6 +394,8 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
           {"shadows_off_frame_ms_median", Median(plain_ms)},
           {"shadows_on_frame_ms_median", Median(shadow_ms)},
           {"shadows_cost_ratio_median", Median(shadow_ratio)},
+          {"shadows_static_only_frame_ms_median", Median(static_ms)},
+          {"vehicle_shadow_cost_ratio_median", Median(caster_ratio)},
           {"shadows_off_frame_cpu_ms_median", Median(plain_cpu_ms)},
           {"shadows_on_frame_cpu_ms_median", Median(shadow_cpu_ms)},
           {"shadows_cpu_cost_ratio", Median(shadow_cpu_ms) / Median(plain_cpu_ms)},
