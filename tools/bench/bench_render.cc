@@ -16,9 +16,12 @@
 //    parts of ComputeRange then overlap too.
 //  - frame_cpu_ms_mean, sgbm_cpu_ms_median: the same in process CPU time (all
 //    threads), which a loaded machine inflates far less than wall time.
-//  - shadows_*: the same frames with the world's lighting and with shadows on,
+//  - shadows_*: the same frames with the world's lighting and with shadows on
+//    (the static shadow map and the vehicle's chassis box as a caster),
 //    alternately; shadows_cost_ratio_median is the median per-frame ratio,
-//    shadow_map_ms the cost of drawing the shadow map for a sun.
+//    shadow_map_ms the cost of drawing the shadow map for a sun;
+//    vehicle_shadow_cost_ratio_median the same frame with the caster over
+//    without it (static shadow only), drawn right after.
 //  - auto_exposure_meter_us_median: metering one camera's frame for auto
 //    exposure (sim/render/auto_exposure.h: MeterGrey, every 4th pixel of every
 //    4th row), on a tick's four frames; auto_exposure_tick_us_median: what auto
@@ -52,6 +55,7 @@
 #include <ctime>
 #include <future>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -67,9 +71,11 @@
 #include "sim/render/procedural_texture.h"
 #include "sim/render/render_stereo.h"
 #include "sim/render/renderer.h"
+#include "sim/render/shadow_caster.h"
 #include "sim/world/world_loader.h"
 #include "tools/bench/bench_registry.h"
 #include "tools/lagr/command_registry.h"
+#include "vehicle/interface/robot_description.h"
 #include "vehicle/model/camera_rig_config.h"
 #include "tools/common/data_dir.h"
 
@@ -205,6 +211,7 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
   const sim::World world = sim::LoadWorld(world_path);
   const sim::Heightfield heightfield = sim::Heightfield::Build(world);
   const vehicle::CameraRigConfig rig = vehicle::CameraRigConfig::LoadFile(DataPath("vehicle/lagr.yaml"));
+  const RobotDescription robot = RobotDescription::LoadFile(DataPath("vehicle/lagr.yaml"));
   const int warmup = options.quick ? 10 : 200;
   const int frames = options.repetitions > 0 ? options.repetitions : (options.quick ? 20 : 400);
 
@@ -215,11 +222,13 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
   // The vehicle drives from the start toward the goal, 5 cm per tick.
   const Eigen::Vector2d start = world.course.start_m, goal = world.course.goal_m;
   const double yaw = std::atan2(goal.y() - start.y(), goal.x() - start.x());
-  auto camera_pose = [&](int tick, int camera) {
+  auto vehicle_pose = [&](int tick) {
     const double s = std::fmod(0.05 * tick, (goal - start).norm() - 1.0);
     const Eigen::Vector2d p = start + s * (goal - start).normalized();
-    const Eigen::Isometry3d X_WV = sim::StandingPose(heightfield, p.x(), p.y(), yaw);
-    const sim::StereoEyePoses eyes = sim::EyePoses(X_WV, rig.PairModel(camera / 2));
+    return sim::StandingPose(heightfield, p.x(), p.y(), yaw);
+  };
+  auto camera_pose = [&](int tick, int camera) {
+    const sim::StereoEyePoses eyes = sim::EyePoses(vehicle_pose(tick), rig.PairModel(camera / 2));
     return camera % 2 == 0 ? eyes.X_WL : eyes.X_WR;
   };
   const PinholeIntrinsics K = rig.Intrinsics();
@@ -277,7 +286,7 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
   t0 = Clock::now();
   renderer.SetLighting(shadowed);
   const double shadow_map_ms = MsSince(t0);
-  std::vector<double> plain_ms, shadow_ms, shadow_ratio, plain_cpu_ms, shadow_cpu_ms;
+  std::vector<double> plain_ms, shadow_ms, shadow_ratio, plain_cpu_ms, shadow_cpu_ms, static_ms, caster_ratio;
   const int shadow_frames = std::max(8, frames / 2);
   for (int i = 0; i < shadow_frames; ++i) {
     const Eigen::Isometry3d X_WC = camera_pose(i / 4, i % 4);
@@ -287,13 +296,19 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
     renderer.Render(X_WC, K);
     plain_ms.push_back(MsSince(t0));
     plain_cpu_ms.push_back(CpuMsSince(cpu0));
+    const sim::ShadowCaster caster = sim::ChassisShadowCaster(robot.body, vehicle_pose(i / 4));
     renderer.SetLighting(shadowed);
     t0 = Clock::now();
     cpu0 = std::clock();
-    renderer.Render(X_WC, K);
+    renderer.Render(X_WC, K, std::nullopt, {}, caster);
     shadow_ms.push_back(MsSince(t0));
     shadow_cpu_ms.push_back(CpuMsSince(cpu0));
     shadow_ratio.push_back(shadow_ms.back() / plain_ms.back());
+    // The vehicle's shadow alone: the same frame with the static shadow only.
+    t0 = Clock::now();
+    renderer.Render(X_WC, K);
+    static_ms.push_back(MsSince(t0));
+    caster_ratio.push_back(shadow_ms.back() / static_ms.back());
   }
   renderer.SetLighting(world.course.lighting);
 
@@ -379,6 +394,8 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
           {"shadows_off_frame_ms_median", Median(plain_ms)},
           {"shadows_on_frame_ms_median", Median(shadow_ms)},
           {"shadows_cost_ratio_median", Median(shadow_ratio)},
+          {"shadows_static_only_frame_ms_median", Median(static_ms)},
+          {"vehicle_shadow_cost_ratio_median", Median(caster_ratio)},
           {"shadows_off_frame_cpu_ms_median", Median(plain_cpu_ms)},
           {"shadows_on_frame_cpu_ms_median", Median(shadow_cpu_ms)},
           {"shadows_cpu_cost_ratio", Median(shadow_cpu_ms) / Median(plain_cpu_ms)},
