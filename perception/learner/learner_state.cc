@@ -7,10 +7,14 @@
 //   8 bytes  magic "LAGRLRN\0"
 //   u32      version (kLearnerStateVersion)
 //   u64      payload size in bytes
-//   payload  grid side, cell size, centre, clocks, ModelLibrary::Save, cells
+//   payload  texture (u8: 0 lbp, 1 lbp_riu2_multiscale; from version 4), grid
+//            side, cell size, centre, clocks, ModelLibrary::Save, cells
 //   u64      FNV-1a 64 checksum of the payload
-// A short blob, a wrong magic or version, a bad checksum, or (for LoadState) a
-// grid that does not match the options is a ConfigError naming what is wrong.
+// Version 3 (before the texture choice) reads as texture lbp: its bytes are
+// version 4's without the texture byte. A short blob, a wrong magic or
+// version, a bad checksum, a texture other than the options', or (for
+// LoadState) a grid that does not match the options is a ConfigError naming
+// what is wrong.
 // LoadModels reads the same blob and keeps only the library and the failed
 // probes: the cells and the grid centre are world positions of the course the
 // state was saved on, and the clocks its simulation times.
@@ -29,16 +33,14 @@ namespace lagr::perception {
 namespace {
 
 constexpr std::array<uint8_t, 8> kMagic = {'L', 'A', 'G', 'R', 'L', 'R', 'N', 0};
-constexpr uint32_t kLearnerStateVersion = 3;  // 2: cells keep sent_felt; 3: failed probes
+constexpr uint32_t kLearnerStateVersion = 4;  // 2: cells keep sent_felt; 3: failed probes; 4: texture
+constexpr uint32_t kOldestReadableVersion = 3;
 constexpr std::size_t kHeaderBytes = 8 + 4 + 8;
 
-void PutCell(ByteWriter& w, const LearnerCell& c) {
-  for (const auto& h : c.acc.bins)
-    for (uint32_t b : h) w.Put(b);
-  w.Put(c.acc.contrast_sum);
-  w.Put(c.acc.points);
-  w.Put(c.acc.ground);
-  w.Put(c.acc.obstacle);
+const char* TextureName(TextureFeature t) { return t == TextureFeature::kLbp ? "lbp" : "lbp_riu2_multiscale"; }
+
+void PutCell(ByteWriter& w, const LearnerCell& c, TextureFeature texture) {
+  PutAppearance(w, c.acc, texture);
   w.Put(c.ground_total);
   w.Put(c.obstacle_total);
   w.Put<int32_t>(c.model_id);
@@ -49,14 +51,9 @@ void PutCell(ByteWriter& w, const LearnerCell& c) {
   w.Put<uint8_t>(c.sent_felt ? 1 : 0);
 }
 
-LearnerCell GetCell(ByteReader& r) {
+LearnerCell GetCell(ByteReader& r, TextureFeature texture) {
   LearnerCell c;
-  for (auto& h : c.acc.bins)
-    for (uint32_t& b : h) b = r.Get<uint32_t>();
-  c.acc.contrast_sum = r.Get<double>();
-  c.acc.points = r.Get<uint32_t>();
-  c.acc.ground = r.Get<uint32_t>();
-  c.acc.obstacle = r.Get<uint32_t>();
+  c.acc = GetAppearance(r, texture);
   c.ground_total = r.Get<uint32_t>();
   c.obstacle_total = r.Get<uint32_t>();
   c.model_id = r.Get<int32_t>();
@@ -78,6 +75,7 @@ LearnerCell GetCell(ByteReader& r) {
 #pragma GCC diagnostic ignored "-Wstringop-overflow"
 std::vector<uint8_t> TraversabilityLearner::SaveState() const {
   ByteWriter p;
+  p.Put<uint8_t>(options_.texture == TextureFeature::kLbp ? 0 : 1);
   p.Put<int32_t>(grid_.cells_per_side());
   p.Put(grid_.cell_size_m());
   p.Put<int32_t>(grid_.center().ix);
@@ -94,7 +92,7 @@ std::vector<uint8_t> TraversabilityLearner::SaveState() const {
     const LearnerCell& c = grid_.slot(s);
     if (!c.has_data() && c.acc.empty()) continue;
     p.Put<uint32_t>(static_cast<uint32_t>(s));
-    PutCell(p, c);
+    PutCell(p, c, options_.texture);
   }
 
   ByteWriter out;
@@ -124,8 +122,9 @@ TraversabilityLearner::DecodedState TraversabilityLearner::DecodeState(std::span
   if (std::memcmp(bytes.data(), kMagic.data(), kMagic.size()) != 0) fail("not a learner state (bad magic)");
   ByteReader header(bytes.subspan(8));
   const uint32_t version = header.Get<uint32_t>();
-  if (version != kLearnerStateVersion)
-    fail(fmt::format("version {} is not supported (this build reads version {})", version, kLearnerStateVersion));
+  if (version < kOldestReadableVersion || version > kLearnerStateVersion)
+    fail(fmt::format("version {} is not supported (this build reads versions {} to {})", version,
+                     kOldestReadableVersion, kLearnerStateVersion));
   const uint64_t payload_size = header.Get<uint64_t>();
   if (payload_size > bytes.size() - kHeaderBytes || bytes.size() - kHeaderBytes - payload_size < 8)
     fail(fmt::format("truncated: {} bytes, the header announces {}", bytes.size(), kHeaderBytes + payload_size + 8));
@@ -138,6 +137,15 @@ TraversabilityLearner::DecodedState TraversabilityLearner::DecodeState(std::span
 
   try {
     ByteReader r(payload);
+    TextureFeature texture = TextureFeature::kLbp;
+    if (version >= 4) {
+      const uint8_t t = r.Get<uint8_t>();
+      if (t > 1) fail(fmt::format("unknown texture {}", t));
+      texture = t == 0 ? TextureFeature::kLbp : TextureFeature::kLbpRiu2Multiscale;
+    }
+    if (texture != options_.texture)
+      fail(fmt::format("learned with texture {}; the options say {}", TextureName(texture),
+                       TextureName(options_.texture)));
     const int n = r.Get<int32_t>();
     const double size = r.Get<double>();
     if (n < 1 || n % 2 == 0 || !(size > 0.0))
@@ -158,7 +166,7 @@ TraversabilityLearner::DecodedState TraversabilityLearner::DecodeState(std::span
     for (uint32_t k = 0; k < count; ++k) {
       const uint32_t s = r.Get<uint32_t>();
       if (s >= grid.size()) fail(fmt::format("cell slot {} outside the grid", s));
-      grid.slot(s) = GetCell(r);
+      grid.slot(s) = GetCell(r, texture);
       const int id = grid.slot(s).model_id;
       if (id >= library.next_id()) fail(fmt::format("a cell links to model {}, which never existed", id));
     }

@@ -84,7 +84,7 @@ ModelLibrary::MatchResult ModelLibrary::AddCandidate(const AppearanceHistograms&
   double d_same = inf, d_opposite = inf;
   for (const Model& m : models_) {
     if (m.shadow) continue;  // shadows take no part in matching
-    const double d = Dist(c, m.normalized, options_.weights);
+    const double d = Dist(c, m.normalized, weights_);
     if (!(d < options_.merge_threshold)) continue;
     if (IsTraversable(m.ObstacleProbability()) == traversable) {
       if (d < d_same) d_same = d, best_same = m.id;
@@ -133,7 +133,7 @@ std::optional<ModelLibrary::BestMatch> ModelLibrary::FindBestMatch(const Normali
   std::optional<BestMatch> best;
   for (const Model& m : models_) {
     if (m.shadow) continue;
-    const double d = Dist(a, m.normalized, options_.weights);
+    const double d = Dist(a, m.normalized, weights_);
     if (d < threshold && (!best || d < best->dist)) best = BestMatch{m.id, d};
   }
   return best;
@@ -181,7 +181,7 @@ void ModelLibrary::EnforceLimit() {
       if (models_[i].shadow) continue;
       for (std::size_t j = i + 1; j < models_.size(); ++j) {
         if (models_[j].shadow) continue;
-        const double d = Dist(models_[i].normalized, models_[j].normalized, options_.weights);
+        const double d = Dist(models_[i].normalized, models_[j].normalized, weights_);
         const bool same = IsTraversable(models_[i].ObstacleProbability()) ==
                           IsTraversable(models_[j].ObstacleProbability());
         if (same && d < best_same) best_same = d, sa = models_[i].id, sb = models_[j].id;
@@ -204,7 +204,7 @@ int ModelLibrary::Sweep() {
         if (models_[j].shadow) continue;
         if (IsTraversable(models_[i].ObstacleProbability()) != IsTraversable(models_[j].ObstacleProbability()))
           continue;
-        const double d = Dist(models_[i].normalized, models_[j].normalized, options_.weights);
+        const double d = Dist(models_[i].normalized, models_[j].normalized, weights_);
         if (d < best) best = d, a = models_[i].id, b = models_[j].id;
       }
     }
@@ -228,37 +228,13 @@ void ModelLibrary::AddExperience(int id, double ground_points, double obstacle_p
   m->experience_obstacle += obstacle_points;
 }
 
-namespace {
-
-void PutAppearance(ByteWriter& w, const AppearanceHistograms& a) {
-  for (const auto& h : a.bins)
-    for (uint32_t b : h) w.Put(b);
-  w.Put(a.contrast_sum);
-  w.Put(a.points);
-  w.Put(a.ground);
-  w.Put(a.obstacle);
-}
-
-AppearanceHistograms GetAppearance(ByteReader& r) {
-  AppearanceHistograms a;
-  for (auto& h : a.bins)
-    for (uint32_t& b : h) b = r.Get<uint32_t>();
-  a.contrast_sum = r.Get<double>();
-  a.points = r.Get<uint32_t>();
-  a.ground = r.Get<uint32_t>();
-  a.obstacle = r.Get<uint32_t>();
-  return a;
-}
-
-}  // namespace
-
 void ModelLibrary::Save(ByteWriter& w) const {
   w.Put<uint32_t>(static_cast<uint32_t>(forward_.size()));
   for (int f : forward_) w.Put<int32_t>(f);
   w.Put<uint32_t>(static_cast<uint32_t>(models_.size()));
   for (const Model& m : models_) {
     w.Put<int32_t>(m.id);
-    PutAppearance(w, m.appearance);
+    PutAppearance(w, m.appearance, options_.texture);
     w.Put(m.associated_points);
     w.Put(m.experience_ground);
     w.Put(m.experience_obstacle);
@@ -283,7 +259,7 @@ void ModelLibrary::Load(ByteReader& r) {
     m.id = r.Get<int32_t>();
     if (m.id < 0 || m.id >= static_cast<int>(ids) || forward[m.id] != m.id)
       throw ConfigError(fmt::format("model id {} is not a live id", m.id));
-    m.appearance = GetAppearance(r);
+    m.appearance = GetAppearance(r, options_.texture);
     m.normalized = Normalize(m.appearance);
     m.associated_points = r.Get<uint64_t>();
     m.experience_ground = r.Get<double>();

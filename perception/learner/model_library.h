@@ -76,7 +76,7 @@ class ModelLibrary {
     double dist;
   };
 
-  explicit ModelLibrary(const PerceptionOptions& options) : options_(options) {}
+  explicit ModelLibrary(const PerceptionOptions& options) : options_(options), weights_(MatchWeights(options)) {}
 
   MatchResult AddCandidate(const AppearanceHistograms& cell, bool traversable);
 
@@ -107,6 +107,8 @@ class ModelLibrary {
   int prime_count() const;
   int next_id() const { return static_cast<int>(forward_.size()); }
 
+  // The riu2 histograms are written only with that texture: Load reads with
+  // this library's options.texture (the learner state records it).
   void Save(ByteWriter& w) const;
   // Throws ConfigError on inconsistent data, std::out_of_range when truncated;
   // this library is unchanged then.
@@ -125,6 +127,7 @@ class ModelLibrary {
   void EnforceLimit();
 
   const PerceptionOptions options_;
+  const FeatureWeights weights_;  // MatchWeights(options_)
   std::vector<Model> models_;
   std::vector<int> forward_;  // by id: itself when alive, else the id it went to
   std::vector<int> slot_;     // by id: index in models_, -1 when gone

@@ -11,10 +11,13 @@ const Settings<FeatureWeights>& FeatureWeights::Declaration() {
     s.Field("rg", &FeatureWeights::rg, Range::NonNegative(), "", "R/G histogram");
     s.Field("gb", &FeatureWeights::gb, Range::NonNegative(), "", "G/B histogram");
     s.Field("intensity", &FeatureWeights::intensity, Range::NonNegative(), "", "intensity histogram");
-    s.Field("lbp", &FeatureWeights::lbp, Range::NonNegative(), "", "LBP texture histogram");
+    s.Field("lbp", &FeatureWeights::lbp, Range::NonNegative(), "", "LBP texture histogram (`texture: lbp`)");
     s.Field("contrast", &FeatureWeights::contrast, Range::NonNegative(), "", "|contrast_m − contrast_c|");
+    s.Field("lbp_riu2", &FeatureWeights::lbp_riu2, Range::NonNegative(), "",
+            "riu2 texture histograms, the mean of the two radii's (`texture: lbp_riu2_multiscale`)");
     s.Rules([](const FeatureWeights& w, const SettingsRules& r) {
-      r.Require(w.rg + w.gb + w.intensity + w.lbp + w.contrast > 0, "at least one feature weight must be positive");
+      r.Require(w.rg + w.gb + w.intensity + w.lbp + w.lbp_riu2 + w.contrast > 0,
+                "at least one feature weight must be positive");
     });
     return s;
   }();
@@ -39,6 +42,9 @@ const Settings<PerceptionOptions>& PerceptionOptions::Declaration() {
     s.Field("model_freeze_points", &O::model_freeze_points, Range::Closed(1, 2e9), "points",
             "a model absorbs no more points after this; at least `min_cell_points`");
     s.Field("sweep_period_s", &O::sweep_period_s, pos, "s", "period of the all-pairs sweep (simulation time)");
+    s.Choice("texture", &O::texture,
+             {{"lbp", TextureFeature::kLbp}, {"lbp_riu2_multiscale", TextureFeature::kLbpRiu2Multiscale}},
+             "texture histogram: the paper's 3x3 LBP, or riu2 LBP at radii 1 and 2 px");
     s.Section(&O::weights);
     s.Field("traversable_below", &O::traversable_below, Range{0.0, 1.0, true, true}, "probability",
             "traversable type threshold");
@@ -75,6 +81,9 @@ const Settings<PerceptionOptions>& PerceptionOptions::Declaration() {
       r.Require(o.model_freeze_points >= o.min_cell_points,
                 fmt::format("model_freeze_points ({}) must be at least min_cell_points ({})", o.model_freeze_points,
                             o.min_cell_points));
+      const FeatureWeights m = MatchWeights(o);
+      r.Require(m.rg + m.gb + m.intensity + m.lbp + m.lbp_riu2 + m.contrast > 0,
+                "at least one feature weight used by this texture must be positive");
       r.Require(o.motor_current_full_a > o.motor_current_threshold_a,
                 fmt::format("motor_current_full_a ({}) must exceed motor_current_threshold_a ({})",
                             o.motor_current_full_a, o.motor_current_threshold_a));
@@ -82,6 +91,12 @@ const Settings<PerceptionOptions>& PerceptionOptions::Declaration() {
     return s;
   }();
   return s;
+}
+
+FeatureWeights MatchWeights(const PerceptionOptions& o) {
+  FeatureWeights w = o.weights;
+  (o.texture == TextureFeature::kLbp ? w.lbp_riu2 : w.lbp) = 0.0;
+  return w;
 }
 
 void PerceptionOptions::Validate() const { Declaration().Validate(*this); }

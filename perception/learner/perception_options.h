@@ -13,14 +13,21 @@
 
 namespace lagr::perception {
 
+// The texture histogram of the appearance: the paper's 3x3 LBP (§3.1 step 2),
+// or uniform rotation-invariant LBP at two radii (perception/learner/lbp_riu2.h),
+// the multi-scale measure the paper's §6 suggests. Contrast is the 3x3 one in both.
+enum class TextureFeature { kLbp, kLbpRiu2Multiscale };
+
 // w_i of Dist(c, m) = sum_i w_i f_i (§3.1 step 3). The paper used all 1; the
-// ablations of Table 7 set some to 0.
+// ablations of Table 7 set some to 0. Of `lbp` and `lbp_riu2` only the one of
+// the chosen texture counts (MatchWeights).
 struct FeatureWeights {
   double rg = 1.0;         // R/G histogram
   double gb = 1.0;         // G/B histogram
   double intensity = 1.0;  // intensity histogram
   double lbp = 1.0;        // LBP texture histogram
   double contrast = 1.0;   // |contrast_m - contrast_c|
+  double lbp_riu2 = 1.0;   // riu2 texture histograms (the mean of the two radii's f)
 
   static const Settings<FeatureWeights>& Declaration();
 };
@@ -41,6 +48,7 @@ struct PerceptionOptions {
   int model_limit = 40;                   // prime models; past it the two most similar merge
   int model_freeze_points = 10000;        // a model stops absorbing points at this count
   double sweep_period_s = 2.0;            // period of the all-pairs model sweep (step 6)
+  TextureFeature texture = TextureFeature::kLbp;  // the paper's
   FeatureWeights weights;
   double traversable_below = 0.5;         // obstacle probability under which a cell/model is traversable
 
@@ -71,6 +79,10 @@ struct PerceptionOptions {
   void Validate() const;
   static const Settings<PerceptionOptions>& Declaration();
 };
+
+// The weights Dist uses: `weights` with the texture not chosen by `texture`
+// weighing 0.
+FeatureWeights MatchWeights(const PerceptionOptions& options);
 
 // Decodes a `perception:` mapping (unknown keys and bad values throw
 // ConfigError with file:line:col: key; its `stereo` keys are checked too, and

@@ -60,7 +60,7 @@ LbpResult ComputeLbp(const std::array<uint8_t, 9>& w) {
   return {code, contrast};
 }
 
-void FeatureImage::Compute(const ImageRgb8& image) {
+void FeatureImage::Compute(const ImageRgb8& image, TextureFeature texture) {
   if (image.data.size() != static_cast<std::size_t>(image.width) * image.height * 3)
     throw std::invalid_argument("FeatureImage::Compute: image data size does not match width x height x 3");
   width_ = image.width;
@@ -97,7 +97,24 @@ void FeatureImage::Compute(const ImageRgb8& image) {
       f.bin[kGb] = ratio[g * 256 + b];
       f.bin[kIntensity] = ByteToBin(mid[u]);
       f.bin[kLbp] = ByteToBin(lbp);
+      f.riu2 = {kNoRiu2Code, kNoRiu2Code};
       f.contrast = contrast * (1.0f / 255.0f);
+    }
+  }
+  if (texture == TextureFeature::kLbpRiu2Multiscale) AddRiu2();
+}
+
+void FeatureImage::AddRiu2() {
+  const int w = width_, h = height_;
+  constexpr int b = kRiu2Border_px;
+  for (int v = 1; v + 1 < h; ++v) {
+    for (int u = 1; u + 1 < w; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * w + u;
+      if (v < b || v + b >= h || u < b || u + b >= w) {
+        features_[i] = PixelFeature{};  // the radius-2 circle leaves the image
+        continue;
+      }
+      features_[i].riu2 = Riu2Codes(&intensity_[i], w);
     }
   }
 }

@@ -15,14 +15,20 @@
 //   contrast     mean of the window values above the centre minus the mean of
 //                those not above (Fig. 3: 13.25); a side with no values takes
 //                the centre value. Scaled to 0..1 by dividing by 255.
+//   riu2         with `texture: lbp_riu2_multiscale` only: the uniform
+//                rotation-invariant LBP codes (0..9) at radii 1 and 2 px of the
+//                intensity image (lbp_riu2.h), each its own bin.
 // Each 0..255 value goes to one of 8 bins of width 32 (bin = value >> 5). The
-// one-pixel image border has no 3x3 neighbourhood and carries no features.
+// one-pixel image border has no 3x3 neighbourhood and carries no features; with
+// the riu2 texture, neither does the 2-pixel border (the radius-2 circle).
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <vector>
 
+#include "perception/learner/lbp_riu2.h"
+#include "perception/learner/perception_options.h"
 #include "vehicle/interface/sensor_msgs.h"
 
 namespace lagr::perception {
@@ -30,12 +36,17 @@ namespace lagr::perception {
 enum Histogram : int { kRg = 0, kGb = 1, kIntensity = 2, kLbp = 3, kNumHistograms = 4 };
 inline constexpr int kNumBins = 8;
 
-// One pixel's features: the four bin indices and the contrast (0..1);
-// contrast < 0 marks a pixel without features (the border).
+inline constexpr uint8_t kNoRiu2Code = 0xFF;
+
+// One pixel's features: the four bin indices, the riu2 codes (kNoRiu2Code
+// unless the texture is riu2) and the contrast (0..1); contrast < 0 marks a
+// pixel without features (the border).
 struct PixelFeature {
   std::array<uint8_t, kNumHistograms> bin{};
+  std::array<uint8_t, kRiu2Radii> riu2{kNoRiu2Code, kNoRiu2Code};
   float contrast = -1.0f;
   bool valid() const { return contrast >= 0.0f; }
+  bool has_riu2() const { return riu2[0] != kNoRiu2Code; }
 };
 
 struct LbpResult {
@@ -57,7 +68,7 @@ inline uint8_t ByteToBin(int value) { return static_cast<uint8_t>(value >> 5); }
 class FeatureImage {
  public:
   // Recomputes every pixel's features; reuses its buffers across frames.
-  void Compute(const ImageRgb8& image);
+  void Compute(const ImageRgb8& image, TextureFeature texture = TextureFeature::kLbp);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -65,6 +76,10 @@ class FeatureImage {
   const std::vector<PixelFeature>& features() const { return features_; }
 
  private:
+  // The riu2 codes of every pixel kRiu2Border_px inside; the ring between
+  // loses its features.
+  void AddRiu2();
+
   int width_ = 0;
   int height_ = 0;
   std::vector<uint8_t> intensity_;

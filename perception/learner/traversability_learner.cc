@@ -45,7 +45,7 @@ TraversabilityEvidence TraversabilityLearner::ProcessFrame(const VehicleState& s
   // are worked on side by side, then binned in order (binning order decides
   // which cells are listed first).
   ForEachIndexConcurrently(views.size(), [&](std::size_t k) {
-    features_[k].Compute(*views[k].image);
+    features_[k].Compute(*views[k].image, options_.texture);
     detectors_[k].Detect(*views[k].range, &labels_[k]);
   });
   for (std::size_t k = 0; k < views.size(); ++k) BinPoints(views[k], features_[k], labels_[k]);  // steps 1 and 2

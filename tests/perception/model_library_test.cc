@@ -1,5 +1,8 @@
 #include "perception/learner/model_library.h"
 
+#include <optional>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "tests/perception/learner_test_helpers.h"
@@ -144,6 +147,36 @@ TEST_F(ModelLibraryTest, ShadowTakesNoPartInMatchingUntilItOutgrowsItsPrime) {
   EXPECT_FALSE(lib.IsTraversable(lib.ObstacleProbability(prime)));
   EXPECT_EQ(lib.prime_count(), 1);
   EXPECT_EQ(lib.FindBestMatch(Normalize(Ground(3)), 0.2)->model_id, shadow);
+}
+
+TEST_F(ModelLibraryTest, MatchingUsesTheRiu2WeightWithThatTexture) {
+  // A model whose radius-1 riu2 histogram is all code 8; windows alike in
+  // everything else with all of it in code 9: f = (1 + 1 + 0) / 2 = 1 per unit
+  // weight.
+  AppearanceHistograms model = Ground(3), window = Ground(3);
+  model.riu2[0][8] = model.riu2[1][8] = model.points;
+  window.riu2[0][9] = window.points;
+  window.riu2[1][8] = window.points;
+  const auto best_dist = [&](TextureFeature texture, double weight) -> std::optional<double> {
+    PerceptionOptions o = Options();
+    o.texture = texture;
+    o.weights.lbp_riu2 = weight;
+    ModelLibrary lib(o);
+    lib.AddCandidate(model, true);
+    const auto m = lib.FindBestMatch(Normalize(window), 0.35);
+    return m ? std::optional<double>(m->dist) : std::nullopt;
+  };
+  const auto w1 = best_dist(TextureFeature::kLbpRiu2Multiscale, 1.0);
+  const auto w02 = best_dist(TextureFeature::kLbpRiu2Multiscale, 0.2);
+  const auto lbp = best_dist(TextureFeature::kLbp, 1.0);
+  std::printf("best match Dist: riu2 weight 1 %s, weight 0.2 %s, texture lbp %s\n",
+              w1 ? std::to_string(*w1).c_str() : "none (over 0.35)", w02 ? std::to_string(*w02).c_str() : "none",
+              lbp ? std::to_string(*lbp).c_str() : "none");
+  EXPECT_FALSE(w1.has_value()) << "Dist 1 is over the 0.35 threshold";
+  ASSERT_TRUE(w02.has_value());
+  EXPECT_NEAR(*w02, 0.2, 1e-6);
+  ASSERT_TRUE(lbp.has_value());
+  EXPECT_NEAR(*lbp, 0.0, 1e-12) << "the paper's texture ignores the riu2 histograms";
 }
 
 TEST_F(ModelLibraryTest, ExperienceMovesAModelsTraversability) {

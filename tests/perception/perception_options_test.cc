@@ -57,6 +57,24 @@ TEST(PerceptionOptionsTest, BadValuesNameFileLineAndKey) {
               HasSubstr("test.yaml:2:3: perception.front_wheel_contact_x_m: no longer a setting"));
 }
 
+TEST(PerceptionOptionsTest, TextureIsThePapersLbpUnlessChosen) {
+  EXPECT_EQ(PerceptionOptions{}.texture, TextureFeature::kLbp);
+  YamlMap root = YamlMap::LoadString("perception:\n  texture: lbp_riu2_multiscale\n  weights: {lbp_riu2: 0.5}\n",
+                                     "test.yaml");
+  YamlMap m = root.RequireMap("perception");
+  const PerceptionOptions o = DecodePerceptionOptions(m);
+  EXPECT_EQ(o.texture, TextureFeature::kLbpRiu2Multiscale);
+  EXPECT_EQ(o.weights.lbp_riu2, 0.5);
+  EXPECT_THAT(DecodeError("perception:\n  texture: gabor\n"),
+              HasSubstr("test.yaml:2:3: perception.texture: 'gabor' is not one of"));
+  // Only the chosen texture's weight counts toward "at least one".
+  EXPECT_THAT(DecodeError("perception:\n  weights: {rg: 0, gb: 0, intensity: 0, lbp: 0, contrast: 0, lbp_riu2: 1}\n"),
+              HasSubstr("at least one feature weight used by this texture"));
+  EXPECT_EQ(DecodeError("perception:\n  texture: lbp_riu2_multiscale\n"
+                        "  weights: {rg: 0, gb: 0, intensity: 0, lbp: 0, contrast: 0, lbp_riu2: 1}\n"),
+            "no error");
+}
+
 TEST(PerceptionOptionsTest, EveryYamlExampleInTheDocsLoads) {
   std::ifstream in(LAGR_SOURCE_DIR "/docs/learner.md");
   ASSERT_TRUE(in) << "docs/learner.md missing";

@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "tests/perception/learner_test_helpers.h"
+#include "tools/common/byte_codec.h"
 #include "tools/common/config_error.h"
+#include "tools/common/hash.h"
 
 namespace lagr::perception {
 namespace {
@@ -402,6 +404,54 @@ TEST_F(TraversabilityLearnerTest, LoadModelsAcceptsAnotherGridSizeAndRejectsBadS
     EXPECT_THAT(std::string(e.what()), ::testing::HasSubstr("learner state: version 99"));
   }
   EXPECT_EQ(other.library().models().size(), 0u);
+}
+
+TEST_F(TraversabilityLearnerTest, TheRiu2TextureLearnsItsHistogramsAndItsStatesSayWhichTextureTheyHave) {
+  PerceptionOptions riu2;
+  riu2.texture = TextureFeature::kLbpRiu2Multiscale;
+  TraversabilityLearner learner{riu2, RobotDescription{}};
+  Step(learner, CellFrame(kCell, 900, 0), StateAt(0.0));
+  ASSERT_EQ(learner.library().prime_count(), 1);
+  const AppearanceHistograms& a = learner.library().models()[0].appearance;
+  for (int r = 0; r < kRiu2Radii; ++r) {
+    uint32_t sum = 0;
+    for (uint32_t b : a.riu2[r]) sum += b;
+    EXPECT_EQ(sum, a.points) << "radius " << r << ": every point has a code";
+  }
+  const std::vector<uint8_t> bytes = learner.SaveState();
+  TraversabilityLearner restored{riu2, RobotDescription{}};
+  restored.LoadState(bytes);
+  EXPECT_EQ(restored.library().models()[0].appearance.riu2, a.riu2);
+  EXPECT_EQ(restored.SaveState(), bytes);
+  TraversabilityLearner paper{PerceptionOptions{}, RobotDescription{}};
+  try {
+    paper.LoadModels(bytes);
+    ADD_FAILURE() << "riu2 models loaded into an LBP learner";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(std::string(e.what()),
+                ::testing::HasSubstr("learned with texture lbp_riu2_multiscale; the options say lbp"));
+  }
+}
+
+TEST_F(TraversabilityLearnerTest, AVersion3StateReadsAsThePapersTexture) {
+  Step(learner_, CellFrame(kCell, 600, 0), StateAt(0.0));
+  const std::vector<uint8_t> v4 = learner_.SaveState();
+  // Version 3 is version 4 without the texture byte that opens the payload.
+  constexpr std::size_t kPayload = 8 + 4 + 8;
+  ASSERT_EQ(v4[kPayload], 0) << "texture lbp";
+  const std::vector<uint8_t> payload(v4.begin() + kPayload + 1, v4.end() - 8);
+  ByteWriter w;
+  for (int k = 0; k < 8; ++k) w.Put(v4[k]);
+  w.Put<uint32_t>(3);
+  w.PutBytes(payload);
+  w.Put(Fnv1a64::Of(payload));
+  TraversabilityLearner old{PerceptionOptions{}, RobotDescription{}};
+  old.LoadState(w.bytes());
+  EXPECT_EQ(old.SaveState(), v4);
+  PerceptionOptions riu2;
+  riu2.texture = TextureFeature::kLbpRiu2Multiscale;
+  TraversabilityLearner other{riu2, RobotDescription{}};
+  EXPECT_THROW(other.LoadState(w.bytes()), ConfigError) << "a version-3 state has the paper's texture";
 }
 
 TEST_F(TraversabilityLearnerTest, ForgetMapClearsEveryCellAndKeepsTheModels) {

@@ -189,6 +189,8 @@ TEST(EvaluationTest, SummaryTableSetsThePapersFiguresBeside) {
   const std::string row = Table7Row("no-color", FeatureSetting::kNoColor, s);
   EXPECT_THAT(row, ::testing::HasSubstr("| no-color | 1023 | 256 | 50.0 | 50.0 | 0.0 | 66.6 | 100.0 | n/a | n/a |"));
   EXPECT_THAT(row, ::testing::HasSubstr("| 53.3 / 76.1 |"));
+  EXPECT_THAT(Table7Row("all-multiscale", FeatureSetting::kAllMultiscale, s), ::testing::EndsWith("| — |\n"))
+      << "no paper figures beyond the paper's settings";
   EXPECT_THAT(SummaryLine(s), ::testing::HasSubstr("1023 points (256 obstacle), 50.0 % correct, balanced 66.6 %"));
 }
 
@@ -278,16 +280,33 @@ TEST(EvaluationTest, BadInputThrows) {
 }
 
 TEST(EvaluationTest, FeatureSettingsZeroThePapersWeights) {
-  perception::FeatureWeights w;
-  ApplyFeatureSetting(FeatureSetting::kNoTexture, &w);
-  EXPECT_EQ(std::vector<double>({w.rg, w.gb, w.intensity, w.lbp, w.contrast}), std::vector<double>({1, 1, 1, 0, 0}));
-  w = {};
-  ApplyFeatureSetting(FeatureSetting::kNoColor, &w);
-  EXPECT_EQ(std::vector<double>({w.rg, w.gb, w.intensity, w.lbp, w.contrast}), std::vector<double>({0, 0, 1, 1, 1}));
-  w = {};
-  ApplyFeatureSetting(FeatureSetting::kOnlyColor, &w);
-  EXPECT_EQ(std::vector<double>({w.rg, w.gb, w.intensity, w.lbp, w.contrast}), std::vector<double>({1, 1, 0, 0, 0}));
+  // rg, gb, intensity, lbp, lbp_riu2, contrast.
+  const auto weights_after = [](FeatureSetting f) {
+    perception::PerceptionOptions p;
+    ApplyFeatureSetting(f, &p);
+    const perception::FeatureWeights& w = p.weights;
+    return std::vector<double>({w.rg, w.gb, w.intensity, w.lbp, w.lbp_riu2, w.contrast});
+  };
+  EXPECT_EQ(weights_after(FeatureSetting::kNoTexture), std::vector<double>({1, 1, 1, 0, 0, 0}));
+  EXPECT_EQ(weights_after(FeatureSetting::kNoColor), std::vector<double>({0, 0, 1, 1, 1, 1}));
+  EXPECT_EQ(weights_after(FeatureSetting::kOnlyColor), std::vector<double>({1, 1, 0, 0, 0, 0}));
+  EXPECT_EQ(weights_after(FeatureSetting::kAllMultiscale), std::vector<double>({1, 1, 1, 1, 1, 1}));
+  EXPECT_EQ(weights_after(FeatureSetting::kNoColorMultiscale), std::vector<double>({0, 0, 1, 1, 1, 1}));
   EXPECT_EQ(ParseFeatureSetting("only-color"), FeatureSetting::kOnlyColor);
+}
+
+TEST(EvaluationTest, MultiscaleSettingsChooseTheRiu2TextureAndThePapersKeepTheVehicleFiles) {
+  for (FeatureSetting f : kFeatureSettings) {
+    perception::PerceptionOptions p;
+    ApplyFeatureSetting(f, &p);
+    const bool multiscale = f == FeatureSetting::kAllMultiscale || f == FeatureSetting::kNoColorMultiscale;
+    EXPECT_EQ(p.texture, multiscale ? perception::TextureFeature::kLbpRiu2Multiscale : perception::TextureFeature::kLbp)
+        << ToString(f);
+    EXPECT_EQ(ParseFeatureSetting(ToString(f)), f);
+    EXPECT_EQ(PaperTable7Of(f).has_value(), !multiscale) << ToString(f) << ": the paper has figures for its own four";
+  }
+  EXPECT_EQ(FeatureSettingNames(), std::vector<std::string>({"all", "no-texture", "no-color", "only-color",
+                                                             "all-multiscale", "no-color-multiscale"}));
 }
 
 TEST(EvaluationTest, TableHasThePapersColumns) {

@@ -35,6 +35,12 @@ TEST(FixedDriveTest, AVariantChangesOnlyItsWeightsAndThreshold) {
   LearnerVariant{FeatureSetting::kAll, std::nullopt}.Apply(&p);
   EXPECT_EQ(p.accept_threshold, base.accept_threshold) << "no threshold: the vehicle file's";
   EXPECT_EQ(p.weights.intensity, base.weights.intensity);
+  EXPECT_EQ(p.texture, base.texture);
+  p = base;
+  LearnerVariant{FeatureSetting::kNoColorMultiscale, std::nullopt}.Apply(&p);
+  EXPECT_EQ(p.texture, perception::TextureFeature::kLbpRiu2Multiscale);
+  EXPECT_EQ(p.weights.rg, 0.0);
+  EXPECT_EQ(p.weights.lbp_riu2, base.weights.lbp_riu2);
 }
 
 TEST(FixedDriveTest, BadThresholdsAndNoVariantAreConfigErrors) {

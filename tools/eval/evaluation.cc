@@ -5,6 +5,7 @@
 #include <utility>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "sim/render/render_scene.h"
 #include "tools/course/course_runner.h"
@@ -267,35 +268,50 @@ const char* ToString(FeatureSetting setting) {
     case FeatureSetting::kNoTexture: return "no-texture";
     case FeatureSetting::kNoColor: return "no-color";
     case FeatureSetting::kOnlyColor: return "only-color";
+    case FeatureSetting::kAllMultiscale: return "all-multiscale";
+    case FeatureSetting::kNoColorMultiscale: return "no-color-multiscale";
   }
   return "?";
 }
 
+std::vector<std::string> FeatureSettingNames() {
+  std::vector<std::string> names;
+  for (FeatureSetting s : kFeatureSettings) names.emplace_back(ToString(s));
+  return names;
+}
+
 FeatureSetting ParseFeatureSetting(const std::string& name) {
-  for (FeatureSetting s : {FeatureSetting::kAll, FeatureSetting::kNoTexture, FeatureSetting::kNoColor,
-                           FeatureSetting::kOnlyColor}) {
+  for (FeatureSetting s : kFeatureSettings) {
     if (name == ToString(s)) return s;
   }
-  throw ConfigError(fmt::format("--features: '{}' is not one of all, no-texture, no-color, only-color", name));
+  throw ConfigError(fmt::format("--features: '{}' is not one of {}", name, fmt::join(FeatureSettingNames(), ", ")));
 }
 
-void ApplyFeatureSetting(FeatureSetting setting, perception::FeatureWeights* w) {
+void ApplyFeatureSetting(FeatureSetting setting, perception::PerceptionOptions* p) {
+  perception::FeatureWeights* w = &p->weights;
   switch (setting) {
     case FeatureSetting::kAll: break;
-    case FeatureSetting::kNoTexture: w->lbp = 0.0, w->contrast = 0.0; break;
+    case FeatureSetting::kNoTexture: w->lbp = 0.0, w->lbp_riu2 = 0.0, w->contrast = 0.0; break;
     case FeatureSetting::kNoColor: w->rg = 0.0, w->gb = 0.0; break;
-    case FeatureSetting::kOnlyColor: w->intensity = 0.0, w->lbp = 0.0, w->contrast = 0.0; break;
+    case FeatureSetting::kOnlyColor: w->intensity = 0.0, w->lbp = 0.0, w->lbp_riu2 = 0.0, w->contrast = 0.0; break;
+    case FeatureSetting::kAllMultiscale: p->texture = perception::TextureFeature::kLbpRiu2Multiscale; break;
+    case FeatureSetting::kNoColorMultiscale:
+      p->texture = perception::TextureFeature::kLbpRiu2Multiscale;
+      w->rg = 0.0, w->gb = 0.0;
+      break;
   }
 }
 
-PaperTable7 PaperTable7Of(FeatureSetting setting) {
+std::optional<PaperTable7> PaperTable7Of(FeatureSetting setting) {
   switch (setting) {
-    case FeatureSetting::kAll: return {85.8, 80.3};  // Tables 3 and 4
-    case FeatureSetting::kNoTexture: return {83.52, 82.35};
-    case FeatureSetting::kNoColor: return {53.26, 76.12};
-    case FeatureSetting::kOnlyColor: return {86.25, 56.40};
+    case FeatureSetting::kAll: return PaperTable7{85.8, 80.3};  // Tables 3 and 4
+    case FeatureSetting::kNoTexture: return PaperTable7{83.52, 82.35};
+    case FeatureSetting::kNoColor: return PaperTable7{53.26, 76.12};
+    case FeatureSetting::kOnlyColor: return PaperTable7{86.25, 56.40};
+    case FeatureSetting::kAllMultiscale:
+    case FeatureSetting::kNoColorMultiscale: return std::nullopt;
   }
-  return {};
+  return std::nullopt;
 }
 
 std::string Table7Header() {
@@ -308,14 +324,14 @@ std::string Table7Header() {
 std::string Table7Row(const std::string& label, FeatureSetting setting, const EvaluationScores& s) {
   const ScoreTally& a = s.all;
   const ScoreTally& b = s.beyond_stereo;
-  const PaperTable7 paper = PaperTable7Of(setting);
+  const std::optional<PaperTable7> paper = PaperTable7Of(setting);
   return fmt::format("| {} | {} | {} | {:.1f} | {:.1f} | {:.1f} | {} | {} | {} | {} | {:.1f} / {:.1f} / {:.1f} | "
-                     "{:.1f} / {:.1f} |\n",
+                     "{} |\n",
                      label, a.points, a.obstacle_points, a.percent_correct(), s.within_stereo.percent_correct(),
                      b.percent_correct(), Pct(a.balanced_accuracy()), Pct(a.obstacle_recall()),
                      Pct(b.balanced_accuracy()), Pct(b.obstacle_recall()), a.PercentOfErrors(a.unknown),
-                     a.PercentOfErrors(a.obstacle_for_ground), a.PercentOfErrors(a.ground_for_obstacle), paper.test7,
-                     paper.test9);
+                     a.PercentOfErrors(a.obstacle_for_ground), a.PercentOfErrors(a.ground_for_obstacle),
+                     paper ? fmt::format("{:.1f} / {:.1f}", paper->test7, paper->test9) : std::string("—"));
 }
 
 void ScoreCameraTick(const onboard::OnboardStack& stack, const std::vector<sim::RenderedView>& left_truth,
@@ -365,7 +381,7 @@ CourseEvaluation EvaluateCourse(const CourseEvaluationOptions& options) {
   CourseRunOptions run = EvaluationCourseRun(options.world, options.out_dir, options.course_seed,
                                              options.vehicle_yaml, options.progress);
   const FeatureSetting features = options.features;
-  run.adjust_perception = [features](perception::PerceptionOptions& p) { ApplyFeatureSetting(features, &p.weights); };
+  run.adjust_perception = [features](perception::PerceptionOptions& p) { ApplyFeatureSetting(features, &p); };
   CameraTickHook hook([&evaluator](const CameraTickView& obs) { ScoreCameraTick(*obs.stack, *obs.left_truth, evaluator); });
   run.observers = {&hook};
   return RunOneOf(RunCourse(run), evaluator.scores());

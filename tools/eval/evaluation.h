@@ -171,14 +171,23 @@ std::string SummaryLine(const EvaluationScores& scores);
 
 // `lagr eval`: one run of a course in learn mode from an empty start, every
 // camera tick scored. Feature settings of the paper's Table 7 map onto the
-// Dist weights: no-texture zeroes lbp and contrast, no-color rg and gb,
-// only-color intensity, lbp and contrast.
+// Dist weights, with the vehicle file's texture: no-texture zeroes both
+// textures' weights and contrast, no-color rg and gb, only-color intensity, the
+// textures and contrast. Beyond the paper, all-multiscale and
+// no-color-multiscale are all and no-color with `texture: lbp_riu2_multiscale`
+// (the multi-scale texture the paper's §6 asks for).
 namespace lagr::tools {
 
-enum class FeatureSetting { kAll, kNoTexture, kNoColor, kOnlyColor };
+enum class FeatureSetting { kAll, kNoTexture, kNoColor, kOnlyColor, kAllMultiscale, kNoColorMultiscale };
+// Every setting, in the order `--features ablation` scores them.
+inline constexpr FeatureSetting kFeatureSettings[] = {FeatureSetting::kAll,        FeatureSetting::kNoTexture,
+                                                      FeatureSetting::kNoColor,    FeatureSetting::kOnlyColor,
+                                                      FeatureSetting::kAllMultiscale,
+                                                      FeatureSetting::kNoColorMultiscale};
 const char* ToString(FeatureSetting setting);
+std::vector<std::string> FeatureSettingNames();  // ToString of kFeatureSettings
 FeatureSetting ParseFeatureSetting(const std::string& name);  // throws ConfigError
-void ApplyFeatureSetting(FeatureSetting setting, perception::FeatureWeights* weights);
+void ApplyFeatureSetting(FeatureSetting setting, perception::PerceptionOptions* perception);
 
 struct CourseEvaluationOptions {
   std::string world = "field";  // a path, or a name in worlds/
@@ -215,12 +224,12 @@ void ScoreCameraTick(const onboard::OnboardStack& stack, const std::vector<sim::
                      Evaluator& evaluator);
 
 // The paper's Table 7 figures (percent correct, Test 7 and Test 9) of a
-// setting; `all` is Tables 3 and 4.
+// setting; `all` is Tables 3 and 4; none for the settings beyond the paper.
 struct PaperTable7 {
   double test7 = 0.0;
   double test9 = 0.0;
 };
-PaperTable7 PaperTable7Of(FeatureSetting setting);
+std::optional<PaperTable7> PaperTable7Of(FeatureSetting setting);
 
 // The feature ablation as Markdown, one row per setting (`label` names it,
 // e.g. with its threshold): points, percent correct overall, within and

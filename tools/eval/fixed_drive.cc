@@ -17,7 +17,7 @@ std::string LearnerVariant::Label() const {
 }
 
 void LearnerVariant::Apply(perception::PerceptionOptions* p) const {
-  ApplyFeatureSetting(features, &p->weights);
+  ApplyFeatureSetting(features, p);
   if (accept_threshold) p->accept_threshold = *accept_threshold;
 }
 

@@ -1,14 +1,15 @@
-// `lagr eval WORLD --out DIR [--points-per-frame N|all] [--features all|no-texture|no-color|only-color|ablation]
+// `lagr eval WORLD --out DIR [--points-per-frame N|all] [--features SETTING|ablation]
 //             [--seed N] [--vehicle FILE] [--fixed-drive [--thresholds T1,T2,...]]`
 // Evaluation against true labels (§5): the course driven once by the learner
 // from an empty start, N random scorable pixels of every left image compared
 // with the truth (tools/eval/evaluation.h). Writes DIR/eval.json and DIR/eval.md
-// (the paper's Tables 1-6; with --features ablation all four settings, each in
+// (the paper's Tables 1-6; with --features ablation every setting, each in
 // DIR/<setting>/, and Table 7). With --fixed-drive the course is driven once
 // and every setting scored on its frames (tools/eval/fixed_drive.h).
 #include <chrono>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "tools/lagr/command_registry.h"
 #include "tools/eval/evaluation.h"
@@ -72,8 +73,12 @@ CommandRun SetUpEval(CLI::App& app) {
   app.add_option("world", args->world, "World file or name in worlds/")->required();
   app.add_option("--out", args->out, "Output folder for eval.json and eval.md")->required();
   app.add_option("--points-per-frame", args->points, "Random pixels scored per left image and frame, or 'all' (default 3)");
-  app.add_option("--features", args->features, "all, no-texture, no-color, only-color, or ablation (all four: Table 7)")
-      ->check(CLI::IsMember({"all", "no-texture", "no-color", "only-color", "ablation"}));
+  const std::vector<std::string> feature_names = FeatureSettingNames();
+  std::vector<std::string> feature_choices = feature_names;
+  feature_choices.emplace_back("ablation");
+  app.add_option("--features", args->features,
+                 fmt::format("{}, or ablation (all of them: Table 7)", fmt::join(feature_names, ", ")))
+      ->check(CLI::IsMember(feature_choices));
   app.add_option("--seed", args->seed, "Seed of the pixel sampling (default 1)");
   app.add_option("--vehicle", args->vehicle, "Vehicle file (default vehicle/lagr.yaml): the learner's perception: keys");
   app.add_flag("--quiet", args->quiet, "No progress lines");
@@ -103,8 +108,7 @@ CommandRun SetUpEval(CLI::App& app) {
     std::vector<FeatureSetting> settings;
     const bool ablation = args->features == "ablation";
     if (ablation) {
-      settings = {FeatureSetting::kAll, FeatureSetting::kNoTexture, FeatureSetting::kNoColor,
-                  FeatureSetting::kOnlyColor};
+      settings.assign(std::begin(kFeatureSettings), std::end(kFeatureSettings));
     } else {
       settings = {ParseFeatureSetting(args->features)};
     }
