@@ -37,8 +37,6 @@ constexpr uint32_t kLearnerStateVersion = 4;  // 2: cells keep sent_felt; 3: fai
 constexpr uint32_t kOldestReadableVersion = 3;
 constexpr std::size_t kHeaderBytes = 8 + 4 + 8;
 
-const char* TextureName(TextureFeature t) { return t == TextureFeature::kLbp ? "lbp" : "lbp_riu2_multiscale"; }
-
 void PutCell(ByteWriter& w, const LearnerCell& c, TextureFeature texture) {
   PutAppearance(w, c.acc, texture);
   w.Put(c.ground_total);

@@ -5,6 +5,10 @@
 
 namespace lagr::perception {
 
+const char* TextureName(TextureFeature texture) {
+  return texture == TextureFeature::kLbp ? "lbp" : "lbp_riu2_multiscale";
+}
+
 const Settings<FeatureWeights>& FeatureWeights::Declaration() {
   static const Settings<FeatureWeights> s = [] {
     Settings<FeatureWeights> s("perception.weights", "w_i of Dist(c, m) (§3.1 step 3)");
@@ -43,7 +47,8 @@ const Settings<PerceptionOptions>& PerceptionOptions::Declaration() {
             "a model absorbs no more points after this; at least `min_cell_points`");
     s.Field("sweep_period_s", &O::sweep_period_s, pos, "s", "period of the all-pairs sweep (simulation time)");
     s.Choice("texture", &O::texture,
-             {{"lbp", TextureFeature::kLbp}, {"lbp_riu2_multiscale", TextureFeature::kLbpRiu2Multiscale}},
+             {{TextureName(TextureFeature::kLbp), TextureFeature::kLbp},
+              {TextureName(TextureFeature::kLbpRiu2Multiscale), TextureFeature::kLbpRiu2Multiscale}},
              "texture histogram: the paper's 3x3 LBP, or riu2 LBP at radii 1 and 2 px");
     s.Section(&O::weights);
     s.Field("traversable_below", &O::traversable_below, Range{0.0, 1.0, true, true}, "probability",

@@ -17,6 +17,7 @@ namespace lagr::perception {
 // or uniform rotation-invariant LBP at two radii (perception/learner/lbp_riu2.h),
 // the multi-scale measure the paper's §6 suggests. Contrast is the 3x3 one in both.
 enum class TextureFeature { kLbp, kLbpRiu2Multiscale };
+const char* TextureName(TextureFeature texture);  // its `texture:` value
 
 // w_i of Dist(c, m) = sum_i w_i f_i (§3.1 step 3). The paper used all 1; the
 // ablations of Table 7 set some to 0. Of `lbp` and `lbp_riu2` only the one of

@@ -45,6 +45,16 @@ Patch QuarterTurn(const Patch& p) {
   return q;
 }
 
+// Every pixel with features of the patch, summed as a window would be.
+AppearanceHistograms WholeImage(const Patch& patch, TextureFeature texture) {
+  FeatureImage f;
+  f.Compute(patch.Image(), texture);
+  AppearanceHistograms a;
+  for (const PixelFeature& x : f.features())
+    if (x.valid()) a.Add(x);
+  return a;
+}
+
 TEST(LbpRiu2Test, CodesOfSignPatternsFollowOjalasRiu2) {
   EXPECT_EQ(Riu2CodeOfSigns(0x00), 0) << "a spot: nothing on the circle reaches the centre";
   EXPECT_EQ(Riu2CodeOfSigns(0xFF), kRiu2Samples) << "flat: every sample reaches the centre";
@@ -133,16 +143,8 @@ TEST(LbpRiu2Test, AQuarterTurnLeavesEveryCodeAndTheHistogramsUnchanged) {
     }
   EXPECT_EQ(checked, 121);
   // The whole images' histograms, through FeatureImage and AppearanceHistograms.
-  const auto histograms = [](const Patch& patch, TextureFeature texture) {
-    FeatureImage f;
-    f.Compute(patch.Image(), texture);
-    AppearanceHistograms a;
-    for (const PixelFeature& x : f.features())
-      if (x.valid()) a.Add(x);
-    return a;
-  };
-  const AppearanceHistograms hp = histograms(p, TextureFeature::kLbpRiu2Multiscale);
-  const AppearanceHistograms hq = histograms(q, TextureFeature::kLbpRiu2Multiscale);
+  const AppearanceHistograms hp = WholeImage(p, TextureFeature::kLbpRiu2Multiscale);
+  const AppearanceHistograms hq = WholeImage(q, TextureFeature::kLbpRiu2Multiscale);
   EXPECT_EQ(hp.points, 121u);
   EXPECT_EQ(hp.riu2, hq.riu2);
   for (int r = 0; r < kRiu2Radii; ++r) {
@@ -152,8 +154,8 @@ TEST(LbpRiu2Test, AQuarterTurnLeavesEveryCodeAndTheHistogramsUnchanged) {
   }
   // The paper's 3x3 LBP (its bin is the bottom row's pattern) is not invariant:
   // the same turn moves its histogram.
-  const AppearanceHistograms lp = histograms(p, TextureFeature::kLbp);
-  const AppearanceHistograms lq = histograms(q, TextureFeature::kLbp);
+  const AppearanceHistograms lp = WholeImage(p, TextureFeature::kLbp);
+  const AppearanceHistograms lq = WholeImage(q, TextureFeature::kLbp);
   EXPECT_NE(lp.bins[kLbp], lq.bins[kLbp]);
 }
 
@@ -184,11 +186,7 @@ TEST(LbpRiu2Test, FeatureImageAddsRiu2CodesOnlyWithThatTextureAndDropsTheTwoPixe
 
 TEST(LbpRiu2Test, EachRadiusHistogramIsNormalizedToOne) {
   const Patch p = Random(20, 3);
-  FeatureImage f;
-  f.Compute(p.Image(), TextureFeature::kLbpRiu2Multiscale);
-  AppearanceHistograms a;
-  for (const PixelFeature& x : f.features())
-    if (x.valid()) a.Add(x);
+  const AppearanceHistograms a = WholeImage(p, TextureFeature::kLbpRiu2Multiscale);
   ASSERT_EQ(a.points, 16u * 16u);
   const NormalizedAppearance n = Normalize(a);
   for (int r = 0; r < kRiu2Radii; ++r) {
@@ -199,11 +197,7 @@ TEST(LbpRiu2Test, EachRadiusHistogramIsNormalizedToOne) {
       EXPECT_NEAR(n.riu2[r][b], static_cast<float>(a.riu2[r][b]) / a.points, 1e-7f) << r << ", " << b;
   }
   // With the paper's texture the riu2 histograms stay empty.
-  FeatureImage g;
-  g.Compute(p.Image(), TextureFeature::kLbp);
-  AppearanceHistograms b;
-  for (const PixelFeature& x : g.features())
-    if (x.valid()) b.Add(x);
+  const AppearanceHistograms b = WholeImage(p, TextureFeature::kLbp);
   EXPECT_EQ(b.points, 18u * 18u);
   for (const auto& h : b.riu2) EXPECT_EQ(std::accumulate(h.begin(), h.end(), 0u), 0u);
 }
