@@ -5,6 +5,7 @@
 // array instead of running; `--collect` only summarizes what is there.
 // `lagr sweep-cell DIR INDEX [--timeout-s S]`: one cell of DIR/cells.tsv, run
 // as a local sweep runs it (what each Slurm array task runs).
+#include <algorithm>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -32,12 +33,19 @@ std::string Interval(const Estimate& e, int digits) {
 void PrintSummary(const SweepSummary& s, const std::string& out) {
   fmt::print("sweep {}: {} cells, {} complete, {} failed, {} missing\n", s.experiment, s.cells, s.complete, s.failed,
              s.missing);
-  fmt::print("{:<12} {:<18} {:>7} {:>8}", "world", "mode", "cells", "reached");
+  // Columns as wide as the longest world and mode name (generated worlds and
+  // component presets are long).
+  std::size_t world_w = 12, mode_w = 18;
+  for (const GroupSummary& g : s.groups) {
+    world_w = std::max(world_w, g.world.size());
+    mode_w = std::max(mode_w, g.mode.size());
+  }
+  fmt::print("{:<{}} {:<{}} {:>7} {:>8}", "world", world_w, "mode", mode_w, "cells", "reached");
   for (int k = 1; k <= s.runs; ++k) fmt::print("  {:>24}", fmt::format("run {} IQM [95% CI] s", k));
   if (s.runs > 1) fmt::print("  {:>22}", fmt::format("run {} / run 1", s.runs));
   fmt::print("\n");
   for (const GroupSummary& g : s.groups) {
-    fmt::print("{:<12} {:<18} {:>7} {:>8}", g.world, g.mode, fmt::format("{}/{}", g.complete, g.cells),
+    fmt::print("{:<{}} {:<{}} {:>7} {:>8}", g.world, world_w, g.mode, mode_w, fmt::format("{}/{}", g.complete, g.cells),
                g.reached_goal_rate.n ? fmt::format("{:.2f}", g.reached_goal_rate.value) : "-");
     for (const RunSummary& r : g.runs) fmt::print("  {:>24}", Interval(r.time_s, 1));
     if (s.runs > 1) fmt::print("  {:>22}", Interval(g.last_over_first, 2));
