@@ -37,6 +37,9 @@ struct CameraTickView {
   const std::vector<sim::RenderedView>* left_truth = nullptr;  // per pair; empty unless an observer wants truth
   const onboard::OnboardStack* stack = nullptr;
   const RunResult* so_far = nullptr;   // the referee's metrics up to the previous step
+  // Per light variant of the course (CourseRunOptions::light_variants), this
+  // tick rendered under its light; empty without variants.
+  const std::vector<CameraTick>* light_ticks = nullptr;
 };
 
 // A control tick's outcome.

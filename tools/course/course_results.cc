@@ -60,6 +60,8 @@ nlohmann::json ToJson(const onboard::SensorHealth& h) {
           {"bumper_ignored_s", h.bumper_ignored_s}};
 }
 
+}  // namespace
+
 nlohmann::json ToJson(const sim::Lighting& l) {
   constexpr double kRadToDeg = 180.0 / std::numbers::pi;
   return {{"sun_azimuth_deg", l.sun_azimuth_rad * kRadToDeg},
@@ -69,8 +71,6 @@ nlohmann::json ToJson(const sim::Lighting& l) {
           {"sky_color", {l.sky_color_rgb.x(), l.sky_color_rgb.y(), l.sky_color_rgb.z()}},
           {"shadows", l.shadows}};
 }
-
-}  // namespace
 
 nlohmann::json ToJson(const CourseResults& r) {
   nlohmann::json runs = nlohmann::json::array();

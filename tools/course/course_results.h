@@ -69,6 +69,8 @@ struct CourseResults {
 };
 
 nlohmann::json ToJson(const CourseResults& results);
+// A run's lighting as results.json gives it: sun angles in degrees, sky, overcast, shadows.
+nlohmann::json ToJson(const sim::Lighting& lighting);
 std::string ToCsv(const CourseResults& results);
 
 // Writes DIR/results.json and DIR/results.csv whole.

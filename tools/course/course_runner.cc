@@ -70,6 +70,9 @@ void CourseRunOptions::Validate() const {
       throw ConfigError(fmt::format("--models {} and an existing --memory {}: start from one of them", models_path,
                                     memory_path));
   }
+  if (!light_variants.empty() && mode.oracle) {
+    throw ConfigError(fmt::format("light variants: mode {} renders no camera images", mode.name));
+  }
   if (stereo_mode && *stereo_mode != "sgbm" && *stereo_mode != "ideal") {
     throw ConfigError(fmt::format("--stereo '{}' is not one of sgbm, ideal", *stereo_mode));
   }
@@ -127,7 +130,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   // The oracle needs no cameras: it plans on the true map.
   CourseSimulation simulation(world, heightfield, vehicle_config, sensor_config, rig, seed,
                               {!options.mode.oracle, options.render_threads, ideal_depth, faults,
-                               world.course.time_limit_s});
+                               world.course.time_limit_s, options.light_variants});
   const CourseTask task = CourseTaskFromWorld(world, simulation.CourseStartPose(), seed);
   onboard::OnboardStack stack(onboard_config, task, options.mode);
   if (!options.memory_path.empty() && std::filesystem::exists(options.memory_path)) {
@@ -235,7 +238,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
         deliver(run, input);
         if (const auto* bumper = std::get_if<BumperState>(&input)) referee.OnBumper(*bumper);
         if (const auto* tick = std::get_if<CameraTick>(&input)) {
-          const CameraTickView view{run, t_s - t0_s, tick, &s.left_truth, &stack, &referee.run()};
+          const CameraTickView view{run, t_s - t0_s, tick, &s.left_truth, &stack, &referee.run(), &s.light_ticks};
           for (CourseObserver* o : observers) o->OnCameraTick(view);
         }
       }

@@ -22,6 +22,7 @@
 
 #include "tools/course/course_observer.h"
 #include "tools/course/course_results.h"
+#include "tools/course/light_variant.h"
 #include "vehicle/onboard/onboard_stack.h"
 
 namespace lagr::tools {
@@ -39,6 +40,9 @@ struct CourseRunOptions {
   std::vector<int> no_stereo_runs;     // runs that navigate on learned models and memory alone
   std::string faults_path;             // a file of `faults:` (docs/faults.md), after the world's own
   std::string lighting;                // a lighting schedule in place of the world's (tools/course/lighting_option.h)
+  // Each camera tick also rendered under these lights (CourseSimulation),
+  // for the observers (CameraTickView::light_ticks); the robot sees the course's own.
+  std::vector<LightVariant> light_variants;
   bool record = false;                 // write DIR/robot_log.db
   bool trace = false;                  // write DIR/trace.csv: one row per control tick (docs/course.md)
   double snapshot_period_s = 0.0;      // > 0: DIR/snapshots/ every this many simulated seconds (docs/course.md)

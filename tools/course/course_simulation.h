@@ -16,12 +16,21 @@
 // delivered delay_s later with its capture stamp (never in the same step as
 // another tick), a lost pair's frame is left out of the tick (a tick with no
 // frame left is not delivered).
+//
+// Light variants (tools/course/light_variant.h): each camera tick is also
+// rendered under each variant's lighting, by a renderer of its own, at the
+// same true poses with the same noise seeds and vehicle shadow; the variant's
+// frames are those the drive's tick delivers (a lost pair is lost in each),
+// each pair with its own auto exposure per variant. The true labels do not
+// depend on the light: a variant's must equal the drive's, pixel for pixel
+// (std::logic_error otherwise).
 #pragma once
 
 #include <cstdint>
 #include <deque>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -32,6 +41,7 @@
 #include "sim/render/renderer.h"
 #include "sim/world/heightfield.h"
 #include "sim/world/world.h"
+#include "tools/course/light_variant.h"
 #include "vehicle/interface/robot_stream.h"
 #include "vehicle/model/camera_rig_config.h"
 #include "vehicle/model/fault_schedule.h"
@@ -51,6 +61,7 @@ struct CourseSimulationOptions {
   bool ideal_depth = false;    // render depth into each frame (`stereo: ideal`)
   vehicle::FaultSchedule faults;  // none by default
   double fault_horizon_s = 0.0;   // random faults are drawn over this much of each run
+  std::vector<LightVariant> light_variants;  // none by default; needs cameras
 };
 
 // What one physics step produced besides the stream.
@@ -61,6 +72,9 @@ struct SimulationStep {
   bool camera_tick = false;     // a CameraTick was appended
   // With truth requested, per pair the left eye's truth (depth, labels) of this tick.
   std::vector<sim::RenderedView> left_truth;
+  // With light variants and a camera tick: per variant, the same tick
+  // rendered under its light (the same frames, in the same order).
+  std::vector<CameraTick> light_ticks;
 };
 
 class CourseSimulation {
@@ -93,7 +107,12 @@ class CourseSimulation {
     int64_t due_step = 0;  // run step to deliver on (or after)
     CameraTick tick;
     std::vector<sim::RenderedView> left_truth;
+    std::vector<CameraTick> light_ticks;
   };
+  // Renders the tick at `t_s` under every light variant; `drive` is the
+  // drive's own render of it (its truth read back), for the labels check.
+  std::vector<CameraTick> RenderLightVariants(double t_s, const std::vector<sim::StereoRenderResult>& drive,
+                                              std::span<const uint64_t> noise_seeds);
 
   const sim::Course& course_;
   vehicle::SimulatedRobot robot_;
@@ -103,6 +122,9 @@ class CourseSimulation {
   std::unique_ptr<sim::ParallelStereoRenderer> renderer_;
   const sim::CameraNoise noise_;
   std::vector<sim::AutoExposure> exposure_;  // one per pair with auto exposure, else none
+  const std::vector<LightVariant> light_variants_;
+  std::vector<std::unique_ptr<sim::ParallelStereoRenderer>> light_renderers_;  // per light variant
+  std::vector<std::vector<sim::AutoExposure>> light_exposure_;                 // per light variant, as exposure_
   const std::vector<StereoPairModel> pair_models_;
   const RobotBody body_;  // its chassis casts the vehicle's shadow
   const uint64_t seed_;

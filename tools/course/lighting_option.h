@@ -7,6 +7,7 @@
 //   --lighting 09:00,15:00      run 1 in the morning, runs 2 and later in the afternoon
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,5 +19,14 @@ namespace lagr::tools {
 // Throws ConfigError naming --lighting and the entry that is wrong.
 std::vector<sim::Lighting> ParseLightingOption(const std::string& spec, const sim::Course& course,
                                                int day_of_year = sim::kDefaultDayOfYear);
+
+// `AZIMUTH/ELEVATION` in degrees (both options' syntax): `matched` false when
+// `text` has not that form; `error` says what is out of range when it has.
+struct SunAnglesText {
+  bool matched = false;
+  sim::SunAngles angles;  // radians
+  std::string error;      // empty: valid
+};
+SunAnglesText ParseSunAnglesDeg(const std::string& text);
 
 }  // namespace lagr::tools

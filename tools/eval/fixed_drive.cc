@@ -3,10 +3,12 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <variant>
 
 #include <fmt/format.h>
 
 #include "tools/common/config_error.h"
+#include "tools/course/course_results.h"
 #include "tools/course/course_runner.h"
 
 namespace lagr::tools {
@@ -42,81 +44,132 @@ void FixedDriveOptions::Validate() const {
       throw ConfigError(fmt::format("--thresholds: {} is not a positive accept threshold", *v.accept_threshold));
     }
   }
+  for (std::size_t l = 0; l < lights.size(); ++l) {
+    for (std::size_t m = 0; m < l; ++m) {
+      if (lights[m].name == lights[l].name) {
+        throw ConfigError(fmt::format("--light-variants: '{}' given twice", lights[l].name));
+      }
+    }
+  }
 }
 
 namespace {
 
-// The shadow stacks: built when the course starts, fed every input after the
-// driving stack, scored after every camera tick beside it.
+// The shadow stacks, one set per light (set 0: the drive's own images; set
+// 1 + l: light variant l), one stack per learner setting in each: built when
+// the course starts, fed every input after the driving stack (a light's sets
+// get its rendering of each camera tick instead of the drive's), scored after
+// every camera tick beside it.
 class ShadowScorer : public CourseObserver {
  public:
-  ShadowScorer(const std::vector<LearnerVariant>& variants, const EvaluationOptions& scoring)
-      : variants_(variants), drive_(scoring) {
-    for (std::size_t k = 0; k < variants.size(); ++k) evaluators_.emplace_back(scoring);
+  ShadowScorer(const std::vector<LearnerVariant>& variants, std::size_t lights, const EvaluationOptions& scoring)
+      : variants_(variants), drive_(scoring), sets_(1 + lights) {
+    for (ShadowSet& set : sets_) {
+      for (std::size_t k = 0; k < variants.size(); ++k) set.evaluators.emplace_back(scoring);
+    }
   }
 
   bool wants_camera_truth() const override { return true; }
 
   void OnCourseStart(const CourseStartView& v) override {
-    for (const LearnerVariant& variant : variants_) {
-      onboard::OnboardConfig config = *v.config;
-      variant.Apply(&config.perception);
-      try {
-        config.perception.Validate();
-      } catch (const std::exception& e) {
-        throw ConfigError(fmt::format("learner setting '{}': {}", variant.Label(), e.what()));
+    for (ShadowSet& set : sets_) {
+      for (const LearnerVariant& variant : variants_) {
+        onboard::OnboardConfig config = *v.config;
+        variant.Apply(&config.perception);
+        try {
+          config.perception.Validate();
+        } catch (const std::exception& e) {
+          throw ConfigError(fmt::format("learner setting '{}': {}", variant.Label(), e.what()));
+        }
+        set.stacks.push_back(std::make_unique<onboard::OnboardStack>(config, *v.task, *v.mode));
       }
-      shadows_.push_back(std::make_unique<onboard::OnboardStack>(config, *v.task, *v.mode));
     }
   }
 
   void OnInput(int /*run*/, const RobotInput& input) override {
-    for (auto& s : shadows_) s->Receive(input);
+    const bool camera = std::holds_alternative<CameraTick>(input);
+    for (std::size_t l = 0; l < sets_.size(); ++l) {
+      if (l > 0 && camera) continue;  // fed the light's own rendering in OnCameraTick, next
+      for (auto& s : sets_[l].stacks) s->Receive(input);
+    }
   }
 
   void OnCameraTick(const CameraTickView& v) override {
     ScoreCameraTick(*v.stack, *v.left_truth, drive_);
-    for (std::size_t k = 0; k < shadows_.size(); ++k) ScoreCameraTick(*shadows_[k], *v.left_truth, evaluators_[k]);
+    const std::size_t lights = sets_.size() - 1;
+    if (lights > 0 && (!v.light_ticks || v.light_ticks->size() != lights)) {
+      throw std::logic_error(fmt::format("fixed drive: {} light variants but {} renderings of the tick", lights,
+                                         v.light_ticks ? v.light_ticks->size() : 0));
+    }
+    for (std::size_t l = 0; l < sets_.size(); ++l) {
+      ShadowSet& set = sets_[l];
+      if (l > 0) {
+        const CameraTick& tick = v.light_ticks->at(l - 1);
+        if (tick.t_s != v.tick->t_s || tick.frames.size() != v.tick->frames.size()) {
+          throw std::logic_error("fixed drive: a light variant's tick is not the drive's");
+        }
+        const RobotInput input(tick);
+        for (auto& s : set.stacks) s->Receive(input);
+      }
+      for (std::size_t k = 0; k < set.stacks.size(); ++k) ScoreCameraTick(*set.stacks[k], *v.left_truth, set.evaluators[k]);
+    }
   }
 
   const Evaluator& drive() const { return drive_; }
-  const std::vector<Evaluator>& evaluators() const { return evaluators_; }
+  // Per learner setting, the scores of light set `set` (0: the drive's images).
+  std::vector<EvaluationScores> Scores(std::size_t set) const {
+    std::vector<EvaluationScores> out;
+    for (const Evaluator& e : sets_.at(set).evaluators) out.push_back(e.scores());
+    return out;
+  }
 
  private:
+  struct ShadowSet {
+    std::vector<Evaluator> evaluators;
+    std::vector<std::unique_ptr<onboard::OnboardStack>> stacks;
+  };
   const std::vector<LearnerVariant> variants_;
   Evaluator drive_;
-  std::vector<Evaluator> evaluators_;
-  std::vector<std::unique_ptr<onboard::OnboardStack>> shadows_;
+  std::vector<ShadowSet> sets_;
 };
 
 }  // namespace
 
 FixedDriveEvaluation EvaluateFixedDrive(const FixedDriveOptions& options) {
   options.Validate();
-  ShadowScorer scorer(options.variants, options.scoring);
+  ShadowScorer scorer(options.variants, options.lights.size(), options.scoring);
   CourseRunOptions run = EvaluationCourseRun(options.world, options.out_dir, options.course_seed,
                                              options.vehicle_yaml, options.progress);
   run.record = true;  // the drive, for `lagr replay`
   run.observers = {&scorer};
+  run.light_variants = options.lights;
   const CourseRunOutput out = RunCourse(run);
   FixedDriveEvaluation result;
   result.drive = RunOneOf(out, scorer.drive().scores());
-  for (const Evaluator& e : scorer.evaluators()) result.variants.push_back(e.scores());
+  result.variants = scorer.Scores(0);
+  for (std::size_t l = 0; l < options.lights.size(); ++l) result.light_variants.push_back(scorer.Scores(1 + l));
+  if (!out.results.runs.empty()) result.drive_lighting = out.results.runs.front().lighting;
   result.log_path = out.out_dir + "/robot_log.db";
   return result;
 }
 
 nlohmann::json FixedDriveToJson(const FixedDriveOptions& o, const FixedDriveEvaluation& e) {
+  const bool with_lights = !o.lights.empty();
   nlohmann::json variants = nlohmann::json::array();
-  for (std::size_t k = 0; k < o.variants.size(); ++k) {
-    const LearnerVariant& v = o.variants[k];
-    nlohmann::json j = ScoresToJson(e.variants.at(k));
-    j["label"] = v.Label();
-    j["features"] = ToString(v.features);
-    j["accept_threshold"] = v.accept_threshold ? nlohmann::json(*v.accept_threshold) : nlohmann::json(nullptr);
-    variants.push_back(j);
-  }
-  return {{"world", o.world},
+  const auto add = [&](const std::string& light, const std::vector<EvaluationScores>& scores) {
+    for (std::size_t k = 0; k < o.variants.size(); ++k) {
+      const LearnerVariant& v = o.variants[k];
+      nlohmann::json j = ScoresToJson(scores.at(k));
+      j["label"] = v.Label();
+      j["features"] = ToString(v.features);
+      j["accept_threshold"] = v.accept_threshold ? nlohmann::json(*v.accept_threshold) : nlohmann::json(nullptr);
+      if (with_lights) j["light"] = light;
+      variants.push_back(j);
+    }
+  };
+  add("drive", e.variants);
+  for (std::size_t l = 0; l < o.lights.size(); ++l) add(o.lights[l].name, e.light_variants.at(l));
+  nlohmann::json out = {{"world", o.world},
           {"fixed_drive", true},
           {"points_per_frame", o.scoring.all_pixels ? nlohmann::json("all") : nlohmann::json(o.scoring.points_per_frame)},
           {"seed", o.scoring.seed},
@@ -125,6 +178,15 @@ nlohmann::json FixedDriveToJson(const FixedDriveOptions& o, const FixedDriveEval
           {"log", e.log_path},
           {"drive", ScoresToJson(e.drive.scores)},
           {"variants", variants}};
+  if (with_lights) {
+    nlohmann::json lights = nlohmann::json::array();
+    lights.push_back({{"name", "drive"}, {"lighting", ToJson(e.drive_lighting)}});
+    for (const LightVariant& l : o.lights) {
+      lights.push_back({{"name", l.name}, {"lighting", ToJson(l.Apply(e.drive_lighting))}});
+    }
+    out["lights"] = lights;
+  }
+  return out;
 }
 
 std::string FixedDriveMarkdown(const FixedDriveOptions& o, const FixedDriveEvaluation& e) {
@@ -137,12 +199,27 @@ std::string FixedDriveMarkdown(const FixedDriveOptions& o, const FixedDriveEvalu
       o.scoring.all_pixels ? std::string("every scorable pixel")
                            : fmt::format("{} random scorable pixel(s) per left image and frame, seed {}",
                                          o.scoring.points_per_frame, o.scoring.seed));
+  if (!o.lights.empty()) {
+    md += fmt::format("## Light: drive (the drive's own images: {})\n\n", Describe(e.drive_lighting));
+  }
   md += Table7Header();
   md += Table7Row("(the drive's own learner)", FeatureSetting::kAll, e.drive.scores);
   for (std::size_t k = 0; k < o.variants.size(); ++k) {
     md += Table7Row(o.variants[k].Label(), o.variants[k].features, e.variants.at(k));
   }
   md += "\n";
+  for (std::size_t l = 0; l < o.lights.size(); ++l) {
+    md += fmt::format("## Light: {} ({})\n\n", o.lights[l].name, Describe(o.lights[l].Apply(e.drive_lighting)));
+    md += fmt::format("The same drive's camera ticks rendered again under this light at the same true camera poses "
+                      "(the drive's light: {}); each setting learned and classified on those images with the drive's "
+                      "navigation readings, scored on the same points.\n\n",
+                      Describe(e.drive_lighting));
+    md += Table7Header();
+    for (std::size_t k = 0; k < o.variants.size(); ++k) {
+      md += Table7Row(o.variants[k].Label(), o.variants[k].features, e.light_variants.at(l).at(k));
+    }
+    md += "\n";
+  }
   md += SummaryTableMarkdown(e.drive.scores);
   return md;
 }

@@ -13,12 +13,21 @@
 // classes are scored against the same left-eye truth of that tick, with the
 // same seeded pixel draw, so all settings score the same points. The drive
 // itself is recorded (robot_log.db, `lagr replay` checks it).
+//
+// Light variants (`--light-variants`, tools/course/light_variant.h): every
+// camera tick of the drive is also rendered under each variant's light at the
+// same true camera poses (CourseSimulation; the true labels are checked to be
+// the same), and each variant has its own shadow stacks, one per learner
+// setting, fed the drive's stream with that light's images in place of the
+// drive's (the same navigation readings, the same ticks), scored against the
+// same truth with the same draw. The drive itself stays under the world's light.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "tools/course/light_variant.h"
 #include "tools/eval/evaluation.h"
 
 namespace lagr::tools {
@@ -41,6 +50,7 @@ struct FixedDriveOptions {
   std::string world = "field";
   std::string out_dir;        // the drive's results.json and robot_log.db
   std::vector<LearnerVariant> variants;
+  std::vector<LightVariant> lights;  // none: the drive's images only
   EvaluationOptions scoring;
   std::optional<uint64_t> course_seed;
   std::string vehicle_yaml;
@@ -52,13 +62,19 @@ struct FixedDriveOptions {
 struct FixedDriveEvaluation {
   CourseEvaluation drive;                  // the drive, and its learner's own scores
   std::vector<EvaluationScores> variants;  // per FixedDriveOptions::variants
+  // Per FixedDriveOptions::lights, per FixedDriveOptions::variants.
+  std::vector<std::vector<EvaluationScores>> light_variants;
+  sim::Lighting drive_lighting;            // the drive's (run 1's) light
   std::string log_path;
 };
 
 FixedDriveEvaluation EvaluateFixedDrive(const FixedDriveOptions& options);
 
 // eval.json of a fixed drive: the drive's scores and per variant its label,
-// features, threshold and scores; and the Table 7 layout as Markdown.
+// features, threshold and scores; and the Table 7 layout as Markdown. With
+// light variants every entry of `variants` also has `light` ("drive": the
+// drive's own images; else the light variant's name), `lights` gives each
+// variant's lighting, and the Markdown has one Table 7 block per light.
 nlohmann::json FixedDriveToJson(const FixedDriveOptions& options, const FixedDriveEvaluation& e);
 std::string FixedDriveMarkdown(const FixedDriveOptions& options, const FixedDriveEvaluation& e);
 

@@ -1,11 +1,13 @@
 // `lagr eval WORLD --out DIR [--points-per-frame N|all] [--features SETTING|ablation]
-//             [--seed N] [--vehicle FILE] [--fixed-drive [--thresholds T1,T2,...]]`
+//             [--seed N] [--vehicle FILE] [--fixed-drive [--thresholds T1,T2,...]
+//             [--light-variants LIST]]`
 // Evaluation against true labels (§5): the course driven once by the learner
 // from an empty start, N random scorable pixels of every left image compared
 // with the truth (tools/eval/evaluation.h). Writes DIR/eval.json and DIR/eval.md
 // (the paper's Tables 1-6; with --features ablation every setting, each in
 // DIR/<setting>/, and Table 7). With --fixed-drive the course is driven once
-// and every setting scored on its frames (tools/eval/fixed_drive.h).
+// and every setting scored on its frames (tools/eval/fixed_drive.h), also
+// under other lights with --light-variants (tools/course/light_variant.h).
 #include <chrono>
 
 #include <fmt/format.h>
@@ -68,6 +70,7 @@ CommandRun SetUpEval(CLI::App& app) {
     bool quiet = false;
     bool fixed_drive = false;
     std::vector<double> thresholds;
+    std::string light_variants;
   };
   auto args = std::make_shared<Args>();
   app.add_option("world", args->world, "World file or name in worlds/")->required();
@@ -90,6 +93,11 @@ CommandRun SetUpEval(CLI::App& app) {
                  "(default: the vehicle file's)")
       ->delimiter(',')
       ->needs(fixed);
+  app.add_option("--light-variants", args->light_variants,
+                 "With --fixed-drive: also render every camera tick under these lights and score each setting on "
+                 "those images, e.g. world,shadows,overcast (terms: world; shadows, no-shadows, overcast, "
+                 "overcast=X, AZ/EL joined by '+'; docs/evaluation.md)")
+      ->needs(fixed);
   return [args]() {
     EvaluationOptions scoring;
     scoring.seed = args->seed;
@@ -105,6 +113,8 @@ CommandRun SetUpEval(CLI::App& app) {
       }
     }
     scoring.Validate();
+    const std::vector<LightVariant> lights =
+        args->light_variants.empty() ? std::vector<LightVariant>{} : ParseLightVariants(args->light_variants);
     std::vector<FeatureSetting> settings;
     const bool ablation = args->features == "ablation";
     if (ablation) {
@@ -118,6 +128,7 @@ CommandRun SetUpEval(CLI::App& app) {
       o.world = args->world;
       o.out_dir = args->out;
       o.variants = VariantGrid(settings, args->thresholds);
+      o.lights = lights;
       o.scoring = scoring;
       o.vehicle_yaml = args->vehicle;
       o.progress = !args->quiet;
@@ -127,6 +138,13 @@ CommandRun SetUpEval(CLI::App& app) {
       for (std::size_t k = 0; k < o.variants.size(); ++k) {
         fmt::print("{} ({}): {}\n", args->world, o.variants[k].Label(), SummaryLine(e.variants[k]));
       }
+      for (std::size_t l = 0; l < o.lights.size(); ++l) {
+        for (std::size_t k = 0; k < o.variants.size(); ++k) {
+          fmt::print("{} ({}, light {}): {}\n", args->world, o.variants[k].Label(), o.lights[l].name,
+                     SummaryLine(e.light_variants[l][k]));
+        }
+      }
+      if (!o.lights.empty()) fmt::print("drive with every light's renders and stacks: wall {:.0f} s\n", e.drive.wall_s);
       WriteFileAtomically(args->out + "/eval.json", FixedDriveToJson(o, e).dump(2) + "\n");
       WriteFileAtomically(args->out + "/eval.md", FixedDriveMarkdown(o, e));
       fmt::print("wrote {0}/eval.json, {0}/eval.md; the drive: {1}\n", args->out, e.log_path);
