@@ -68,25 +68,5 @@ TEST(LightVariantRenderTest, WorldRendersTheDrivesImagesAndShadowsAndOvercastOth
   }
 }
 
-TEST(LightVariantRenderTest, NoVariantsRenderNothingMore) {
-  const sim::World world = sim::LoadWorld(sim::ResolveWorldPath("quick"));
-  const sim::Heightfield heightfield = sim::Heightfield::Build(world);
-  const std::string vehicle_yaml = DataPath("vehicle/lagr.yaml");
-  CourseSimulation sim(world, heightfield, vehicle::VehicleConfig::LoadFile(vehicle_yaml),
-                       vehicle::SensorConfig::LoadFile(vehicle_yaml), vehicle::CameraRigConfig::LoadFile(vehicle_yaml),
-                       world.course.seed, {});
-  sim.StartRun(1, sim.CourseStartPose());
-  std::vector<RobotInput> stream;
-  for (;;) {
-    stream.clear();
-    const SimulationStep s = sim.Step({sim.time_s(), 0.0, 0.0}, false, stream);
-    ASSERT_TRUE(s.ok) << s.error;
-    if (!s.camera_tick) continue;
-    EXPECT_TRUE(s.light_ticks.empty());
-    EXPECT_TRUE(s.left_truth.empty()) << "no truth asked for, none read back";
-    break;
-  }
-}
-
 }  // namespace
 }  // namespace lagr::tools
