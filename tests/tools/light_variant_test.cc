@@ -21,7 +21,8 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(LightVariantTest, EntriesAreNamedAndChangeOnlyTheirTerms) {
-  const std::vector<LightVariant> v = ParseLightVariants("world,shadows,overcast,overcast=0.5+no-shadows,200/25+shadows");
+  const std::vector<LightVariant> v =
+      ParseLightVariants("world,shadows,overcast,overcast=0.5+no-shadows,200/25+shadows");
   ASSERT_EQ(v.size(), 5u);
   EXPECT_EQ(v[0].name, "world");
   EXPECT_EQ(v[4].name, "200/25+shadows");

@@ -111,7 +111,9 @@ class ShadowScorer : public CourseObserver {
         const RobotInput input(tick);
         for (auto& s : set.stacks) s->Receive(input);
       }
-      for (std::size_t k = 0; k < set.stacks.size(); ++k) ScoreCameraTick(*set.stacks[k], *v.left_truth, set.evaluators[k]);
+      for (std::size_t k = 0; k < set.stacks.size(); ++k) {
+        ScoreCameraTick(*set.stacks[k], *v.left_truth, set.evaluators[k]);
+      }
     }
   }
 
