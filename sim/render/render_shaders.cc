@@ -101,10 +101,8 @@ uniform float u_jitter_scale;
 out vec3 v_pos;
 out vec3 v_normal;
 out vec3 v_jitter;
-out vec3 v_shadow;
 void main() {
   v_pos = a_pos;
-  v_shadow = ShadowCoord(a_pos);
   v_normal = a_normal;
   // The colour variation is metres-long: sampled per vertex, not per pixel.
   v_jitter = textureLod(u_jitter_field, a_pos.xy * u_jitter_scale, 0.0).rgb * 2.0 - 1.0;
@@ -115,7 +113,6 @@ void main() {
 in vec3 v_pos;
 in vec3 v_normal;
 in vec3 v_jitter;
-in vec3 v_shadow;
 uniform usampler2D u_ground_ids;   // per heightfield vertex: material id, 0, jitter x 1000
 uniform vec2 u_grid_min;
 uniform float u_grid_res;
@@ -124,7 +121,18 @@ uniform vec2 u_true_min;
 uniform float u_true_cell;
 uniform sampler2DArray u_textures;
 uniform float u_tex_scale;
+// The ground's static sun visibility, baked once per sun from the shadow map
+// (Renderer::SetLighting) over the world's x, y and mipmapped: a distant
+// fragment reads a coarse level, the average over its footprint, where a
+// shadow map look-up would jump across a large texture.
+uniform sampler2D u_ground_vis;
+uniform vec2 u_ground_vis_min;
+uniform vec2 u_ground_vis_scale;
 void main() {
+  // Looked up in uniform control flow (u_shadows is a uniform), where the
+  // mip level's derivatives are defined.
+  float ground_vis = 1.0;
+  if (u_shadows) ground_vis = texture(u_ground_vis, (v_pos.xy - u_ground_vis_min) * u_ground_vis_scale).r;
   ivec2 size = textureSize(u_ground_ids, 0);
   // Nearest vertex, exactly as Heightfield::MaterialAt.
   ivec2 ij = clamp(ivec2(floor((v_pos.xy - u_grid_min) / u_grid_res + 0.5)), ivec2(0), size - 1);
@@ -134,7 +142,13 @@ void main() {
   vec3 albedo = texture(u_textures, vec3(v_pos.xy * u_tex_scale, float(id))).rgb;
   vec3 j = v_jitter;
   albedo *= max(vec3(0.1), 1.0 + jitter * (1.5 * j.r + 0.6 * (j - j.r)));
-  o_color = vec4(Shade(albedo, v_normal, v_pos, v_shadow), 1.0);
+  // As Shade, with the baked visibility in place of the shadow map's.
+  float diffuse = max(dot(normalize(v_normal), u_sun_dir), 0.0);
+  float visibility = 0.0;
+  if (!u_plain_light && diffuse > 0.0) {
+    visibility = ground_vis * CasterVisibility(v_pos);
+  }
+  o_color = vec4(ShadeVisible(albedo, diffuse, visibility), 1.0);
   // The class the true map gives this place (one truth), the material seen.
   ivec2 cell = clamp(ivec2(floor((v_pos.xy - u_true_min) / u_true_cell)), ivec2(0),
                      textureSize(u_true_classes, 0) - 1);
@@ -269,6 +283,27 @@ void main() {
     o_color = vec4(Shade(albedo, v_normal, v_pos, v_shadow), 1.0);
   }
   o_label = v_label;
+}
+)"};
+
+const ShaderSource kGroundVisibilityShader = {
+    "ground_visibility",
+    "#version 330 core\n" LAGR_SHADOW R"(
+layout(location = 0) in vec3 a_pos;
+uniform vec2 u_ground_vis_min;
+uniform vec2 u_ground_vis_scale;
+out vec3 v_shadow;
+void main() {
+  // Seen from straight above: the heightfield covers each x, y once.
+  v_shadow = ShadowCoord(a_pos);
+  gl_Position = vec4((a_pos.xy - u_ground_vis_min) * u_ground_vis_scale * 2.0 - 1.0, 0.0, 1.0);
+}
+)",
+    "#version 330 core\n" LAGR_SHADOW R"(
+in vec3 v_shadow;
+layout(location = 0) out vec4 o_visibility;
+void main() {
+  o_visibility = vec4(SunVisibilityAt(v_shadow));
 }
 )"};
 

@@ -1,6 +1,7 @@
 // GLSL 3.30 core sources of the renderer's programs, and a small compile/link
-// helper. Every program writes colour to target 0 and (material id, TrueClass)
-// to integer target 1 in the same pass, so labels match colour per pixel.
+// helper. Every program drawing a view writes colour to target 0 and (material
+// id, TrueClass) to integer target 1 in the same pass, so labels match colour
+// per pixel.
 #pragma once
 
 #include <string>
@@ -17,6 +18,8 @@ extern const ShaderSource kTerrainShader;
 extern const ShaderSource kBladeShader;
 extern const ShaderSource kSolidShader;
 extern const ShaderSource kSkyShader;
+// Bakes the ground's sun visibility from the shadow map into an x, y texture.
+extern const ShaderSource kGroundVisibilityShader;
 
 // Compiles and links; throws std::runtime_error with the GL info log. Returns
 // the program name. Needs a current context.

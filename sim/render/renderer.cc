@@ -27,9 +27,11 @@ namespace {
 
 const void* Offset(size_t bytes) { return reinterpret_cast<const void*>(bytes); }
 
-// Texture unit of the shadow map (0, 1, 3 and 4 hold the material textures,
-// the ground ids, the jitter field and the true classes).
+// Texture units of the shadow map and of the ground's baked visibility (0, 1,
+// 3 and 4 hold the material textures, the ground ids, the jitter field and the
+// true classes).
 constexpr int kShadowUnit = 5;
+constexpr int kGroundVisUnit = 6;
 
 // Under a full overcast, the share of the sun's direct light that reaches a
 // level surface as the sky's diffuse light (the rest is absorbed and sent back
@@ -138,6 +140,7 @@ void RendererOptions::Validate() const { Declaration().Validate(*this); }
 struct Renderer::Gpu {
   // Programs and their uniform locations.
   GLuint terrain_program = 0, blade_program = 0, solid_program = 0, sky_program = 0;
+  GLuint ground_vis_program = 0;
   // Geometry.
   GLuint terrain_vao = 0, terrain_vbo = 0, terrain_ibo = 0;
   GLuint blade_vao = 0, blade_vbo = 0;
@@ -178,7 +181,12 @@ struct Renderer::Gpu {
   // Light, and the shadow map of the static scene for its sun.
   Lighting lighting;
   Eigen::AlignedBox3f scene_box;  // everything drawn, world frame
+  Eigen::AlignedBox3f terrain_box;  // the terrain, world frame
   GLuint shadow_fbo = 0, shadow_map = 0;
+  // The terrain's sun visibility from the shadow map, baked per sun over x, y
+  // (square texels, as fine as the map's) and mipmapped, which the terrain
+  // shader samples instead of the map.
+  GLuint ground_vis_fbo = 0, ground_vis = 0;
   bool shadow_map_valid = false;
   Eigen::Vector3d shadow_sun_dir_W = Eigen::Vector3d::Zero();  // the sun the map was drawn for
   Eigen::Matrix4f light_view_proj = Eigen::Matrix4f::Identity();
@@ -186,7 +194,8 @@ struct Renderer::Gpu {
   float shadow_bias = 0.0f;
 
   // The scene's textures on their units, for a view or the shadow map (which
-  // is the target of its own pass: `with_shadow_map` false leaves its unit empty).
+  // is the target of its own pass: `with_shadow_map` false leaves its unit and
+  // the ground visibility's empty).
   void BindSceneTextures(bool with_shadow_map) const {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D_ARRAY, texture_array);
@@ -198,6 +207,8 @@ struct Renderer::Gpu {
     glBindTexture(GL_TEXTURE_2D, true_classes);
     glActiveTexture(GL_TEXTURE0 + kShadowUnit);
     glBindTexture(GL_TEXTURE_2D, with_shadow_map ? shadow_map : 0);
+    glActiveTexture(GL_TEXTURE0 + kGroundVisUnit);
+    glBindTexture(GL_TEXTURE_2D, with_shadow_map ? ground_vis : 0);
     glActiveTexture(GL_TEXTURE0);
   }
 
@@ -391,11 +402,82 @@ struct Renderer::Gpu {
     glUseProgram(0);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    BakeGroundVisibility(n);
     glFinish();
     const GLenum err = glGetError();
     if (err != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x} while drawing the shadow map", err));
     shadow_map_valid = true;
     shadow_sun_dir_W = sun_W;
+  }
+
+  // The terrain's sun visibility, as its fragments would look it up in the
+  // shadow map, drawn from straight above at the finest terrain into an 8-bit
+  // x, y texture of n texels along the terrain's longer side, then
+  // mipmapped. Needs the shadow map drawn and its uniforms set.
+  void BakeGroundVisibility(int n) {
+    const Eigen::Vector2f lo = terrain_box.min().head<2>(), extent = terrain_box.sizes().head<2>();
+    const float texel_m = extent.maxCoeff() / static_cast<float>(n);
+    const int w = std::max(1, static_cast<int>(std::ceil(extent.x() / texel_m)));
+    const int h = std::max(1, static_cast<int>(std::ceil(extent.y() / texel_m)));
+    const Eigen::Vector2f scale(1.0f / (static_cast<float>(w) * texel_m), 1.0f / (static_cast<float>(h) * texel_m));
+    if (ground_vis_fbo == 0) {
+      glGenFramebuffers(1, &ground_vis_fbo);
+      glGenTextures(1, &ground_vis);
+      glBindTexture(GL_TEXTURE_2D, ground_vis);
+      int levels = 1;
+      while ((std::max(w, h) >> levels) > 0) ++levels;
+      glTexStorage2D(GL_TEXTURE_2D, levels, GL_R8, w, h);
+      // Bilinear within the nearest level, as the material textures: half
+      // trilinear's reads, and visibility is smooth enough not to show the
+      // step between levels.
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      glBindFramebuffer(GL_FRAMEBUFFER, ground_vis_fbo);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, ground_vis, 0);
+      const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+      if (status != GL_FRAMEBUFFER_COMPLETE) {
+        throw std::runtime_error(fmt::format("ground visibility framebuffer incomplete: 0x{:x}", status));
+      }
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+    glBindTexture(GL_TEXTURE_2D, shadow_map);
+    glActiveTexture(GL_TEXTURE0);
+    glBindFramebuffer(GL_FRAMEBUFFER, ground_vis_fbo);
+    const GLenum buffer = GL_COLOR_ATTACHMENT0;
+    glDrawBuffers(1, &buffer);
+    glViewport(0, 0, w, h);
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(ground_vis_program);
+    glUniform1i(glGetUniformLocation(ground_vis_program, "u_shadow_map"), kShadowUnit);
+    glUniform1i(glGetUniformLocation(ground_vis_program, "u_shadows"), 1);
+    glUniformMatrix4fv(glGetUniformLocation(ground_vis_program, "u_light_view_proj"), 1, GL_FALSE, light_view_proj.data());
+    glUniform2fv(glGetUniformLocation(ground_vis_program, "u_shadow_step"), 1, shadow_step.data());
+    glUniform1f(glGetUniformLocation(ground_vis_program, "u_shadow_bias"), shadow_bias);
+    for (GLuint p : {ground_vis_program, terrain_program}) {
+      glUseProgram(p);
+      glUniform2fv(glGetUniformLocation(p, "u_ground_vis_min"), 1, lo.data());
+      glUniform2fv(glGetUniformLocation(p, "u_ground_vis_scale"), 1, scale.data());
+    }
+    glUseProgram(ground_vis_program);
+    const GLfloat lit[4] = {1, 1, 1, 1};
+    glClearBufferfv(GL_COLOR, 0, lit);
+    glBindVertexArray(terrain_vao);
+    for (const TerrainMesh::Chunk& c : terrain.chunks) {
+      glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(c.count[0]), GL_UNSIGNED_INT,
+                               Offset(c.first[0] * sizeof(uint32_t)), c.base_vertex[0]);
+    }
+    glBindVertexArray(0);
+    glUseProgram(0);
+    glEnable(GL_DEPTH_TEST);
+    glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, ground_vis);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, 0);
   }
 
   Target& EnsureTarget(int slot, int w, int h) {
@@ -437,6 +519,7 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   g.blade_program = CompileProgram(kBladeShader);
   g.solid_program = CompileProgram(kSolidShader);
   g.sky_program = CompileProgram(kSkyShader);
+  g.ground_vis_program = CompileProgram(kGroundVisibilityShader);
 
   // Textures: one layer per material, then the canopy layer.
   const int n_materials = static_cast<int>(world.materials.size());
@@ -572,7 +655,8 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   glBindVertexArray(0);
 
   // What the shadow map must cover: everything drawn.
-  for (const TerrainMesh::Chunk& c : g.terrain.chunks) g.scene_box.extend(c.box);
+  for (const TerrainMesh::Chunk& c : g.terrain.chunks) g.terrain_box.extend(c.box);
+  g.scene_box = g.terrain_box;
   for (const VegetationTile& t : g.vegetation.tiles) g.scene_box.extend(t.box);
   for (const SolidInstance& i : g.solids.instances) {
     const float r = 0.5f * std::hypot(i.size_layer[0], i.size_layer[1]);
@@ -594,6 +678,7 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   glUniform2fv(glGetUniformLocation(g.terrain_program, "u_grid_min"), 1, g.grid_min.data());
   glUniform1f(glGetUniformLocation(g.terrain_program, "u_grid_res"), g.grid_res);
   glUniform1i(glGetUniformLocation(g.terrain_program, "u_true_classes"), 4);
+  glUniform1i(glGetUniformLocation(g.terrain_program, "u_ground_vis"), kGroundVisUnit);
   glUniform2fv(glGetUniformLocation(g.terrain_program, "u_true_min"), 1, g.true_min.data());
   glUniform1f(glGetUniformLocation(g.terrain_program, "u_true_cell"), g.true_cell);
   glUniform1f(glGetUniformLocation(g.terrain_program, "u_tex_scale"), static_cast<float>(1.0 / options_.ground_texture_m));
@@ -623,14 +708,18 @@ Renderer::~Renderer() {
   const auto gl = gl_.owns_lock() ? std::move(gl_) : LockGl();  // views left in flight are dropped
   context_->MakeCurrent();
   Gpu& g = *gpu_;
-  for (GLuint p : {g.terrain_program, g.blade_program, g.solid_program, g.sky_program}) glDeleteProgram(p);
+  for (GLuint p : {g.terrain_program, g.blade_program, g.solid_program, g.sky_program, g.ground_vis_program}) {
+    glDeleteProgram(p);
+  }
   GLuint vaos[] = {g.terrain_vao, g.blade_vao, g.solid_vao, g.sky_vao};
   glDeleteVertexArrays(4, vaos);
   GLuint buffers[] = {g.terrain_vbo, g.terrain_ibo, g.blade_vbo, g.solid_vbo, g.solid_ibo, g.solid_instances};
   glDeleteBuffers(6, buffers);
-  GLuint textures[] = {g.texture_array, g.ground_ids, g.jitter_field, g.true_classes, g.shadow_map};
-  glDeleteTextures(5, textures);
-  if (g.shadow_fbo != 0) glDeleteFramebuffers(1, &g.shadow_fbo);
+  GLuint textures[] = {g.texture_array, g.ground_ids, g.jitter_field, g.true_classes, g.shadow_map, g.ground_vis};
+  glDeleteTextures(6, textures);
+  for (GLuint fbo : {g.shadow_fbo, g.ground_vis_fbo}) {
+    if (fbo != 0) glDeleteFramebuffers(1, &fbo);
+  }
   for (const Gpu::Target& t : g.targets) {
     if (t.fbo == 0) continue;
     GLuint rbs[] = {t.color_rb, t.label_rb, t.depth_rb};

@@ -16,9 +16,14 @@
 // sky_color, raised by overcast) and a sky gradient. With shadows on, a
 // shadow map of the static scene is drawn once per sun direction (an
 // orthographic depth image seen from the sun, over the whole world) and kept
-// between frames; each fragment facing the sun then looks the sun up in it
-// with two bilinear depth comparisons (a soft edge `shadow_softness_m` wide), so a
-// frame pays only the look-ups. The vehicle is not drawn, and so is not in the
+// between frames; each fragment of solids facing the sun (each blade vertex)
+// then looks the sun up in it with two bilinear depth comparisons (a soft edge
+// `shadow_softness_m` wide), so a frame pays only the look-ups. The terrain,
+// most of a frame's pixels, looks up instead the same visibility baked per sun
+// into a mipmapped 8-bit x, y texture as fine as the map (from straight
+// above, at the finest terrain): one bilinear look-up in a level that suits the
+// fragment's footprint, where a look-up in the large map misses llvmpipe's
+// texture cache at a distance. The vehicle is not drawn, and so is not in the
 // map; its shadow comes from a box given with each view (ShadowCaster, its
 // chassis at that frame's pose: sim/render/shadow_caster.h) that every
 // fragment facing the sun tests its sun ray against, a few ALU operations
