@@ -93,6 +93,18 @@ GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type, 
   return t;
 }
 
+// Where a program keeps the shadow caster's uniforms (render_shaders.cc
+// LAGR_CASTER).
+struct CasterUniforms {
+  GLint enabled = -1, center = -1, normals = -1, reach = -1, R_BW = -1, face = -1, inv_dir = -1, soft = -1;
+  static CasterUniforms Of(GLuint p) {
+    return {glGetUniformLocation(p, "u_caster"),         glGetUniformLocation(p, "u_caster_center"),
+            glGetUniformLocation(p, "u_caster_normals"), glGetUniformLocation(p, "u_caster_reach"),
+            glGetUniformLocation(p, "u_caster_R_BW"),    glGetUniformLocation(p, "u_caster_face"),
+            glGetUniformLocation(p, "u_caster_inv_dir"), glGetUniformLocation(p, "u_caster_soft")};
+  }
+};
+
 }  // namespace
 
 const Settings<RendererOptions>& RendererOptions::Declaration() {
@@ -141,6 +153,8 @@ struct Renderer::Gpu {
   // Programs and their uniform locations.
   GLuint terrain_program = 0, blade_program = 0, solid_program = 0, sky_program = 0;
   GLuint ground_vis_program = 0;
+  // The caster's uniforms in each lit program, set per view: looked up once.
+  std::array<std::pair<GLuint, CasterUniforms>, 3> caster_uniforms;
   // Geometry.
   GLuint terrain_vao = 0, terrain_vbo = 0, terrain_ibo = 0;
   GLuint blade_vao = 0, blade_vbo = 0;
@@ -262,9 +276,9 @@ struct Renderer::Gpu {
   // flight keep theirs.
   void ApplyCaster(const std::optional<ShadowCaster>& caster, const RendererOptions& options) const {
     if (!caster) {
-      for (GLuint p : {terrain_program, blade_program, solid_program}) {
+      for (const auto& [p, u] : caster_uniforms) {
         glUseProgram(p);
-        glUniform1i(glGetUniformLocation(p, "u_caster"), 0);
+        glUniform1i(u.enabled, 0);
       }
       return;
     }
@@ -298,16 +312,16 @@ struct Renderer::Gpu {
     const Eigen::Matrix3f normals_f = normals.cast<float>(), R_BW_f = R_BW.cast<float>();
     // Half the soft edge: the shadow map's width (smoothstep needs it positive).
     const float soft = static_cast<float>(std::max(0.5 * options.shadow_softness_m, 1e-4));
-    for (GLuint p : {terrain_program, blade_program, solid_program}) {
+    for (const auto& [p, u] : caster_uniforms) {
       glUseProgram(p);
-      glUniform1i(glGetUniformLocation(p, "u_caster"), 1);
-      glUniform3fv(glGetUniformLocation(p, "u_caster_center"), 1, center.data());
-      glUniformMatrix3fv(glGetUniformLocation(p, "u_caster_normals"), 1, GL_FALSE, normals_f.data());
-      glUniform3fv(glGetUniformLocation(p, "u_caster_reach"), 1, reach_f.data());
-      glUniformMatrix3fv(glGetUniformLocation(p, "u_caster_R_BW"), 1, GL_FALSE, R_BW_f.data());
-      glUniform3fv(glGetUniformLocation(p, "u_caster_face"), 1, face_f.data());
-      glUniform3fv(glGetUniformLocation(p, "u_caster_inv_dir"), 1, inv_dir_f.data());
-      glUniform1f(glGetUniformLocation(p, "u_caster_soft"), soft);
+      glUniform1i(u.enabled, 1);
+      glUniform3fv(u.center, 1, center.data());
+      glUniformMatrix3fv(u.normals, 1, GL_FALSE, normals_f.data());
+      glUniform3fv(u.reach, 1, reach_f.data());
+      glUniformMatrix3fv(u.R_BW, 1, GL_FALSE, R_BW_f.data());
+      glUniform3fv(u.face, 1, face_f.data());
+      glUniform3fv(u.inv_dir, 1, inv_dir_f.data());
+      glUniform1f(u.soft, soft);
     }
   }
 
@@ -520,6 +534,9 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   g.solid_program = CompileProgram(kSolidShader);
   g.sky_program = CompileProgram(kSkyShader);
   g.ground_vis_program = CompileProgram(kGroundVisibilityShader);
+  g.caster_uniforms = {{{g.terrain_program, CasterUniforms::Of(g.terrain_program)},
+                        {g.blade_program, CasterUniforms::Of(g.blade_program)},
+                        {g.solid_program, CasterUniforms::Of(g.solid_program)}}};
 
   // Textures: one layer per material, then the canopy layer.
   const int n_materials = static_cast<int>(world.materials.size());
