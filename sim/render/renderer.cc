@@ -86,7 +86,7 @@ GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type, 
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal), w, h, 0, format, type, data);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter == GL_LINEAR_MIPMAP_LINEAR ? GL_LINEAR : filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter == GL_NEAREST ? GL_NEAREST : GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
   if (filter == GL_LINEAR_MIPMAP_LINEAR) glGenerateMipmap(GL_TEXTURE_2D);
@@ -240,6 +240,16 @@ struct Renderer::Gpu {
       drawn += static_cast<int>(b.count);
     }
     return drawn;
+  }
+
+  // Every terrain chunk at its finest level, with the current program.
+  void DrawFinestTerrain() const {
+    glBindVertexArray(terrain_vao);
+    for (const TerrainMesh::Chunk& c : terrain.chunks) {
+      glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(c.count[0]), GL_UNSIGNED_INT,
+                               Offset(c.first[0] * sizeof(uint32_t)), c.base_vertex[0]);
+    }
+    glBindVertexArray(0);
   }
 
   // Sets every program's light uniforms, redrawing the shadow map first when
@@ -407,12 +417,7 @@ struct Renderer::Gpu {
       glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 5, static_cast<GLsizei>(t.count), t.first);
     }
     glUseProgram(terrain_program);
-    glBindVertexArray(terrain_vao);
-    for (const TerrainMesh::Chunk& c : terrain.chunks) {
-      glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(c.count[0]), GL_UNSIGNED_INT,
-                               Offset(c.first[0] * sizeof(uint32_t)), c.base_vertex[0]);
-    }
-    glBindVertexArray(0);
+    DrawFinestTerrain();
     glUseProgram(0);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -436,18 +441,11 @@ struct Renderer::Gpu {
     const Eigen::Vector2f scale(1.0f / (static_cast<float>(w) * texel_m), 1.0f / (static_cast<float>(h) * texel_m));
     if (ground_vis_fbo == 0) {
       glGenFramebuffers(1, &ground_vis_fbo);
-      glGenTextures(1, &ground_vis);
-      glBindTexture(GL_TEXTURE_2D, ground_vis);
-      int levels = 1;
-      while ((std::max(w, h) >> levels) > 0) ++levels;
-      glTexStorage2D(GL_TEXTURE_2D, levels, GL_R8, w, h);
       // Bilinear within the nearest level, as the material textures: half
       // trilinear's reads, and visibility is smooth enough not to show the
-      // step between levels.
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      // step between levels. The levels below 0 come with each bake.
+      ground_vis = MakeTexture2D(GL_R8, w, h, GL_RED, GL_UNSIGNED_BYTE, nullptr, GL_LINEAR_MIPMAP_NEAREST,
+                                 GL_CLAMP_TO_EDGE);
       glBindFramebuffer(GL_FRAMEBUFFER, ground_vis_fbo);
       glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, ground_vis, 0);
       const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
@@ -478,12 +476,7 @@ struct Renderer::Gpu {
     glUseProgram(ground_vis_program);
     const GLfloat lit[4] = {1, 1, 1, 1};
     glClearBufferfv(GL_COLOR, 0, lit);
-    glBindVertexArray(terrain_vao);
-    for (const TerrainMesh::Chunk& c : terrain.chunks) {
-      glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(c.count[0]), GL_UNSIGNED_INT,
-                               Offset(c.first[0] * sizeof(uint32_t)), c.base_vertex[0]);
-    }
-    glBindVertexArray(0);
+    DrawFinestTerrain();
     glUseProgram(0);
     glEnable(GL_DEPTH_TEST);
     glActiveTexture(GL_TEXTURE0 + kShadowUnit);
