@@ -135,7 +135,9 @@ const Settings<RendererOptions>& RendererOptions::Declaration() {
     s.Field("draw_vegetation", &O::draw_vegetation, "draw grass and brush blades");
     s.Section(&O::vegetation_cores);
     s.Field("shadow_map_px", &O::shadow_map_px, Range::Closed(256, 8192), "px",
-            "shadow map side, when the lighting has shadows", IntRule::PowerOfTwo());
+            "shadow map side, and the baked ground visibility's along the terrain's longer side, when the "
+            "lighting has shadows",
+            IntRule::PowerOfTwo());
     s.Field("shadow_softness_m", &O::shadow_softness_m, Range::Closed(0, 1), "m",
             "width of a shadow's soft edge on the ground");
     s.Field("shadow_bias_m", &O::shadow_bias_m, Range::Closed(0, 1), "m", "depth bias against self-shadowing");

@@ -79,7 +79,7 @@ struct RendererOptions {
   bool draw_vegetation = true;
   // Dense impassable patches: boundary band of blades + opaque core (render_scene.h).
   VegetationCoreOptions vegetation_cores;
-  int shadow_map_px = 2048;             // shadow map side, when the lighting has shadows
+  int shadow_map_px = 2048;             // shadow map side (and the ground visibility's), with shadows
   double shadow_softness_m = 0.06;      // width of a shadow's soft edge on the ground
   double shadow_bias_m = 0.04;          // depth bias against self-shadowing
 
