@@ -27,9 +27,11 @@ namespace {
 
 const void* Offset(size_t bytes) { return reinterpret_cast<const void*>(bytes); }
 
-// Texture unit of the shadow map (0, 1, 3 and 4 hold the material textures,
-// the ground ids, the jitter field and the true classes).
+// Texture units of the shadow map and of the ground's baked visibility (0, 1,
+// 3 and 4 hold the material textures, the ground ids, the jitter field and the
+// true classes).
 constexpr int kShadowUnit = 5;
+constexpr int kGroundVisUnit = 6;
 
 // Under a full overcast, the share of the sun's direct light that reaches a
 // level surface as the sky's diffuse light (the rest is absorbed and sent back
@@ -84,12 +86,24 @@ GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type, 
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal), w, h, 0, format, type, data);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter == GL_LINEAR_MIPMAP_LINEAR ? GL_LINEAR : filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter == GL_NEAREST ? GL_NEAREST : GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
   if (filter == GL_LINEAR_MIPMAP_LINEAR) glGenerateMipmap(GL_TEXTURE_2D);
   return t;
 }
+
+// Where a program keeps the shadow caster's uniforms (render_shaders.cc
+// LAGR_CASTER).
+struct CasterUniforms {
+  GLint enabled = -1, center = -1, normals = -1, reach = -1, R_BW = -1, face = -1, inv_dir = -1, soft = -1;
+  static CasterUniforms Of(GLuint p) {
+    return {glGetUniformLocation(p, "u_caster"),         glGetUniformLocation(p, "u_caster_center"),
+            glGetUniformLocation(p, "u_caster_normals"), glGetUniformLocation(p, "u_caster_reach"),
+            glGetUniformLocation(p, "u_caster_R_BW"),    glGetUniformLocation(p, "u_caster_face"),
+            glGetUniformLocation(p, "u_caster_inv_dir"), glGetUniformLocation(p, "u_caster_soft")};
+  }
+};
 
 }  // namespace
 
@@ -121,7 +135,9 @@ const Settings<RendererOptions>& RendererOptions::Declaration() {
     s.Field("draw_vegetation", &O::draw_vegetation, "draw grass and brush blades");
     s.Section(&O::vegetation_cores);
     s.Field("shadow_map_px", &O::shadow_map_px, Range::Closed(256, 8192), "px",
-            "shadow map side, when the lighting has shadows", IntRule::PowerOfTwo());
+            "shadow map side, and the baked ground visibility's along the terrain's longer side, when the "
+            "lighting has shadows",
+            IntRule::PowerOfTwo());
     s.Field("shadow_softness_m", &O::shadow_softness_m, Range::Closed(0, 1), "m",
             "width of a shadow's soft edge on the ground");
     s.Field("shadow_bias_m", &O::shadow_bias_m, Range::Closed(0, 1), "m", "depth bias against self-shadowing");
@@ -138,6 +154,9 @@ void RendererOptions::Validate() const { Declaration().Validate(*this); }
 struct Renderer::Gpu {
   // Programs and their uniform locations.
   GLuint terrain_program = 0, blade_program = 0, solid_program = 0, sky_program = 0;
+  GLuint ground_vis_program = 0;
+  // The caster's uniforms in each lit program, set per view: looked up once.
+  std::array<std::pair<GLuint, CasterUniforms>, 3> caster_uniforms;
   // Geometry.
   GLuint terrain_vao = 0, terrain_vbo = 0, terrain_ibo = 0;
   GLuint blade_vao = 0, blade_vbo = 0;
@@ -178,7 +197,12 @@ struct Renderer::Gpu {
   // Light, and the shadow map of the static scene for its sun.
   Lighting lighting;
   Eigen::AlignedBox3f scene_box;  // everything drawn, world frame
+  Eigen::AlignedBox3f terrain_box;  // the terrain, world frame
   GLuint shadow_fbo = 0, shadow_map = 0;
+  // The terrain's sun visibility from the shadow map, baked per sun over x, y
+  // (square texels, as fine as the map's) and mipmapped, which the terrain
+  // shader samples instead of the map.
+  GLuint ground_vis_fbo = 0, ground_vis = 0;
   bool shadow_map_valid = false;
   Eigen::Vector3d shadow_sun_dir_W = Eigen::Vector3d::Zero();  // the sun the map was drawn for
   Eigen::Matrix4f light_view_proj = Eigen::Matrix4f::Identity();
@@ -186,7 +210,8 @@ struct Renderer::Gpu {
   float shadow_bias = 0.0f;
 
   // The scene's textures on their units, for a view or the shadow map (which
-  // is the target of its own pass: `with_shadow_map` false leaves its unit empty).
+  // is the target of its own pass: `with_shadow_map` false leaves its unit and
+  // the ground visibility's empty).
   void BindSceneTextures(bool with_shadow_map) const {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D_ARRAY, texture_array);
@@ -198,6 +223,8 @@ struct Renderer::Gpu {
     glBindTexture(GL_TEXTURE_2D, true_classes);
     glActiveTexture(GL_TEXTURE0 + kShadowUnit);
     glBindTexture(GL_TEXTURE_2D, with_shadow_map ? shadow_map : 0);
+    glActiveTexture(GL_TEXTURE0 + kGroundVisUnit);
+    glBindTexture(GL_TEXTURE_2D, with_shadow_map ? ground_vis : 0);
     glActiveTexture(GL_TEXTURE0);
   }
 
@@ -215,6 +242,16 @@ struct Renderer::Gpu {
       drawn += static_cast<int>(b.count);
     }
     return drawn;
+  }
+
+  // Every terrain chunk at its finest level, with the current program.
+  void DrawFinestTerrain() const {
+    glBindVertexArray(terrain_vao);
+    for (const TerrainMesh::Chunk& c : terrain.chunks) {
+      glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(c.count[0]), GL_UNSIGNED_INT,
+                               Offset(c.first[0] * sizeof(uint32_t)), c.base_vertex[0]);
+    }
+    glBindVertexArray(0);
   }
 
   // Sets every program's light uniforms, redrawing the shadow map first when
@@ -251,9 +288,9 @@ struct Renderer::Gpu {
   // flight keep theirs.
   void ApplyCaster(const std::optional<ShadowCaster>& caster, const RendererOptions& options) const {
     if (!caster) {
-      for (GLuint p : {terrain_program, blade_program, solid_program}) {
+      for (const auto& [p, u] : caster_uniforms) {
         glUseProgram(p);
-        glUniform1i(glGetUniformLocation(p, "u_caster"), 0);
+        glUniform1i(u.enabled, 0);
       }
       return;
     }
@@ -287,16 +324,16 @@ struct Renderer::Gpu {
     const Eigen::Matrix3f normals_f = normals.cast<float>(), R_BW_f = R_BW.cast<float>();
     // Half the soft edge: the shadow map's width (smoothstep needs it positive).
     const float soft = static_cast<float>(std::max(0.5 * options.shadow_softness_m, 1e-4));
-    for (GLuint p : {terrain_program, blade_program, solid_program}) {
+    for (const auto& [p, u] : caster_uniforms) {
       glUseProgram(p);
-      glUniform1i(glGetUniformLocation(p, "u_caster"), 1);
-      glUniform3fv(glGetUniformLocation(p, "u_caster_center"), 1, center.data());
-      glUniformMatrix3fv(glGetUniformLocation(p, "u_caster_normals"), 1, GL_FALSE, normals_f.data());
-      glUniform3fv(glGetUniformLocation(p, "u_caster_reach"), 1, reach_f.data());
-      glUniformMatrix3fv(glGetUniformLocation(p, "u_caster_R_BW"), 1, GL_FALSE, R_BW_f.data());
-      glUniform3fv(glGetUniformLocation(p, "u_caster_face"), 1, face_f.data());
-      glUniform3fv(glGetUniformLocation(p, "u_caster_inv_dir"), 1, inv_dir_f.data());
-      glUniform1f(glGetUniformLocation(p, "u_caster_soft"), soft);
+      glUniform1i(u.enabled, 1);
+      glUniform3fv(u.center, 1, center.data());
+      glUniformMatrix3fv(u.normals, 1, GL_FALSE, normals_f.data());
+      glUniform3fv(u.reach, 1, reach_f.data());
+      glUniformMatrix3fv(u.R_BW, 1, GL_FALSE, R_BW_f.data());
+      glUniform3fv(u.face, 1, face_f.data());
+      glUniform3fv(u.inv_dir, 1, inv_dir_f.data());
+      glUniform1f(u.soft, soft);
     }
   }
 
@@ -382,20 +419,74 @@ struct Renderer::Gpu {
       glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 5, static_cast<GLsizei>(t.count), t.first);
     }
     glUseProgram(terrain_program);
-    glBindVertexArray(terrain_vao);
-    for (const TerrainMesh::Chunk& c : terrain.chunks) {
-      glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(c.count[0]), GL_UNSIGNED_INT,
-                               Offset(c.first[0] * sizeof(uint32_t)), c.base_vertex[0]);
-    }
-    glBindVertexArray(0);
+    DrawFinestTerrain();
     glUseProgram(0);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    BakeGroundVisibility(n);
     glFinish();
     const GLenum err = glGetError();
     if (err != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x} while drawing the shadow map", err));
     shadow_map_valid = true;
     shadow_sun_dir_W = sun_W;
+  }
+
+  // The terrain's sun visibility, as its fragments would look it up in the
+  // shadow map, drawn from straight above at the finest terrain into an 8-bit
+  // x, y texture of n texels along the terrain's longer side, then
+  // mipmapped. Needs the shadow map drawn and its uniforms set.
+  void BakeGroundVisibility(int n) {
+    const Eigen::Vector2f lo = terrain_box.min().head<2>(), extent = terrain_box.sizes().head<2>();
+    const float texel_m = extent.maxCoeff() / static_cast<float>(n);
+    const int w = std::max(1, static_cast<int>(std::ceil(extent.x() / texel_m)));
+    const int h = std::max(1, static_cast<int>(std::ceil(extent.y() / texel_m)));
+    const Eigen::Vector2f scale(1.0f / (static_cast<float>(w) * texel_m), 1.0f / (static_cast<float>(h) * texel_m));
+    if (ground_vis_fbo == 0) {
+      glGenFramebuffers(1, &ground_vis_fbo);
+      // Bilinear within the nearest level, as the material textures: half
+      // trilinear's reads, and visibility is smooth enough not to show the
+      // step between levels. The levels below 0 come with each bake.
+      ground_vis = MakeTexture2D(GL_R8, w, h, GL_RED, GL_UNSIGNED_BYTE, nullptr, GL_LINEAR_MIPMAP_NEAREST,
+                                 GL_CLAMP_TO_EDGE);
+      glBindFramebuffer(GL_FRAMEBUFFER, ground_vis_fbo);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, ground_vis, 0);
+      const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+      if (status != GL_FRAMEBUFFER_COMPLETE) {
+        throw std::runtime_error(fmt::format("ground visibility framebuffer incomplete: 0x{:x}", status));
+      }
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+    glBindTexture(GL_TEXTURE_2D, shadow_map);
+    glActiveTexture(GL_TEXTURE0);
+    glBindFramebuffer(GL_FRAMEBUFFER, ground_vis_fbo);
+    const GLenum buffer = GL_COLOR_ATTACHMENT0;
+    glDrawBuffers(1, &buffer);
+    glViewport(0, 0, w, h);
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(ground_vis_program);
+    glUniform1i(glGetUniformLocation(ground_vis_program, "u_shadow_map"), kShadowUnit);
+    glUniform1i(glGetUniformLocation(ground_vis_program, "u_shadows"), 1);
+    glUniformMatrix4fv(glGetUniformLocation(ground_vis_program, "u_light_view_proj"), 1, GL_FALSE, light_view_proj.data());
+    glUniform2fv(glGetUniformLocation(ground_vis_program, "u_shadow_step"), 1, shadow_step.data());
+    glUniform1f(glGetUniformLocation(ground_vis_program, "u_shadow_bias"), shadow_bias);
+    for (GLuint p : {ground_vis_program, terrain_program}) {
+      glUseProgram(p);
+      glUniform2fv(glGetUniformLocation(p, "u_ground_vis_min"), 1, lo.data());
+      glUniform2fv(glGetUniformLocation(p, "u_ground_vis_scale"), 1, scale.data());
+    }
+    glUseProgram(ground_vis_program);
+    const GLfloat lit[4] = {1, 1, 1, 1};
+    glClearBufferfv(GL_COLOR, 0, lit);
+    DrawFinestTerrain();
+    glUseProgram(0);
+    glEnable(GL_DEPTH_TEST);
+    glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, ground_vis);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, 0);
   }
 
   Target& EnsureTarget(int slot, int w, int h) {
@@ -437,6 +528,10 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   g.blade_program = CompileProgram(kBladeShader);
   g.solid_program = CompileProgram(kSolidShader);
   g.sky_program = CompileProgram(kSkyShader);
+  g.ground_vis_program = CompileProgram(kGroundVisibilityShader);
+  g.caster_uniforms = {{{g.terrain_program, CasterUniforms::Of(g.terrain_program)},
+                        {g.blade_program, CasterUniforms::Of(g.blade_program)},
+                        {g.solid_program, CasterUniforms::Of(g.solid_program)}}};
 
   // Textures: one layer per material, then the canopy layer.
   const int n_materials = static_cast<int>(world.materials.size());
@@ -572,7 +667,8 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   glBindVertexArray(0);
 
   // What the shadow map must cover: everything drawn.
-  for (const TerrainMesh::Chunk& c : g.terrain.chunks) g.scene_box.extend(c.box);
+  for (const TerrainMesh::Chunk& c : g.terrain.chunks) g.terrain_box.extend(c.box);
+  g.scene_box = g.terrain_box;
   for (const VegetationTile& t : g.vegetation.tiles) g.scene_box.extend(t.box);
   for (const SolidInstance& i : g.solids.instances) {
     const float r = 0.5f * std::hypot(i.size_layer[0], i.size_layer[1]);
@@ -594,6 +690,7 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   glUniform2fv(glGetUniformLocation(g.terrain_program, "u_grid_min"), 1, g.grid_min.data());
   glUniform1f(glGetUniformLocation(g.terrain_program, "u_grid_res"), g.grid_res);
   glUniform1i(glGetUniformLocation(g.terrain_program, "u_true_classes"), 4);
+  glUniform1i(glGetUniformLocation(g.terrain_program, "u_ground_vis"), kGroundVisUnit);
   glUniform2fv(glGetUniformLocation(g.terrain_program, "u_true_min"), 1, g.true_min.data());
   glUniform1f(glGetUniformLocation(g.terrain_program, "u_true_cell"), g.true_cell);
   glUniform1f(glGetUniformLocation(g.terrain_program, "u_tex_scale"), static_cast<float>(1.0 / options_.ground_texture_m));
@@ -623,14 +720,18 @@ Renderer::~Renderer() {
   const auto gl = gl_.owns_lock() ? std::move(gl_) : LockGl();  // views left in flight are dropped
   context_->MakeCurrent();
   Gpu& g = *gpu_;
-  for (GLuint p : {g.terrain_program, g.blade_program, g.solid_program, g.sky_program}) glDeleteProgram(p);
+  for (GLuint p : {g.terrain_program, g.blade_program, g.solid_program, g.sky_program, g.ground_vis_program}) {
+    glDeleteProgram(p);
+  }
   GLuint vaos[] = {g.terrain_vao, g.blade_vao, g.solid_vao, g.sky_vao};
   glDeleteVertexArrays(4, vaos);
   GLuint buffers[] = {g.terrain_vbo, g.terrain_ibo, g.blade_vbo, g.solid_vbo, g.solid_ibo, g.solid_instances};
   glDeleteBuffers(6, buffers);
-  GLuint textures[] = {g.texture_array, g.ground_ids, g.jitter_field, g.true_classes, g.shadow_map};
-  glDeleteTextures(5, textures);
-  if (g.shadow_fbo != 0) glDeleteFramebuffers(1, &g.shadow_fbo);
+  GLuint textures[] = {g.texture_array, g.ground_ids, g.jitter_field, g.true_classes, g.shadow_map, g.ground_vis};
+  glDeleteTextures(6, textures);
+  for (GLuint fbo : {g.shadow_fbo, g.ground_vis_fbo}) {
+    if (fbo != 0) glDeleteFramebuffers(1, &fbo);
+  }
   for (const Gpu::Target& t : g.targets) {
     if (t.fbo == 0) continue;
     GLuint rbs[] = {t.color_rb, t.label_rb, t.depth_rb};
