@@ -254,6 +254,15 @@ struct Renderer::Gpu {
     glBindVertexArray(0);
   }
 
+  // The shadow map's uniforms (render_shaders.cc LAGR_SHADOW) of program `p`,
+  // which must be in use: the map as last drawn.
+  void SetShadowUniforms(GLuint p, bool shadows) const {
+    glUniform1i(glGetUniformLocation(p, "u_shadows"), shadows ? 1 : 0);
+    glUniformMatrix4fv(glGetUniformLocation(p, "u_light_view_proj"), 1, GL_FALSE, light_view_proj.data());
+    glUniform2fv(glGetUniformLocation(p, "u_shadow_step"), 1, shadow_step.data());
+    glUniform1f(glGetUniformLocation(p, "u_shadow_bias"), shadow_bias);
+  }
+
   // Sets every program's light uniforms, redrawing the shadow map first when
   // it is needed for a sun it was not drawn for.
   void ApplyLighting(const Lighting& l, const RendererOptions& options) {
@@ -271,10 +280,7 @@ struct Renderer::Gpu {
       glUniform1i(glGetUniformLocation(p, "u_plain_light"), plain ? 1 : 0);
       glUniform3fv(glGetUniformLocation(p, "u_sky_light"), 1, sky.data());
       glUniform3fv(glGetUniformLocation(p, "u_sun_light"), 1, sun.data());
-      glUniform1i(glGetUniformLocation(p, "u_shadows"), l.shadows ? 1 : 0);
-      glUniformMatrix4fv(glGetUniformLocation(p, "u_light_view_proj"), 1, GL_FALSE, light_view_proj.data());
-      glUniform2fv(glGetUniformLocation(p, "u_shadow_step"), 1, shadow_step.data());
-      glUniform1f(glGetUniformLocation(p, "u_shadow_bias"), shadow_bias);
+      SetShadowUniforms(p, l.shadows);
     }
     glUseProgram(sky_program);
     glUniform3fv(glGetUniformLocation(sky_program, "u_sun_dir"), 1, sun_dir.data());
@@ -465,11 +471,7 @@ struct Renderer::Gpu {
     glViewport(0, 0, w, h);
     glDisable(GL_DEPTH_TEST);
     glUseProgram(ground_vis_program);
-    glUniform1i(glGetUniformLocation(ground_vis_program, "u_shadow_map"), kShadowUnit);
-    glUniform1i(glGetUniformLocation(ground_vis_program, "u_shadows"), 1);
-    glUniformMatrix4fv(glGetUniformLocation(ground_vis_program, "u_light_view_proj"), 1, GL_FALSE, light_view_proj.data());
-    glUniform2fv(glGetUniformLocation(ground_vis_program, "u_shadow_step"), 1, shadow_step.data());
-    glUniform1f(glGetUniformLocation(ground_vis_program, "u_shadow_bias"), shadow_bias);
+    SetShadowUniforms(ground_vis_program, true);
     for (GLuint p : {ground_vis_program, terrain_program}) {
       glUseProgram(p);
       glUniform2fv(glGetUniformLocation(p, "u_ground_vis_min"), 1, lo.data());
@@ -699,6 +701,8 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   common(g.blade_program);
   common(g.solid_program);
   glUniform1f(glGetUniformLocation(g.solid_program, "u_tex_scale"), static_cast<float>(1.0 / options_.solid_texture_m));
+  glUseProgram(g.ground_vis_program);
+  glUniform1i(glGetUniformLocation(g.ground_vis_program, "u_shadow_map"), kShadowUnit);
   glUseProgram(0);
   g.ApplyLighting(world.course.lighting, options_);
 
