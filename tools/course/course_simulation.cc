@@ -92,14 +92,12 @@ SimulationStep CourseSimulation::Step(const WheelCommand& command, bool with_tru
       for (std::size_t p = 0; p < n; ++p) {
         noise_seeds[p] = MixSeed(seed_, (static_cast<uint64_t>(run_) << 40) + static_cast<uint64_t>(tick_) * n + p);
       }
-      std::vector<sim::CameraNoise> noise(n, noise_);
-      for (std::size_t p = 0; p < exposure_.size(); ++p) noise[p].exposure_gain = exposure_[p].gain();
       // The light variants' labels check needs the drive's truth.
       const bool render_truth = with_truth || !light_renderers_.empty();
-      std::vector<sim::StereoRenderResult> rendered =
-          renderer_->Render(robot_.true_pose(), pair_models_, s.t_s, noise, noise_seeds, render_truth, ideal_depth_,
-                            sim::ChassisShadowCaster(body_, robot_.true_pose()));
-      std::vector<CameraTick> light_ticks = RenderLightVariants(s.t_s, rendered, noise_seeds);
+      const sim::ShadowCaster caster = sim::ChassisShadowCaster(body_, robot_.true_pose());
+      std::vector<sim::StereoRenderResult> rendered = renderer_->Render(
+          robot_.true_pose(), pair_models_, s.t_s, PairNoise(exposure_), noise_seeds, render_truth, ideal_depth_, caster);
+      std::vector<CameraTick> light_ticks = RenderLightVariants(s.t_s, rendered, noise_seeds, caster);
       CameraTick tick{s.t_s, {}};
       std::vector<sim::RenderedView> truth;
       for (sim::StereoRenderResult& r : rendered) {
@@ -151,16 +149,20 @@ void RequireSameLabels(const sim::LabelImage& variant, const sim::LabelImage& dr
 
 }  // namespace
 
+std::vector<sim::CameraNoise> CourseSimulation::PairNoise(const std::vector<sim::AutoExposure>& exposure) const {
+  std::vector<sim::CameraNoise> noise(pair_models_.size(), noise_);
+  for (std::size_t p = 0; p < exposure.size(); ++p) noise[p].exposure_gain = exposure[p].gain();
+  return noise;
+}
+
 std::vector<CameraTick> CourseSimulation::RenderLightVariants(double t_s,
                                                               const std::vector<sim::StereoRenderResult>& drive,
-                                                              std::span<const uint64_t> noise_seeds) {
+                                                              std::span<const uint64_t> noise_seeds,
+                                                              const sim::ShadowCaster& caster) {
   std::vector<CameraTick> ticks;
   for (std::size_t l = 0; l < light_renderers_.size(); ++l) {
-    std::vector<sim::CameraNoise> noise(pair_models_.size(), noise_);
-    for (std::size_t p = 0; p < light_exposure_[l].size(); ++p) noise[p].exposure_gain = light_exposure_[l][p].gain();
-    std::vector<sim::StereoRenderResult> rendered =
-        light_renderers_[l]->Render(robot_.true_pose(), pair_models_, t_s, noise, noise_seeds, true, ideal_depth_,
-                                    sim::ChassisShadowCaster(body_, robot_.true_pose()));
+    std::vector<sim::StereoRenderResult> rendered = light_renderers_[l]->Render(
+        robot_.true_pose(), pair_models_, t_s, PairNoise(light_exposure_[l]), noise_seeds, true, ideal_depth_, caster);
     CameraTick tick{t_s, {}};
     for (std::size_t k = 0; k < rendered.size(); ++k) {
       sim::StereoRenderResult& r = rendered[k];

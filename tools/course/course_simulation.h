@@ -109,10 +109,13 @@ class CourseSimulation {
     std::vector<sim::RenderedView> left_truth;
     std::vector<CameraTick> light_ticks;
   };
-  // Renders the tick at `t_s` under every light variant; `drive` is the
-  // drive's own render of it (its truth read back), for the labels check.
+  // Each pair's camera noise, its gain the pair's auto exposure's if any.
+  std::vector<sim::CameraNoise> PairNoise(const std::vector<sim::AutoExposure>& exposure) const;
+  // Renders the tick at `t_s` under every light variant, with the drive's
+  // noise seeds and vehicle shadow; `drive` is the drive's own render of it
+  // (its truth read back), for the labels check.
   std::vector<CameraTick> RenderLightVariants(double t_s, const std::vector<sim::StereoRenderResult>& drive,
-                                              std::span<const uint64_t> noise_seeds);
+                                              std::span<const uint64_t> noise_seeds, const sim::ShadowCaster& caster);
 
   const sim::Course& course_;
   vehicle::SimulatedRobot robot_;
