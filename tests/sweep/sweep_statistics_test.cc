@@ -137,6 +137,49 @@ TEST_F(SweepStatisticsTest, ModeComparisonsPairBySeed) {
   EXPECT_EQ(Statistics().IncompleteCells("all", "geometry"), 6);
 }
 
+// Generated courses of one family, each run at one seed, are one stratum over
+// all worlds: the interval has the spread of the courses (a stratum per course
+// would hold one value each, and every resample would be the same); a world
+// file stays a stratum of its own.
+TEST(SweepStatisticsStrataTest, GeneratedWorldsOfAFamilyAreOneStratum) {
+  const std::string dir = lagr::test_support::FreshDir("sweep_statistics_strata");
+  Experiment x;
+  x.name = "heldout";
+  x.file = "heldout.yaml";
+  x.worlds = {{"quick", "quick"}};
+  for (int g = 1001; g <= 1008; ++g) {
+    ExperimentWorld w;
+    w.name = "barrier-" + std::to_string(g);
+    w.argument = w.name + ".yaml";
+    w.family = "barrier";
+    w.generator_seed = static_cast<uint64_t>(g);
+    x.worlds.push_back(w);
+  }
+  x.modes = {{"learn", {1}}, {"geometry", {1}}};
+  x.runs = 1;
+  const std::vector<SweepCell> cells = ExpandCells(x);
+  const SweepStatistics none(x, ReadCellResults(dir, cells));
+  const std::vector<std::vector<std::string>> strata = none.StrataOf("all");
+  ASSERT_EQ(strata.size(), 2u);
+  EXPECT_EQ(strata[0], std::vector<std::string>{"quick"});
+  EXPECT_EQ(strata[1].size(), 8u);
+  EXPECT_EQ(strata[1].front(), "barrier-1001");
+  EXPECT_EQ(none.StrataOf("barrier-1003"), std::vector<std::vector<std::string>>{{"barrier-1003"}});
+  // learn / geometry per course: 0.4, 0.5, ..., 1.1; quick 1.0.
+  for (int g = 0; g < 8; ++g) {
+    const std::string w = "barrier-" + std::to_string(1001 + g);
+    WriteComplete(dir, CellOf(cells, w, "learn", 1), {40.0 + 10.0 * g}, {true});
+    WriteComplete(dir, CellOf(cells, w, "geometry", 1), {100.0}, {true});
+  }
+  const ModeComparison c = SweepStatistics(x, ReadCellResults(dir, cells)).Compare("all", "learn", "geometry", 1);
+  EXPECT_EQ(c.paired_seeds, 8);
+  EXPECT_NEAR(c.time_ratio.iqm, 0.75, 1e-9);  // the middle four of 0.4..1.1
+  EXPECT_LT(c.time_ratio.ci_lower, 0.65) << "the courses' spread is in the interval";
+  EXPECT_GT(c.time_ratio.ci_upper, 0.85);
+  EXPECT_GT(c.time_ratio.ci_lower, 0.4);
+  EXPECT_LT(c.time_ratio.ci_upper, 1.1);
+}
+
 TEST_F(SweepStatisticsTest, ReachedGoalRates) {
   EXPECT_DOUBLE_EQ(Statistics().ReachedGoalRate("a", "learn", 0).value, 14.0 / 15.0);
   EXPECT_EQ(Statistics().ReachedGoalRate("a", "learn", 0).n, 15);

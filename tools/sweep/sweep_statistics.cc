@@ -1,5 +1,6 @@
 #include "tools/sweep/sweep_statistics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -92,6 +93,22 @@ std::vector<std::string> SweepStatistics::WorldsOf(const std::string& world) con
   return names;
 }
 
+std::vector<std::vector<std::string>> SweepStatistics::StrataOf(const std::string& world) const {
+  if (world != "all") return {{world}};
+  std::vector<std::vector<std::string>> strata;
+  std::vector<std::string> families;  // families[i]: the family of strata[i], "" for a world file
+  for (const ExperimentWorld& w : experiment_.worlds) {
+    const auto it = std::find(families.begin(), families.end(), w.family);
+    if (w.generated() && it != families.end()) {
+      strata[static_cast<std::size_t>(it - families.begin())].push_back(w.name);
+    } else {
+      strata.push_back({w.name});
+      families.push_back(w.family);
+    }
+  }
+  return strata;
+}
+
 std::vector<const CellResult*> SweepStatistics::Complete(const std::string& world, const std::string& mode) const {
   std::vector<const CellResult*> out;
   for (const CellResult& r : results_) {
@@ -135,11 +152,13 @@ std::vector<stats::Stratum> SweepStatistics::PerSeed(
     const std::string& world, const std::string& mode,
     const std::function<stats::Sample(const CellResult&)>& sample) const {
   std::vector<stats::Stratum> strata;
-  for (const std::string& w : WorldsOf(world)) {
+  for (const std::vector<std::string>& group : StrataOf(world)) {
     stats::Stratum s;
-    for (const CellResult* r : Complete(w, mode)) {
-      stats::Sample x = sample(*r);
-      if (!x.empty()) s.push_back(std::move(x));
+    for (const std::string& w : group) {
+      for (const CellResult* r : Complete(w, mode)) {
+        stats::Sample x = sample(*r);
+        if (!x.empty()) s.push_back(std::move(x));
+      }
     }
     if (!s.empty()) strata.push_back(std::move(s));
   }
@@ -189,20 +208,22 @@ ModeComparison SweepStatistics::Compare(const std::string& world, const std::str
   c.baseline = baseline;
   c.run = run;
   std::vector<stats::Stratum> ratios, poi;
-  for (const std::string& w : WorldsOf(world)) {
-    std::map<int, double> base_by_seed;
+  for (const std::vector<std::string>& group : StrataOf(world)) {
     stats::Stratum mode_times, base_times, ratio;
-    for (const CellResult* r : Complete(w, baseline)) {
-      if (run > static_cast<int>(r->times_s.size())) continue;
-      base_by_seed[r->cell.seed] = r->times_s[run - 1];
-      base_times.push_back({r->times_s[run - 1]});
-    }
-    for (const CellResult* r : Complete(w, mode)) {
-      if (run > static_cast<int>(r->times_s.size())) continue;
-      const double t = r->times_s[run - 1];
-      mode_times.push_back({t});
-      const auto b = base_by_seed.find(r->cell.seed);
-      if (b != base_by_seed.end() && b->second > 0.0) ratio.push_back({t / b->second});
+    for (const std::string& w : group) {  // paired by world and seed
+      std::map<int, double> base_by_seed;
+      for (const CellResult* r : Complete(w, baseline)) {
+        if (run > static_cast<int>(r->times_s.size())) continue;
+        base_by_seed[r->cell.seed] = r->times_s[run - 1];
+        base_times.push_back({r->times_s[run - 1]});
+      }
+      for (const CellResult* r : Complete(w, mode)) {
+        if (run > static_cast<int>(r->times_s.size())) continue;
+        const double t = r->times_s[run - 1];
+        mode_times.push_back({t});
+        const auto b = base_by_seed.find(r->cell.seed);
+        if (b != base_by_seed.end() && b->second > 0.0) ratio.push_back({t / b->second});
+      }
     }
     c.paired_seeds += static_cast<int>(ratio.size());
     ratios.push_back(std::move(ratio));

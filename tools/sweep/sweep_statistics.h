@@ -8,7 +8,8 @@
 // paired by seed: a run-k-over-run-1 ratio is t_k / t_1 of each seed; a time
 // ratio of mode A to B at run k is t_A / t_B of each seed that both ran. Over
 // all worlds ("all") the per-seed values of every world are pooled with each
-// world a stratum of the bootstrap; times are never pooled across worlds
+// world file a stratum of the bootstrap, and the generated worlds of a family
+// one stratum together (StrataOf); times are never pooled across worlds
 // (their scales differ), ratios and rates are. A run that did not reach the
 // goal counts with the time it was stopped at (the world's time limit): the
 // worst it can be, so a failure never makes a mode look faster.
@@ -94,6 +95,11 @@ class SweepStatistics {
   const stats::BootstrapOptions& bootstrap() const { return bootstrap_; }
   // The worlds a "world" argument stands for.
   std::vector<std::string> WorldsOf(const std::string& world) const;
+  // The bootstrap's strata for a scope, as groups of worlds: a world alone; for
+  // "all", each world file alone and the generated worlds of one family
+  // together (courses drawn from one generator are samples of one population,
+  // and with one seed a course a stratum of its own would have no spread).
+  std::vector<std::vector<std::string>> StrataOf(const std::string& world) const;
 
  private:
   std::vector<const CellResult*> Complete(const std::string& world, const std::string& mode) const;
