@@ -85,7 +85,7 @@ add_dependencies(sweep_tests lagr)
 # tools/slurm/local_cluster.sh, which exits 77 -- skipped -- where it cannot
 # run a cluster, i.e. not as root; under CI=true that is a failure instead).
 # The Slurm test compares its cells with the local sweep's, so it requires it.
-lagr_add_test_suite(sweep_smoke WHOLE COST_S 150 lagr_sweep lagr_test_support LABELS sweep long)
+lagr_add_test_suite(sweep_smoke WHOLE COST_S 200 lagr_sweep lagr_test_support LABELS sweep long)
 add_dependencies(sweep_smoke_tests lagr)
 set_tests_properties(sweep_smoke PROPERTIES FIXTURES_SETUP smoke_sweep)
 lagr_add_test_suite(slurm WHOLE COST_S 150 LAUNCHER ${LAGR_SOURCE_DIR}/tools/slurm/local_cluster.sh

@@ -112,6 +112,28 @@ TEST(CellSchedulerTest, CompleteCellsAreSkippedAndOtherArgumentsRefused) {
   }
 }
 
+// A cell whose models' source cell failed cannot run: it is recorded as failed
+// naming the source, without starting a course.
+TEST(CellSchedulerTest, ACellWhoseModelsSourceFailedIsRecordedAsFailed) {
+  const std::string dir = lagr::test_support::FreshDir("scheduler_source_failed");
+  Experiment x;
+  x.worlds = {{"quick", "quick"}, {"flat", "flat"}};
+  x.modes = {{"source", {1}, "no-such-mode"}, {"carried", {1}, "learn", ModelsSource{"quick", "source"}}};
+  x.runs = 1;
+  const std::vector<SweepCell> cells = ExpandCells(x);
+  ASSERT_EQ(cells.size(), 3u);
+  ASSERT_EQ(cells[2].dir, "cells/flat/carried/seed-1");
+  CellRunOptions o = Options(120);
+  o.jobs = 2;
+  const CellRunReport r = RunCells(dir, cells, o);
+  EXPECT_EQ(r.failed, 3);
+  const nlohmann::json f = FailedJson(dir, cells[2]);
+  EXPECT_EQ(f["reason"].get<std::string>(),
+            "its models' source cell cells/quick/source/seed-1 is not complete (it needs results.json and memory.lagrmem)")
+      << f.dump(2);
+  EXPECT_EQ(f["stderr_tail"].get<std::string>(), "");
+}
+
 TEST(CellSchedulerTest, TailOfFileKeepsTheLastLines) {
   const std::string dir = lagr::test_support::FreshDir("scheduler_tail");
   std::string text;

@@ -217,6 +217,47 @@ TEST(ExperimentTest, BadExpectationsNameTheItem) {
   });
 }
 
+// A mode may name the preset it runs and another cell's models to start from.
+TEST(ExperimentTest, AModeTakesItsModelsFromAnotherModesCell) {
+  const std::string dir = lagr::test_support::FreshDir("experiment_models_from");
+  const std::string path = Write(dir, "exp.yaml",
+                                 "worlds: [quick, flat]\nseeds: [1, 2]\nmodes:\n  - learn\n"
+                                 "  - {name: learn-carried, preset: learn, seeds: [2], models_from: {world: quick, mode: learn}}\n");
+  const Experiment x = LoadExperiment(path, {"learn", "geometry"});
+  ASSERT_EQ(x.modes.size(), 2u);
+  EXPECT_EQ(x.modes[0].course_mode(), "learn");
+  EXPECT_FALSE(x.modes[0].models_from.has_value());
+  EXPECT_EQ(x.modes[1].name, "learn-carried");
+  EXPECT_EQ(x.modes[1].course_mode(), "learn");
+  ASSERT_TRUE(x.modes[1].models_from.has_value());
+  EXPECT_EQ(x.modes[1].models_from->world, "quick");
+  EXPECT_EQ(x.modes[1].models_from->mode, "learn");
+  EXPECT_THAT(x.modes[1].seeds, ElementsAre(2));
+}
+
+TEST(ExperimentTest, BadModelsSourcesNameTheItem) {
+  const std::string head = "worlds: [quick, flat]\nseeds: [1]\nmodes:\n  - learn\n";
+  ExpectErrors({
+      {head + "  - {name: c, preset: learn, models_from: {world: field, mode: learn}}\n",
+       "x.yaml:5:44: modes[1].models_from.world: 'field' is not a world of this experiment"},
+      {head + "  - {name: c, preset: learn, models_from: {world: quick, mode: geometry}}\n",
+       "x.yaml:5:58: modes[1].models_from.mode: 'geometry' is not a mode of this experiment"},
+      {head + "  - {name: c, preset: learn, models_from: {world: quick, mode: c}}\n",
+       "x.yaml:5:58: modes[1].models_from.mode: a mode cannot take its models from itself"},
+      {head + "  - {name: c, preset: learn, models_from: {world: quick, mode: learn}}\n"
+              "  - {name: d, preset: learn, models_from: {world: quick, mode: c}}\n",
+       "x.yaml:6:58: modes[2].models_from.mode: 'c' takes its own models from another mode; name a mode that "
+       "learns from scratch"},
+      {head + "  - {name: c, preset: learn, seeds: [1, 3], models_from: {world: quick, mode: learn}}\n",
+       "x.yaml:5:73: modes[1].models_from.mode: 'learn' has no seed 3 (a cell takes the models of the source cell "
+       "at its own seed)"},
+      {head + "  - {name: c, preset: learn, models_from: {world: quick, mode: learn, run: 2}}\n",
+       "x.yaml:5:71: modes[1].models_from.run: unknown key (expected one of: world, mode)"},
+      {head + "  - {name: c, models_from: {wrld: quick}}\n",
+       "x.yaml:5:29: modes[1].models_from.wrld: unknown key (expected one of: world, mode)"},
+  });
+}
+
 TEST(ExperimentTest, TheCommittedExperimentsDecode) {
   // Every file in experiments/ decodes, and is named after its file.
   int files = 0;

@@ -97,5 +97,23 @@ TEST(SweepCommandTest, GeneratedWorldsAreWrittenIntoTheSweepFolder) {
                              "\t--mode\tlearn"));
 }
 
+// With --slurm, the cells that take their models from other cells are a
+// second array, to submit after the first (nothing runs here).
+TEST(SweepCommandTest, SlurmPutsCarriedCellsInASecondArray) {
+  const std::string dir = lagr::test_support::FreshDir("sweep_carried_slurm");
+  std::ofstream(dir + "/carried.yaml")
+      << "worlds: [quick, flat]\nseeds: [1]\nruns: 1\nmodes:\n  - learn\n"
+         "  - {name: learn-carried, preset: learn, models_from: {world: quick, mode: learn}}\n";
+  const auto s = lagr::test_support::RunCommand(
+      lagr::test_support::LagrProgram() + " sweep " + dir + "/carried.yaml --out " + dir + "/slurm_out --slurm", dir);
+  ASSERT_EQ(s.exit_status, 0) << s.err;
+  EXPECT_THAT(ReadFileToString(dir + "/slurm_out/sweep.sbatch"), HasSubstr("#SBATCH --array=0-1%16\n"));
+  const std::string second = ReadFileToString(dir + "/slurm_out/sweep-carried.sbatch");
+  EXPECT_THAT(second, HasSubstr("#SBATCH --array=2%16\n"));
+  EXPECT_THAT(second, HasSubstr("# Submit:   sbatch --dependency=afterany:JOBID "));
+  EXPECT_THAT(s.out, HasSubstr("submit: jid=$(sbatch --parsable " + dir + "/slurm_out/sweep.sbatch) && sbatch "
+                               "--dependency=afterany:${jid%%;*} " + dir + "/slurm_out/sweep-carried.sbatch\n"));
+}
+
 }  // namespace
 }  // namespace lagr::tools

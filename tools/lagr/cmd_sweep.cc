@@ -105,19 +105,43 @@ CommandRun SetUpSweep(CLI::App& app) {
       o.concurrency = args->jobs > 0 ? args->jobs : 16;
       o.cpus_per_task = args->cpus_per_task;
       o.timeout_s = x.timeout_s;
+      SlurmScriptOptions carried = o;  // the cells that take their models from other cells: a second array
+      carried.file_name = "sweep-carried.sbatch";
+      carried.job_name = o.job_name + "-carried";
       for (const SweepCell& c : cells) {
-        if (ReadCellState(out, c) != CellState::kComplete) o.cells.push_back(c.index);
+        if (ReadCellState(out, c) == CellState::kComplete) continue;
+        (c.models_source_dir.empty() ? o : carried).cells.push_back(c.index);
       }
-      if (o.cells.empty()) {
+      if (o.cells.empty() && carried.cells.empty()) {
         fmt::print("all {} cells are complete: collect with `lagr sweep {} --out {} --collect`\n", cells.size(),
                    args->experiment, out);
         return 0;
       }
       fs::create_directories(out + "/slurm");
-      WriteFileAtomically(out + "/sweep.sbatch", std::string_view(SlurmArrayScript(o)));
-      fmt::print("wrote {0}/sweep.sbatch: {1} of {2} cells, at most {3} at once ({0}/cells.tsv lists them).\n"
-                 "submit: sbatch {0}/sweep.sbatch\nthen:   lagr sweep {4} --out {0} --collect\n",
-                 out, o.cells.size(), cells.size(), o.concurrency, args->experiment);
+      std::error_code ec;
+      for (const SlurmScriptOptions* script : {&o, &carried}) {  // no stale script of a former call
+        if (script->cells.empty()) fs::remove(out + "/" + script->file_name, ec);
+      }
+      if (!o.cells.empty()) {
+        WriteFileAtomically(out + "/" + o.file_name, std::string_view(SlurmArrayScript(o)));
+        fmt::print("wrote {0}/{1}: {2} of {3} cells, at most {4} at once ({0}/cells.tsv lists them).\n", out,
+                   o.file_name, o.cells.size(), cells.size(), o.concurrency);
+      }
+      if (!carried.cells.empty()) {
+        if (!o.cells.empty()) carried.after_file = o.file_name;
+        WriteFileAtomically(out + "/" + carried.file_name, std::string_view(SlurmArrayScript(carried)));
+        fmt::print("wrote {0}/{1}: {2} of {3} cells that start from other cells' models.\n", out, carried.file_name,
+                   carried.cells.size(), cells.size());
+      }
+      if (o.cells.empty()) {
+        fmt::print("submit: sbatch {}/{}\n", out, carried.file_name);
+      } else if (carried.cells.empty()) {
+        fmt::print("submit: sbatch {}/{}\n", out, o.file_name);
+      } else {
+        fmt::print("submit: jid=$(sbatch --parsable {0}/{1}) && sbatch --dependency=afterany:${{jid%%;*}} {0}/{2}\n",
+                   out, o.file_name, carried.file_name);
+      }
+      fmt::print("then:   lagr sweep {} --out {} --collect\n", args->experiment, out);
       return 0;
     }
     if (!args->collect) {

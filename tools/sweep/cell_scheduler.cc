@@ -1,5 +1,6 @@
 #include "tools/sweep/cell_scheduler.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -57,6 +58,13 @@ CellFailure DescribeFailure(const RunningCell& r, const ProcessExit& e) {
 
 }  // namespace
 
+bool ModelsSourceComplete(const std::string& sweep_dir, const std::string& source_dir) {
+  const std::filesystem::path dir = std::filesystem::path(sweep_dir) / source_dir;
+  std::error_code ec;
+  return std::filesystem::is_regular_file(dir / "results.json", ec) &&
+         std::filesystem::is_regular_file(dir / kCellMemoryFile, ec);
+}
+
 int DefaultSweepJobs() {
   const unsigned cores = std::thread::hardware_concurrency();
   return std::max(1, static_cast<int>(cores / 2));
@@ -107,15 +115,42 @@ CellRunReport RunCells(const std::string& sweep_dir, const std::vector<SweepCell
   bool changed = true;  // print a first line once the first cells started
   while (!queue.empty() || !running.empty()) {
     while (!queue.empty() && static_cast<int>(running.size()) < jobs) {
-      const SweepCell& cell = *queue.front();
-      queue.pop_front();
+      // The first queued cell whose models source (if any) is complete; a cell
+      // whose source is neither complete nor still to run here cannot run.
+      const auto pending = [&](const std::string& dir) {
+        return std::any_of(queue.begin(), queue.end(), [&](const SweepCell* c) { return c->dir == dir; }) ||
+               std::any_of(running.begin(), running.end(), [&](const RunningCell& r) { return r.cell->dir == dir; });
+      };
+      const SweepCell* next = nullptr;
+      for (auto it = queue.begin(); it != queue.end();) {
+        const SweepCell& c = **it;
+        if (c.models_source_dir.empty() || ModelsSourceComplete(sweep_dir, c.models_source_dir)) {
+          next = &c;
+          queue.erase(it);
+          break;
+        }
+        if (pending(c.models_source_dir)) {
+          ++it;
+          continue;
+        }
+        CellFailure f;
+        f.reason = fmt::format("its models' source cell {} is not complete (it needs results.json and {})",
+                               c.models_source_dir, kCellMemoryFile);
+        RemoveAbandonedTemporaries(sweep_dir, c);
+        RecordCellFailure(sweep_dir, c, f, "");
+        ++report.failed;
+        if (options.progress) std::fprintf(stderr, "sweep: FAILED %s: %s\n", c.dir.c_str(), f.reason.c_str());
+        it = queue.erase(it);
+        changed = true;
+      }
+      if (!next) break;  // the rest wait for their sources
+      const SweepCell& cell = *next;
       RemoveAbandonedTemporaries(sweep_dir, cell);
       RunningCell r;
       r.cell = &cell;
       r.temporary = MakeTemporaryCellFolder(sweep_dir, cell);
       r.started = Clock::now();
-      std::vector<std::string> args = cell.course_args;
-      args.insert(args.end(), {"--out", r.temporary});
+      const std::vector<std::string> args = LaunchArguments(cell, sweep_dir, r.temporary);
       r.process = std::make_unique<CellProcess>(options.lagr_program, args, r.temporary + "/course.stdout.txt",
                                                 r.temporary + "/course.stderr.txt");
       running.push_back(std::move(r));

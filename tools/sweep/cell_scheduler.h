@@ -4,8 +4,11 @@
 // (cell_folder.h); one that exits non-zero, dies of a signal or times out is
 // recorded as failed with the tail of its stderr, and the others go on.
 // Complete cells are skipped, so a sweep that was stopped resumes where it
-// was, and failed cells are tried again. Progress lines go to stderr: cells
-// done, failed and left, and an estimate of the wall time left.
+// was, and failed cells are tried again. A cell that takes its models from
+// another cell (SweepCell::models_source_dir) starts once that cell is
+// complete, and is recorded as failed when it is not and will not run here.
+// Progress lines go to stderr: cells done, failed and left, and an estimate
+// of the wall time left.
 #pragma once
 
 #include <string>
@@ -37,6 +40,10 @@ CellRunReport RunCells(const std::string& sweep_dir, const std::vector<SweepCell
 // The default --jobs: cores / 2, at least 1 (a course keeps about two cores
 // busy; docs/PERFORMANCE.md, "Sweeps").
 int DefaultSweepJobs();
+
+// A models source cell is complete: its folder holds results.json and the
+// memory file the cells that take its models start from.
+bool ModelsSourceComplete(const std::string& sweep_dir, const std::string& source_dir);
 
 // Throws ConfigError naming the first stale cell.
 void RefuseStaleCells(const std::string& sweep_dir, const std::vector<SweepCell>& cells);

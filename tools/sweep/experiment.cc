@@ -118,22 +118,39 @@ std::vector<ExperimentWorld> DecodeWorlds(YamlMap& root) {
   return worlds;
 }
 
+// `models_from: {world: W, mode: M}` of a mode item; checked against the
+// other modes once all are read (CheckModelsSources).
+ModelsSource DecodeModelsSource(YamlMap& m, const std::vector<ExperimentWorld>& worlds) {
+  m.RejectUnknownKeys({"world", "mode"});
+  ModelsSource source;
+  source.world = m.RequireString("world");
+  if (std::none_of(worlds.begin(), worlds.end(), [&](const ExperimentWorld& w) { return w.name == source.world; })) {
+    m.Fail("world", fmt::format("'{}' is not a world of this experiment", source.world));
+  }
+  source.mode = m.RequireString("mode");
+  m.Finish();
+  return source;
+}
+
 std::vector<ExperimentMode> DecodeModes(YamlMap& root, const std::optional<std::vector<int>>& seeds,
+                                        const std::vector<ExperimentWorld>& worlds,
                                         const std::vector<std::string>& mode_names) {
   if (!root.Has("modes")) root.FailHere("missing required key 'modes'");
   std::vector<ExperimentMode> modes;
+  std::vector<std::string> locations;  // of each mode's item, for the models_from checks
   for (YamlListItem& item : root.GetScalarOrMapList("modes")) {
     const auto fail = [&](const std::string& what) {
       throw ConfigError(fmt::format("{}: {}: {}", item.location, item.name, what));
     };
     ExperimentMode mode;
+    std::string source_location;  // "file:line:col: modes[2].models_from.mode"
     if (item.scalar) {
       mode.name = *item.scalar;
       if (!seeds) fail("no seeds: give the experiment 'seeds', or this mode {name: ..., seeds: ...}");
       mode.seeds = *seeds;
     } else {
       YamlMap& m = *item.map;
-      m.RejectUnknownKeys({"name", "seeds"});
+      m.RejectUnknownKeys({"name", "seeds", "preset", "models_from"});
       mode.name = m.RequireString("name");
       if (m.Has("seeds")) {
         mode.seeds = DecodeSeeds(m, "seeds");
@@ -142,18 +159,43 @@ std::vector<ExperimentMode> DecodeModes(YamlMap& root, const std::optional<std::
       } else {
         m.FailHere("no seeds: give the experiment 'seeds', or this mode its own");
       }
+      mode.preset = m.GetString("preset", "");
+      if (std::optional<YamlMap> source = m.GetMap("models_from")) {
+        mode.models_from = DecodeModelsSource(*source, worlds);
+        source_location = fmt::format("{}: {}.models_from.mode", source->Location("mode"), item.name);
+      }
       m.Finish();
     }
     if (!IsPlainName(mode.name)) fail(fmt::format("'{}' cannot name a folder (letters, digits, . _ -)", mode.name));
-    if (!mode_names.empty() && std::find(mode_names.begin(), mode_names.end(), mode.name) == mode_names.end()) {
-      fail(fmt::format("no mode '{}'; the modes are: {}", mode.name, fmt::join(mode_names, ", ")));
+    const std::string& preset = mode.course_mode();
+    if (!mode_names.empty() && std::find(mode_names.begin(), mode_names.end(), preset) == mode_names.end()) {
+      fail(fmt::format("no mode '{}'; the modes are: {}", preset, fmt::join(mode_names, ", ")));
     }
     for (const ExperimentMode& other : modes) {
       if (other.name == mode.name) fail(fmt::format("mode '{}' appears twice", mode.name));
     }
+    locations.push_back(source_location);
     modes.push_back(std::move(mode));
   }
   if (modes.empty()) root.Fail("modes", "needs at least one mode");
+  // A models source is a mode of this experiment that learns from scratch, at
+  // every seed of the mode that takes its models.
+  for (std::size_t i = 0; i < modes.size(); ++i) {
+    if (!modes[i].models_from) continue;
+    const auto fail = [&](const std::string& what) {
+      throw ConfigError(fmt::format("{}: {}", locations[i], what));
+    };
+    const ModelsSource& source = *modes[i].models_from;
+    const auto it = std::find_if(modes.begin(), modes.end(), [&](const ExperimentMode& m) { return m.name == source.mode; });
+    if (it == modes.end()) fail(fmt::format("'{}' is not a mode of this experiment", source.mode));
+    if (it->name == modes[i].name) fail("a mode cannot take its models from itself");
+    if (it->models_from) fail(fmt::format("'{}' takes its own models from another mode; name a mode that learns from scratch", source.mode));
+    for (int seed : modes[i].seeds) {
+      if (std::find(it->seeds.begin(), it->seeds.end(), seed) == it->seeds.end()) {
+        fail(fmt::format("'{}' has no seed {} (a cell takes the models of the source cell at its own seed)", source.mode, seed));
+      }
+    }
+  }
   return modes;
 }
 
@@ -281,7 +323,7 @@ Experiment LoadExperiment(const std::string& path, const std::vector<std::string
   std::optional<std::vector<int>> seeds;
   if (root.Has("seeds")) seeds = DecodeSeeds(root, "seeds");
   x.worlds = DecodeWorlds(root);
-  x.modes = DecodeModes(root, seeds, mode_names);
+  x.modes = DecodeModes(root, seeds, x.worlds, mode_names);
   x.course_flags = DecodeCourseOptions(root, x.runs);
   for (YamlMap& e : root.GetMapList("expect")) x.expectations.push_back(DecodeExpectation(e, x));
   root.Finish();

@@ -14,9 +14,21 @@
 
 namespace lagr::tools {
 
+// Where a mode's run 1 takes its learner's models from: the cell of another
+// mode on one world of the experiment, at the same seed (`lagr course
+// --models`, that cell's memory file). Learn there, drive here.
+struct ModelsSource {
+  std::string world;  // an experiment world's name
+  std::string mode;   // an experiment mode's name, itself without a models source
+};
+
 struct ExperimentMode {
-  std::string name;        // passed to `lagr course --mode`
+  std::string name;        // the cells' folder and the summary's name for this mode
   std::vector<int> seeds;  // this mode's seeds (the experiment's, unless the mode names its own)
+  std::string preset{};    // passed to `lagr course --mode`; empty: the name
+  std::optional<ModelsSource> models_from{};  // run 1 starts with these models, not cold
+
+  const std::string& course_mode() const { return preset.empty() ? name : preset; }
 };
 
 struct ExperimentWorld {

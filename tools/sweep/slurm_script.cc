@@ -40,9 +40,17 @@ std::string SlurmArraySpec(const std::vector<int>& cells, int concurrency) {
 std::string SlurmArrayScript(const SlurmScriptOptions& o) {
   // The task's limit: the cell's own timeout plus time to start and publish.
   const int minutes = static_cast<int>(std::ceil(o.timeout_s / 60.0)) + 5;
+  std::string submit = fmt::format("sbatch {}/{}", o.sweep_dir, o.file_name);
+  if (!o.after_file.empty()) {
+    submit = fmt::format("sbatch --dependency=afterany:JOBID {}/{}   (JOBID: the job of {}: its cells' models come "
+                         "from those cells)",
+                         o.sweep_dir, o.file_name, o.after_file);
+  } else {
+    submit += "   (sbatch options such as --partition go before the file)";
+  }
   return fmt::format(R"(#!/bin/bash
 # lagr sweep as a Slurm job array: one task a cell of {dir}/cells.tsv.
-# Submit:   sbatch {dir}/sweep.sbatch   (sbatch options such as --partition go before the file)
+# Submit:   {submit}
 # Collect:  lagr sweep EXPERIMENT.yaml --out {dir} --collect
 #SBATCH --job-name={name}
 #SBATCH --array={array}
@@ -52,7 +60,7 @@ std::string SlurmArrayScript(const SlurmScriptOptions& o) {
 set -euo pipefail
 exec {lagr} sweep-cell {qdir} "$SLURM_ARRAY_TASK_ID" --timeout-s {timeout}
 )",
-                     fmt::arg("dir", o.sweep_dir), fmt::arg("qdir", ShellQuote(o.sweep_dir)),
+                     fmt::arg("dir", o.sweep_dir), fmt::arg("submit", submit), fmt::arg("qdir", ShellQuote(o.sweep_dir)),
                      fmt::arg("name", o.job_name), fmt::arg("array", SlurmArraySpec(o.cells, o.concurrency)),
                      fmt::arg("cpus", o.cpus_per_task), fmt::arg("minutes", minutes),
                      fmt::arg("lagr", ShellQuote(o.lagr_program)), fmt::arg("timeout", o.timeout_s));

@@ -2,7 +2,9 @@
 // (`lagr sweep-cell DIR INDEX`, the same single-cell execution as a local
 // sweep, into the same cell folders, atomically), at most `concurrency` at
 // once. The array lists only the cells not yet complete, so submitting again
-// after some tasks failed runs just those.
+// after some tasks failed runs just those. Cells that take their models from
+// other cells go in a second array, DIR/sweep-carried.sbatch, submitted with a
+// dependency on the first.
 #pragma once
 
 #include <string>
@@ -18,6 +20,10 @@ struct SlurmScriptOptions {
   int concurrency = 8;       // the array's %K
   int cpus_per_task = 2;     // a course keeps about two cores busy
   double timeout_s = 3600.0; // per cell; the task's --time adds a margin
+  std::string file_name = "sweep.sbatch";  // this script's name in sweep_dir, for its own comment
+  // The cells take their models from cells of another array: submit this one
+  // after that (`sbatch --dependency=afterany:JOBID`), as its comment says.
+  std::string after_file{};
 };
 
 // "0-3,5,7-9%2": runs of consecutive indices as ranges.

@@ -11,6 +11,15 @@
 
 namespace lagr::tools {
 
+// Placeholders in a cell's arguments, filled in when the cell is launched
+// (LaunchArguments): the folder the course writes into (a temporary one, renamed
+// into place when it succeeds), and the sweep folder's absolute path. They keep
+// cell.json and cells.tsv the same wherever the sweep runs.
+inline constexpr const char* kCellOutPlaceholder = "{out}";
+inline constexpr const char* kSweepDirPlaceholder = "{sweep}";
+// The memory file a models source cell keeps (its last run's models), in its folder.
+inline constexpr const char* kCellMemoryFile = "memory.lagrmem";
+
 struct SweepCell {
   int index = 0;
   std::string world;                     // the world's folder name
@@ -18,10 +27,22 @@ struct SweepCell {
   int seed = 0;
   std::string dir;                       // relative to the sweep folder: cells/<world>/<mode>/seed-<N>
   std::vector<std::string> course_args;  // after `lagr`: course WORLD --mode M --seed N --runs R --quiet ...; no --out
+  // A cell of a mode with models_from: the source cell's folder (relative to
+  // the sweep folder), which must be complete before this cell can start.
+  std::string models_source_dir{};
 };
 
-// Every cell, world-major, then mode, then seed, in the file's orders.
+// Every cell, world-major, then mode, then seed, in the file's orders. A cell
+// of a models source (world, mode) also keeps its memory file
+// (`--memory {out}/memory.lagrmem`); a cell of a mode with models_from starts
+// from its source cell's (`--models {sweep}/cells/W/M/seed-N/memory.lagrmem`),
+// and has no cell on the source world itself (that would be its own course).
 std::vector<SweepCell> ExpandCells(const Experiment& experiment);
+
+// The cell's `lagr course` arguments with the placeholders filled in, and
+// `--out out_dir` added.
+std::vector<std::string> LaunchArguments(const SweepCell& cell, const std::string& sweep_dir,
+                                         const std::string& out_dir);
 
 std::string CellsTsv(const std::vector<SweepCell>& cells);
 // Throws ConfigError naming the file and line when a line is malformed.

@@ -1,5 +1,6 @@
 #include "tools/sweep/sweep_summary.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -96,6 +97,18 @@ SweepSummary Summarize(const SweepStatistics& statistics) {
     if (!x.FindMode("learn") || !x.FindMode(baseline)) continue;
     for (int k = 1; k <= x.runs; ++k) {
       for (const std::string& scope : Scopes(x)) s.comparisons.push_back(statistics.Compare(scope, "learn", baseline, k));
+    }
+  }
+  // A mode that starts from other cells' models against the same preset
+  // starting cold (the first such mode without models_from), at every run.
+  for (const ExperimentMode& mode : x.modes) {
+    if (!mode.models_from) continue;
+    const auto cold = std::find_if(x.modes.begin(), x.modes.end(), [&](const ExperimentMode& m) {
+      return !m.models_from && m.course_mode() == mode.course_mode();
+    });
+    if (cold == x.modes.end()) continue;
+    for (int k = 1; k <= x.runs; ++k) {
+      for (const std::string& scope : Scopes(x)) s.comparisons.push_back(statistics.Compare(scope, mode.name, cold->name, k));
     }
   }
   if (x.FindMode("learn")) {
