@@ -101,11 +101,9 @@ TEST(SweepCommandTest, GeneratedWorldsAreWrittenIntoTheSweepFolder) {
 // second array, to submit after the first (nothing runs here).
 TEST(SweepCommandTest, SlurmPutsCarriedCellsInASecondArray) {
   const std::string dir = lagr::test_support::FreshDir("sweep_carried_slurm");
-  std::ofstream(dir + "/carried.yaml")
-      << "worlds: [quick, flat]\nseeds: [1]\nruns: 1\nmodes:\n  - learn\n"
-         "  - {name: learn-carried, preset: learn, models_from: {world: quick, mode: learn}}\n";
+  const std::string experiment = lagr::test_support::SourceDir() + "/tests/data/experiments/carried_quick_flat.yaml";
   const auto s = lagr::test_support::RunCommand(
-      lagr::test_support::LagrProgram() + " sweep " + dir + "/carried.yaml --out " + dir + "/slurm_out --slurm", dir);
+      lagr::test_support::LagrProgram() + " sweep " + experiment + " --out " + dir + "/slurm_out --slurm", dir);
   ASSERT_EQ(s.exit_status, 0) << s.err;
   EXPECT_THAT(ReadFileToString(dir + "/slurm_out/sweep.sbatch"), HasSubstr("#SBATCH --array=0-1%16\n"));
   const std::string second = ReadFileToString(dir + "/slurm_out/sweep-carried.sbatch");

@@ -3,7 +3,6 @@
 // for its source cell on quick, starts run 1 from that cell's memory file,
 // and the summary compares it with learn starting cold.
 #include <filesystem>
-#include <fstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -19,11 +18,9 @@ namespace fs = std::filesystem;
 
 TEST(CarriedSweepTest, CarriedModelsStartFromTheSourceCellsMemory) {
   const std::string dir = lagr::test_support::FreshDir("sweep_carried");
-  std::ofstream(dir + "/carried.yaml")
-      << "worlds: [quick, flat]\nseeds: [1]\nruns: 1\nmodes:\n  - learn\n"
-         "  - {name: learn-carried, preset: learn, models_from: {world: quick, mode: learn}}\n";
+  const std::string experiment = lagr::test_support::SourceDir() + "/tests/data/experiments/carried_quick_flat.yaml";
   const auto r = lagr::test_support::RunCommand(
-      lagr::test_support::LagrProgram() + " sweep " + dir + "/carried.yaml --out " + dir + "/out --jobs 2 --quiet", dir);
+      lagr::test_support::LagrProgram() + " sweep " + experiment + " --out " + dir + "/out --jobs 2 --quiet", dir);
   ASSERT_EQ(r.exit_status, 0) << r.out << r.err;
   const std::string memory = fs::absolute(dir + "/out/cells/quick/learn/seed-1/memory.lagrmem").lexically_normal();
   EXPECT_TRUE(fs::is_regular_file(memory));
