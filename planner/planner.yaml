@@ -66,6 +66,7 @@ planner:
     ir_stop_m: 0.35
     stuck_time_s: 4.0
     stuck_progress_m: 0.25
+    stuck_turn_rad: 0.2
     stall_current_a: 18.0
     stall_speed_mps: 0.1
     stall_time_s: 0.5

@@ -163,6 +163,8 @@ const Settings<ReflexOptions>& ReflexOptions::Declaration() {
     s.Field("ir_stop_m", &O::ir_stop_m, nonneg, "m", "IR range that stops; at most `ir_slow_m`");
     s.Field("stuck_time_s", &O::stuck_time_s, pos, "s", "no progress this long = stuck");
     s.Field("stuck_progress_m", &O::stuck_progress_m, pos, "m", "progress that resets the stuck timer");
+    s.Field("stuck_turn_rad", &O::stuck_turn_rad, pos, "rad",
+            "turning in place, a heading change this large resets the stuck timer too");
     s.Field("stall_current_a", &O::stall_current_a, pos, "A", "motor current of a stall");
     s.Field("stall_speed_mps", &O::stall_speed_mps, pos, "m/s", "a stall is slower than this");
     s.Field("stall_time_s", &O::stall_time_s, pos, "s", "high current and low speed this long = stall");

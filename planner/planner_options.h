@@ -144,6 +144,9 @@ struct ReflexOptions {
   double ir_stop_m = 0.35;           // and under this stops it
   double stuck_time_s = 4.0;         // no progress for this long while commanded = stuck
   double stuck_progress_m = 0.25;
+  // Turning in place is stuck too when, for stuck_time_s, the heading turned
+  // less than this and the vehicle moved less than stuck_progress_m.
+  double stuck_turn_rad = 0.2;
   // A stall: motor current at least stall_current_a while the vehicle, meant to
   // drive forward, moves slower than stall_speed_mps, for stall_time_s. (Current
   // alone is not enough: accelerating and pushing through tall grass draw it too.)

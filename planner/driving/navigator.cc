@@ -107,7 +107,7 @@ NavigatorOutput Navigator::Step(const NavigatorInput& in) {
   }
 
   // 3. Reflexes.
-  ReflexOutput reflex = reflexes_.Update(in.pose, in.bumper, in.ir, in.motor, driving_forward_);
+  ReflexOutput reflex = reflexes_.Update(in.pose, in.bumper, in.ir, in.motor, intent_);
   out.reflex_event = reflex.event;
   if (reflex.event != ReflexEvent::kNone) {
     ++hit_count_;
@@ -147,15 +147,15 @@ NavigatorOutput Navigator::Step(const NavigatorInput& in) {
   if (reflex.override_command) {
     out.command = *reflex.override_command;
     out.status = NavigatorStatus::kBackingUp;
-    driving_forward_ = false;
+    intent_ = DriveIntent::kNone;
   } else if (!replanner_.has_path()) {
     out.status = NavigatorStatus::kNoPath;
-    driving_forward_ = false;
+    intent_ = DriveIntent::kNone;
   } else {
     const FollowerOutput f = follower_.Update(in.pose, replanner_.path(), cost_map_.get(), reflex.speed_limit_mps);
     out.command = f.command;
     out.status = NavigatorStatus::kDriving;
-    driving_forward_ = !f.turning_in_place;
+    intent_ = f.turning_in_place ? DriveIntent::kTurnInPlace : DriveIntent::kForward;
   }
   status_ = out.status;
   return out;

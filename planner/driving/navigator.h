@@ -109,7 +109,7 @@ class Navigator {
   double cost_map_passable_p_ = -1.0;
   double next_cost_map_t_s_ = -1e300;
   Path driven_;
-  bool driving_forward_ = false;
+  DriveIntent intent_ = DriveIntent::kNone;  // what the last command asked of the vehicle
   bool force_replan_ = false;
   int hit_count_ = 0;
   std::optional<double> tilted_since_t_s_;  // INS tilt past tip_angle_deg since then

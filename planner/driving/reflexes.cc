@@ -17,6 +17,7 @@ void Reflexes::StartBackup(const PoseEstimate& pose, ReflexEvent event, ReflexOu
   backup_start_W_m_ = pose.X_WV.translation().head<2>();
   backup_start_t_s_ = pose.t_s;
   anchor_W_m_.reset();
+  turn_anchor_.reset();
   backup_event_ = event;
   released_in_backup_ = false;
   out.event = event;
@@ -32,7 +33,8 @@ void Reflexes::StartBackup(const PoseEstimate& pose, ReflexEvent event, ReflexOu
 }
 
 ReflexOutput Reflexes::Update(const PoseEstimate& pose, const BumperState& bumper, const IrRanges& ir,
-                              const MotorState& motor, bool driving_forward) {
+                              const MotorState& motor, DriveIntent intent) {
+  const bool driving_forward = intent == DriveIntent::kForward;
   ReflexOutput out;
   out.speed_limit_mps = max_speed_mps_;
   const Eigen::Vector2d p = pose.X_WV.translation().head<2>();
@@ -98,6 +100,18 @@ ReflexOutput Reflexes::Update(const PoseEstimate& pose, const BumperState& bumpe
     anchor_t_s_ = pose.t_s;
   } else if (pose.t_s - anchor_t_s_ >= options_.stuck_time_s) {
     StartBackup(pose, ReflexEvent::kStuck, out);
+    return out;
+  }
+  // Stuck turning in place: neither turned nor moved for stuck_time_s.
+  if (intent != DriveIntent::kTurnInPlace) {
+    turn_anchor_.reset();
+  } else if (!turn_anchor_ || (p - turn_anchor_->head<2>()).norm() >= options_.stuck_progress_m ||
+             std::abs(std::remainder(pose.yaw_rad - turn_anchor_->z(), 2.0 * M_PI)) >= options_.stuck_turn_rad) {
+    turn_anchor_ = Eigen::Vector3d(p.x(), p.y(), pose.yaw_rad);
+    turn_anchor_t_s_ = pose.t_s;
+  } else if (pose.t_s - turn_anchor_t_s_ >= options_.stuck_time_s) {
+    StartBackup(pose, ReflexEvent::kStuck, out);
+    out.hit_cells.clear();
   }
   return out;
 }

@@ -12,6 +12,12 @@
 //     limit down linearly, to zero at ir_stop_m (turning in place stays
 //     allowed). A vehicle held there by the IR counts as stuck after
 //     stuck_time_s and backs up like after a hit.
+//   - Stuck turning in place: the follower turns on the spot, and for
+//     stuck_time_s the pose estimate neither turned stuck_turn_rad nor moved
+//     stuck_progress_m, whatever the wheels do (wedged against a wall or a
+//     step, high-centred, its wheels in the air after a fall): a stuck event,
+//     and the same backup, with no cells marked (nothing says where the
+//     obstacle is).
 //   - A stuck bumper: a press that held through a whole backup, never
 //     released while the vehicle backed away from what it touched, is taken
 //     for a stuck switch; the bumper is ignored until it reads released (the IR,
@@ -34,6 +40,10 @@ namespace lagr::planner {
 
 enum class ReflexEvent { kNone, kBumper, kStall, kStuck };
 
+// What the follower is commanding: forward progress, a turn on the spot, or
+// neither (stopped, no path, at the goal).
+enum class DriveIntent { kNone, kForward, kTurnInPlace };
+
 struct ReflexOutput {
   bool backing_up = false;
   std::optional<WheelCommand> override_command;  // set while the reflex drives
@@ -49,10 +59,11 @@ class Reflexes {
   // speed, which the IR reflex scales down.
   Reflexes(const ReflexOptions& options, const RobotDescription& robot, double max_speed_mps);
 
-  // `driving_forward`: the follower wants forward progress now (not turning
-  // in place, not at the goal); only then does missing progress mean stuck.
+  // `intent`: what the follower commands now. Missing progress means stuck
+  // only while it drives forward (no progress of position) or turns in place
+  // (neither heading nor position changes); the stall reflex only forward.
   ReflexOutput Update(const PoseEstimate& pose, const BumperState& bumper, const IrRanges& ir,
-                      const MotorState& motor, bool driving_forward);
+                      const MotorState& motor, DriveIntent intent);
 
   bool backing_up() const { return backing_up_; }
   // The bumper is taken for stuck now, and is being ignored.
@@ -73,6 +84,10 @@ class Reflexes {
   std::optional<Eigen::Vector2d> anchor_W_m_;  // where progress was last measured from
   std::optional<double> stall_since_t_s_;      // high current at low speed since then
   double anchor_t_s_ = 0.0;
+  // Turning in place: where and how the vehicle was headed when the turn was
+  // last seen to progress, and since when.
+  std::optional<Eigen::Vector3d> turn_anchor_;  // x, y, yaw
+  double turn_anchor_t_s_ = 0.0;
   ReflexEvent backup_event_ = ReflexEvent::kNone;  // what started the current backup
   bool released_in_backup_ = false;                // the bumper read released during it
   bool bumper_stuck_ = false;

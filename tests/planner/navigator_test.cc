@@ -1,6 +1,7 @@
 #include "planner/driving/navigator.h"
 
 #include <cmath>
+#include <cstdio>
 #include <optional>
 
 #include <gtest/gtest.h>
@@ -63,7 +64,9 @@ class NavigatorLoop : public ::testing::Test {
     Unicycle next = car_;
     next.Step(out.command, 0.05);
     pressed_ = InWall(Bumper(next));
-    if (pressed_) {  // blocked: the wall stops the vehicle where it was
+    if (wedged_) {  // neither moves nor turns, whatever it commands
+      car_.t = next.t;
+    } else if (pressed_) {  // blocked: the wall stops the vehicle where it was
       car_.t = next.t;
       car_.v = 0.0;
     } else {
@@ -76,7 +79,29 @@ class NavigatorLoop : public ::testing::Test {
   Box wall_{12.0, 4.0, 12.4, 16.0};
   bool pressed_ = false;
   bool ir_sees_wall_ = false;
+  bool wedged_ = false;
 };
+
+// Facing away from the goal and wedged (after a fall, say): the follower turns
+// in place, nothing turns, and after stuck_time_s that is a stuck event and a
+// backup, not a turn commanded for ever with the status "driving".
+TEST_F(NavigatorLoop, AWedgedVehicleTurningInPlaceIsStuck) {
+  car_.yaw = M_PI;
+  wedged_ = true;
+  Navigator nav(PlannerOptions{}, RobotDescription{}, &wm_, {25, 10}, 42, 0.0);
+  NavigatorOutput out;
+  double turning_s = 0.0;
+  while (out.reflex_event != ReflexEvent::kStuck && car_.t < 30.0) {
+    out = Step(nav);
+    if (out.status == NavigatorStatus::kDriving && out.command.left_mps * out.command.right_mps < 0.0) turning_s += 0.05;
+  }
+  std::printf("stuck event at t = %.2f s after %.2f s commanding a turn in place\n", car_.t, turning_s);
+  ASSERT_EQ(out.reflex_event, ReflexEvent::kStuck) << "turned in place for " << turning_s << " s";
+  EXPECT_NEAR(car_.t, PlannerOptions{}.reflexes.stuck_time_s, 0.2);
+  EXPECT_GT(turning_s, 0.9 * PlannerOptions{}.reflexes.stuck_time_s);
+  EXPECT_EQ(out.status, NavigatorStatus::kBackingUp);
+  EXPECT_EQ(nav.hit_count(), 1);
+}
 
 // Learn mode's probing (planner/planning/cost_map.h): a wall known only from sensing
 // (unfelt model evidence) spanning the whole course is driven into when the

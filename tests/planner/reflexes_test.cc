@@ -1,5 +1,7 @@
 #include "planner/driving/reflexes.h"
 
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
 #include "tests/planner/planner_test_helpers.h"
@@ -12,7 +14,8 @@ class ReflexesTest : public ::testing::Test {
   ReflexOutput Update(double t, double x, bool pressed, double ir_m, double current_a, bool forward) {
     car_.t = t;
     car_.x = x;
-    return reflexes_.Update(car_.Pose(), {t, pressed}, {t, ir_m, 2.0, 2.0}, {t, current_a, current_a, 0.0}, forward);
+    return reflexes_.Update(car_.Pose(), {t, pressed}, {t, ir_m, 2.0, 2.0}, {t, current_a, current_a, 0.0},
+                             forward ? DriveIntent::kForward : DriveIntent::kNone);
   }
   testing::Unicycle car_;
   Reflexes reflexes_{ReflexOptions{}, RobotDescription{}, RobotDescription{}.drive.max_speed_mps};
@@ -47,6 +50,50 @@ TEST_F(ReflexesTest, NoProgressForStuckTimeIsHandledLikeAHit) {
   EXPECT_EQ(o.event, ReflexEvent::kStuck);
   EXPECT_NEAR(car_.t, 4.0, 0.11);
   EXPECT_EQ(o.hit_cells.front().source, EvidenceSource::kStall);
+}
+
+// Turning in place while the heading and position stand still (wedged, high-
+// centred, wheels in the air): stuck after stuck_time_s, with no cells marked.
+TEST_F(ReflexesTest, TurningInPlaceWithoutTurningIsStuck) {
+  ReflexOutput o;
+  double t = 0.0;
+  for (int k = 0; k <= 60 && o.event == ReflexEvent::kNone; ++k) {
+    t = 0.1 * k;
+    car_.t = t;
+    car_.yaw = 0.001 * k;  // gyro noise, not a turn
+    o = reflexes_.Update(car_.Pose(), {t, false}, {t, 2.0, 2.0, 2.0}, {t, 25.0, 25.0, 0.0}, DriveIntent::kTurnInPlace);
+  }
+  std::printf("stuck turning in place at t = %.1f s (stuck_time_s %.1f)\n", t, ReflexOptions{}.stuck_time_s);
+  EXPECT_EQ(o.event, ReflexEvent::kStuck);
+  EXPECT_NEAR(t, ReflexOptions{}.stuck_time_s, 0.11);
+  EXPECT_TRUE(o.hit_cells.empty()) << "a stuck turn says nothing of where the obstacle is";
+  ASSERT_TRUE(o.override_command.has_value());
+  const ReflexOutput back = reflexes_.Update(car_.Pose(), {t + 0.1, false}, {t + 0.1, 2.0, 2.0, 2.0},
+                                             {t + 0.1, 1.0, 1.0, 0.0}, DriveIntent::kNone);
+  ASSERT_TRUE(back.override_command.has_value());
+  EXPECT_LT(back.override_command->left_mps, 0.0) << "backs up as after a hit";
+}
+
+// A turn that turns, even slowly (0.1 rad/s, a tenth of the follower's rate, as
+// in tall grass), is never stuck; nor is a turn that does not turn but moves.
+TEST_F(ReflexesTest, TurningInPlaceThatTurnsOrMovesIsNotStuck) {
+  for (int k = 0; k <= 200; ++k) {
+    const double t = 0.1 * k;
+    car_.t = t;
+    car_.yaw = 0.01 * k;
+    const ReflexOutput o = reflexes_.Update(car_.Pose(), {t, false}, {t, 2.0, 2.0, 2.0}, {t, 25.0, 25.0, 0.0},
+                                            DriveIntent::kTurnInPlace);
+    ASSERT_EQ(o.event, ReflexEvent::kNone) << "at t = " << t << " s, yaw " << car_.yaw << " rad";
+  }
+  Reflexes fresh{ReflexOptions{}, RobotDescription{}, RobotDescription{}.drive.max_speed_mps};
+  testing::Unicycle car;
+  for (int k = 0; k <= 200; ++k) {
+    car.t = 0.1 * k;
+    car.x = 0.01 * k;  // sliding sideways down a slope while trying to turn: it moves
+    const ReflexOutput o = fresh.Update(car.Pose(), {car.t, false}, {car.t, 2.0, 2.0, 2.0},
+                                        {car.t, 25.0, 25.0, 0.0}, DriveIntent::kTurnInPlace);
+    ASSERT_EQ(o.event, ReflexEvent::kNone) << "at t = " << car.t << " s";
+  }
 }
 
 TEST_F(ReflexesTest, HighCurrentAtRestForStallTimeIsAStall) {
