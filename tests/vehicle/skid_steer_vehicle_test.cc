@@ -3,6 +3,7 @@
 #include "vehicle/model/skid_steer_vehicle.h"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -135,6 +136,129 @@ TEST(SkidSteerVehicleTest, ClimbsFifteenDegreesNotThirtyFive) {
   EXPECT_LT(z35, 1.0) << "climbed the 35 deg ramp to " << z35 << " m";
 }
 
+// Mean wheel force (motor torque / wheel radius, both sides) and the chassis's
+// pitch beyond the slope while wholly on a ramp of `deg`, driving at 1 m/s.
+struct GradeClimb {
+  double force_n = 0.0, extra_pitch_rad = 0.0, speed_mps = 0.0;
+};
+GradeClimb ClimbRamp(double deg) {
+  sim::World world = testing::FlatWorld();
+  testing::AddRamp(world, 0.0, deg);
+  VehicleRig rig(world, testing::DefaultVehicleConfig(), -4.0);
+  const double r = rig.vehicle().config().drive.wheel_radius_m;
+  GradeClimb g;
+  int n = 0;
+  rig.Drive(1.0, 1.0, 16.0, [&](const VehicleRig& v) {
+    const double x = v.vehicle().X_WV().translation().x();
+    if (x < 3.0 || x > 8.0) return;
+    g.force_n += (v.vehicle().side(SkidSteerVehicle::kLeft).torque_nm +
+                  v.vehicle().side(SkidSteerVehicle::kRight).torque_nm) / r;
+    const Eigen::Matrix3d R = v.vehicle().X_WV().linear();
+    g.extra_pitch_rad += std::asin(R(2, 0)) - deg * std::numbers::pi / 180.0;  // nose-up pitch beyond the slope
+    g.speed_mps += v.vehicle().forward_speed_mps();
+    ++n;
+  });
+  EXPECT_GT(n, 100) << "never drove the middle of the " << deg << " deg ramp";
+  if (n > 0) {
+    g.force_n /= n;
+    g.extra_pitch_rad /= n;
+    g.speed_mps /= n;
+  }
+  return g;
+}
+
+// The pull of a grade against what the motors give (docs/vehicle.md). The
+// slope's own pull is m g sin: 305 N on 15 deg, plus crr m g cos = 23 N of
+// rolling resistance, of the 2 x 60 N m / 0.2 m = 600 N the motors give. The
+// model needs more: its ray-cast suspension pushes along the chassis z axis,
+// and the load transfer to the rear wheels (F h / wheelbase) pitches the
+// chassis nose-up past the slope by atan(transfer / stiffness / wheelbase),
+// about 3 deg on 15 deg, so the weight-carrying forces lean back and pull
+// m g cos sin(extra pitch) downhill too: 387 N in all on 15 deg, which this
+// test predicts from the measured pitch; the climbing limit is about 25 deg,
+// not the 29.5 deg the motors alone would give; and at rest the vehicle creeps
+// downhill faster than the slope alone would make it.
+TEST(SkidSteerVehicleTest, GradeForcesAreWhatTheDocsState) {
+  const VehicleConfig c = testing::DefaultVehicleConfig();
+  const double g = 9.81, crr = testing::FlatWorld().materials[0].rolling_resistance;
+  const double r = c.drive.wheel_radius_m, w = c.body.mass_kg * g;
+  const double motors_n = 2.0 * c.drive.max_torque_nm / r;
+  EXPECT_NEAR(motors_n, 600.0, 1e-9);
+  EXPECT_NEAR(w * std::sin(15.0 * std::numbers::pi / 180.0), 305.0, 1.0);
+  EXPECT_NEAR(w * std::sin(35.0 * std::numbers::pi / 180.0), 675.0, 1.0);
+  for (const double deg : {10.0, 15.0, 20.0}) {
+    const double a = deg * std::numbers::pi / 180.0;
+    const GradeClimb climb = ClimbRamp(deg);
+    const double slope_n = w * (std::sin(a) + crr * std::cos(a));
+    const double predicted = slope_n + w * std::cos(a) * std::sin(climb.extra_pitch_rad);
+    // The extra pitch from the load transfer of the measured force.
+    const double transfer_n = climb.force_n * c.body.cg_height_m / c.drive.wheelbase_m;
+    const double pitch_predicted =
+        std::atan(transfer_n / c.drive.suspension_stiffness_npm / c.drive.wheelbase_m);
+    std::printf("%.0f deg: wheel force %.1f N = slope and rolling %.1f N + lean-back %.1f N (predicted %.1f N); "
+                "extra pitch %.2f deg (load transfer predicts %.2f deg); speed %.3f m/s\n",
+                deg, climb.force_n, slope_n, predicted - slope_n, predicted, climb.extra_pitch_rad * 180 / std::numbers::pi,
+                pitch_predicted * 180 / std::numbers::pi, climb.speed_mps);
+    EXPECT_NEAR(climb.force_n, predicted, 0.03 * predicted) << deg << " deg";
+    EXPECT_NEAR(climb.extra_pitch_rad, pitch_predicted, 0.2 * pitch_predicted) << deg << " deg";
+    if (deg == 15.0) {
+      EXPECT_NEAR(climb.force_n, 387.0, 10.0) << "docs/vehicle.md: 387 N on 15 deg";
+    }
+  }
+  // The limit: 24 deg is climbed from the flat; set down on 26 deg, the motors
+  // at their torque limit, it slides back.
+  EXPECT_GT(HeightReachedOnRamp(24.0), 12.0 * std::tan(24.0 * std::numbers::pi / 180.0) - 0.05);
+  {
+    sim::World world = testing::FlatWorld();
+    testing::AddRamp(world, 0.0, 26.0);
+    const double a = 26.0 * std::numbers::pi / 180.0;
+    Eigen::Isometry3d X_WV = Eigen::Isometry3d::Identity();
+    X_WV.linear() = Eigen::AngleAxisd(-a, Eigen::Vector3d::UnitY()).toRotationMatrix();  // nose up the slope
+    X_WV.translation() = Eigen::Vector3d(6.0, 0.0, 6.0 * std::tan(a) + 0.01);
+    VehicleRig rig(world, c, X_WV);
+    int saturated = 0, steps = 0;
+    rig.Drive(1.3, 1.3, 6.0, [&](const VehicleRig& v) {
+      ++steps;
+      saturated += std::min(v.vehicle().side(SkidSteerVehicle::kLeft).torque_nm,
+                            v.vehicle().side(SkidSteerVehicle::kRight).torque_nm) >= 0.999 * c.drive.max_torque_nm;
+    });
+    const double x = rig.vehicle().X_WV().translation().x();
+    std::printf("26 deg, full command: from x = 6.00 to %.2f m in 6 s, torque-limited on %d of %d steps\n", x,
+                saturated, steps);
+    EXPECT_LT(x, 6.0) << "climbed 26 deg";
+    EXPECT_GT(saturated, steps * 9 / 10);
+  }
+  // At rest on 15 deg, no command: the proportional controller (no brake)
+  // gives way to the pull, (305 - 23 + lean-back) N / (2 x 150 N m/(m/s) /
+  // 0.2 m), about 0.22 m/s, plus the tyres' slip: 0.25 m/s.
+  {
+    sim::World world = testing::FlatWorld();
+    testing::AddRamp(world, 0.0, 15.0);
+    const double a = 15.0 * std::numbers::pi / 180.0;
+    Eigen::Isometry3d X_WV = Eigen::Isometry3d::Identity();
+    X_WV.linear() = Eigen::AngleAxisd(-a, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    X_WV.translation() = Eigen::Vector3d(6.0, 0.0, 6.0 * std::tan(a) + 0.01);
+    VehicleRig rig(world, c, X_WV);
+    rig.Drive(0.0, 0.0, 3.0);
+    double speed_sum = 0.0, pitch_sum = 0.0;
+    int n = 0;
+    rig.Drive(0.0, 0.0, 2.0, [&](const VehicleRig& v) {
+      speed_sum += v.vehicle().forward_speed_mps();
+      pitch_sum += std::asin(v.vehicle().X_WV().linear()(2, 0)) - a;
+      ++n;
+    });
+    const double creep = -speed_sum / n, extra_pitch = pitch_sum / n;
+    const double pull_n = w * (std::sin(a) - crr * std::cos(a) + std::cos(a) * std::sin(extra_pitch));
+    const double predicted = pull_n / (2.0 * c.drive.motor_speed_gain / r);
+    std::printf("15 deg at rest: creeps downhill at %.3f m/s (pull %.1f N with %.2f deg of extra pitch; the "
+                "controller alone gives %.3f m/s)\n",
+                creep, pull_n, extra_pitch * 180 / std::numbers::pi, predicted);
+    EXPECT_GT(creep, predicted);
+    EXPECT_LT(creep, predicted + 0.04) << "the controller's give plus the tyres' slip";
+    EXPECT_NEAR(creep, 0.25, 0.02) << "docs/vehicle.md: 0.25 m/s on 15 deg";
+  }
+}
+
 // The largest |roll| of a vehicle set down facing east across a side slope of
 // `slope_deg` (the ground rises north over the whole terrain), on ground of
 // friction `mu`, while it drives slowly along the slope for 8 s (or until it
@@ -164,23 +288,42 @@ double MaxRollOnSideSlope(double slope_deg, double mu) {
   return max_roll * 180.0 / std::numbers::pi;
 }
 
-// Rollover where the geometry says: the static tipping angle of the default
-// body is atan((track / 2) / cg height) = atan(0.3 / 0.35) = 40.6 deg, and the
-// downhill suspension's compression rolls the body about 3.7 deg further than
-// the slope (37.7 deg of roll on a 34 deg slope), so it goes over from about
-// 37 deg of slope. On grippy ground (mu 3: lateral 1.35, no sideways slide
-// before 53 deg) 33 deg leaves it upright and 42 deg, past even the static
-// angle of the 0.7 m body width (45 deg of roll), rolls it over.
+// Rollover where the geometry says. The static tipping angle of the default
+// body is atan((track / 2) / cg height) = atan(0.3 / 0.35) = 40.6 deg (the
+// track is that of the wheels' contact points, drive.track_width_m 0.6 m; the
+// 0.7 m body width is the chassis box, which does not touch the ground). But the
+// suspension is soft: near tipping the whole weight normal to the slope rests
+// on the downhill wheels, which compress by m g cos(slope) / (wheels per side x
+// stiffness) = 39 mm more than the unloaded uphill ones, rolling the body
+// atan(39 mm / 0.6 m) = 3.7 deg further than the slope; so it tips from a slope
+// of about 40.6 - 3.7 = 36.9 deg. On grippy ground (mu 3: lateral 1.35, no
+// sideways slide before 53 deg) 2.5 deg below that it stays upright, 2 deg
+// above it (still below the static 40.6 deg) it rolls over, and so it does at
+// 42 deg, past even the static angle of the 0.7 m body width (45 deg of roll).
 TEST(SkidSteerVehicleTest, RollsOverOnASideSlopePastTheTippingAngleOnly) {
-  const double tipping_deg = std::atan(0.5 * testing::DefaultVehicleConfig().drive.track_width_m /
-                                       testing::DefaultVehicleConfig().body.cg_height_m) *
-                             180.0 / std::numbers::pi;
-  EXPECT_NEAR(tipping_deg, 40.6, 0.05);
-  const double roll33 = MaxRollOnSideSlope(33.0, 3.0);
+  const VehicleConfig c = testing::DefaultVehicleConfig();
+  const double deg = 180.0 / std::numbers::pi;
+  const double static_rad = std::atan(0.5 * c.drive.track_width_m / c.body.cg_height_m);
+  EXPECT_NEAR(static_rad * deg, 40.6, 0.05);
+  double tip_rad = static_rad;
+  for (int k = 0; k < 20; ++k) {
+    const double compression_m =
+        c.body.mass_kg * 9.81 * std::cos(tip_rad) / (c.drive.wheels_per_side * c.drive.suspension_stiffness_npm);
+    tip_rad = static_rad - std::atan(compression_m / c.drive.track_width_m);
+  }
+  const double tip_deg = tip_rad * deg;
+  EXPECT_NEAR(tip_deg, 36.9, 0.2);
+  const double below = tip_deg - 2.5, above = tip_deg + 2.0;
+  const double roll_below = MaxRollOnSideSlope(below, 3.0);
+  const double roll_above = MaxRollOnSideSlope(above, 3.0);
   const double roll42 = MaxRollOnSideSlope(42.0, 3.0);
-  EXPECT_GT(roll33, 33.0) << "not on the slope";
-  EXPECT_LT(roll33, tipping_deg) << "went past the tipping angle on a 33 deg side slope";
-  EXPECT_GT(roll42, 90.0) << "did not roll over on a 42 deg side slope (max roll " << roll42 << " deg)";
+  std::printf("tipping: static %.1f deg, with the suspension %.1f deg; max roll on %.1f deg %.1f, on %.1f deg %.1f, "
+              "on 42 deg %.1f\n",
+              static_rad * deg, tip_deg, below, roll_below, above, roll_above, roll42);
+  EXPECT_GT(roll_below, below) << "not on the slope";
+  EXPECT_LT(roll_below, static_rad * deg) << "went past the tipping angle on a " << below << " deg side slope";
+  EXPECT_GT(roll_above, 90.0) << "did not roll over on a " << above << " deg side slope";
+  EXPECT_GT(roll42, 90.0) << "did not roll over on a 42 deg side slope";
 }
 
 }  // namespace
