@@ -43,6 +43,10 @@ const Settings<PoseFilterOptions>& PoseFilterOptions::Declaration() {
             "take a fix anyway after this long rejecting every one");
     s.Field("sensor_gap_s", &PoseFilterOptions::sensor_gap_s, Range::LeftOpen(0, 1e3), "s",
             "GPS or encoder readings further apart count as a gap (health figures only)");
+    s.Field("track_check_m", &PoseFilterOptions::track_check_m, Range::LeftOpen(0, 1e3), "m",
+            "GPS travel over which the heading is checked against the GPS track");
+    s.Field("track_reset_deg", &PoseFilterOptions::track_reset_deg, Range::LeftOpen(0, 180), "deg",
+            "a heading this far off the GPS track over `track_check_m` is reset to it");
     return s;
   }();
   return s;
@@ -74,6 +78,10 @@ void PoseFilter::Initialize(double t_s, const Eigen::Isometry3d& X_WV) {
   health_ = PoseFilterHealth{};
   last_fix_used_t_s_ = t_s;
   rejecting_since_t_s_.reset();
+  track_start_W_m_.reset();
+  track_last_W_m_.reset();
+  track_dead_reckoned_m_.setZero();
+  track_last_dead_reckoned_m_.setZero();
   initialized_ = true;
 }
 
@@ -91,6 +99,7 @@ void PoseFilter::PredictTo(double t_s) {
   const double horizontal = std::hypot(R(0, 0), R(1, 0));
   x_[kX] += v * horizontal * c * dt;
   x_[kY] += v * horizontal * s * dt;
+  track_dead_reckoned_m_ += Eigen::Vector2d(v * horizontal * c * dt, v * horizontal * s * dt);
   z_m_ += v * R(2, 0) * dt;
   x_[kYaw] = WrapAngle(yaw + w * dt);
   Covariance F = Covariance::Identity();
@@ -128,11 +137,20 @@ void PoseFilter::AddGps(const GpsFix& fix) {
     ++health_.gps_fixes_invalid;
     return;
   }
+  // A heading found far off the track: the position dead-reckoned with it is
+  // suspect too, so its covariance is widened to this fix's innovation (as on
+  // a relock) and the fix is taken.
+  const bool heading_reset = CheckTrack(fix);
   const double sigma = std::max(fix.sigma_m, options_.gps_sigma_floor_m);
   Eigen::Matrix<double, 2, 5> H = Eigen::Matrix<double, 2, 5>::Zero();
   H(0, kX) = 1.0;
   H(1, kY) = 1.0;
   const Eigen::Vector2d innovation(fix.east_m - x_[kX], fix.north_m - x_[kY]);
+  if (heading_reset) {
+    P_(kX, kX) += innovation.x() * innovation.x();
+    P_(kY, kY) += innovation.y() * innovation.y();
+    rejecting_since_t_s_.reset();
+  }
   const Eigen::Matrix2d R = Eigen::Matrix2d::Identity() * sigma * sigma;
   const Eigen::Matrix2d S = H * P_ * H.transpose() + R;
   const double mahalanobis = std::sqrt(innovation.dot(S.ldlt().solve(innovation)));
@@ -158,6 +176,48 @@ void PoseFilter::AddGps(const GpsFix& fix) {
   }
   last_fix_used_t_s_ = fix.t_s;
   Update<2>(innovation, H, R);
+}
+
+bool PoseFilter::CheckTrack(const GpsFix& fix) {
+  const Eigen::Vector2d here(fix.east_m, fix.north_m);
+  const double sigma_m = std::max(fix.sigma_m, options_.gps_sigma_floor_m);
+  const auto restart = [&] {
+    track_start_W_m_ = track_last_W_m_ = here;
+    track_dead_reckoned_m_.setZero();
+    track_last_dead_reckoned_m_.setZero();
+  };
+  if (!track_start_W_m_) {
+    restart();
+    return false;
+  }
+  // A jump between consecutive fixes (multipath, a fault) is no track: a step
+  // longer than the dead-reckoned one by four sigmas of two fixes starts anew.
+  const double step_m = (here - *track_last_W_m_).norm();
+  const double step_dr_m = (track_dead_reckoned_m_ - track_last_dead_reckoned_m_).norm();
+  if (step_m > step_dr_m + 4.0 * std::sqrt(2.0) * sigma_m) {
+    restart();
+    return false;
+  }
+  track_last_W_m_ = here;
+  track_last_dead_reckoned_m_ = track_dead_reckoned_m_;
+  const Eigen::Vector2d gps = here - *track_start_W_m_;
+  const double gps_m = gps.norm();
+  if (gps_m < options_.track_check_m) return false;
+  const Eigen::Vector2d dr = track_dead_reckoned_m_;
+  const double dr_m = dr.norm();
+  restart();
+  // Only where the wheels and GPS agree how far it went: a vehicle sliding
+  // back with its wheels spinning forward has no heading to learn here.
+  if (dr_m < 0.5 * gps_m || dr_m > 2.0 * gps_m) return false;
+  const double off_rad = std::atan2(dr.x() * gps.y() - dr.y() * gps.x(), dr.dot(gps));
+  if (std::abs(off_rad) * 180.0 / std::numbers::pi <= options_.track_reset_deg) return false;
+  ++health_.heading_resets;
+  x_[kYaw] = WrapAngle(x_[kYaw] + off_rad);
+  // Its error now is that of the track over the span (two fixes' noise across
+  // gps_m: a few degrees), and none of the old heading's correlations hold.
+  for (int i = 0; i < 5; ++i) P_(kYaw, i) = P_(i, kYaw) = 0.0;
+  P_(kYaw, kYaw) = 2.0 * sigma_m * sigma_m / (gps_m * gps_m);
+  return true;
 }
 
 void PoseFilter::AddImu(const ImuSample& imu) {

@@ -21,6 +21,18 @@
 //  - encoders: forward speed from the tick increments, a measurement of v.
 // Heading is observable through GPS over motion (the speed couples yaw to
 // position); the INS's own integrated yaw drifts with gyro bias and is not used.
+// The EKF's linearization cannot undo a heading that is far off (a fall or a
+// slide that turned the vehicle; near 180 deg the position innovation has no
+// component a yaw change explains), so beside it a track check compares, over
+// every track_check_m of GPS travel, the displacement of the valid fixes with
+// the filter's own dead-reckoned displacement over the same span: when they
+// agree in length (the wheels did not slip it away) but point more than
+// track_reset_deg apart, the heading is turned by that angle and its variance
+// widened, and so is the position's (what was dead-reckoned with the wrong
+// heading is off too). A step between consecutive fixes longer than the
+// dead-reckoned one by four sigmas (a jump) starts the span anew. Driving
+// normally the two agree within a few degrees and the check never fires; it
+// changes nothing else.
 // Roll and pitch of the 3-D pose come from the INS; height is dead-reckoned from
 // speed and pitch (GPS here gives no altitude).
 #pragma once
@@ -50,6 +62,8 @@ struct PoseFilterOptions {
   double gps_gate_sigma = 5.0;            // reject a fix this many sigmas (Mahalanobis) out
   double gps_relock_s = 10.0;             // accept again after this long rejecting every fix
   double sensor_gap_s = 0.5;              // readings further apart than this: a gap (health counts)
+  double track_check_m = 5.0;             // GPS travel over which the heading is checked against the track
+  double track_reset_deg = 45.0;          // a heading this far off the GPS track is reset to it
 
   void Validate() const;  // throws ConfigError naming the key and value
   // Decodes the `pose_filter` section of a vehicle file's root mapping.
@@ -64,6 +78,7 @@ struct PoseFilterHealth {
   int gps_fixes_invalid = 0;     // the receiver reported no fix
   int gps_fixes_rejected = 0;    // failed the innovation gate
   int gps_relocks = 0;           // taken after gps_relock_s of rejections
+  int heading_resets = 0;        // the track check turned the heading (track_reset_deg)
   double max_gps_mahalanobis = 0.0;  // largest innovation seen, in sigmas
   double coasting_s = 0.0;       // time in gaps longer than sensor_gap_s between used fixes
   double longest_coast_s = 0.0;
@@ -97,6 +112,8 @@ class PoseFilter {
 
  private:
   void PredictTo(double t_s);
+  // The track check on a valid fix; true if it reset the heading.
+  bool CheckTrack(const GpsFix& fix);
   template <int M>
   void Update(const Eigen::Matrix<double, M, 1>& innovation, const Eigen::Matrix<double, M, 5>& H,
               const Eigen::Matrix<double, M, M>& R);
@@ -113,6 +130,13 @@ class PoseFilter {
   PoseFilterHealth health_;
   double last_fix_used_t_s_ = 0.0;   // Initialize counts as a fix (the start pose is known)
   std::optional<double> rejecting_since_t_s_;
+  // The track check's span: the valid fix it starts at, the latest one, and
+  // the predicted (dead-reckoned) horizontal displacement since the start, now
+  // and at the latest fix.
+  std::optional<Eigen::Vector2d> track_start_W_m_;
+  std::optional<Eigen::Vector2d> track_last_W_m_;
+  Eigen::Vector2d track_dead_reckoned_m_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d track_last_dead_reckoned_m_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace lagr::perception

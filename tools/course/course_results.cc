@@ -46,6 +46,7 @@ nlohmann::json ToJson(const onboard::SensorHealth& h) {
           {"gps_fixes_invalid", h.pose.gps_fixes_invalid},
           {"gps_fixes_rejected", h.pose.gps_fixes_rejected},
           {"gps_relocks", h.pose.gps_relocks},
+          {"heading_resets", h.pose.heading_resets},
           {"max_gps_innovation_sigma", h.pose.max_gps_mahalanobis},
           {"coasting_s", h.pose.coasting_s},
           {"longest_coast_s", h.pose.longest_coast_s},
