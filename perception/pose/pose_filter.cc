@@ -14,6 +14,9 @@ constexpr int kX = 0, kY = 1, kYaw = 2, kV = 3, kW = 4;
 
 double WrapAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
+// Pitch from which the yaw-rate measurement adds sin(pitch) x roll rate (AddImu).
+constexpr double kYawRatePitchRad = 10.0 * std::numbers::pi / 180.0;
+
 }  // namespace
 
 const Settings<PoseFilterOptions>& PoseFilterOptions::Declaration() {
@@ -224,11 +227,24 @@ void PoseFilter::AddImu(const ImuSample& imu) {
   PredictTo(imu.t_s);
   roll_rad_ = imu.roll_rad;
   pitch_rad_ = imu.pitch_rad;
-  // World-vertical yaw rate: the gyro vector rotated by the INS's roll and pitch.
+  // The heading's rate: the gyro vector rotated to the world vertical by the
+  // INS's roll and pitch, plus what that misses of the Z-Y-X yaw's rate,
+  // sin(pitch) x roll rate (rolling while pitched turns the heading: on a
+  // grade, in a fall). Left out below kYawRatePitchRad of pitch, where it is
+  // under a sixth of the roll rate and the rolling terrain of the flat courses
+  // keeps the pitch (so their runs are as they were), and near a vertical
+  // pitch, where the yaw angle has no meaning.
   const Eigen::Matrix3d R_tilt = (Eigen::AngleAxisd(imu.pitch_rad, Eigen::Vector3d::UnitY()) *
                                   Eigen::AngleAxisd(imu.roll_rad, Eigen::Vector3d::UnitX()))
                                      .toRotationMatrix();
-  const double yaw_rate = (R_tilt * imu.gyro_radps).z();
+  double yaw_rate = (R_tilt * imu.gyro_radps).z();
+  const double cos_pitch = std::cos(imu.pitch_rad);
+  if (std::abs(imu.pitch_rad) >= kYawRatePitchRad && std::abs(cos_pitch) > 0.1) {
+    const Eigen::Vector3d& w = imu.gyro_radps;
+    const double roll_rate =
+        w.x() + (std::sin(imu.roll_rad) * w.y() + std::cos(imu.roll_rad) * w.z()) * std::tan(imu.pitch_rad);
+    yaw_rate += std::sin(imu.pitch_rad) * roll_rate;
+  }
   Eigen::Matrix<double, 1, 5> H = Eigen::Matrix<double, 1, 5>::Zero();
   H(0, kW) = 1.0;
   const double s = options_.gyro_rate_sigma_radps;

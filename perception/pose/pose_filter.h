@@ -16,8 +16,10 @@
 //    fixes the filter takes the next one anyway, its position covariance
 //    widened to the innovation, so that a filter that drifted away does not
 //    reject the truth for ever;
-//  - INS gyro: the world-vertical yaw rate (gyro rotated by the INS roll and
-//    pitch), a direct measurement of w;
+//  - INS gyro: the heading's rate, a direct measurement of w: the gyro
+//    rotated to the world vertical by the INS roll and pitch, plus, from 10 deg
+//    of pitch, sin(pitch) x the roll rate (what the world-vertical rate misses
+//    of the Z-Y-X yaw's rate while the vehicle rolls pitched: in a fall);
 //  - encoders: forward speed from the tick increments, a measurement of v.
 // Heading is observable through GPS over motion (the speed couples yaw to
 // position); the INS's own integrated yaw drifts with gyro bias and is not used.

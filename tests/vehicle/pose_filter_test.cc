@@ -21,11 +21,16 @@ using tools::ScriptedDriveResult;
 using tools::RunScriptedDrive;
 namespace {
 
-TEST(PoseFilterTest, PositionErrorStaysUnderOneMetreOverA100MetreDrive) {
+// Flat dirt, [-60, 60]^2 m, the course starting at `start` heading `yaw_rad`.
+testing::RobotWorld FlatCourse(const Eigen::Vector2d& start, double yaw_rad) {
   sim::World w = testing::FlatWorld(60.0);
-  w.course.start_m = Eigen::Vector2d(-40.0, -40.0);
-  w.course.start_yaw_rad = 0.0;
-  testing::RobotWorld rw(w);
+  w.course.start_m = start;
+  w.course.start_yaw_rad = yaw_rad;
+  return testing::RobotWorld(w);
+}
+
+TEST(PoseFilterTest, PositionErrorStaysUnderOneMetreOverA100MetreDrive) {
+  const testing::RobotWorld rw = FlatCourse({-40.0, -40.0}, 0.0);
   SimulatedRobot robot(rw.world, rw.heightfield, testing::DefaultVehicleConfig(), testing::DefaultSensorConfig(),
                        2024);
   // Straight, a left arc, straight, a right arc, straight: just over 100 m.
@@ -127,7 +132,7 @@ struct FilterInTheLoop {
 };
 
 // Up and down a 15 deg ramp, turning on it and across it as a side slope, with
-// the default noise: the heading stays within 4 deg of the truth (3.1 seen: the
+// the default noise: the heading stays within 4 deg of the truth (2.6 seen: the
 // quarter turns on the grade), roll within 2.5 deg and pitch within 4 deg (3.3
 // seen: the INS's levelling lags the pitch changes at the foot of the ramp and
 // the accelerations), position within 1 m.
@@ -250,10 +255,7 @@ TEST(PoseFilterTest, HeadingFarOffComesBackFromTheGpsTrack) {
     double recovered_t[2] = {1e9, 1e9}, final_err[2] = {0, 0};
     int resets[2] = {0, 0};
     for (int with_check = 0; with_check < 2; ++with_check) {
-      sim::World w = testing::FlatWorld(60.0);
-      w.course.start_m = Eigen::Vector2d(-30.0, -30.0);
-      w.course.start_yaw_rad = 0.3;
-      testing::RobotWorld rw(w);
+      const testing::RobotWorld rw = FlatCourse({-30.0, -30.0}, 0.3);
       SimulatedRobot robot(rw.world, rw.heightfield, testing::DefaultVehicleConfig(), testing::DefaultSensorConfig(),
                            5);
       PoseFilterOptions options = testing::DefaultPoseFilterOptions();
