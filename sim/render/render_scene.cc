@@ -517,7 +517,7 @@ SolidScene BuildSolids(const World& world, const Heightfield& hf, int canopy_lay
       in.size_layer[3] = static_cast<float>(layer);
       for (int k = 0; k < 3; ++k) in.color[k] = jitter[k];
       in.label[0] = s.material_id;
-      in.label[1] = static_cast<uint32_t>(TrueClass::kObstacle);
+      in.label[1] = PackTrueLabel(TrueClass::kObstacle, TrueCause::kSolid);
       return in;
     };
     switch (s.kind) {
@@ -576,7 +576,8 @@ void AppendVegetationCores(const World& world, const VegetationScene& vegetation
     const double core_height = vegetation.core_height_m.at(static_cast<size_t>(b.patch));
     in.color[3] = static_cast<float>(std::clamp(core_height / (0.9 * patch.blade_height_m), 0.01, 1.0));
     in.label[0] = patch.material_id;
-    in.label[1] = static_cast<uint32_t>(patch.passable ? TrueClass::kGround : TrueClass::kObstacle);
+    in.label[1] = patch.passable ? PackTrueLabel(TrueClass::kGround, TrueCause::kGround)
+                                 : PackTrueLabel(TrueClass::kObstacle, TrueCause::kVegetation);
     solids.instances.push_back(in);
   }
   solids.batches.push_back(batch);

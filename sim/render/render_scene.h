@@ -38,6 +38,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "sim/truth/ground_truth.h"
 #include "sim/world/heightfield.h"
 #include "sim/world/world.h"
 #include "tools/common/settings.h"
@@ -149,12 +150,20 @@ struct UnitMeshes {
 
 UnitMeshes BuildUnitMeshes(uint64_t seed);
 
+// A label image's second channel: the true class in bits 0-1 and its cause
+// (TrueCause) above them, as the label target stores it (Renderer unpacks).
+inline uint32_t PackTrueLabel(TrueClass cls, TrueCause cause) {
+  return static_cast<uint32_t>(cls) | (static_cast<uint32_t>(cause) << 2);
+}
+inline TrueClass TrueClassOfLabel(uint32_t packed) { return static_cast<TrueClass>(packed & 3u); }
+inline TrueCause TrueCauseOfLabel(uint32_t packed) { return static_cast<TrueCause>(packed >> 2); }
+
 struct SolidInstance {
   float center_yaw[4];  // x, y, base z, yaw (rad)
   float size_layer[4];  // size x, y, z (m), texture layer
   float color[4];       // colour multiplier (r, g, b); [3] > 0 marks a vegetation
                         // core and is its top's height as a share of the blade height
-  uint32_t label[2];    // material id, TrueClass
+  uint32_t label[2];    // material id, PackTrueLabel
 };
 
 struct SolidBatch {

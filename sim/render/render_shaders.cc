@@ -116,7 +116,7 @@ in vec3 v_jitter;
 uniform usampler2D u_ground_ids;   // per heightfield vertex: material id, 0, jitter x 1000
 uniform vec2 u_grid_min;
 uniform float u_grid_res;
-uniform usampler2D u_true_classes; // per true-map cell: TrueClass
+uniform usampler2D u_true_classes; // per true-map cell: PackTrueLabel(class, cause)
 uniform vec2 u_true_min;
 uniform float u_true_cell;
 uniform sampler2DArray u_textures;

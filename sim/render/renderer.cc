@@ -581,8 +581,12 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   {
     const TrueMap truth = TrueMap::Build(world, hf);
     std::vector<uint8_t> classes(truth.classes().size());
-    std::transform(truth.classes().begin(), truth.classes().end(), classes.begin(),
-                   [](TrueClass c) { return static_cast<uint8_t>(c); });
+    for (int j = 0; j < truth.height(); ++j) {
+      for (int i = 0; i < truth.width(); ++i) {
+        classes[static_cast<size_t>(j) * truth.width() + i] =
+            static_cast<uint8_t>(PackTrueLabel(truth.cell_class(i, j), truth.cell_cause(i, j)));
+      }
+    }
     g.true_classes = MakeTexture2D(GL_R8UI, truth.width(), truth.height(), GL_RED_INTEGER, GL_UNSIGNED_BYTE,
                                    classes.data(), GL_NEAREST, GL_CLAMP_TO_EDGE);
     g.true_min = truth.min_m().cast<float>();
@@ -619,7 +623,8 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   for (const VegetationPatch& p : world.vegetation) {
     g.patch_layer.push_back(p.material_id);
     g.patch_material.push_back(p.material_id);
-    g.patch_class.push_back(static_cast<uint32_t>(p.passable ? TrueClass::kGround : TrueClass::kObstacle));
+    g.patch_class.push_back(p.passable ? PackTrueLabel(TrueClass::kGround, TrueCause::kGround)
+                                       : PackTrueLabel(TrueClass::kObstacle, TrueCause::kVegetation));
   }
   glGenVertexArrays(1, &g.blade_vao);
   glBindVertexArray(g.blade_vao);
@@ -951,11 +956,14 @@ RenderedView Renderer::ReadBack(int slot) {
     out.labels.height = h;
     out.labels.material_id.resize(n);
     out.labels.true_class.resize(n);
+    out.labels.true_cause.resize(n);
     for (int v = 0; v < h; ++v) {
       const size_t src_row = static_cast<size_t>(h - 1 - v) * w, dst_row = static_cast<size_t>(v) * w;
       for (int u = 0; u < w; ++u) {
         out.labels.material_id[dst_row + u] = g.label_scratch[(src_row + u) * 2 + 0];
-        out.labels.true_class[dst_row + u] = static_cast<TrueClass>(g.label_scratch[(src_row + u) * 2 + 1]);
+        const uint16_t packed = g.label_scratch[(src_row + u) * 2 + 1];
+        out.labels.true_class[dst_row + u] = TrueClassOfLabel(packed);
+        out.labels.true_cause[dst_row + u] = TrueCauseOfLabel(packed);
       }
     }
   }

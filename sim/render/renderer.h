@@ -49,6 +49,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "sim/truth/ground_truth.h"
 #include "sim/world/heightfield.h"
 #include "sim/render/render_scene.h"
 #include "sim/render/shadow_caster.h"
@@ -94,6 +95,10 @@ struct LabelImage {
   int height = 0;
   std::vector<uint16_t> material_id;   // World::materials index, kSkyMaterialId for sky
   std::vector<TrueClass> true_class;
+  // Why (TrueCause): the true map's cause on the ground (slope, drop, material,
+  // or the footprint of a solid or brush seen on the ground), kSolid on solids,
+  // kVegetation on impassable blades. Empty in images not from the renderer.
+  std::vector<TrueCause> true_cause;
 
   std::size_t index(int u, int v) const { return static_cast<std::size_t>(v) * width + u; }
 };

@@ -23,12 +23,55 @@ const Settings<TrueMapOptions>& TrueMapOptions::Declaration() {
     s.Field("cell_m", &TrueMapOptions::cell_m, Range::Positive(), "m", "cell side");
     s.Field("max_slope_deg", &TrueMapOptions::max_slope_deg, Range{0.0, 90.0, true, true}, "deg",
             "steeper ground is not traversable");
+    s.Field("drop_depth_m", &TrueMapOptions::drop_depth_m, Range::Positive(), "m",
+            "steep ground whose foot lies this far below the median height of the 20 m square round it is a "
+            "drop (cause `drop`), else a face (`slope`)");
     return s;
   }();
   return s;
 }
 
 void TrueMapOptions::Validate() const { Declaration().Validate(*this); }
+
+namespace {
+
+// Where steep ground at `p` ends below: followed down its gradient in steps of
+// 0.1 m (at most 10 m) to the first place no steeper than `max_slope_rad`.
+double FootHeightM(const Heightfield& hf, Eigen::Vector2d p, double max_slope_rad) {
+  constexpr double kStep_m = 0.1;
+  for (int k = 0; k < 100 && hf.SlopeRadAt(p.x(), p.y()) > max_slope_rad; ++k) {
+    const Eigen::Vector3d n = hf.NormalAt(p.x(), p.y());
+    const Eigen::Vector2d down = n.head<2>();  // the upward normal leans downhill
+    if (down.norm() < 1e-9) break;
+    p += kStep_m * down.normalized();
+  }
+  return hf.HeightAt(p.x(), p.y());
+}
+
+// The median terrain height over the 20 m square centred on `c`, sampled at 1 m.
+double SurroundingsHeightM(const Heightfield& hf, const Eigen::Vector2d& c, std::vector<double>& scratch) {
+  scratch.clear();
+  for (int dy = -10; dy <= 10; ++dy) {
+    for (int dx = -10; dx <= 10; ++dx) scratch.push_back(hf.HeightAt(c.x() + dx, c.y() + dy));
+  }
+  auto mid = scratch.begin() + static_cast<std::ptrdiff_t>(scratch.size() / 2);
+  std::nth_element(scratch.begin(), mid, scratch.end());
+  return *mid;
+}
+
+}  // namespace
+
+const char* ToString(TrueCause cause) {
+  switch (cause) {
+    case TrueCause::kGround: return "ground";
+    case TrueCause::kSolid: return "solid";
+    case TrueCause::kVegetation: return "vegetation";
+    case TrueCause::kMaterial: return "material";
+    case TrueCause::kSlope: return "slope";
+    case TrueCause::kDrop: return "drop";
+  }
+  return "?";
+}
 
 TrueMap TrueMap::Build(const World& world, const Heightfield& hf, const TrueMapOptions& options) {
   options.Validate();
@@ -45,6 +88,7 @@ TrueMap TrueMap::Build(const World& world, const Heightfield& hf, const TrueMapO
   const double max_slope_rad = options.max_slope_deg * std::numbers::pi / 180.0;
 
   // Ground: material and slope at the cell centre.
+  std::vector<double> scratch;
   for (int j = 0; j < map.height_; ++j) {
     for (int i = 0; i < map.width_; ++i) {
       const Eigen::Vector2d c = map.CellCentre(i, j);
@@ -56,7 +100,9 @@ TrueMap TrueMap::Build(const World& world, const Heightfield& hf, const TrueMapO
         map.causes_[k] = TrueCause::kMaterial;
       } else if (hf.SlopeRadAt(c.x(), c.y()) > max_slope_rad) {
         map.classes_[k] = TrueClass::kObstacle;
-        map.causes_[k] = TrueCause::kSlope;
+        const bool drop =
+            FootHeightM(hf, c, max_slope_rad) < SurroundingsHeightM(hf, c, scratch) - options.drop_depth_m;
+        map.causes_[k] = drop ? TrueCause::kDrop : TrueCause::kSlope;
       }
     }
   }

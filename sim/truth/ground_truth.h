@@ -9,7 +9,12 @@
 //   - its centre lies in impassable vegetation, or in a ground region whose
 //     material is of class obstacle,
 //   - or the terrain slope at its centre exceeds max_slope_deg (25 degrees:
-//     beyond what the LAGR vehicle climbs);
+//     beyond what the LAGR vehicle climbs): cause kDrop if the foot of that
+//     steep ground (followed down its gradient to where the ground is no
+//     steeper) lies more than drop_depth_m below the median height of the
+//     20 m square round the cell -- a bank down into a ditch, a cutting's wall
+//     -- and kSlope otherwise, a face standing up from its surroundings (a
+//     ridge, a hump);
 // and GROUND otherwise (passable grass included). Each cell also keeps the id
 // of its top material: the solid's, else the vegetation's, else the ground's.
 // The renderer labels every ground pixel with its cell's class from this map
@@ -32,12 +37,18 @@ namespace lagr::sim {
 struct TrueMapOptions {
   double cell_m = 0.2;
   double max_slope_deg = 25.0;  // steeper ground is not traversable
+  double drop_depth_m = 0.3;    // steep ground whose foot lies this far below its surroundings is a drop
   void Validate() const;        // throws ConfigError naming the key and value
   static const Settings<TrueMapOptions>& Declaration();
 };
 
-// Why a cell is what it is (for reports and debugging).
-enum class TrueCause : uint8_t { kGround = 0, kSolid = 1, kVegetation = 2, kMaterial = 3, kSlope = 4 };
+// Why a cell is what it is (for evaluation, reports and debugging; label
+// images carry it per pixel too): kSlope is steep ground standing up from its
+// surroundings (a face), kDrop steep ground leading down below them (a bank
+// of a ditch or cutting).
+enum class TrueCause : uint8_t { kGround = 0, kSolid = 1, kVegetation = 2, kMaterial = 3, kSlope = 4, kDrop = 5 };
+inline constexpr int kTrueCauseCount = 6;
+const char* ToString(TrueCause cause);  // "ground", "solid", "vegetation", "material", "slope", "drop"
 
 class TrueMap {
  public:

@@ -1,6 +1,9 @@
 #include "sim/truth/ground_truth.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -99,6 +102,48 @@ TEST_F(GroundTruthTest, SlopesSteeperThan25DegreesAreObstacles) {
   EXPECT_EQ(map_.cell_cause(c->x(), c->y()), TrueCause::kSlope);
   const TrueMap lenient = TrueMap::Build(world_, heightfield_, TrueMapOptions{.cell_m = 0.2, .max_slope_deg = 40});
   EXPECT_EQ(lenient.TrueClassAt(10, -9), TrueClass::kGround) << "with a 40 degree limit";
+}
+
+// A ridge (2 m, 35 degree faces) and a ditch (1 m deep, 40 degree banks)
+// across a flat field: the ridge's faces stand up from the field (cause
+// slope), the ditch's banks lead down below it (cause drop), whichever way
+// each steep cell faces.
+TEST(TrueCauseTest, FacesStandUpAndDropsLeadDown) {
+  const World world = LoadWorldFromString(R"(
+terrain:
+  min: [-20, -10]
+  max: [20, 10]
+  base_material: field_grass
+  ramps:
+    - {start: [-10, 0], heading_deg: 0, length_m: 2.856, width_m: 20, slope_deg: 35}
+    - {start: [-6.144, 0], heading_deg: 0, length_m: 2.856, width_m: 20, slope_deg: -35}
+    - {start: [6, 0], heading_deg: 0, length_m: 1.192, width_m: 20, slope_deg: -40}
+    - {start: [8.192, 0], heading_deg: 0, length_m: 1.192, width_m: 20, slope_deg: 40}
+course: {start: [-16, 0], goal: [16, 0]}
+)", "faces_and_drops.yaml");
+  const Heightfield hf = Heightfield::Build(world);
+  const TrueMap map = TrueMap::Build(world, hf);
+  int64_t counts[kTrueCauseCount] = {};
+  for (int j = 0; j < map.height(); ++j) {
+    for (int i = 0; i < map.width(); ++i) ++counts[static_cast<int>(map.cell_cause(i, j))];
+  }
+  std::printf("[ figures  ] cells: %lld slope, %lld drop, %lld ground\n", static_cast<long long>(counts[4]),
+              static_cast<long long>(counts[5]), static_cast<long long>(counts[0]));
+  for (double x : {-9.0, -8.0, -6.0, -4.0}) {
+    const auto c = map.CellAt(x, 3);
+    EXPECT_EQ(map.cell_class(c->x(), c->y()), TrueClass::kObstacle) << "ridge face at x = " << x;
+    EXPECT_EQ(map.cell_cause(c->x(), c->y()), TrueCause::kSlope) << "ridge face at x = " << x;
+  }
+  for (double x : {6.3, 6.9, 8.5, 9.1}) {
+    const auto c = map.CellAt(x, 3);
+    EXPECT_EQ(map.cell_class(c->x(), c->y()), TrueClass::kObstacle) << "ditch bank at x = " << x;
+    EXPECT_EQ(map.cell_cause(c->x(), c->y()), TrueCause::kDrop) << "ditch bank at x = " << x;
+  }
+  EXPECT_EQ(map.TrueClassAt(7.7, 3), TrueClass::kGround) << "the ditch's bed";
+  EXPECT_EQ(map.TrueClassAt(-7.0, 3), TrueClass::kGround) << "the ridge's crest";
+  // Two faces of 2.856 m and two banks of 1.192 m, 20 m long, in 0.2 m cells.
+  EXPECT_NEAR(counts[static_cast<int>(TrueCause::kSlope)], 2 * 2.856 / 0.2 * 100, 2 * 100);
+  EXPECT_NEAR(counts[static_cast<int>(TrueCause::kDrop)], 2 * 1.192 / 0.2 * 100, 2 * 100);
 }
 
 TEST_F(GroundTruthTest, PngIsNorthUpObstaclesDark) {

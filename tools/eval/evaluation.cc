@@ -144,10 +144,16 @@ void Evaluator::ScorePixel(const sim::LabelImage& truth, std::size_t i, int u, i
   const bool beyond = window ? window->beyond_stereo : true;
   scores_.all.Add(t, predicted);
   (beyond ? scores_.beyond_stereo : scores_.within_stereo).Add(t, predicted);
+  // Why the truth is OBSTACLE, where the label image says.
+  const bool by_cause = t == sim::TrueClass::kObstacle && truth.true_cause.size() == truth.true_class.size();
+  const std::size_t cause = by_cause ? static_cast<std::size_t>(truth.true_cause[i]) : 0;
+  if (by_cause && !beyond) scores_.within_stereo_by_cause.at(cause).Add(t, predicted);
   // As in the paper's Table 6: only points the detector labelled (near range).
   if (range && stereo_labels && range->state[i] == RangeState::kNear &&
       stereo_labels->label[i] != PointLabel::kNone) {
-    scores_.stereo_obstacle_detection.Add(t, ToWindowClass(stereo_labels->label[i]));
+    const WindowClass stereo = ToWindowClass(stereo_labels->label[i]);
+    scores_.stereo_obstacle_detection.Add(t, stereo);
+    if (by_cause) scores_.stereo_detection_by_cause.at(cause).Add(t, stereo);
   }
 }
 
@@ -179,8 +185,56 @@ nlohmann::json TallyToJson(const ScoreTally& t) {
             {"majority_class", t.majority_class()}}}};
 }
 
+nlohmann::json CauseToJson(const ScoreTally& t) {
+  return {{"points", t.obstacle_points},
+          {"correct", t.obstacle_correct},
+          {"recall", OrNull(t.obstacle_recall())},
+          {"unknown", t.unknown},
+          {"ground_for_obstacle", t.ground_for_obstacle}};
+}
+
+namespace {
+// The causes an OBSTACLE point can have, in the order reports list them.
+constexpr sim::TrueCause kObstacleCauses[] = {sim::TrueCause::kSlope, sim::TrueCause::kDrop, sim::TrueCause::kSolid,
+                                              sim::TrueCause::kVegetation, sim::TrueCause::kMaterial};
+const ScoreTally& Of(const CauseTallies& t, sim::TrueCause c) { return t.at(static_cast<std::size_t>(c)); }
+
+nlohmann::json ByCauseJson(const EvaluationScores& s) {
+  nlohmann::json j = nlohmann::json::object();
+  for (sim::TrueCause c : kObstacleCauses) {
+    j[sim::ToString(c)] = {{"within_stereo", CauseToJson(Of(s.within_stereo_by_cause, c))},
+                           {"stereo_obstacle_detection", CauseToJson(Of(s.stereo_detection_by_cause, c))}};
+  }
+  return j;
+}
+
+// "45.0 % of 120", or "n/a % of 0".
+std::string RecallOf(const ScoreTally& t) {
+  return fmt::format("{} % of {}", Pct(t.obstacle_recall()), t.obstacle_points);
+}
+}  // namespace
+
+std::string CauseTableMarkdown(const EvaluationScores& s) {
+  std::string md = "### Obstacle recall within stereo range, by cause\n\n";
+  md += "| Cause | Learner: points | Learner: recall (%) | Learner: unknown | Learner: called GROUND | Stereo: points "
+        "| Stereo: recall (%) | Stereo: called GROUND |\n";
+  md += "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (sim::TrueCause c : kObstacleCauses) {
+    const ScoreTally& l = Of(s.within_stereo_by_cause, c);
+    const ScoreTally& d = Of(s.stereo_detection_by_cause, c);
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", sim::ToString(c), l.obstacle_points,
+                      Pct(l.obstacle_recall()), l.unknown, l.ground_for_obstacle, d.obstacle_points,
+                      Pct(d.obstacle_recall()), d.ground_for_obstacle);
+  }
+  md += "\n`slope`: ground steeper than 25 deg standing up from its surroundings (a face); `drop`: steep ground "
+        "leading down below them (a bank of a ditch); `solid`, `vegetation`, `material`: a solid's footprint, "
+        "impassable vegetation, an obstacle-class ground material.\n\n";
+  return md;
+}
+
 nlohmann::json ScoresToJson(const EvaluationScores& s) {
   return {{"all", TallyToJson(s.all)},
+          {"obstacle_by_cause", ByCauseJson(s)},
           {"within_stereo", TallyToJson(s.within_stereo)},
           {"beyond_stereo", TallyToJson(s.beyond_stereo)},
           {"stereo_obstacle_detection", TallyToJson(s.stereo_obstacle_detection)},
@@ -251,6 +305,12 @@ std::string SummaryTableMarkdown(const EvaluationScores& s) {
 std::string SummaryLine(const EvaluationScores& s) {
   const ScoreTally& a = s.all;
   const ScoreTally& b = s.beyond_stereo;
+  const auto faces_and_drops = fmt::format(
+      "; within stereo, obstacle recall of steep faces {} (stereo {}), of drops {} (stereo {})",
+      RecallOf(Of(s.within_stereo_by_cause, sim::TrueCause::kSlope)),
+      RecallOf(Of(s.stereo_detection_by_cause, sim::TrueCause::kSlope)),
+      RecallOf(Of(s.within_stereo_by_cause, sim::TrueCause::kDrop)),
+      RecallOf(Of(s.stereo_detection_by_cause, sim::TrueCause::kDrop)));
   return fmt::format(
       "{} points ({} obstacle), {:.1f} % correct, balanced {} % (ground recall {} %, obstacle recall {} %); beyond "
       "stereo {} points ({} obstacle): {:.1f} % correct, balanced {} %, obstacle recall {} %; baselines always GROUND "
@@ -259,7 +319,8 @@ std::string SummaryLine(const EvaluationScores& s) {
       Pct(a.obstacle_recall()), b.points, b.obstacle_points, b.percent_correct(), Pct(b.balanced_accuracy()),
       Pct(b.obstacle_recall()), a.always_ground_percent(), a.majority_percent(),
       s.stereo_obstacle_detection.percent_correct(), s.stereo_obstacle_detection.points,
-      Ratio(LearnerToStereoRatio(s.all, s.stereo_obstacle_detection)), PaperFigures::learner_to_stereo());
+      Ratio(LearnerToStereoRatio(s.all, s.stereo_obstacle_detection)), PaperFigures::learner_to_stereo()) +
+         faces_and_drops;
 }
 
 const char* ToString(FeatureSetting setting) {

@@ -19,8 +19,16 @@
 // Errors are split as in the paper's tables: Unknown (no class), Obstacle
 // instead of Ground, Ground instead of Obstacle, reported as percentages of
 // the errors.
+//
+// Beyond the paper, the truly OBSTACLE points within stereo range are also
+// tallied by why they are OBSTACLE (the label image's TrueCause: a solid,
+// brush, an obstacle material, a steep face, a drop), for the learner (its
+// window within stereo) and for stereo detection alone, so that the recall
+// of steep faces and drops, which look like the ground around them, can be
+// read apart from that of fences and brush.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <random>
@@ -82,11 +90,18 @@ struct ScoreTally {
   ScoreTally& operator+=(const ScoreTally& other);
 };
 
+// The truly OBSTACLE points within stereo range, one tally per TrueCause
+// (indexed by its value; kGround stays empty unless a label image without
+// causes is scored, whose points are left out).
+using CauseTallies = std::array<ScoreTally, sim::kTrueCauseCount>;
+
 struct EvaluationScores {
   ScoreTally all;
   ScoreTally within_stereo;
   ScoreTally beyond_stereo;
   ScoreTally stereo_obstacle_detection;  // the range labels alone, within near range
+  CauseTallies within_stereo_by_cause;   // the learner's obstacle points within stereo, by cause
+  CauseTallies stereo_detection_by_cause;  // stereo detection's obstacle points, by cause
   int64_t frames = 0;                    // views scored
 };
 
@@ -135,7 +150,12 @@ perception::WindowClass ToWindowClass(perception::PointLabel label);
 // baselines {always_ground, majority, majority_class} (null where undefined).
 // ScoresToJson adds `within_stereo_share` (percent of the points) and
 // `paper`: the paper's figures and the learner / stereo ratios.
+// ScoresToJson also adds `obstacle_by_cause`: for each cause but ground
+// ("solid", "vegetation", "material", "slope", "drop") {"within_stereo":
+// {...}, "stereo_obstacle_detection": {...}}, each {points, correct,
+// recall (or null), unknown, ground_for_obstacle} (CauseToJson).
 nlohmann::json TallyToJson(const ScoreTally& tally);
+nlohmann::json CauseToJson(const ScoreTally& tally);
 nlohmann::json ScoresToJson(const EvaluationScores& scores);
 
 // The paper's cumulative figures (§5, Tables 5 and 6) that `lagr eval` sets
@@ -164,6 +184,9 @@ std::string TallyTableMarkdown(const std::string& title, const ScoreTally& tally
 // recall, balanced accuracy and the baselines, with the paper's figures (its
 // Tables 5 and 6) and the learner / stereo ratio.
 std::string SummaryTableMarkdown(const EvaluationScores& scores);
+// Obstacle recall within stereo range by cause, one row per cause with
+// points, for the learner and stereo detection alone.
+std::string CauseTableMarkdown(const EvaluationScores& scores);
 // The one-line summary `lagr eval` prints per setting.
 std::string SummaryLine(const EvaluationScores& scores);
 

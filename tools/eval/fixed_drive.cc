@@ -223,6 +223,7 @@ std::string FixedDriveMarkdown(const FixedDriveOptions& o, const FixedDriveEvalu
     md += "\n";
   }
   md += SummaryTableMarkdown(e.drive.scores);
+  md += CauseTableMarkdown(e.drive.scores);
   return md;
 }
 

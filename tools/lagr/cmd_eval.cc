@@ -43,6 +43,7 @@ std::string TablesMarkdown(const std::string& world, FeatureSetting features, co
   md += TallyTableMarkdown("Stereo obstacle detection alone, within its range (cf. Table 6)",
                            s.stereo_obstacle_detection);
   md += SummaryTableMarkdown(s);
+  md += CauseTableMarkdown(s);
   return md;
 }
 
