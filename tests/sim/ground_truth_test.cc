@@ -296,6 +296,90 @@ TEST(CourseSuiteTest, FieldCourseIsReachableRoundItsBarrier) {
   EXPECT_LT(*best, 1.2 * c.straight_m());
 }
 
+TEST(CourseSuiteTest, RidgeFacesAreObstaclesAndTheWayRoundIsItsSouthEnd) {
+  const Course c("ridge");
+  int64_t faces = 0, drops = 0;
+  for (int j = 0; j < c.map.height(); ++j) {
+    for (int i = 0; i < c.map.width(); ++i) {
+      faces += c.map.cell_cause(i, j) == TrueCause::kSlope;
+      drops += c.map.cell_cause(i, j) == TrueCause::kDrop;
+    }
+  }
+  std::printf("[ figures  ] ridge: %lld face cells, %lld drop cells\n", static_cast<long long>(faces),
+              static_cast<long long>(drops));
+  // Two faces of 3.57 m from y = -7 to 15 (22 m), and the ridge's end.
+  EXPECT_GT(faces, 2 * 3.4 / 0.2 * 22 / 0.2);
+  EXPECT_EQ(drops, 0);
+  for (double x : {-3.5, -2.0, -1.0, 1.0, 2.0, 3.5}) {
+    EXPECT_EQ(c.map.TrueClassAt(x, 0), TrueClass::kObstacle) << "face on the straight line at x = " << x;
+  }
+  EXPECT_NEAR(c.heightfield.HeightAt(0, 0), 2.5, 0.1) << "the crest";
+  const auto best = c.Path();
+  ASSERT_TRUE(best.has_value());
+  EXPECT_GT(*best, c.straight_m() + 4.0) << "round the ridge's end";
+  EXPECT_LT(*best, 1.45 * c.straight_m());
+  // The way round is the 8 m of flat field south of the ridge's end (y < -7).
+  EXPECT_FALSE(c.Path({Rect(-6, -15, 6, -7.5)}).has_value()) << "no other way";
+  for (double y : {-8.0, -11.0, -14.0}) EXPECT_EQ(c.map.TrueClassAt(0, y), TrueClass::kGround) << "y = " << y;
+}
+
+TEST(CourseSuiteTest, FordDitchBanksAreDropsAndTheFordIsTheOnlyCrossing) {
+  const Course c("ford");
+  int64_t faces = 0, drops = 0;
+  for (int j = 0; j < c.map.height(); ++j) {
+    for (int i = 0; i < c.map.width(); ++i) {
+      faces += c.map.cell_cause(i, j) == TrueCause::kSlope;
+      drops += c.map.cell_cause(i, j) == TrueCause::kDrop;
+    }
+  }
+  std::printf("[ figures  ] ford: %lld face cells, %lld drop cells\n", static_cast<long long>(faces),
+              static_cast<long long>(drops));
+  // Only the shallow ends of the ford's side walls, steps down of less than
+  // drop_depth_m where the ramps begin, count as faces.
+  EXPECT_LT(faces, 0.02 * drops);
+  // Both banks (1.19 m each) over the 25 m of ditch outside the ford.
+  EXPECT_GT(drops, 2 * 1.0 / 0.2 * 25 / 0.2);
+  for (double x : {-1.6, 1.6}) {
+    const auto cell = c.map.CellAt(x, 0);
+    EXPECT_EQ(c.map.cell_class(cell->x(), cell->y()), TrueClass::kObstacle) << "bank at x = " << x;
+    EXPECT_EQ(c.map.cell_cause(cell->x(), cell->y()), TrueCause::kDrop) << "bank at x = " << x;
+  }
+  EXPECT_NEAR(c.heightfield.HeightAt(0, 0), -1.0, 0.1) << "the bed";
+  for (double x : {-4.0, -2.0, 0.0, 2.0, 4.0}) EXPECT_EQ(c.map.TrueClassAt(x, -6), TrueClass::kGround) << "ford, x = " << x;
+  const auto best = c.Path();
+  ASSERT_TRUE(best.has_value());
+  EXPECT_GT(*best, c.straight_m() + 2.0) << "through the ford, 6 m south of the line";
+  EXPECT_LT(*best, 1.3 * c.straight_m());
+  EXPECT_FALSE(c.Path({Rect(-1, -8.5, 1, -3.5)}).has_value()) << "the ford is the only crossing";
+}
+
+TEST(CourseSuiteTest, HillsHaveGradesButNothingLethal) {
+  const Course c("hills");
+  int64_t steep = 0;
+  double max_slope_deg = 0.0, max_on_line_deg = 0.0;
+  for (int j = 0; j < c.map.height(); ++j) {
+    for (int i = 0; i < c.map.width(); ++i) {
+      const TrueCause cause = c.map.cell_cause(i, j);
+      steep += cause == TrueCause::kSlope || cause == TrueCause::kDrop;
+      const Eigen::Vector2d p = c.map.CellCentre(i, j);
+      max_slope_deg = std::max(max_slope_deg, c.heightfield.SlopeRadAt(p.x(), p.y()) * 180.0 / std::numbers::pi);
+    }
+  }
+  for (double x = -13; x <= 13; x += 0.1) {
+    max_on_line_deg = std::max(max_on_line_deg, c.heightfield.SlopeRadAt(x, 0) * 180.0 / std::numbers::pi);
+  }
+  const double rise_m = c.heightfield.HeightAt(0, 0) - c.heightfield.HeightAt(-13, 0);
+  std::printf("[ figures  ] hills: steepest %.1f deg, %.1f deg on the straight line, which rises %.2f m\n",
+              max_slope_deg, max_on_line_deg, rise_m);
+  EXPECT_EQ(steep, 0);
+  EXPECT_LT(max_slope_deg, 23.0);
+  EXPECT_GT(max_on_line_deg, 15.0) << "grades matter on the straight line";
+  EXPECT_GT(rise_m, 1.5);
+  const auto best = c.Path();
+  ASSERT_TRUE(best.has_value());
+  EXPECT_LT(*best, 1.05 * c.straight_m()) << "nothing blocks the straight line";
+}
+
 TEST(TrueMapOptionsTest, RejectsNonPositiveCell) {
   EXPECT_THROW(TrueMapOptions{.cell_m = 0.0}.Validate(), ConfigError);
   EXPECT_THROW(TrueMapOptions{.max_slope_deg = 90.0}.Validate(), ConfigError);
