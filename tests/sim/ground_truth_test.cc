@@ -1,6 +1,7 @@
 #include "sim/truth/ground_truth.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -104,6 +105,15 @@ TEST_F(GroundTruthTest, SlopesSteeperThan25DegreesAreObstacles) {
   EXPECT_EQ(lenient.TrueClassAt(10, -9), TrueClass::kGround) << "with a 40 degree limit";
 }
 
+// The number of cells of each cause, indexed by its value.
+std::array<int64_t, kTrueCauseCount> CauseCounts(const TrueMap& map) {
+  std::array<int64_t, kTrueCauseCount> counts{};
+  for (int j = 0; j < map.height(); ++j) {
+    for (int i = 0; i < map.width(); ++i) ++counts[static_cast<int>(map.cell_cause(i, j))];
+  }
+  return counts;
+}
+
 // A ridge (2 m, 35 degree faces) and a ditch (1 m deep, 40 degree banks)
 // across a flat field: the ridge's faces stand up from the field (cause
 // slope), the ditch's banks lead down below it (cause drop), whichever way
@@ -123,10 +133,7 @@ course: {start: [-16, 0], goal: [16, 0]}
 )", "faces_and_drops.yaml");
   const Heightfield hf = Heightfield::Build(world);
   const TrueMap map = TrueMap::Build(world, hf);
-  int64_t counts[kTrueCauseCount] = {};
-  for (int j = 0; j < map.height(); ++j) {
-    for (int i = 0; i < map.width(); ++i) ++counts[static_cast<int>(map.cell_cause(i, j))];
-  }
+  const auto counts = CauseCounts(map);
   std::printf("[ figures  ] cells: %lld slope, %lld drop, %lld ground\n", static_cast<long long>(counts[4]),
               static_cast<long long>(counts[5]), static_cast<long long>(counts[0]));
   for (double x : {-9.0, -8.0, -6.0, -4.0}) {
@@ -298,13 +305,8 @@ TEST(CourseSuiteTest, FieldCourseIsReachableRoundItsBarrier) {
 
 TEST(CourseSuiteTest, RidgeFacesAreObstaclesAndTheWayRoundIsItsSouthEnd) {
   const Course c("ridge");
-  int64_t faces = 0, drops = 0;
-  for (int j = 0; j < c.map.height(); ++j) {
-    for (int i = 0; i < c.map.width(); ++i) {
-      faces += c.map.cell_cause(i, j) == TrueCause::kSlope;
-      drops += c.map.cell_cause(i, j) == TrueCause::kDrop;
-    }
-  }
+  const auto counts = CauseCounts(c.map);
+  const int64_t faces = counts[static_cast<int>(TrueCause::kSlope)], drops = counts[static_cast<int>(TrueCause::kDrop)];
   std::printf("[ figures  ] ridge: %lld face cells, %lld drop cells\n", static_cast<long long>(faces),
               static_cast<long long>(drops));
   // Two faces of 3.57 m from y = -7 to 15 (22 m), and the ridge's end.
@@ -325,13 +327,8 @@ TEST(CourseSuiteTest, RidgeFacesAreObstaclesAndTheWayRoundIsItsSouthEnd) {
 
 TEST(CourseSuiteTest, FordDitchBanksAreDropsAndTheFordIsTheOnlyCrossing) {
   const Course c("ford");
-  int64_t faces = 0, drops = 0;
-  for (int j = 0; j < c.map.height(); ++j) {
-    for (int i = 0; i < c.map.width(); ++i) {
-      faces += c.map.cell_cause(i, j) == TrueCause::kSlope;
-      drops += c.map.cell_cause(i, j) == TrueCause::kDrop;
-    }
-  }
+  const auto counts = CauseCounts(c.map);
+  const int64_t faces = counts[static_cast<int>(TrueCause::kSlope)], drops = counts[static_cast<int>(TrueCause::kDrop)];
   std::printf("[ figures  ] ford: %lld face cells, %lld drop cells\n", static_cast<long long>(faces),
               static_cast<long long>(drops));
   // Only the shallow ends of the ford's side walls, steps down of less than
