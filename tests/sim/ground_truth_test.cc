@@ -1,6 +1,10 @@
 #include "sim/truth/ground_truth.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -99,6 +103,54 @@ TEST_F(GroundTruthTest, SlopesSteeperThan25DegreesAreObstacles) {
   EXPECT_EQ(map_.cell_cause(c->x(), c->y()), TrueCause::kSlope);
   const TrueMap lenient = TrueMap::Build(world_, heightfield_, TrueMapOptions{.cell_m = 0.2, .max_slope_deg = 40});
   EXPECT_EQ(lenient.TrueClassAt(10, -9), TrueClass::kGround) << "with a 40 degree limit";
+}
+
+// The number of cells of each cause, indexed by its value.
+std::array<int64_t, kTrueCauseCount> CauseCounts(const TrueMap& map) {
+  std::array<int64_t, kTrueCauseCount> counts{};
+  for (int j = 0; j < map.height(); ++j) {
+    for (int i = 0; i < map.width(); ++i) ++counts[static_cast<int>(map.cell_cause(i, j))];
+  }
+  return counts;
+}
+
+// A ridge (2 m, 35 degree faces) and a ditch (1 m deep, 40 degree banks)
+// across a flat field: the ridge's faces stand up from the field (cause
+// slope), the ditch's banks lead down below it (cause drop), whichever way
+// each steep cell faces.
+TEST(TrueCauseTest, FacesStandUpAndDropsLeadDown) {
+  const World world = LoadWorldFromString(R"(
+terrain:
+  min: [-20, -10]
+  max: [20, 10]
+  base_material: field_grass
+  ramps:
+    - {start: [-10, 0], heading_deg: 0, length_m: 2.856, width_m: 20, slope_deg: 35}
+    - {start: [-6.144, 0], heading_deg: 0, length_m: 2.856, width_m: 20, slope_deg: -35}
+    - {start: [6, 0], heading_deg: 0, length_m: 1.192, width_m: 20, slope_deg: -40}
+    - {start: [8.192, 0], heading_deg: 0, length_m: 1.192, width_m: 20, slope_deg: 40}
+course: {start: [-16, 0], goal: [16, 0]}
+)", "faces_and_drops.yaml");
+  const Heightfield hf = Heightfield::Build(world);
+  const TrueMap map = TrueMap::Build(world, hf);
+  const auto counts = CauseCounts(map);
+  std::printf("[ figures  ] cells: %lld slope, %lld drop, %lld ground\n", static_cast<long long>(counts[4]),
+              static_cast<long long>(counts[5]), static_cast<long long>(counts[0]));
+  for (double x : {-9.0, -8.0, -6.0, -4.0}) {
+    const auto c = map.CellAt(x, 3);
+    EXPECT_EQ(map.cell_class(c->x(), c->y()), TrueClass::kObstacle) << "ridge face at x = " << x;
+    EXPECT_EQ(map.cell_cause(c->x(), c->y()), TrueCause::kSlope) << "ridge face at x = " << x;
+  }
+  for (double x : {6.3, 6.9, 8.5, 9.1}) {
+    const auto c = map.CellAt(x, 3);
+    EXPECT_EQ(map.cell_class(c->x(), c->y()), TrueClass::kObstacle) << "ditch bank at x = " << x;
+    EXPECT_EQ(map.cell_cause(c->x(), c->y()), TrueCause::kDrop) << "ditch bank at x = " << x;
+  }
+  EXPECT_EQ(map.TrueClassAt(7.7, 3), TrueClass::kGround) << "the ditch's bed";
+  EXPECT_EQ(map.TrueClassAt(-7.0, 3), TrueClass::kGround) << "the ridge's crest";
+  // Two faces of 2.856 m and two banks of 1.192 m, 20 m long, in 0.2 m cells.
+  EXPECT_NEAR(counts[static_cast<int>(TrueCause::kSlope)], 2 * 2.856 / 0.2 * 100, 2 * 100);
+  EXPECT_NEAR(counts[static_cast<int>(TrueCause::kDrop)], 2 * 1.192 / 0.2 * 100, 2 * 100);
 }
 
 TEST_F(GroundTruthTest, PngIsNorthUpObstaclesDark) {
@@ -249,6 +301,80 @@ TEST(CourseSuiteTest, FieldCourseIsReachableRoundItsBarrier) {
   ASSERT_TRUE(best.has_value());
   EXPECT_GT(*best, c.straight_m() + 0.5);
   EXPECT_LT(*best, 1.2 * c.straight_m());
+}
+
+TEST(CourseSuiteTest, RidgeFacesAreObstaclesAndTheWayRoundIsItsSouthEnd) {
+  const Course c("ridge");
+  const auto counts = CauseCounts(c.map);
+  const int64_t faces = counts[static_cast<int>(TrueCause::kSlope)], drops = counts[static_cast<int>(TrueCause::kDrop)];
+  std::printf("[ figures  ] ridge: %lld face cells, %lld drop cells\n", static_cast<long long>(faces),
+              static_cast<long long>(drops));
+  // Two faces of 3.57 m from y = -7 to 15 (22 m), and the ridge's end.
+  EXPECT_GT(faces, 2 * 3.4 / 0.2 * 22 / 0.2);
+  EXPECT_EQ(drops, 0);
+  for (double x : {-3.5, -2.0, -1.0, 1.0, 2.0, 3.5}) {
+    EXPECT_EQ(c.map.TrueClassAt(x, 0), TrueClass::kObstacle) << "face on the straight line at x = " << x;
+  }
+  EXPECT_NEAR(c.heightfield.HeightAt(0, 0), 2.5, 0.1) << "the crest";
+  const auto best = c.Path();
+  ASSERT_TRUE(best.has_value());
+  EXPECT_GT(*best, c.straight_m() + 4.0) << "round the ridge's end";
+  EXPECT_LT(*best, 1.45 * c.straight_m());
+  // The way round is the 8 m of flat field south of the ridge's end (y < -7).
+  EXPECT_FALSE(c.Path({Rect(-6, -15, 6, -7.5)}).has_value()) << "no other way";
+  for (double y : {-8.0, -11.0, -14.0}) EXPECT_EQ(c.map.TrueClassAt(0, y), TrueClass::kGround) << "y = " << y;
+}
+
+TEST(CourseSuiteTest, FordDitchBanksAreDropsAndTheFordIsTheOnlyCrossing) {
+  const Course c("ford");
+  const auto counts = CauseCounts(c.map);
+  const int64_t faces = counts[static_cast<int>(TrueCause::kSlope)], drops = counts[static_cast<int>(TrueCause::kDrop)];
+  std::printf("[ figures  ] ford: %lld face cells, %lld drop cells\n", static_cast<long long>(faces),
+              static_cast<long long>(drops));
+  // Only the shallow ends of the ford's side walls, steps down of less than
+  // drop_depth_m where the ramps begin, count as faces.
+  EXPECT_LT(faces, 0.02 * drops);
+  // Both banks (1.19 m each) over the 25 m of ditch outside the ford.
+  EXPECT_GT(drops, 2 * 1.0 / 0.2 * 25 / 0.2);
+  for (double x : {-1.6, 1.6}) {
+    const auto cell = c.map.CellAt(x, 0);
+    EXPECT_EQ(c.map.cell_class(cell->x(), cell->y()), TrueClass::kObstacle) << "bank at x = " << x;
+    EXPECT_EQ(c.map.cell_cause(cell->x(), cell->y()), TrueCause::kDrop) << "bank at x = " << x;
+  }
+  EXPECT_NEAR(c.heightfield.HeightAt(0, 0), -1.0, 0.1) << "the bed";
+  for (double x : {-4.0, -2.0, 0.0, 2.0, 4.0}) EXPECT_EQ(c.map.TrueClassAt(x, -6), TrueClass::kGround) << "ford, x = " << x;
+  const auto best = c.Path();
+  ASSERT_TRUE(best.has_value());
+  EXPECT_GT(*best, c.straight_m() + 2.0) << "through the ford, 6 m south of the line";
+  EXPECT_LT(*best, 1.3 * c.straight_m());
+  EXPECT_FALSE(c.Path({Rect(-1, -8.5, 1, -3.5)}).has_value()) << "the ford is the only crossing";
+}
+
+TEST(CourseSuiteTest, HillsHaveGradesButNothingLethal) {
+  const Course c("hills");
+  int64_t steep = 0;
+  double max_slope_deg = 0.0, max_on_line_deg = 0.0;
+  for (int j = 0; j < c.map.height(); ++j) {
+    for (int i = 0; i < c.map.width(); ++i) {
+      const TrueCause cause = c.map.cell_cause(i, j);
+      steep += cause == TrueCause::kSlope || cause == TrueCause::kDrop;
+      const Eigen::Vector2d p = c.map.CellCentre(i, j);
+      max_slope_deg = std::max(max_slope_deg, c.heightfield.SlopeRadAt(p.x(), p.y()) * 180.0 / std::numbers::pi);
+    }
+  }
+  for (double x = -13; x <= 13; x += 0.1) {
+    max_on_line_deg = std::max(max_on_line_deg, c.heightfield.SlopeRadAt(x, 0) * 180.0 / std::numbers::pi);
+  }
+  const double rise_m = c.heightfield.HeightAt(0, 0) - c.heightfield.HeightAt(-13, 0);
+  std::printf("[ figures  ] hills: steepest %.1f deg, %.1f deg on the straight line, which rises %.2f m\n",
+              max_slope_deg, max_on_line_deg, rise_m);
+  EXPECT_EQ(steep, 0);
+  EXPECT_LT(max_slope_deg, 23.0);
+  EXPECT_GT(max_on_line_deg, 15.0) << "grades matter on the straight line";
+  EXPECT_GT(rise_m, 1.5);
+  const auto best = c.Path();
+  ASSERT_TRUE(best.has_value());
+  EXPECT_LT(*best, 1.05 * c.straight_m()) << "nothing blocks the straight line";
 }
 
 TEST(TrueMapOptionsTest, RejectsNonPositiveCell) {
