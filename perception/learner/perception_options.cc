@@ -35,6 +35,16 @@ const Settings<PerceptionOptions>& PerceptionOptions::Declaration() {
     Settings<O> s("perception", "the learner of Shneier et al.");
     s.Field("max_step_m", &O::max_step_m, pos, "m", "d: the largest step the vehicle can negotiate");
     s.Field("max_ground_slope", &O::max_ground_slope, pos, "rise/run", "steeper than this is \"abrupt\"");
+    s.Field("max_climb_slope_deg", &O::max_climb_slope_deg, Range::LeftOpen(0.0, 90.0), "deg",
+            "ground fitted steeper than this is OBSTACLE, a smooth face too (90: off)");
+    s.Field("slope_patch_m", &O::slope_patch_m, pos, "m", "side of the square of cells whose median heights a cell's plane is fitted to");
+    s.Field("slope_fit_max_rms_m", &O::slope_fit_max_rms_m, pos, "m",
+            "a steep fit counts only if the cells' heights lie closer to the plane (RMS): a face, not grass or clutter");
+    s.Field("slope_fit_min_points", &O::slope_fit_min_points, Range::Closed(3, 1e9), "points", "GROUND points a slope fit's patch needs");
+    s.Field("detect_drops", &O::detect_drops,
+            "mark the lips of drops, ground ending in a jump down by more than d (off by default: see the text)");
+    s.Field("drop_lip_margin_m", &O::drop_lip_margin_m, nonneg, "m",
+            "before a drop's lip (ground ending in a jump down by more than d), this much is OBSTACLE");
     s.Field("grid_cells", &O::grid_cells, Range::Closed(3, 100001), "cells", "cells per side of the occupancy grid",
             IntRule::Odd());
     s.Field("cell_size_m", &O::cell_size_m, pos, "m", "cell side");

@@ -37,6 +37,14 @@ struct PerceptionOptions {
   // --- Obstacle detection from range (§3.1 opening).
   double max_step_m = 0.15;               // d: the largest step the vehicle can negotiate
   double max_ground_slope = 0.5;          // rise over run; steeper than this is "abrupt"
+  // Beyond the paper: smooth faces too steep to climb (perception/obstacles/steep_ground_marker.h)
+  // and drops (perception/obstacles/drop_lip_marker.h).
+  double max_climb_slope_deg = 25.0;      // fitted ground steeper than this is OBSTACLE (90: off)
+  double slope_patch_m = 1.0;             // side of the square of cells whose heights a cell's plane is fitted to
+  double slope_fit_max_rms_m = 0.04;      // a steep fit counts only if the heights lie this close to the plane
+  int slope_fit_min_points = 200;         // GROUND points a patch needs for a fit
+  bool detect_drops = false;              // mark the lips of drops (off: false lips on flat courses, docs/learner.md)
+  double drop_lip_margin_m = 0.6;         // before a drop's lip, this much of the approach is OBSTACLE
 
   // --- Occupancy grid (§3.1 step 2).
   int grid_cells = 201;                   // cells per side (odd, the vehicle in the centre one)

@@ -64,6 +64,8 @@ void ObstacleDetector::Detect(const RangeImage& range, ObstacleLabels* out) {
       }
     }
   }
+  last_steep_pixels_ = steep_marker_.Mark(range, &out->label);
+  last_drop_lips_ = options_.detect_drops ? drop_marker_.Mark(range, &out->label) : 0;
 }
 
 }  // namespace lagr::perception

@@ -18,6 +18,10 @@
 // same rising surface patch and become OBSTACLE (so a barrier's cells are not
 // diluted by its lowest d metres); a low step stays GROUND.
 // Pixels with no range (kNone) and far pixels (kFar) get no label.
+// Then, beyond the paper, two markers turn GROUND to OBSTACLE where the test
+// above cannot see a hazard: smooth faces steeper than max_climb_slope_deg
+// (steep_ground_marker.h) and, with detect_drops (off by default), the lips
+// of drops (drop_lip_marker.h).
 #pragma once
 
 #include <vector>
@@ -26,6 +30,8 @@
 
 #include "perception/learner/appearance_histograms.h"
 #include "perception/learner/perception_options.h"
+#include "perception/obstacles/drop_lip_marker.h"
+#include "perception/obstacles/steep_ground_marker.h"
 #include "perception/stereo/range_image.h"
 #include "vehicle/interface/robot_description.h"
 
@@ -43,10 +49,19 @@ struct ObstacleLabels {
 class ObstacleDetector {
  public:
   ObstacleDetector(const PerceptionOptions& options, const RobotDescription& robot)
-      : options_(options), front_wheel_contact_x_m_(robot.drive.front_wheel_contact_x_m()) {}
+      : options_(options),
+        front_wheel_contact_x_m_(robot.drive.front_wheel_contact_x_m()),
+        steep_marker_(options),
+        drop_marker_(options) {}
 
   // Labels every pixel of `range`; reuses `out`'s buffer.
   void Detect(const RangeImage& range, ObstacleLabels* out);
+
+  // What the markers did in the last Detect(): GROUND pixels of steep cells
+  // made OBSTACLE, and lips of drops found.
+  int last_steep_pixels() const { return last_steep_pixels_; }
+  int last_drop_lips() const { return last_drop_lips_; }
+  const SteepGroundMarker& steep_marker() const { return steep_marker_; }
 
  private:
   const PerceptionOptions options_;
@@ -56,6 +71,10 @@ class ObstacleDetector {
   std::vector<Eigen::Vector3f> refs_;  // per-column ground reference
   std::vector<uint8_t> steep_;         // per pixel, how it was labelled
   std::vector<uint8_t> in_obstacle_;   // per column, during the second pass
+  SteepGroundMarker steep_marker_;
+  DropLipMarker drop_marker_;
+  int last_steep_pixels_ = 0;
+  int last_drop_lips_ = 0;
 };
 
 }  // namespace lagr::perception
