@@ -217,14 +217,25 @@ std::optional<TraversabilityLearner::CellValue> TraversabilityLearner::ValueOf(c
     return CellValue{cell.experience_probability, EvidenceSource::kBumper, true};
   if (cell.experience == CellExperience::kDriven)
     return CellValue{cell.experience_probability, EvidenceSource::kDrivenOver, cell.experience_probability >= 0.5f};
-  if (cell.model_id >= 0) {
-    if (const Model* m = library_.Find(cell.model_id))
-      return CellValue{static_cast<float>(m->ObstacleProbability()), EvidenceSource::kLearnedNear,
-                       m->ExperienceSaysObstacle()};
-  }
   const uint32_t n = cell.ground_total + cell.obstacle_total;
+  const double own_p = n > 0 ? static_cast<double>(cell.obstacle_total) / n : 0.0;
+  if (cell.model_id >= 0) {
+    if (const Model* m = library_.Find(cell.model_id)) {
+      const double model_p = m->ObstacleProbability();
+      // Appearance against geometry (docs/learner.md): a cell that looks like
+      // ground the labels taught (a GROUND-labelled model) but whose own
+      // points say OBSTACLE (a steep face or a drop's lip of the same grass)
+      // is not sent as traversable; it keeps its own geometry's value. A model
+      // labelled OBSTACLE that experience made traversable (tall grass) still
+      // wins: there the cell's labels are the model's, and driving overruled them.
+      if (n > 0 && !library_.IsTraversable(own_p) && library_.IsTraversable(model_p) &&
+          library_.IsTraversable(m->appearance.LabelObstacleProbability()))
+        return CellValue{static_cast<float>(own_p), EvidenceSource::kStereoGeometry};
+      return CellValue{static_cast<float>(model_p), EvidenceSource::kLearnedNear, m->ExperienceSaysObstacle()};
+    }
+  }
   if (n == 0) return std::nullopt;
-  return CellValue{static_cast<float>(static_cast<double>(cell.obstacle_total) / n), EvidenceSource::kStereoGeometry};
+  return CellValue{static_cast<float>(own_p), EvidenceSource::kStereoGeometry};
 }
 
 void TraversabilityLearner::EmitChangedCells(std::vector<CellEvidence>* out) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -93,6 +94,63 @@ TEST_F(TraversabilityLearnerTest, LinkedCellsReportTheirModelsTraversability) {
   ASSERT_NE(c, nullptr);
   EXPECT_EQ(c->source, EvidenceSource::kLearnedNear);
   EXPECT_FLOAT_EQ(c->obstacle_probability, 0.0f);
+}
+
+// Appearance against geometry: a cell linked to a ground model (field grass)
+// whose own points then say OBSTACLE (a steep face or a drop's lip of the same
+// grass: its labels are mixed, so it is no candidate and stays linked) is sent
+// with its own geometry's value, not the model's.
+TEST_F(TraversabilityLearnerTest, ACellWhoseOwnGeometrySaysObstacleIsNotSentAsItsGroundModel) {
+  Step(learner_, CellFrame(kCell, 600, 0, {70, 120, 50}, 1), StateAt(0.0));
+  const int model = CellAt(kCell).model_id;
+  ASSERT_GE(model, 0);
+  // Mostly OBSTACLE points of the same look, never 95 % of one label since the link.
+  Step(learner_, CellFrame(kCell, 100, 500, {70, 120, 50}, 2), StateAt(0.1));
+  const auto e = Step(learner_, CellFrame(kCell, 0, 400, {70, 120, 50}, 3), StateAt(0.2));
+  const LearnerCell& cell = CellAt(kCell);
+  EXPECT_EQ(cell.model_id, model) << "the cell should still be linked to the ground model";
+  EXPECT_LT(learner_.library().ObstacleProbability(model), 0.5);
+  const double own = static_cast<double>(cell.obstacle_total) / (cell.obstacle_total + cell.ground_total);
+  const CellEvidence* c = EvidenceAt(e, kCell);
+  ASSERT_NE(c, nullptr);
+  std::printf("[ seen     ] model %.3f, cell's own labels %u GROUND %u OBSTACLE (%.3f), sent %.3f (%s)\n",
+              learner_.library().ObstacleProbability(model), cell.ground_total, cell.obstacle_total, own,
+              c->obstacle_probability, c->source == EvidenceSource::kStereoGeometry ? "geometry" : "model");
+  EXPECT_EQ(c->source, EvidenceSource::kStereoGeometry);
+  EXPECT_NEAR(c->obstacle_probability, 900.0 / 1600.0, 1e-6);
+  EXPECT_GE(c->obstacle_probability, PerceptionOptions{}.traversable_below);
+  // While its own points were still mostly GROUND it showed the model's value.
+  TraversabilityLearner other{PerceptionOptions{}, RobotDescription{}};
+  Step(other, CellFrame(kCell, 600, 0, {70, 120, 50}, 1), StateAt(0.0));
+  const auto e2 = Step(other, CellFrame(kCell, 100, 400, {70, 120, 50}, 2), StateAt(0.1));  // 400 of 1100
+  const CellEvidence* c2 = EvidenceAt(e2, kCell);
+  EXPECT_TRUE(c2 == nullptr || c2->source == EvidenceSource::kLearnedNear);
+}
+
+// ... but a model labelled OBSTACLE that driving made traversable (tall grass)
+// wins over the OBSTACLE labels of its cells: they are the model's own labels,
+// which experience overruled.
+TEST(TraversabilityLearnerAppearanceTest, AnObstacleModelDrivingMadeTraversableStillWinsOverItsCellsLabels) {
+  PerceptionOptions options;
+  options.drive_over_model_points = 5000.0;  // one frame of driving outweighs the labels
+  TraversabilityLearner learner{options, RobotDescription{}};
+  const Eigen::Vector2d ahead(3.0, 0.0);
+  Step(learner, CellFrame(ahead, 0, 600), StateAt(0.0));
+  Step(learner, CellFrame(kCell, 0, 600, {70, 120, 50}, 1), StateAt(0.1));  // the same look elsewhere
+  const int model = learner.grid().at(*learner.grid().Find(kCell)).model_id;
+  ASSERT_GE(model, 0);
+  ASSERT_EQ(learner.library().Resolve(model), learner.library().Resolve(learner.grid().at(*learner.grid().Find(ahead)).model_id));
+  const auto e = Step(learner, CellFrame(kCell, 0, 10, {70, 120, 50}, 2), StateAt(0.2, ahead));  // driving over `ahead`
+  EXPECT_LT(learner.library().ObstacleProbability(model), 0.5);
+  const CellEvidence* c = nullptr;
+  for (const CellEvidence& x : e.cells)
+    if (learner.grid().IndexOf(x.position_W_m) == learner.grid().IndexOf(kCell)) c = &x;
+  ASSERT_NE(c, nullptr);
+  std::printf("[ seen     ] obstacle-labelled model %.3f after driving; its distant cell sent %.3f (%s)\n",
+              learner.library().ObstacleProbability(model), c->obstacle_probability,
+              c->source == EvidenceSource::kLearnedNear ? "model" : "geometry");
+  EXPECT_EQ(c->source, EvidenceSource::kLearnedNear);
+  EXPECT_LT(c->obstacle_probability, 0.5f);
 }
 
 TEST_F(TraversabilityLearnerTest, DrivingOverCellsMakesThemAndTheirModelsMoreTraversable) {
