@@ -72,7 +72,7 @@ add_dependencies(durability_tests lagr)
 # Learn mode finding out that tall grass is passable (tests/tall_grass/).
 lagr_add_test_suite(tall_grass WHOLE COST_S 300 lagr_course LABELS long)
 # Terrain that is not flat: ridge, ford and hills, learn and geometry mode (tests/relief/).
-lagr_add_test_suite(relief WHOLE COST_S 900 lagr_course LABELS long)
+lagr_add_test_suite(relief WHOLE COST_S 400 lagr_course LABELS long)
 # Sweeps: the statistics (tests/stats/), the experiment files, cells and
 # summary (tests/sweep/, seconds; it runs `lagr` for refused and timed-out cells).
 # Generated worlds, loaded by the real loader and checked on their true maps

@@ -24,7 +24,6 @@ namespace {
 class ReliefCourseTest : public ::testing::TestWithParam<std::string> {
  protected:
   static void SetUpTestSuite() {
-    results_ = new std::map<std::pair<std::string, std::string>, CourseResults>;
     for (const char* world : {"ridge", "ford", "hills"}) {
       for (const char* mode : {"learn", "geometry"}) {
         CourseRunOptions o;
@@ -34,15 +33,15 @@ class ReliefCourseTest : public ::testing::TestWithParam<std::string> {
         o.out_dir = ::testing::TempDir() + fmt::format("/relief_{}_{}", world, mode);
         o.progress = false;
         o.write_report = false;
-        const CourseResults& r = (*results_)[{world, mode}] = RunCourse(o).results;
+        const CourseResults& r = results_[{world, mode}] = RunCourse(o).results;
         fmt::print("[ figures  ] {}\n", Runs(r));
       }
     }
   }
-  static void TearDownTestSuite() { delete results_; }
+  static void TearDownTestSuite() { results_.clear(); }
 
   static const CourseResults& Of(const std::string& world, const std::string& mode) {
-    return results_->at({world, mode});
+    return results_.at({world, mode});
   }
   static std::string Runs(const CourseResults& r) {
     std::string s = r.world + " " + r.mode + ":";
@@ -54,9 +53,9 @@ class ReliefCourseTest : public ::testing::TestWithParam<std::string> {
     return s;
   }
 
-  static std::map<std::pair<std::string, std::string>, CourseResults>* results_;
+  // The six courses, run once for the suite's cases.
+  static inline std::map<std::pair<std::string, std::string>, CourseResults> results_;
 };
-std::map<std::pair<std::string, std::string>, CourseResults>* ReliefCourseTest::results_ = nullptr;
 
 TEST_P(ReliefCourseTest, EveryLearnRunReachesTheGoal) {
   const CourseResults& learn = Of(GetParam(), "learn");
