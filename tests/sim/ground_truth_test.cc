@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -303,12 +304,18 @@ TEST(CourseSuiteTest, FieldCourseIsReachableRoundItsBarrier) {
   EXPECT_LT(*best, 1.2 * c.straight_m());
 }
 
-TEST(CourseSuiteTest, RidgeFacesAreObstaclesAndTheWayRoundIsItsSouthEnd) {
-  const Course c("ridge");
+// A suite course's face and drop cells, printed.
+std::pair<int64_t, int64_t> FacesAndDrops(const Course& c, const char* name) {
   const auto counts = CauseCounts(c.map);
   const int64_t faces = counts[static_cast<int>(TrueCause::kSlope)], drops = counts[static_cast<int>(TrueCause::kDrop)];
-  std::printf("[ figures  ] ridge: %lld face cells, %lld drop cells\n", static_cast<long long>(faces),
+  std::printf("[ figures  ] %s: %lld face cells, %lld drop cells\n", name, static_cast<long long>(faces),
               static_cast<long long>(drops));
+  return {faces, drops};
+}
+
+TEST(CourseSuiteTest, RidgeFacesAreObstaclesAndTheWayRoundIsItsSouthEnd) {
+  const Course c("ridge");
+  const auto [faces, drops] = FacesAndDrops(c, "ridge");
   // Two faces of 3.57 m from y = -7 to 15 (22 m), and the ridge's end.
   EXPECT_GT(faces, 2 * 3.4 / 0.2 * 22 / 0.2);
   EXPECT_EQ(drops, 0);
@@ -327,10 +334,7 @@ TEST(CourseSuiteTest, RidgeFacesAreObstaclesAndTheWayRoundIsItsSouthEnd) {
 
 TEST(CourseSuiteTest, FordDitchBanksAreDropsAndTheFordIsTheOnlyCrossing) {
   const Course c("ford");
-  const auto counts = CauseCounts(c.map);
-  const int64_t faces = counts[static_cast<int>(TrueCause::kSlope)], drops = counts[static_cast<int>(TrueCause::kDrop)];
-  std::printf("[ figures  ] ford: %lld face cells, %lld drop cells\n", static_cast<long long>(faces),
-              static_cast<long long>(drops));
+  const auto [faces, drops] = FacesAndDrops(c, "ford");
   // Only the shallow ends of the ford's side walls, steps down of less than
   // drop_depth_m where the ramps begin, count as faces.
   EXPECT_LT(faces, 0.02 * drops);
