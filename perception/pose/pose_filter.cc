@@ -100,9 +100,10 @@ void PoseFilter::PredictTo(double t_s) {
                              Eigen::AngleAxisd(roll_rad_, Eigen::Vector3d::UnitX()))
                                 .toRotationMatrix();
   const double horizontal = std::hypot(R(0, 0), R(1, 0));
-  x_[kX] += v * horizontal * c * dt;
-  x_[kY] += v * horizontal * s * dt;
-  track_dead_reckoned_m_ += Eigen::Vector2d(v * horizontal * c * dt, v * horizontal * s * dt);
+  const Eigen::Vector2d step_W_m(v * horizontal * c * dt, v * horizontal * s * dt);
+  x_[kX] += step_W_m.x();
+  x_[kY] += step_W_m.y();
+  track_dead_reckoned_m_ += step_W_m;
   z_m_ += v * R(2, 0) * dt;
   x_[kYaw] = WrapAngle(yaw + w * dt);
   Covariance F = Covariance::Identity();
