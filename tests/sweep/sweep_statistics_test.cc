@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -41,13 +42,14 @@ const SweepCell& CellOf(const std::vector<SweepCell>& cells, const std::string& 
 }
 
 void WriteComplete(const std::string& dir, const SweepCell& cell, const std::vector<double>& times,
-                   const std::vector<bool>& reached) {
+                   const std::vector<bool>& reached, std::optional<double> time_limit_s = std::nullopt) {
   const std::string tmp = MakeTemporaryCellFolder(dir, cell);
   nlohmann::json runs = nlohmann::json::array();
   for (std::size_t k = 0; k < times.size(); ++k) {
     runs.push_back({{"run", k + 1}, {"time_s", times[k]}, {"reached_goal", static_cast<bool>(reached[k])}});
   }
-  const nlohmann::json results = {{"seed", cell.seed}, {"output_digest", "d" + std::to_string(cell.index)}, {"runs", runs}};
+  nlohmann::json results = {{"seed", cell.seed}, {"output_digest", "d" + std::to_string(cell.index)}, {"runs", runs}};
+  if (time_limit_s) results["time_limit_s"] = *time_limit_s;
   WriteFileAtomically(tmp + "/results.json", std::string_view(results.dump()));
   PublishCellFolder(dir, cell, tmp);
 }
@@ -105,6 +107,19 @@ TEST_F(SweepStatisticsTest, TimesAreIqmAndMedianOverSeeds) {
   EXPECT_GE(e.ci_upper, e.iqm);
   EXPECT_GE(e.ci_lower, 60.0);
   EXPECT_LE(e.ci_upper, 300.0);
+}
+
+TEST_F(SweepStatisticsTest, ARunEndedEarlyWithoutReachingTheGoalCountsAtTheTimeLimit) {
+  // World b, geometry: seed 1's run 3 tipped 10 s in (a 240 s course); seed 2
+  // reached the goal in 60 s. Counted at its 10 s the tip would be the faster.
+  WriteComplete(dir_, CellOf(cells_, "b", "geometry", 1), {70, 70, 10}, {true, true, false}, 240.0);
+  WriteComplete(dir_, CellOf(cells_, "b", "geometry", 2), {70, 70, 60}, {true, true, true}, 240.0);
+  const std::vector<CellResult> r = ReadCellResults(dir_, cells_);
+  EXPECT_THAT(r[CellOf(cells_, "b", "geometry", 1).index].times_s, ::testing::ElementsAre(70.0, 70.0, 240.0));
+  const Estimate e = Statistics().TimeAt("b", "geometry", 3);
+  EXPECT_EQ(e.n, 2);
+  EXPECT_DOUBLE_EQ(e.iqm, (240.0 + 60.0) / 2.0) << "the early end counted at " << e.iqm * 2 - 60.0 << " s";
+  EXPECT_DOUBLE_EQ(e.ci_upper, 240.0);
 }
 
 TEST_F(SweepStatisticsTest, RatiosToRunOneArePerSeed) {

@@ -127,6 +127,7 @@ nlohmann::json ToJson(const CourseResults& r) {
           {"seed", r.seed},
           {"no_stereo_runs", r.no_stereo_runs},
           {"straight_line_m", r.straight_line_m},
+          {"time_limit_s", r.time_limit_s},
           {"output_digest", r.output_digest},
           {"faults_file", r.faults_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.faults_path)},
           {"faults", faults},

@@ -60,6 +60,7 @@ struct CourseResults {
   std::vector<int> no_stereo_runs;
   std::vector<RunResult> runs;
   double straight_line_m = 0.0;     // start to goal
+  double time_limit_s = 0.0;        // the course's limit per run (simulated seconds)
   std::string output_digest;        // hex FNV-1a of the onboard output (onboard::OnboardStack::output_digest)
   vehicle::FaultSchedule faults;    // the world's faults: and --faults FILE's, in that order
   std::string faults_path;          // --faults FILE

@@ -195,6 +195,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   results.seed = seed;
   results.no_stereo_runs = options.no_stereo_runs;
   results.straight_line_m = (world.course.goal_m - world.course.start_m).norm();
+  results.time_limit_s = world.course.time_limit_s;
   results.faults = faults;
   results.faults_path = options.faults_path;
   PoseErrorMeter pose_error;

@@ -59,9 +59,16 @@ std::vector<CellResult> ReadCellResults(const std::string& sweep_dir, const std:
         const nlohmann::json j = nlohmann::json::parse(ReadFileToString(path));
         if (j.at("seed").get<int64_t>() != cell.seed) throw std::runtime_error("its seed is not the cell's");
         r.output_digest = j.at("output_digest").get<std::string>();
+        // A run that did not reach the goal counts with the course's time
+        // limit, whenever it ended: a tip or a fault ends a run early, and its
+        // short time must not make a mode look faster. (Files from before
+        // results.json gave the limit count with the time they ended at.)
+        const double limit_s = j.value("time_limit_s", 0.0);
         for (const nlohmann::json& run : j.at("runs")) {
-          r.times_s.push_back(run.at("time_s").get<double>());
-          r.reached.push_back(run.at("reached_goal").get<bool>());
+          const bool reached = run.at("reached_goal").get<bool>();
+          const double time_s = run.at("time_s").get<double>();
+          r.times_s.push_back(reached ? time_s : std::max(time_s, limit_s));
+          r.reached.push_back(reached);
         }
       } catch (const std::exception& e) {
         throw std::runtime_error(fmt::format("{}: not a lagr course results file: {}", path, e.what()));

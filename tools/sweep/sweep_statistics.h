@@ -36,7 +36,7 @@ struct CellResult {
   SweepCell cell;
   CellState state = CellState::kMissing;
   std::string output_digest;    // complete cells
-  std::vector<double> times_s;  // per run
+  std::vector<double> times_s;  // per run; the course's time limit for a run that did not reach the goal
   std::vector<bool> reached;    // per run
   bool has_report = false;      // report.html is there
   std::string failure;          // failed cells: reason and the last line of stderr
