@@ -248,13 +248,24 @@ TEST_F(SweepStatisticsTest, AttributionComparesLearnNoXWithLearn) {
   WriteComplete(dir_, CellOf(cells_, "a", "learn-no-far", 1), {90, 90, 90}, {true, true, true});
   WriteComplete(dir_, CellOf(cells_, "a", "learn-no-far", 2), {80, 80, 60}, {true, true, true});
   const SweepSummary s = Summarize(Statistics());
-  ASSERT_EQ(s.attribution.size(), 3u);  // a, b, all
-  EXPECT_EQ(s.attribution[0].component, "far");
+  ASSERT_EQ(s.attribution.size(), 9u);  // runs 1..3, each for a, b and all
+  for (std::size_t i = 0; i < s.attribution.size(); ++i) {
+    EXPECT_EQ(s.attribution[i].component, "far");
+    EXPECT_EQ(s.attribution[i].comparison.baseline, "learn");
+    EXPECT_EQ(s.attribution[i].comparison.run, static_cast<int>(i / 3) + 1) << "entry " << i;
+  }
+  const Attribution& last_a = s.attribution[6];
+  ASSERT_EQ(last_a.comparison.world, "a");
   // Per seed, last run: 90/45 = 2, 60/40 = 1.5.
-  EXPECT_DOUBLE_EQ(s.attribution[0].comparison.time_ratio.iqm, 1.75);
-  EXPECT_EQ(s.attribution[0].comparison.baseline, "learn");
+  EXPECT_DOUBLE_EQ(last_a.comparison.time_ratio.iqm, 1.75);
   const nlohmann::json j = ToJson(s);
-  EXPECT_DOUBLE_EQ(j["attribution"][0]["rise_percent"]["iqm"].get<double>(), 75.0);
+  EXPECT_DOUBLE_EQ(j["attribution"][6]["rise_percent"]["iqm"].get<double>(), 75.0);
+  EXPECT_EQ(j["attribution"][6]["run"].get<int>(), 3);
+  // Earlier runs too: run 1 is learn's own times (ratio 1), run 2 90/50 and 80/50.
+  EXPECT_EQ(s.attribution[0].comparison.world, "a");
+  EXPECT_DOUBLE_EQ(s.attribution[0].comparison.time_ratio.iqm, 1.0);
+  EXPECT_EQ(s.attribution[3].comparison.world, "a");
+  EXPECT_NEAR(s.attribution[3].comparison.time_ratio.iqm, 1.7, 1e-12);
 }
 
 Expectation Expect(const std::string& metric, const std::string& on, std::optional<double> at_most,

@@ -272,8 +272,9 @@ the statistical precipice". Ratios are taken per seed (paired) and then aggregat
   if (!s.attribution.empty()) {
     std::vector<ModeComparison> rows;
     for (const Attribution& a : s.attribution) rows.push_back(a.comparison);
-    html += "<h2>Attribution</h2>\n<p>The last run without one component (<code>learn-no-X</code>) against the full "
-            "system (<code>learn</code>), paired by seed: a ratio above 1 is the time the component saves.</p>\n" +
+    html += "<h2>Attribution</h2>\n<p>Each run without one component (<code>learn-no-X</code>) against the same run "
+            "of the full system (<code>learn</code>), paired by seed: a ratio above 1 is the time the component saves "
+            "in that run, below 1 what it costs.</p>\n" +
             comparison_head + ComparisonRows(rows) + "</table>\n";
   }
   html += "<h2>Cells</h2>\n<table><tr><th>world</th><th>mode</th><th>seed</th><th>state</th><th>output digest</th>"

@@ -115,8 +115,10 @@ SweepSummary Summarize(const SweepStatistics& statistics) {
     const std::string prefix = "learn-no-";
     for (const ExperimentMode& mode : x.modes) {
       if (mode.name.rfind(prefix, 0) != 0 || mode.name.size() == prefix.size()) continue;
-      for (const std::string& scope : Scopes(x)) {
-        s.attribution.push_back({mode.name.substr(prefix.size()), statistics.Compare(scope, mode.name, "learn", x.runs)});
+      for (int k = 1; k <= x.runs; ++k) {
+        for (const std::string& scope : Scopes(x)) {
+          s.attribution.push_back({mode.name.substr(prefix.size()), statistics.Compare(scope, mode.name, "learn", k)});
+        }
       }
     }
   }

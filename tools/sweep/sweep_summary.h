@@ -41,7 +41,7 @@ struct AllWorldsSummary {  // one mode, every world pooled (strata = worlds)
   std::vector<Estimate> ratio_to_run1;  // index k - 1; n = 0 for run 1
 };
 
-struct Attribution {  // a learn-no-<component> mode against learn, at the last run
+struct Attribution {  // a learn-no-<component> mode against learn, at one run index
   std::string component;
   ModeComparison comparison;  // time ratio learn-no-X / learn: above 1 means the component helps
 };
@@ -58,7 +58,7 @@ struct SweepSummary {
   std::vector<GroupSummary> groups;
   std::vector<AllWorldsSummary> all_worlds;  // only with more than one world
   std::vector<ModeComparison> comparisons;   // learn vs geometry, learn vs memory, per run, per world and all
-  std::vector<Attribution> attribution;      // per world and all
+  std::vector<Attribution> attribution;      // per component, run and world (and all)
   std::vector<ExpectationResult> expectations;
   std::vector<CellResult> cells_results;
 };
