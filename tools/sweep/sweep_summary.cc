@@ -93,11 +93,17 @@ SweepSummary Summarize(const SweepStatistics& statistics) {
       s.all_worlds.push_back(std::move(a));
     }
   }
+  // `mode` against `baseline` at every run index, each run for every scope.
+  const auto at_every_run = [&](const std::string& mode, const std::string& baseline) {
+    std::vector<ModeComparison> out;
+    for (int k = 1; k <= x.runs; ++k) {
+      for (const std::string& scope : Scopes(x)) out.push_back(statistics.Compare(scope, mode, baseline, k));
+    }
+    return out;
+  };
   for (const char* baseline : {"geometry", "memory"}) {
     if (!x.FindMode("learn") || !x.FindMode(baseline)) continue;
-    for (int k = 1; k <= x.runs; ++k) {
-      for (const std::string& scope : Scopes(x)) s.comparisons.push_back(statistics.Compare(scope, "learn", baseline, k));
-    }
+    for (ModeComparison& c : at_every_run("learn", baseline)) s.comparisons.push_back(std::move(c));
   }
   // A mode that starts from other cells' models against the same preset
   // starting cold (the first such mode without models_from), at every run.
@@ -107,18 +113,14 @@ SweepSummary Summarize(const SweepStatistics& statistics) {
       return !m.models_from && m.course_mode() == mode.course_mode();
     });
     if (cold == x.modes.end()) continue;
-    for (int k = 1; k <= x.runs; ++k) {
-      for (const std::string& scope : Scopes(x)) s.comparisons.push_back(statistics.Compare(scope, mode.name, cold->name, k));
-    }
+    for (ModeComparison& c : at_every_run(mode.name, cold->name)) s.comparisons.push_back(std::move(c));
   }
   if (x.FindMode("learn")) {
     const std::string prefix = "learn-no-";
     for (const ExperimentMode& mode : x.modes) {
       if (mode.name.rfind(prefix, 0) != 0 || mode.name.size() == prefix.size()) continue;
-      for (int k = 1; k <= x.runs; ++k) {
-        for (const std::string& scope : Scopes(x)) {
-          s.attribution.push_back({mode.name.substr(prefix.size()), statistics.Compare(scope, mode.name, "learn", k)});
-        }
+      for (ModeComparison& c : at_every_run(mode.name, "learn")) {
+        s.attribution.push_back({mode.name.substr(prefix.size()), std::move(c)});
       }
     }
   }
