@@ -21,6 +21,8 @@
 #include <array>
 #include <cstring>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -103,9 +105,14 @@ std::vector<uint8_t> TraversabilityLearner::SaveState() const {
 }
 #pragma GCC diagnostic pop
 
-// A saved state, decoded and checked, not yet committed.
+// A saved state, decoded and checked, not yet committed. The grid is kept
+// as its dimensions and its stored cells, never allocated at the size the
+// file states: a file's numbers are not trusted with memory.
 struct TraversabilityLearner::DecodedState {
-  ScrollingGrid<LearnerCell> grid;
+  int cells_per_side = 0;
+  double cell_size_m = 0.0;
+  CellIndex centre;
+  std::vector<std::pair<uint32_t, LearnerCell>> cells;  // (slot, cell), slots < cells_per_side^2
   ModelLibrary library;
   bool have_swept = false;
   double last_sweep_t_s = 0.0;
@@ -148,11 +155,10 @@ TraversabilityLearner::DecodedState TraversabilityLearner::DecodeState(std::span
     const double size = r.Get<double>();
     if (n < 1 || n % 2 == 0 || !(size > 0.0))
       fail(fmt::format("a {} x {} grid of {} m cells is not a grid", n, n, size));
-    ScrollingGrid<LearnerCell> grid(n, size);
+    const uint64_t slots = static_cast<uint64_t>(n) * static_cast<uint64_t>(n);
     CellIndex centre;
     centre.ix = r.Get<int32_t>();
     centre.iy = r.Get<int32_t>();
-    grid.SetCenterForRestore(centre);
     const bool have_swept = r.Get<uint8_t>() != 0;
     const double last_sweep = r.Get<double>();
     const bool bumper = r.Get<uint8_t>() != 0;
@@ -160,16 +166,21 @@ TraversabilityLearner::DecodedState TraversabilityLearner::DecodeState(std::span
     ModelLibrary library(options_);
     library.Load(r);
     const uint32_t count = r.Get<uint32_t>();
-    if (count > grid.size()) fail(fmt::format("{} cells in a grid of {}", count, grid.size()));
+    if (count > slots) fail(fmt::format("{} cells in a grid of {}", count, slots));
+    // Each stored cell takes bytes of the payload, so the list grows only as
+    // far as the payload is real; a false count runs out of bytes first.
+    std::vector<std::pair<uint32_t, LearnerCell>> cells;
     for (uint32_t k = 0; k < count; ++k) {
       const uint32_t s = r.Get<uint32_t>();
-      if (s >= grid.size()) fail(fmt::format("cell slot {} outside the grid", s));
-      grid.slot(s) = GetCell(r, texture);
-      const int id = grid.slot(s).model_id;
-      if (id >= library.next_id()) fail(fmt::format("a cell links to model {}, which never existed", id));
+      if (s >= slots) fail(fmt::format("cell slot {} outside the grid", s));
+      LearnerCell cell = GetCell(r, texture);
+      if (cell.model_id >= library.next_id())
+        fail(fmt::format("a cell links to model {}, which never existed", cell.model_id));
+      cells.emplace_back(s, std::move(cell));
     }
     if (!r.at_end()) fail(fmt::format("{} unread bytes in the payload", r.remaining()));
-    return DecodedState{std::move(grid), std::move(library), have_swept, last_sweep, bumper, failed_probes};
+    return DecodedState{n, size, centre, std::move(cells), std::move(library), have_swept, last_sweep, bumper,
+                        failed_probes};
   } catch (const std::out_of_range&) {
     fail("truncated payload");
   } catch (const ConfigError& e) {
@@ -182,12 +193,15 @@ TraversabilityLearner::DecodedState TraversabilityLearner::DecodeState(std::span
 
 void TraversabilityLearner::LoadState(std::span<const uint8_t> bytes) {
   DecodedState state = DecodeState(bytes);
-  if (state.grid.cells_per_side() != options_.grid_cells || state.grid.cell_size_m() != options_.cell_size_m)
+  if (state.cells_per_side != options_.grid_cells || state.cell_size_m != options_.cell_size_m)
     throw ConfigError(fmt::format("learner state: saved with a {0} x {0} grid of {1} m cells; the options say "
                                   "{2} x {2} of {3} m",
-                                  state.grid.cells_per_side(), state.grid.cell_size_m(), options_.grid_cells,
+                                  state.cells_per_side, state.cell_size_m, options_.grid_cells,
                                   options_.cell_size_m));
-  grid_ = std::move(state.grid);
+  ScrollingGrid<LearnerCell> grid(options_.grid_cells, options_.cell_size_m);
+  grid.SetCenterForRestore(state.centre);
+  for (auto& [s, cell] : state.cells) grid.slot(s) = std::move(cell);
+  grid_ = std::move(grid);
   library_.swap(state.library);
   active_slots_.clear();
   for (std::size_t s = 0; s < grid_.size(); ++s) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <span>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -462,6 +464,33 @@ TEST_F(TraversabilityLearnerTest, LoadModelsAcceptsAnotherGridSizeAndRejectsBadS
     EXPECT_THAT(std::string(e.what()), ::testing::HasSubstr("learner state: version 99"));
   }
   EXPECT_EQ(other.library().models().size(), 0u);
+}
+
+// A state whose grid is larger than any memory (a corrupt or hostile file
+// with a valid checksum) is refused by LoadState and read by LoadModels,
+// and neither allocates the grid it states.
+TEST_F(TraversabilityLearnerTest, AStateClaimingAHugeGridIsRefusedWithoutAllocatingIt) {
+  Step(learner_, CellFrame(kCell, 600, 0), StateAt(0.0));
+  std::vector<uint8_t> bytes = learner_.SaveState();
+  constexpr std::size_t kPayload = 8 + 4 + 8;
+  constexpr std::size_t kGridSide = kPayload + 1;  // after the texture byte
+  int32_t side = 0;
+  std::memcpy(&side, bytes.data() + kGridSide, 4);
+  ASSERT_EQ(side, PerceptionOptions{}.grid_cells);
+  side = 2'147'483'647;  // (2^31 - 1)^2 cells: about 10^20 bytes
+  std::memcpy(bytes.data() + kGridSide, &side, 4);
+  const uint64_t sum = Fnv1a64::Of(std::span<const uint8_t>(bytes.data() + kPayload, bytes.size() - kPayload - 8));
+  std::memcpy(bytes.data() + bytes.size() - 8, &sum, 8);
+
+  TraversabilityLearner other{PerceptionOptions{}, RobotDescription{}};
+  try {
+    other.LoadState(bytes);
+    ADD_FAILURE() << "a 2147483647-cell grid loaded into a 201-cell learner";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(std::string(e.what()), ::testing::HasSubstr("2147483647 x 2147483647"));
+  }
+  other.LoadModels(bytes);  // the grid is not carried
+  EXPECT_EQ(other.library().prime_count(), learner_.library().prime_count());
 }
 
 TEST_F(TraversabilityLearnerTest, TheRiu2TextureLearnsItsHistogramsAndItsStatesSayWhichTextureTheyHave) {
