@@ -120,15 +120,15 @@ TEST(ExperimentTest, GeneratedWorldsAreNamedFamilyAndSeedAndWrittenIntoTheSweepF
   EXPECT_EQ(x.worlds[3].generator_seed, 1003u);
   EXPECT_EQ(x.worlds[4].name, "lane-1500");
   EXPECT_EQ(x.worlds[4].family, "lane");
-  EXPECT_TRUE(x.worlds[4].argument.empty()) << "no file before the sweep folder is known";
+  // The cells name the file in the sweep folder by placeholder, so a kept
+  // cell resumes in another folder.
+  EXPECT_EQ(x.worlds[1].argument, "{sweep}/worlds/barrier-1001.yaml");
+  EXPECT_EQ(x.worlds[0].argument, "quick");
 
   const std::string sweep = dir + "/sweep";
-  PlaceGeneratedWorlds(x, sweep);
-  const std::string file = std::filesystem::absolute(sweep + "/worlds/barrier-1001.yaml").lexically_normal().string();
-  EXPECT_EQ(x.worlds[1].argument, file);
-  EXPECT_EQ(x.worlds[0].argument, "quick");
-  EXPECT_FALSE(std::filesystem::exists(file)) << "placing writes nothing";
-  WriteGeneratedWorlds(x);
+  const std::string file = sweep + "/worlds/barrier-1001.yaml";
+  EXPECT_FALSE(std::filesystem::exists(file)) << "loading writes nothing";
+  WriteGeneratedWorlds(x, sweep);
   std::ifstream in(file);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(bytes, generate::WorldYaml(generate::GenerateWorld("barrier", 1001)));
@@ -136,7 +136,9 @@ TEST(ExperimentTest, GeneratedWorldsAreNamedFamilyAndSeedAndWrittenIntoTheSweepF
   // The cells run `lagr course` on that file: 5 worlds x 1 mode x 2 seeds.
   const std::vector<SweepCell> cells = ExpandCells(x);
   ASSERT_EQ(cells.size(), 10u);
-  EXPECT_EQ(cells[2].course_args.at(1), file);
+  EXPECT_EQ(cells[2].course_args.at(1), "{sweep}/worlds/barrier-1001.yaml");
+  const std::string sweep_abs = std::filesystem::absolute(sweep).lexically_normal().string();
+  EXPECT_EQ(LaunchArguments(cells[2], sweep, sweep + "/tmp").at(1), sweep_abs + "/worlds/barrier-1001.yaml");
   EXPECT_EQ(cells[2].world, "barrier-1001");
 }
 

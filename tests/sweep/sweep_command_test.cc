@@ -93,8 +93,8 @@ TEST(SweepCommandTest, GeneratedWorldsAreWrittenIntoTheSweepFolder) {
                                                  "1002` (a held-out seed)"));
   EXPECT_TRUE(fs::is_regular_file(dir + "/out/worlds/cul-de-sac-1001.yaml"));
   const std::string tsv = ReadFileToString(dir + "/out/cells.tsv");
-  EXPECT_THAT(tsv, HasSubstr("1\tcul-de-sac-1002\tlearn\t1\tcells/cul-de-sac-1002/learn/seed-1\tcourse\t" + world +
-                             "\t--mode\tlearn"));
+  EXPECT_THAT(tsv, HasSubstr("1\tcul-de-sac-1002\tlearn\t1\tcells/cul-de-sac-1002/learn/seed-1\tcourse\t"
+                             "{sweep}/worlds/cul-de-sac-1002.yaml\t--mode\tlearn"));
 }
 
 // With --slurm, the cells that take their models from other cells are a

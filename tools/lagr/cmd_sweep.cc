@@ -87,11 +87,10 @@ CommandRun SetUpSweep(CLI::App& app) {
     Experiment x = LoadExperiment(args->experiment, onboard::OnboardPresetNames());
     if (args->timeout_s > 0) x.timeout_s = args->timeout_s;
     const std::string out = args->out;
-    PlaceGeneratedWorlds(x, out);
     const std::vector<SweepCell> cells = ExpandCells(x);
     RefuseStaleCells(out, cells);  // before anything in DIR changes
     fs::create_directories(out);
-    WriteGeneratedWorlds(x);
+    WriteGeneratedWorlds(x, out);
     WriteFileAtomically(out + "/cells.tsv", std::string_view(CellsTsv(cells)));
     WriteFileAtomically(out + "/experiment.yaml", std::string_view(ReadFileToString(args->experiment)));
     if (args->slurm) {

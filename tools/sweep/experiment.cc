@@ -68,6 +68,7 @@ std::vector<ExperimentWorld> DecodeGeneratedWorlds(YamlMap& m) {
     w.family = family;
     w.generator_seed = static_cast<uint64_t>(seed);
     w.name = fmt::format("{}-{}", family, seed);
+    w.argument = GeneratedWorldFile(w.name);
     worlds.push_back(std::move(w));
   }
   m.Finish();
@@ -330,22 +331,14 @@ Experiment LoadExperiment(const std::string& path, const std::vector<std::string
   return x;
 }
 
-void PlaceGeneratedWorlds(Experiment& x, const std::string& sweep_dir) {
-  const fs::path dir = fs::absolute(fs::path(sweep_dir) / "worlds").lexically_normal();
-  for (ExperimentWorld& w : x.worlds) {
-    if (!w.generated()) continue;
-    w.argument = (dir / (w.name + ".yaml")).string();
-    if (w.argument.find_first_of("\t\n") != std::string::npos) {
-      throw ConfigError(fmt::format("{}: a sweep folder whose path holds a tab or a line break", sweep_dir));
-    }
-  }
+std::string GeneratedWorldFile(const std::string& name) {
+  return fmt::format("{}/worlds/{}.yaml", kSweepDirPlaceholder, name);
 }
 
-void WriteGeneratedWorlds(const Experiment& x) {
+void WriteGeneratedWorlds(const Experiment& x, const std::string& sweep_dir) {
   for (const ExperimentWorld& w : x.worlds) {
     if (!w.generated()) continue;
-    if (w.argument.empty()) throw std::logic_error("WriteGeneratedWorlds before PlaceGeneratedWorlds");
-    generate::WriteGeneratedWorld(w.family, w.generator_seed, w.argument);
+    generate::WriteGeneratedWorld(w.family, w.generator_seed, (fs::path(sweep_dir) / "worlds" / (w.name + ".yaml")).string());
   }
 }
 

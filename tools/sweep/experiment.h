@@ -31,12 +31,21 @@ struct ExperimentMode {
   const std::string& course_mode() const { return preset.empty() ? name : preset; }
 };
 
+// Placeholders in a cell's arguments, filled in when the cell is launched
+// (LaunchArguments, tools/sweep/sweep_cell.h): the folder the course writes
+// into (a temporary one, renamed into place when it succeeds), and the sweep
+// folder's absolute path. They keep cell.json and cells.tsv the same wherever
+// the sweep runs, so kept cells resume in another folder.
+inline constexpr const char* kCellOutPlaceholder = "{out}";
+inline constexpr const char* kSweepDirPlaceholder = "{sweep}";
+
 struct ExperimentWorld {
   std::string name;      // the cell folder's name: the world's name, its file's stem, or FAMILY-SEED
-  std::string argument;  // what `lagr course` is given: a bare name, or an absolute path
+  // What `lagr course` is given: a bare name, an absolute path, or for a
+  // generated world "{sweep}/worlds/NAME.yaml" (GeneratedWorldFile).
+  std::string argument;
   // A generated world (`{family: F, seeds: ...}` in the file, tools/generate/):
-  // its family and generator seed. Its argument is DIR/worlds/NAME.yaml in the
-  // sweep's folder, set by PlaceGeneratedWorlds and written by WriteGeneratedWorlds.
+  // its family and generator seed; WriteGeneratedWorlds writes its file.
   std::string family{};  // empty for a world file
   uint64_t generator_seed = 0;
   bool generated() const { return !family.empty(); }
@@ -78,13 +87,11 @@ struct Experiment {
 // program passes them, so a misspelt mode fails here, not in every cell).
 Experiment LoadExperiment(const std::string& path, const std::vector<std::string>& mode_names = {});
 
-// Gives each generated world of `x` its file in the sweep folder,
-// SWEEP_DIR/worlds/NAME.yaml (absolute), as its argument: before the cells are
-// expanded, so that cells.tsv and every cell.json name that file.
-void PlaceGeneratedWorlds(Experiment& x, const std::string& sweep_dir);
+// The file of generated world `name` in the sweep folder: "{sweep}/worlds/NAME.yaml".
+std::string GeneratedWorldFile(const std::string& name);
 
-// Writes the file of every generated world of `x` (after PlaceGeneratedWorlds),
+// Writes the file of every generated world of `x` into SWEEP_DIR/worlds/,
 // whole; a file that is there is rewritten with the same bytes.
-void WriteGeneratedWorlds(const Experiment& x);
+void WriteGeneratedWorlds(const Experiment& x, const std::string& sweep_dir);
 
 }  // namespace lagr::tools

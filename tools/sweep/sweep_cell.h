@@ -11,12 +11,6 @@
 
 namespace lagr::tools {
 
-// Placeholders in a cell's arguments, filled in when the cell is launched
-// (LaunchArguments): the folder the course writes into (a temporary one, renamed
-// into place when it succeeds), and the sweep folder's absolute path. They keep
-// cell.json and cells.tsv the same wherever the sweep runs.
-inline constexpr const char* kCellOutPlaceholder = "{out}";
-inline constexpr const char* kSweepDirPlaceholder = "{sweep}";
 // The memory file a models source cell keeps (its last run's models), in its folder.
 inline constexpr const char* kCellMemoryFile = "memory.lagrmem";
 
