@@ -1,6 +1,7 @@
 // `lagr sweep EXPERIMENT.yaml --out DIR [--jobs N] [--timeout-s S] [--slurm [--cpus-per-task C]] [--collect]`
 // Many courses: every world x mode x seed of an experiment file as its own
-// `lagr course` process, resumable, then the summary with its statistics and
+// `lagr course` process (each world x seed one `lagr eval` for an experiment
+// of task eval), resumable, then the summary with its statistics and
 // the experiment's expectations (docs/experiments.md). `--slurm` writes a job
 // array instead of running; `--collect` only summarizes what is there.
 // `lagr sweep-cell DIR INDEX [--timeout-s S]`: one cell of DIR/cells.tsv, run
@@ -12,7 +13,9 @@
 
 #include "tools/common/atomic_file.h"
 #include "tools/common/config_error.h"
+#include "tools/eval/evaluation.h"
 #include "tools/lagr/command_registry.h"
+#include "tools/sweep/eval_metrics.h"
 #include "tools/sweep/cell_process.h"
 #include "tools/sweep/cell_scheduler.h"
 #include "tools/sweep/experiment.h"
@@ -30,9 +33,37 @@ std::string Interval(const Estimate& e, int digits) {
   return fmt::format("{:.{}f} [{:.{}f}, {:.{}f}]", e.iqm, digits, e.ci_lower, digits, e.ci_upper, digits);
 }
 
+void PrintFiles(const SweepSummary& s, const std::string& out) {
+  for (const ExpectationResult& r : s.expectations) fmt::print("expect {}\n", r.message);
+  fmt::print("summary: {0}/summary.html, {0}/summary.json, {0}/summary.csv{1}\n", out,
+             s.expectations.empty() ? "" : fmt::format(", {}/junit.xml", out));
+}
+
+// Task eval: a line a world group, its points and a few metrics' IQM [95 % CI].
+void PrintEvalSummary(const SweepSummary& s, const std::string& out) {
+  const std::vector<std::string> shown = {"percent_correct", "beyond_stereo_percent_correct", "obstacle_recall",
+                                          "balanced_accuracy"};
+  std::size_t group_w = 12;
+  for (const EvalGroupSummary& g : s.eval_groups) group_w = std::max(group_w, g.group.size());
+  fmt::print("{:<{}} {:>7} {:>9} {:>9}", "group", group_w, "cells", "points", "obstacle");
+  for (const std::string& m : shown) fmt::print("  {:>30}", m);
+  fmt::print("\n");
+  for (const EvalGroupSummary& g : s.eval_groups) {
+    fmt::print("{:<{}} {:>7} {:>9} {:>9}", g.group, group_w, fmt::format("{}/{}", g.complete, g.cells), g.points,
+               g.obstacle_points);
+    for (const std::string& m : shown) {
+      const Estimate& e = g.metrics[static_cast<std::size_t>(FindEvalMetric(m) - EvalMetrics().data())];
+      fmt::print("  {:>30}", Interval(e, 1));
+    }
+    fmt::print("\n");
+  }
+  PrintFiles(s, out);
+}
+
 void PrintSummary(const SweepSummary& s, const std::string& out) {
   fmt::print("sweep {}: {} cells, {} complete, {} failed, {} missing\n", s.experiment, s.cells, s.complete, s.failed,
              s.missing);
+  if (s.task == ExperimentTask::kEval) return PrintEvalSummary(s, out);
   // Columns as wide as the longest world and mode name (generated worlds and
   // component presets are long).
   std::size_t world_w = 12, mode_w = 18;
@@ -51,9 +82,7 @@ void PrintSummary(const SweepSummary& s, const std::string& out) {
     if (s.runs > 1) fmt::print("  {:>22}", Interval(g.last_over_first, 2));
     fmt::print("\n");
   }
-  for (const ExpectationResult& r : s.expectations) fmt::print("expect {}\n", r.message);
-  fmt::print("summary: {0}/summary.html, {0}/summary.json, {0}/summary.csv{1}\n", out,
-             s.expectations.empty() ? "" : fmt::format(", {}/junit.xml", out));
+  PrintFiles(s, out);
 }
 
 CommandRun SetUpSweep(CLI::App& app) {
@@ -84,7 +113,7 @@ CommandRun SetUpSweep(CLI::App& app) {
   app.add_flag("--quiet", args->quiet, "No progress lines");
   return [args]() {
     if (args->slurm && args->collect) throw ConfigError("--slurm and --collect: choose one");
-    Experiment x = LoadExperiment(args->experiment, onboard::OnboardPresetNames());
+    Experiment x = LoadExperiment(args->experiment, onboard::OnboardPresetNames(), FeatureSettingNames());
     if (args->timeout_s > 0) x.timeout_s = args->timeout_s;
     const std::string out = args->out;
     const std::vector<SweepCell> cells = ExpandCells(x);

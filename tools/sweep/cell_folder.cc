@@ -46,7 +46,7 @@ const char* ToString(CellState state) {
 CellState ReadCellState(const std::string& sweep_dir, const SweepCell& cell) {
   const fs::path dir = CellPath(sweep_dir, cell);
   std::error_code ec;
-  if (fs::is_regular_file(dir / "results.json", ec)) {
+  if (fs::is_regular_file(dir / CellResultFile(cell), ec)) {
     if (!fs::is_regular_file(dir / "cell.json", ec)) return CellState::kStale;
     try {
       const nlohmann::json j = nlohmann::json::parse(ReadFileToString((dir / "cell.json").string()));
@@ -98,7 +98,7 @@ void RecordCellFailure(const std::string& sweep_dir, const SweepCell& cell, cons
                             {"stdout_tail", f.stdout_tail}};
   const fs::path dir = CellPath(sweep_dir, cell);
   std::error_code ec;
-  fs::remove(dir / "results.json", ec);  // cannot be there (a complete cell is not rerun); keep the rule simple
+  fs::remove(dir / CellResultFile(cell), ec);  // cannot be there (a complete cell is not rerun); keep the rule simple
   WriteFileAtomically((dir / "failed.json").string(), std::string_view(j.dump(2) + "\n"));
   if (!temporary.empty()) fs::remove_all(temporary, ec);
 }

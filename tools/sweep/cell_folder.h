@@ -16,9 +16,9 @@ namespace lagr::tools {
 
 enum class CellState {
   kMissing,   // never run, or its temporary folder was abandoned
-  kComplete,  // results.json, and cell.json with this cell's arguments
+  kComplete,  // results.json (eval.json for `lagr eval`: CellResultFile), and cell.json with this cell's arguments
   kFailed,    // failed.json
-  kStale,     // results.json made with other arguments than this cell's
+  kStale,     // results.json (eval.json) made with other arguments than this cell's
 };
 
 const char* ToString(CellState state);

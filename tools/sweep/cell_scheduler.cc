@@ -49,7 +49,7 @@ CellFailure DescribeFailure(const RunningCell& r, const ProcessExit& e) {
   } else if (e.exit_status != 0) {
     f.reason = fmt::format("exit status {}", e.exit_status);
   } else {
-    f.reason = "exit status 0 but no results.json";
+    f.reason = fmt::format("exit status 0 but no {}", CellResultFile(*r.cell));
   }
   f.stderr_tail = TailOfFile(r.temporary + "/course.stderr.txt", 40);
   f.stdout_tail = TailOfFile(r.temporary + "/course.stdout.txt", 20);
@@ -169,7 +169,8 @@ CellRunReport RunCells(const std::string& sweep_dir, const std::vector<SweepCell
         continue;
       }
       const SweepCell& cell = *it->cell;
-      if (e->ok() && !it->timed_out && std::filesystem::is_regular_file(it->temporary + "/results.json")) {
+      if (e->ok() && !it->timed_out &&
+          std::filesystem::is_regular_file(it->temporary + "/" + CellResultFile(cell))) {
         PublishCellFolder(sweep_dir, cell, it->temporary);
         ++report.done;
       } else {

@@ -17,7 +17,9 @@ ExpectationResult Check(const SweepStatistics& s, const Expectation& x) {
   Estimate e;
   Rate rate;
   bool is_rate = false;
-  if (x.metric == "reached_goal_rate") {
+  if (s.experiment().task == ExperimentTask::kEval) {
+    e = s.EvalMetricOf(x.world, x.metric);
+  } else if (x.metric == "reached_goal_rate") {
     rate = s.ReachedGoalRate(x.world, x.mode, x.run);  // run 0: every run
     is_rate = true;
   } else if (x.metric == "time_s") {

@@ -6,11 +6,14 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "tools/common/data_dir.h"
 #include "tools/common/yaml_map.h"
 #include "tools/generate/course_family.h"
 #include "tools/generate/world_yaml.h"
+#include "tools/sweep/eval_metrics.h"
+#include "tools/sweep/eval_options.h"
 
 namespace lagr::tools {
 namespace {
@@ -216,11 +219,7 @@ std::vector<std::string> DecodeCourseOptions(YamlMap& root, int runs) {
     flags.insert(flags.end(), {"--render-threads", std::to_string(o->GetInt("render_threads", 1, Range::Closed(1, 16)))});
   }
   for (const char* key : {"vehicle", "planner", "faults"}) {
-    if (!o->Has(key)) continue;
-    const std::string path = ResolveBeside(root.file(), o->GetString(key, ""));
-    if (!fs::is_regular_file(path)) o->Fail(key, fmt::format("no file {}", path));
-    if (path.find_first_of("\t\n") != std::string::npos) o->Fail(key, "a path with a tab or a line break");
-    flags.insert(flags.end(), {std::string("--") + key, path});
+    if (o->Has(key)) flags.insert(flags.end(), {std::string("--") + key, DecodeFileOption(*o, key)});
   }
   if (o->GetBool("trace", false)) flags.push_back("--trace");
   if (o->GetBool("record", false)) flags.push_back("--record");
@@ -228,6 +227,31 @@ std::vector<std::string> DecodeCourseOptions(YamlMap& root, int runs) {
   if (!o->GetBool("report", true)) flags.push_back("--no-report");
   o->Finish();
   return flags;
+}
+
+// An expectation of task eval: `{world: W | FAMILY-* | all, metric: M, on: ..., at_least/at_most}`.
+Expectation DecodeEvalExpectation(YamlMap& e, const Experiment& x) {
+  e.RejectUnknownKeys({"world", "mode", "metric", "on", "at_most", "at_least"});
+  Expectation out;
+  out.location = e.Location("");
+  out.world = e.RequireString("world");
+  const std::vector<std::string> groups = x.EvalGroups();
+  if (out.world != "all" && std::find(groups.begin(), groups.end(), out.world) == groups.end()) {
+    e.Fail("world", fmt::format("'{}' is not a world group of this experiment (one of: {}; or all)", out.world,
+                                fmt::join(groups, ", ")));
+  }
+  out.mode = e.GetString("mode", kEvalModeName);
+  if (out.mode != kEvalModeName) e.Fail("mode", fmt::format("an experiment of task eval has the one mode '{}'", kEvalModeName));
+  out.metric = e.RequireString("metric");
+  if (!FindEvalMetric(out.metric)) {
+    e.Fail("metric", fmt::format("'{}' is not one of: {}", out.metric, fmt::join(EvalMetricNames(), ", ")));
+  }
+  out.on = e.GetEnum("on", "iqm", {"iqm", "median", "ci_lower", "ci_upper"});
+  if (e.Has("at_most")) out.at_most = e.Get("at_most", 0.0);
+  if (e.Has("at_least")) out.at_least = e.Get("at_least", 0.0);
+  if (!out.at_most && !out.at_least) e.FailHere("needs at_most or at_least (or both)");
+  e.Finish();
+  return out;
 }
 
 Expectation DecodeExpectation(YamlMap& e, const Experiment& x) {
@@ -310,25 +334,69 @@ bool Experiment::HasWorld(const std::string& world_name) const {
   return std::any_of(worlds.begin(), worlds.end(), [&](const ExperimentWorld& w) { return w.name == world_name; });
 }
 
-Experiment LoadExperiment(const std::string& path, const std::vector<std::string>& mode_names) {
+Experiment LoadExperiment(const std::string& path, const std::vector<std::string>& mode_names,
+                          const std::vector<std::string>& feature_names) {
   YamlMap root = YamlMap::LoadFile(path);
-  root.RejectUnknownKeys({"name", "description", "worlds", "modes", "seeds", "runs", "timeout_s", "course_options",
-                          "expect"});
+  root.RejectUnknownKeys({"name", "description", "task", "worlds", "modes", "seeds", "runs", "timeout_s",
+                          "course_options", "eval", "expect"});
   Experiment x;
   x.file = path;
   x.name = root.GetString("name", fs::path(path).stem().string());
   if (!IsPlainName(x.name)) root.Fail("name", fmt::format("'{}' is not a plain name (letters, digits, . _ -)", x.name));
   root.GetString("description", "");
+  x.task = root.GetEnum("task", "course", {"course", "eval"}) == "eval" ? ExperimentTask::kEval : ExperimentTask::kCourse;
+  const bool eval = x.task == ExperimentTask::kEval;
+  if (eval) {
+    // An evaluation is one drive with the vehicle file's learner: no modes, no runs, no course options.
+    for (const char* key : {"modes", "runs", "course_options"}) {
+      if (root.Has(key)) {
+        root.Fail(key, fmt::format("not with task: eval (`lagr eval` drives once, in learn mode, with the vehicle "
+                                   "file's learner; each world x seed is one cell; its options go in `eval:`)"));
+      }
+    }
+    x.runs = 1;
+  } else if (root.Has("eval")) {
+    root.Fail("eval", "only with task: eval (a course's options are course_options)");
+  }
   x.runs = root.GetInt("runs", x.runs, Range::Closed(1, 20));
   x.timeout_s = root.Get("timeout_s", x.timeout_s, Range::Positive());
   std::optional<std::vector<int>> seeds;
   if (root.Has("seeds")) seeds = DecodeSeeds(root, "seeds");
   x.worlds = DecodeWorlds(root);
-  x.modes = DecodeModes(root, seeds, x.worlds, mode_names);
-  x.course_flags = DecodeCourseOptions(root, x.runs);
-  for (YamlMap& e : root.GetMapList("expect")) x.expectations.push_back(DecodeExpectation(e, x));
+  if (eval) {
+    if (!seeds) root.FailHere("missing required key 'seeds' (the pixel sampling's seeds, `lagr eval --seed`)");
+    x.modes = {ExperimentMode{kEvalModeName, *seeds}};
+    x.eval_flags = DecodeEvalOptions(root, feature_names);
+  } else {
+    x.modes = DecodeModes(root, seeds, x.worlds, mode_names);
+    x.course_flags = DecodeCourseOptions(root, x.runs);
+  }
+  for (YamlMap& e : root.GetMapList("expect")) {
+    x.expectations.push_back(eval ? DecodeEvalExpectation(e, x) : DecodeExpectation(e, x));
+  }
   root.Finish();
   return x;
+}
+
+const char* ToString(ExperimentTask task) { return task == ExperimentTask::kEval ? "eval" : "course"; }
+
+std::string FamilyGroupName(const std::string& family) { return family + "-*"; }
+
+std::vector<std::string> Experiment::EvalGroups() const {
+  std::vector<std::string> groups;
+  for (const ExperimentWorld& w : worlds) {
+    const std::string g = w.generated() ? FamilyGroupName(w.family) : w.name;
+    if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
+  }
+  if (groups.size() > 1) groups.push_back("all");
+  return groups;
+}
+
+std::string DecodeFileOption(YamlMap& m, const std::string& key) {
+  const std::string path = ResolveBeside(m.file(), m.GetString(key, ""));
+  if (!fs::is_regular_file(path)) m.Fail(key, fmt::format("no file {}", path));
+  if (path.find_first_of("\t\n") != std::string::npos) m.Fail(key, "a path with a tab or a line break");
+  return path;
 }
 
 std::string GeneratedWorldFile(const std::string& name) {

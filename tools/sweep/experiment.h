@@ -1,7 +1,11 @@
 // Experiment: what `lagr sweep` runs and checks, decoded strictly from an
 // experiment file (docs/experiments.md, key by key): worlds x modes x seeds,
 // each cell one `lagr course` of `runs` runs with the same course options, and
-// expectations on the summary (course tests for users).
+// expectations on the summary (course tests for users). An experiment of
+// `task: eval` runs `lagr eval` instead (the learner scored against the true
+// labels): no modes -- each world x seed is one cell of the one mode `eval`,
+// the seed being the pixel sampling's -- and the `eval:` options
+// (eval_options.h) in place of `runs` and `course_options`.
 //
 // Modes are strings handed to `lagr course --mode` unchecked: the course knows
 // which modes (and component presets) exist, and a cell with an unknown one
@@ -11,6 +15,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "tools/common/yaml_map.h"
 
 namespace lagr::tools {
 
@@ -51,11 +57,22 @@ struct ExperimentWorld {
   bool generated() const { return !family.empty(); }
 };
 
+// What each cell of an experiment runs: `lagr course` (the default) or `lagr eval`.
+enum class ExperimentTask { kCourse, kEval };
+const char* ToString(ExperimentTask task);
+
+// The one mode of an experiment of task eval: its cells' folders are DIR/cells/W/eval/seed-N.
+inline constexpr const char* kEvalModeName = "eval";
+
+// The group of every generated world of `family` in a summary of task eval: "FAMILY-*".
+std::string FamilyGroupName(const std::string& family);
+
 // One expectation on the summary; see docs/experiments.md for the metrics.
 struct Expectation {
-  std::string world;     // a world's name, or "all" (every world together)
-  std::string mode;
-  std::string metric;    // reached_goal_rate | time_s | runK_over_run1 | time_ratio | probability_of_improvement
+  std::string world;     // a world's name, or "all" (every world together); task eval: also "FAMILY-*"
+  std::string mode;      // task eval: "eval"
+  std::string metric;    // reached_goal_rate | time_s | runK_over_run1 | time_ratio | probability_of_improvement;
+                         // task eval: a metric of EvalMetrics() (eval_metrics.h)
   int run = 0;           // the run index the metric is taken at (0: see docs; time metrics default to the last)
   std::string baseline;  // the other mode, for time_ratio and probability_of_improvement
   std::string on;        // iqm | median | value | ci_lower | ci_upper
@@ -70,22 +87,36 @@ struct Expectation {
 struct Experiment {
   std::string name;  // default: the file's stem
   std::string file;  // the experiment file as given
+  ExperimentTask task = ExperimentTask::kCourse;
   std::vector<ExperimentWorld> worlds;
-  std::vector<ExperimentMode> modes;
-  int runs = 3;
+  std::vector<ExperimentMode> modes;      // task eval: the one mode "eval", with the experiment's seeds
+  int runs = 3;                           // task eval: 1 (one drive)
   double timeout_s = 3600.0;              // per cell, wall clock
   std::vector<std::string> course_flags;  // course_options as `lagr course` flags
+  std::vector<std::string> eval_flags;    // task eval: the `eval:` options as `lagr eval` flags
   std::vector<Expectation> expectations;
 
   const ExperimentMode* FindMode(const std::string& name) const;
   bool HasWorld(const std::string& name) const;
+  // Task eval: the world groups its summary reports, in the worlds' order:
+  // each world file alone, the generated worlds of one family together
+  // (FamilyGroupName), then "all" when there is more than one group.
+  std::vector<std::string> EvalGroups() const;
 };
 
 // Reads and validates an experiment file; throws ConfigError naming
 // file:line:col and the key. A mode must be one of mode_names when that is
 // not empty (the sweep library does not know the onboard presets; the
-// program passes them, so a misspelt mode fails here, not in every cell).
-Experiment LoadExperiment(const std::string& path, const std::vector<std::string>& mode_names = {});
+// program passes them, so a misspelt mode fails here, not in every cell);
+// likewise `eval: {features: ...}` one of feature_names (`lagr eval
+// --features`'s settings).
+Experiment LoadExperiment(const std::string& path, const std::vector<std::string>& mode_names = {},
+                          const std::vector<std::string>& feature_names = {});
+
+// A file named by `key` of `m`, relative to the experiment file's folder
+// (or absolute), as an absolute path; throws ConfigError at the key when it
+// is not a file or holds a tab or a line break.
+std::string DecodeFileOption(YamlMap& m, const std::string& key);
 
 // The file of generated world `name` in the sweep folder: "{sweep}/worlds/NAME.yaml".
 std::string GeneratedWorldFile(const std::string& name);

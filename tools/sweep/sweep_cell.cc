@@ -45,9 +45,33 @@ std::string FillPlaceholder(const std::string& arg, const std::string& placehold
   return arg;
 }
 
+// Task eval: each world x seed, `lagr eval WORLD --seed N --quiet` and the `eval:` flags.
+std::vector<SweepCell> ExpandEvalCells(const Experiment& x) {
+  std::vector<SweepCell> cells;
+  for (const ExperimentWorld& world : x.worlds) {
+    for (int seed : x.modes.at(0).seeds) {
+      SweepCell c;
+      c.index = static_cast<int>(cells.size());
+      c.world = world.name;
+      c.mode = kEvalModeName;
+      c.seed = seed;
+      c.dir = CellDir(world.name, kEvalModeName, seed);
+      c.course_args = {"eval", world.argument, "--seed", std::to_string(seed), "--quiet"};
+      c.course_args.insert(c.course_args.end(), x.eval_flags.begin(), x.eval_flags.end());
+      cells.push_back(std::move(c));
+    }
+  }
+  return cells;
+}
+
 }  // namespace
 
+const char* CellResultFile(const SweepCell& cell) {
+  return !cell.course_args.empty() && cell.course_args.front() == "eval" ? "eval.json" : "results.json";
+}
+
 std::vector<SweepCell> ExpandCells(const Experiment& x) {
+  if (x.task == ExperimentTask::kEval) return ExpandEvalCells(x);
   std::vector<SweepCell> cells;
   for (const ExperimentWorld& world : x.worlds) {
     for (const ExperimentMode& mode : x.modes) {
@@ -131,7 +155,9 @@ std::vector<SweepCell> ParseCellsTsv(const std::string& text, const std::string&
     c.mode = fields[2];
     c.dir = fields[4];
     c.course_args.assign(fields.begin() + 5, fields.end());
-    if (c.course_args.front() != "course") fail("the lagr arguments must start with 'course'");
+    if (c.course_args.front() != "course" && c.course_args.front() != "eval") {
+      fail("the lagr arguments must start with 'course' or 'eval'");
+    }
     c.models_source_dir = SourceDirOfArguments(c.course_args);
     cells.push_back(std::move(c));
   }

@@ -1,7 +1,8 @@
 // SweepCell: one world x mode x seed of an experiment, run as one `lagr
-// course` process into DIR/cells/<world>/<mode>/seed-<N>/. The cell list is
-// written as DIR/cells.tsv, which a Slurm array task reads to find its cell
-// (one line a cell: index, folder, then the `lagr course` arguments).
+// course` process (`lagr eval` for an experiment of task eval) into
+// DIR/cells/<world>/<mode>/seed-<N>/. The cell list is written as
+// DIR/cells.tsv, which a Slurm array task reads to find its cell (one line a
+// cell: index, folder, then the `lagr` arguments).
 #pragma once
 
 #include <string>
@@ -20,11 +21,17 @@ struct SweepCell {
   std::string mode;
   int seed = 0;
   std::string dir;                       // relative to the sweep folder: cells/<world>/<mode>/seed-<N>
-  std::vector<std::string> course_args;  // after `lagr`: course WORLD --mode M --seed N --runs R --quiet ...; no --out
+  // After `lagr`: course WORLD --mode M --seed N --runs R --quiet ..., or
+  // eval WORLD --seed N --quiet ... (task eval); no --out.
+  std::vector<std::string> course_args;
   // A cell of a mode with models_from: the source cell's folder (relative to
   // the sweep folder), which must be complete before this cell can start.
   std::string models_source_dir{};
 };
+
+// The file whose presence in a cell's folder says its program succeeded:
+// results.json for `lagr course`, eval.json for `lagr eval`.
+const char* CellResultFile(const SweepCell& cell);
 
 // Every cell, world-major, then mode, then seed, in the file's orders. A cell
 // of a models source (world, mode) also keeps its memory file

@@ -8,6 +8,7 @@
 
 #include "tools/common/markup_escape.h"
 #include "tools/stats/performance_profile.h"
+#include "tools/sweep/eval_metrics.h"
 
 namespace lagr::tools {
 namespace {
@@ -210,15 +211,9 @@ std::string CellRows(const SweepSummary& s) {
   return html;
 }
 
-}  // namespace
-
-std::string RenderSweepReportHtml(const SweepSummary& s) {
-  std::vector<std::string> worlds, modes;
-  for (const GroupSummary& g : s.groups) {
-    if (std::find(worlds.begin(), worlds.end(), g.world) == worlds.end()) worlds.push_back(g.world);
-    if (std::find(modes.begin(), modes.end(), g.mode) == modes.end()) modes.push_back(g.mode);
-  }
-  std::string html = fmt::format(R"(<!DOCTYPE html>
+// The page up to its title, the same for both tasks.
+std::string PageHead(const SweepSummary& s) {
+  return fmt::format(R"(<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>lagr sweep: {0}</title>
 <style>
 body{{font-family:sans-serif;margin:2em;max-width:1200px;color:#222}}
@@ -226,27 +221,125 @@ table{{border-collapse:collapse;margin:1em 0}} td,th{{border:1px solid #ccc;padd
 th{{background:#f3f3f3}} .bad{{color:#b00}} .good{{color:#070}} small{{color:#666}}
 </style></head><body>
 <h1>Sweep <code>{0}</code></h1>
-<p>Experiment file <code>{1}</code>: {2} cells, <span class="{3}">{4} complete, {5} failed, {6} missing</span>.
+)",
+                     EscapeMarkup(s.experiment));
+}
+
+std::string ExpectationsSection(const SweepSummary& s) {
+  if (s.expectations.empty()) return "";
+  std::string html = "<h2>Expectations</h2>\n<table><tr><th>expectation</th><th>measured</th><th>IQM or value [95 % CI]</th>"
+                     "<th>n</th><th>verdict</th></tr>\n";
+  for (const ExpectationResult& r : s.expectations) {
+    const std::string verdict = r.passed ? "passed" : (r.incomplete_cells > 0 ? "error: cells not complete" : "FAILED");
+    html += fmt::format("<tr><td style=\"text-align:left\">{}</td><td>{}</td><td>{}</td><td>{}</td>"
+                        "<td class=\"{}\">{}</td></tr>\n",
+                        EscapeMarkup(r.expectation.Describe()), Num(r.measured, 3),
+                        WithInterval(r.point, r.ci_lower, r.ci_upper, 3), r.n, r.passed ? "good" : "bad", verdict);
+  }
+  return html + "</table>\n";
+}
+
+// Task eval: one table of world groups over the metrics named, each IQM [95 % CI], median and n.
+std::string EvalMetricTable(const SweepSummary& s, const std::string& title, const std::vector<std::string>& names) {
+  std::vector<std::size_t> columns;
+  std::string html = fmt::format("<h2>{}</h2>\n<table><tr><th>world group</th>", EscapeMarkup(title));
+  for (const std::string& name : names) {
+    const EvalMetric* m = FindEvalMetric(name);
+    columns.push_back(static_cast<std::size_t>(m - EvalMetrics().data()));
+    html += fmt::format("<th>{}: IQM [95 % CI], median (n)</th>", EscapeMarkup(m->doc));
+  }
+  html += "</tr>\n";
+  for (const EvalGroupSummary& g : s.eval_groups) {
+    html += fmt::format("<tr><td><code>{}</code></td>", EscapeMarkup(g.group));
+    for (std::size_t k : columns) {
+      const Estimate& e = g.metrics[k];
+      html += fmt::format("<td>{}, {} ({})</td>", WithInterval(e, 1), Num(e.median, 1), e.n);
+    }
+    html += "</tr>\n";
+  }
+  return html + "</table>\n";
+}
+
+std::string EvalCellRows(const SweepSummary& s) {
+  std::string html;
+  const auto value = [](const CellResult& r, const char* name) {
+    const std::optional<double>& v = r.eval.metrics.at(static_cast<std::size_t>(FindEvalMetric(name) - EvalMetrics().data()));
+    return v ? Num(*v, 1) : std::string("n/a");
+  };
+  for (const CellResult& r : s.cells_results) {
+    std::string figures = "<td></td><td></td><td></td><td></td><td></td><td></td>";
+    std::string link = "&ndash;";
+    if (r.state == CellState::kComplete) {
+      figures = fmt::format("<td>{}</td><td>{} ({} / {})</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>",
+                            r.eval.reached_goal ? "yes" : "no", r.eval.points, r.eval.obstacle_points,
+                            r.eval.ground_points, value(r, "percent_correct"), value(r, "beyond_stereo_percent_correct"),
+                            value(r, "obstacle_recall"), value(r, "balanced_accuracy"));
+    }
+    if (r.has_report) link = fmt::format("<a href=\"{}/eval.md\">eval.md</a>", EscapeMarkup(r.cell.dir));
+    if (r.state == CellState::kFailed) {
+      link = fmt::format("<a href=\"{}/failed.json\">failed.json</a>: {}", EscapeMarkup(r.cell.dir),
+                         EscapeMarkup(r.failure));
+    }
+    html += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"{}\">{}</td>{}<td style=\"text-align:left\">{}</td></tr>\n",
+                        EscapeMarkup(r.cell.world), r.cell.seed, r.state == CellState::kComplete ? "good" : "bad",
+                        ToString(r.state), figures, link);
+  }
+  return html;
+}
+
+std::string RenderEvalReportHtml(const SweepSummary& s) {
+  std::string html = PageHead(s) + fmt::format(R"(<p>Experiment file <code>{0}</code>, task eval: each cell is one <code>lagr eval</code>, the learner
+driven once from an empty start and scored against the true labels (docs/evaluation.md); {1} cells,
+<span class="{2}">{3} complete, {4} failed, {5} missing</span>. Figures are percentages. A generated world's family
+is one group (<code>FAMILY-*</code>); <code>all</code> pools every cell, each world file and each family a stratum.
+Aggregates over cells are interquartile means (IQM) with {6:.0f} % stratified percentile bootstrap intervals
+({7} resamples, seed {8}) and medians, after Agarwal et al. (2021); a cell where a metric is undefined (e.g. no
+truly obstacle point for obstacle recall) is left out of it, and n counts the cells used.</p>
+)",
+                                               EscapeMarkup(s.file), s.cells, s.complete == s.cells ? "good" : "bad",
+                                               s.complete, s.failed, s.missing, s.bootstrap.confidence * 100,
+                                               s.bootstrap.resamples, s.bootstrap.seed);
+  html += ExpectationsSection(s);
+  html += "<h2>Points</h2>\n<table><tr><th>world group</th><th>worlds</th><th>cells complete</th><th>points</th>"
+          "<th>truly obstacle</th><th>truly ground</th></tr>\n";
+  for (const EvalGroupSummary& g : s.eval_groups) {
+    html += fmt::format("<tr><td><code>{}</code></td><td>{}</td><td class=\"{}\">{} / {}</td><td>{}</td><td>{}</td>"
+                        "<td>{}</td></tr>\n",
+                        EscapeMarkup(g.group), g.worlds.size(), g.complete == g.cells ? "good" : "bad", g.complete,
+                        g.cells, g.points, g.obstacle_points, g.ground_points);
+  }
+  html += "</table>\n";
+  html += EvalMetricTable(s, "Percent correct, beside the trivial baselines",
+                          {"percent_correct", "within_stereo_percent_correct", "beyond_stereo_percent_correct",
+                           "always_ground_percent_correct", "majority_percent_correct"});
+  html += EvalMetricTable(s, "Recall per class and balanced accuracy",
+                          {"obstacle_recall", "ground_recall", "balanced_accuracy", "beyond_stereo_balanced_accuracy"});
+  html += "<h2>Cells</h2>\n<table><tr><th>world</th><th>seed</th><th>state</th><th>reached goal</th>"
+          "<th>points (obstacle / ground)</th><th>% correct</th><th>beyond stereo % correct</th>"
+          "<th>obstacle recall</th><th>balanced accuracy</th><th>eval.md</th></tr>\n" +
+          EvalCellRows(s) + "</table>\n</body></html>\n";
+  return html;
+}
+
+}  // namespace
+
+std::string RenderSweepReportHtml(const SweepSummary& s) {
+  if (s.task == ExperimentTask::kEval) return RenderEvalReportHtml(s);
+  std::vector<std::string> worlds, modes;
+  for (const GroupSummary& g : s.groups) {
+    if (std::find(worlds.begin(), worlds.end(), g.world) == worlds.end()) worlds.push_back(g.world);
+    if (std::find(modes.begin(), modes.end(), g.mode) == modes.end()) modes.push_back(g.mode);
+  }
+  std::string html = PageHead(s) + fmt::format(R"(<p>Experiment file <code>{0}</code>: {1} cells, <span class="{2}">{3} complete, {4} failed, {5} missing</span>.
 Times are simulation seconds; a run that did not reach the goal counts with the time it was stopped at.
-Aggregates over seeds are interquartile means (IQM) with {7:.0f} % stratified percentile bootstrap intervals
-({8} resamples, seed {9}) and medians, after Agarwal et al. (2021), "Deep reinforcement learning at the edge of
+Aggregates over seeds are interquartile means (IQM) with {6:.0f} % stratified percentile bootstrap intervals
+({7} resamples, seed {8}) and medians, after Agarwal et al. (2021), "Deep reinforcement learning at the edge of
 the statistical precipice". Ratios are taken per seed (paired) and then aggregated.</p>
 )",
-                                 EscapeMarkup(s.experiment), EscapeMarkup(s.file), s.cells,
-                                 s.complete == s.cells ? "good" : "bad", s.complete, s.failed, s.missing,
-                                 s.bootstrap.confidence * 100, s.bootstrap.resamples, s.bootstrap.seed);
-  if (!s.expectations.empty()) {
-    html += "<h2>Expectations</h2>\n<table><tr><th>expectation</th><th>measured</th><th>IQM or value [95 % CI]</th>"
-            "<th>n</th><th>verdict</th></tr>\n";
-    for (const ExpectationResult& r : s.expectations) {
-      const std::string verdict = r.passed ? "passed" : (r.incomplete_cells > 0 ? "error: cells not complete" : "FAILED");
-      html += fmt::format("<tr><td style=\"text-align:left\">{}</td><td>{}</td><td>{}</td><td>{}</td>"
-                          "<td class=\"{}\">{}</td></tr>\n",
-                          EscapeMarkup(r.expectation.Describe()), Num(r.measured, 3),
-                          WithInterval(r.point, r.ci_lower, r.ci_upper, 3), r.n, r.passed ? "good" : "bad", verdict);
-    }
-    html += "</table>\n";
-  }
+                                               EscapeMarkup(s.file), s.cells, s.complete == s.cells ? "good" : "bad",
+                                               s.complete, s.failed, s.missing, s.bootstrap.confidence * 100,
+                                               s.bootstrap.resamples, s.bootstrap.seed);
+  html += ExpectationsSection(s);
   for (const std::string& w : worlds) html += WorldSection(s, w, modes);
   if (!s.all_worlds.empty()) {
     html += "<h2>All worlds</h2>\n<p>Per-seed values of every world pooled, each world a stratum of the "

@@ -14,6 +14,7 @@
 #include "tools/common/seed_stream.h"
 #include "tools/stats/probability_of_improvement.h"
 #include "tools/stats/robust_statistics.h"
+#include "tools/sweep/eval_metrics.h"
 
 namespace lagr::tools {
 namespace {
@@ -44,6 +45,25 @@ void RemoveEmpty(std::vector<stats::Stratum>& strata) {
   std::erase_if(strata, [](const stats::Stratum& s) { return s.empty(); });
 }
 
+// A complete cell of task eval: its metrics and point counts from eval.json, eval.md beside it.
+void ReadEvalCell(const fs::path& dir, CellResult& r) {
+  const std::string path = (dir / "eval.json").string();
+  try {
+    const nlohmann::json j = nlohmann::json::parse(ReadFileToString(path));
+    if (j.at("seed").get<int64_t>() != r.cell.seed) throw std::runtime_error("its seed is not the cell's");
+    for (const EvalMetric& m : EvalMetrics()) r.eval.metrics.push_back(EvalMetricValue(j, m));
+    const nlohmann::json& all = j.at("all");
+    r.eval.points = all.at("points").get<int64_t>();
+    r.eval.obstacle_points = all.at("obstacle").at("points").get<int64_t>();
+    r.eval.ground_points = all.at("ground").at("points").get<int64_t>();
+    r.eval.reached_goal = j.at("reached_goal").get<bool>();
+    r.eval.time_s = j.at("time_s").get<double>();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("{}: not a lagr eval results file: {}", path, e.what()));
+  }
+  r.has_report = fs::is_regular_file(dir / "eval.md");
+}
+
 }  // namespace
 
 std::vector<CellResult> ReadCellResults(const std::string& sweep_dir, const std::vector<SweepCell>& cells) {
@@ -53,7 +73,9 @@ std::vector<CellResult> ReadCellResults(const std::string& sweep_dir, const std:
     r.cell = cell;
     r.state = ReadCellState(sweep_dir, cell);
     const fs::path dir = fs::path(sweep_dir) / cell.dir;
-    if (r.state == CellState::kComplete) {
+    if (r.state == CellState::kComplete && std::string(CellResultFile(cell)) == "eval.json") {
+      ReadEvalCell(dir, r);
+    } else if (r.state == CellState::kComplete) {
       const std::string path = (dir / "results.json").string();
       try {
         const nlohmann::json j = nlohmann::json::parse(ReadFileToString(path));
@@ -94,6 +116,13 @@ SweepStatistics::SweepStatistics(const Experiment& experiment, std::vector<CellR
     : experiment_(experiment), results_(std::move(results)), bootstrap_(bootstrap) {}
 
 std::vector<std::string> SweepStatistics::WorldsOf(const std::string& world) const {
+  if (world != "all" && !experiment_.HasWorld(world)) {  // FAMILY-*: the family's generated worlds
+    std::vector<std::string> names;
+    for (const ExperimentWorld& w : experiment_.worlds) {
+      if (w.generated() && FamilyGroupName(w.family) == world) names.push_back(w.name);
+    }
+    return names;
+  }
   if (world != "all") return {world};
   std::vector<std::string> names;
   for (const ExperimentWorld& w : experiment_.worlds) names.push_back(w.name);
@@ -101,6 +130,7 @@ std::vector<std::string> SweepStatistics::WorldsOf(const std::string& world) con
 }
 
 std::vector<std::vector<std::string>> SweepStatistics::StrataOf(const std::string& world) const {
+  if (world != "all" && !experiment_.HasWorld(world)) return {WorldsOf(world)};
   if (world != "all") return {{world}};
   std::vector<std::vector<std::string>> strata;
   std::vector<std::string> families;  // families[i]: the family of strata[i], "" for a world file
@@ -170,6 +200,18 @@ std::vector<stats::Stratum> SweepStatistics::PerSeed(
     if (!s.empty()) strata.push_back(std::move(s));
   }
   return strata;
+}
+
+Estimate SweepStatistics::EvalMetricOf(const std::string& scope, const std::string& metric) const {
+  const std::vector<EvalMetric>& metrics = EvalMetrics();
+  const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const EvalMetric& m) { return m.name == metric; });
+  if (it == metrics.end()) throw std::invalid_argument("no eval metric " + metric);
+  const std::size_t k = static_cast<std::size_t>(it - metrics.begin());
+  const auto strata = PerSeed(scope, kEvalModeName, [&](const CellResult& r) {
+    const bool defined = k < r.eval.metrics.size() && r.eval.metrics[k].has_value();
+    return defined ? stats::Sample{*r.eval.metrics[k]} : stats::Sample{};
+  });
+  return EstimateOf(strata, fmt::format("eval/{}/{}", metric, scope));
 }
 
 Estimate SweepStatistics::TimeAt(const std::string& world, const std::string& mode, int run) const {

@@ -21,6 +21,7 @@
 
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,16 @@
 
 namespace lagr::tools {
 
+// A complete cell of task eval, from its eval.json.
+struct EvalCellScores {
+  std::vector<std::optional<double>> metrics;  // one a metric of EvalMetrics(), in its order; nullopt: undefined
+  int64_t points = 0;                          // the `all` tally's points, and of each true class
+  int64_t obstacle_points = 0;
+  int64_t ground_points = 0;
+  bool reached_goal = false;                   // the drive's
+  double time_s = 0.0;
+};
+
 // A cell as read back from its folder.
 struct CellResult {
   SweepCell cell;
@@ -38,12 +49,14 @@ struct CellResult {
   std::string output_digest;    // complete cells
   std::vector<double> times_s;  // per run; the course's time limit for a run that did not reach the goal
   std::vector<bool> reached;    // per run
-  bool has_report = false;      // report.html is there
+  bool has_report = false;      // report.html is there (eval.md, for a cell of task eval)
   std::string failure;          // failed cells: reason and the last line of stderr
+  EvalCellScores eval;          // complete cells of task eval
 };
 
-// Reads every cell's results.json or failed.json; throws std::runtime_error
-// naming a results.json that is not what `lagr course` writes.
+// Reads every cell's results.json (eval.json for a cell of task eval) or
+// failed.json; throws std::runtime_error naming a results.json that is not
+// what `lagr course` writes (an eval.json not what `lagr eval` writes).
 std::vector<CellResult> ReadCellResults(const std::string& sweep_dir, const std::vector<SweepCell>& cells);
 
 constexpr double kNotANumber = std::numeric_limits<double>::quiet_NaN();
@@ -87,18 +100,23 @@ class SweepStatistics {
   Rate ReachedGoalRate(const std::string& world, const std::string& mode, int run) const;
   ModeComparison Compare(const std::string& world, const std::string& mode, const std::string& baseline,
                          int run) const;
+  // Task eval: a metric of EvalMetrics() over the complete cells of `scope`
+  // (a world, FAMILY-* or "all": StrataOf), the cells where it is undefined
+  // left out (n counts the cells used).
+  Estimate EvalMetricOf(const std::string& scope, const std::string& metric) const;
   // Cells of the world (or all worlds) and mode that are not complete.
   int IncompleteCells(const std::string& world, const std::string& mode) const;
 
   const std::vector<CellResult>& results() const { return results_; }
   const Experiment& experiment() const { return experiment_; }
   const stats::BootstrapOptions& bootstrap() const { return bootstrap_; }
-  // The worlds a "world" argument stands for.
+  // The worlds a "world" argument stands for (FAMILY-*: the generated worlds of the family).
   std::vector<std::string> WorldsOf(const std::string& world) const;
   // The bootstrap's strata for a scope, as groups of worlds: a world alone; for
   // "all", each world file alone and the generated worlds of one family
   // together (courses drawn from one generator are samples of one population,
-  // and with one seed a course a stratum of its own would have no spread).
+  // and with one seed a course a stratum of its own would have no spread);
+  // for FAMILY-*, that family's one stratum.
   std::vector<std::vector<std::string>> StrataOf(const std::string& world) const;
 
  private:

@@ -6,15 +6,13 @@
 #include <fmt/format.h>
 
 #include "tools/common/atomic_file.h"
+#include "tools/sweep/eval_summary.h"
 #include "tools/sweep/sweep_report.h"
 
 namespace lagr::tools {
 namespace {
 
-nlohmann::json Json(const Estimate& e) {
-  if (e.n == 0) return nullptr;
-  return {{"n", e.n}, {"iqm", e.iqm}, {"median", e.median}, {"ci_lower", e.ci_lower}, {"ci_upper", e.ci_upper}};
-}
+nlohmann::json Json(const Estimate& e) { return EstimateJson(e); }
 
 nlohmann::json Json(const Rate& r) {
   if (r.n == 0) return nullptr;
@@ -31,9 +29,6 @@ nlohmann::json Json(const ModeComparison& c) {
           {"probability_of_improvement", Json(c.probability_of_improvement)}};
 }
 
-nlohmann::json OptionalNumber(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
-
-std::string CsvNumber(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : ""; }
 
 // The worlds a comparison is reported for: each, and all of them together when there are several.
 std::vector<std::string> Scopes(const Experiment& x) {
@@ -45,11 +40,58 @@ std::vector<std::string> Scopes(const Experiment& x) {
 
 }  // namespace
 
+nlohmann::json OptionalNumber(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+
+std::string CsvNumber(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : ""; }
+
+nlohmann::json EstimateJson(const Estimate& e) {
+  if (e.n == 0) return nullptr;
+  return {{"n", e.n}, {"iqm", e.iqm}, {"median", e.median}, {"ci_lower", e.ci_lower}, {"ci_upper", e.ci_upper}};
+}
+
+nlohmann::json CellCountsJson(const SweepSummary& s) {
+  return {{"total", s.cells}, {"complete", s.complete}, {"failed", s.failed}, {"missing", s.missing}};
+}
+
+nlohmann::json BootstrapJson(const SweepSummary& s) {
+  return {{"method", "stratified percentile bootstrap (Agarwal et al. 2021)"},
+          {"resamples", s.bootstrap.resamples},
+          {"confidence", s.bootstrap.confidence},
+          {"seed", s.bootstrap.seed}};
+}
+
+nlohmann::json ExpectationsJson(const SweepSummary& s) {
+  nlohmann::json expectations = nlohmann::json::array();
+  for (const ExpectationResult& r : s.expectations) {
+    const Expectation& x = r.expectation;
+    expectations.push_back({{"description", x.Describe()},
+                            {"location", x.location},
+                            {"world", x.world},
+                            {"mode", x.mode},
+                            {"metric", x.metric},
+                            {"run", x.run},
+                            {"baseline", x.baseline},
+                            {"on", x.on},
+                            {"at_most", OptionalNumber(x.at_most)},
+                            {"at_least", OptionalNumber(x.at_least)},
+                            {"measured", r.measured},
+                            {"point", r.point},
+                            {"ci_lower", r.ci_lower},
+                            {"ci_upper", r.ci_upper},
+                            {"n", r.n},
+                            {"incomplete_cells", r.incomplete_cells},
+                            {"passed", r.passed},
+                            {"message", r.message}});
+  }
+  return expectations;
+}
+
 SweepSummary Summarize(const SweepStatistics& statistics) {
   const Experiment& x = statistics.experiment();
   SweepSummary s;
   s.experiment = x.name;
   s.file = x.file;
+  s.task = x.task;
   s.runs = x.runs;
   s.bootstrap = statistics.bootstrap();
   s.cells_results = statistics.results();
@@ -59,6 +101,11 @@ SweepSummary Summarize(const SweepStatistics& statistics) {
     s.failed += r.state == CellState::kFailed ? 1 : 0;
   }
   s.missing = s.cells - s.complete - s.failed;
+  if (x.task == ExperimentTask::kEval) {
+    s.eval_groups = SummarizeEvalGroups(statistics);
+    s.expectations = CheckExpectations(statistics);
+    return s;
+  }
   for (const ExperimentWorld& world : x.worlds) {
     for (const ExperimentMode& mode : x.modes) {
       GroupSummary g;
@@ -129,6 +176,7 @@ SweepSummary Summarize(const SweepStatistics& statistics) {
 }
 
 nlohmann::json ToJson(const SweepSummary& s) {
+  if (s.task == ExperimentTask::kEval) return EvalSummaryJson(s);
   nlohmann::json groups = nlohmann::json::array();
   for (const GroupSummary& g : s.groups) {
     nlohmann::json runs = nlohmann::json::array();
@@ -169,28 +217,6 @@ nlohmann::json ToJson(const SweepSummary& s) {
                                                    {"ci_upper", (e.ci_upper - 1) * 100}});
     attribution.push_back(j);
   }
-  nlohmann::json expectations = nlohmann::json::array();
-  for (const ExpectationResult& r : s.expectations) {
-    const Expectation& x = r.expectation;
-    expectations.push_back({{"description", x.Describe()},
-                            {"location", x.location},
-                            {"world", x.world},
-                            {"mode", x.mode},
-                            {"metric", x.metric},
-                            {"run", x.run},
-                            {"baseline", x.baseline},
-                            {"on", x.on},
-                            {"at_most", OptionalNumber(x.at_most)},
-                            {"at_least", OptionalNumber(x.at_least)},
-                            {"measured", r.measured},
-                            {"point", r.point},
-                            {"ci_lower", r.ci_lower},
-                            {"ci_upper", r.ci_upper},
-                            {"n", r.n},
-                            {"incomplete_cells", r.incomplete_cells},
-                            {"passed", r.passed},
-                            {"message", r.message}});
-  }
   nlohmann::json cells = nlohmann::json::array();
   for (const CellResult& r : s.cells_results) {
     nlohmann::json c = {{"world", r.cell.world}, {"mode", r.cell.mode}, {"seed", r.cell.seed},
@@ -207,21 +233,18 @@ nlohmann::json ToJson(const SweepSummary& s) {
   return {{"experiment", s.experiment},
           {"file", s.file},
           {"runs", s.runs},
-          {"cells", {{"total", s.cells}, {"complete", s.complete}, {"failed", s.failed}, {"missing", s.missing}}},
-          {"bootstrap",
-           {{"method", "stratified percentile bootstrap (Agarwal et al. 2021)"},
-            {"resamples", s.bootstrap.resamples},
-            {"confidence", s.bootstrap.confidence},
-            {"seed", s.bootstrap.seed}}},
+          {"cells", CellCountsJson(s)},
+          {"bootstrap", BootstrapJson(s)},
           {"groups", groups},
           {"all_worlds", all_worlds},
           {"comparisons", comparisons},
           {"attribution", attribution},
-          {"expectations", expectations},
+          {"expectations", ExpectationsJson(s)},
           {"cell_results", cells}};
 }
 
 std::string ToCsv(const SweepSummary& s) {
+  if (s.task == ExperimentTask::kEval) return EvalSummaryCsv(s);
   std::string out =
       "world,mode,run,cells,complete,reached_goal_rate,time_median_s,time_iqm_s,time_ci_lower_s,time_ci_upper_s,"
       "ratio_to_run1_median,ratio_to_run1_iqm,ratio_to_run1_ci_lower,ratio_to_run1_ci_upper\n";

@@ -46,9 +46,24 @@ struct Attribution {  // a learn-no-<component> mode against learn, at one run i
   ModeComparison comparison;  // time ratio learn-no-X / learn: above 1 means the component helps
 };
 
+// Task eval: one world group (a world file, a family's generated worlds
+// FAMILY-*, or all), over its cells' eval.json.
+struct EvalGroupSummary {
+  std::string group;
+  std::vector<std::string> worlds;
+  int cells = 0;
+  int complete = 0;
+  int failed = 0;
+  int64_t points = 0;  // pooled over the complete cells: every point, the truly OBSTACLE ones, the truly GROUND ones
+  int64_t obstacle_points = 0;
+  int64_t ground_points = 0;
+  std::vector<Estimate> metrics;  // one a metric of EvalMetrics(), in its order; n = the cells where it is defined
+};
+
 struct SweepSummary {
   std::string experiment;
   std::string file;
+  ExperimentTask task = ExperimentTask::kCourse;
   int runs = 0;
   int cells = 0;
   int complete = 0;
@@ -61,9 +76,18 @@ struct SweepSummary {
   std::vector<Attribution> attribution;      // per component, run and world (and all)
   std::vector<ExpectationResult> expectations;
   std::vector<CellResult> cells_results;
+  std::vector<EvalGroupSummary> eval_groups;  // task eval (then groups, all_worlds, ... are empty)
 };
 
 SweepSummary Summarize(const SweepStatistics& statistics);
+
+// Pieces of summary.json and summary.csv that both tasks' summaries hold.
+nlohmann::json OptionalNumber(const std::optional<double>& v);  // null when absent
+std::string CsvNumber(double v);                                 // "" when not finite
+nlohmann::json EstimateJson(const Estimate& e);  // null when n = 0
+nlohmann::json CellCountsJson(const SweepSummary& summary);
+nlohmann::json BootstrapJson(const SweepSummary& summary);
+nlohmann::json ExpectationsJson(const SweepSummary& summary);
 
 nlohmann::json ToJson(const SweepSummary& summary);
 std::string ToCsv(const SweepSummary& summary);
