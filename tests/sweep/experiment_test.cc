@@ -164,8 +164,8 @@ TEST(ExperimentTest, BadGeneratedWorldsNameFileLineAndKey) {
 TEST(ExperimentTest, BadInputNamesFileLineAndKey) {
   ExpectErrors({
       {"worlds: [quick]\nmodes: [learn]\nseeds: [1]\nrunz: 3\n",
-       "x.yaml:4:1: runz: unknown key (expected one of: name, description, worlds, modes, seeds, runs, "
-       "timeout_s, course_options, expect)"},
+       "x.yaml:4:1: runz: unknown key (expected one of: name, description, task, worlds, modes, seeds, runs, "
+       "timeout_s, course_options, eval, expect)"},
       {"worlds: [quick]\nmodes: [learn]\nseeds: {from: 5, to: 2}\n",
        "x.yaml:3:18: seeds.to: 2 is below from (5)"},
       {"worlds: [quick]\nmodes: [learn]\nseeds: [1, 2, 1]\n",
@@ -282,6 +282,17 @@ TEST(ExperimentTest, TheCommittedExperimentsDecode) {
   ASSERT_EQ(h.worlds.size(), 8u);
   EXPECT_EQ(h.worlds[0].name, "barrier-1001");
   EXPECT_EQ(h.worlds[7].name, "barrier-1008");
+  // The held-out evaluation: four worlds of each family, one lagr eval cell each.
+  const Experiment e = LoadExperiment(lagr::test_support::SourceDir() + "/experiments/heldout_eval.yaml");
+  EXPECT_EQ(e.task, ExperimentTask::kEval);
+  ASSERT_EQ(e.worlds.size(), 20u);
+  EXPECT_EQ(e.worlds[0].name, "barrier-1001");
+  EXPECT_EQ(e.worlds[19].name, "mixed-1004");
+  EXPECT_THAT(e.EvalGroups(), ElementsAre("barrier-*", "cul-de-sac-*", "lane-*", "grass-*", "mixed-*", "all"));
+  const std::vector<SweepCell> cells = ExpandCells(e);
+  ASSERT_EQ(cells.size(), 20u);
+  EXPECT_THAT(cells[4].course_args, ElementsAre("eval", "{sweep}/worlds/cul-de-sac-1001.yaml", "--seed", "1", "--quiet"));
+  EXPECT_EQ(cells[4].dir, "cells/cul-de-sac-1001/eval/seed-1");
 }
 
 }  // namespace

@@ -15,6 +15,9 @@ namespace {
 std::string DecodePointsPerFrame(YamlMap& o, const std::string& key) {
   const std::string text = o.GetString(key, "");
   if (text == "all") return text;
+  if (text.empty() || text.find_first_not_of("-+0123456789") != std::string::npos) {
+    o.Fail(key, fmt::format("expected a whole number >= 1 or 'all', got '{}'", text));
+  }
   return std::to_string(o.GetInt(key, 0, Range::Closed(1, 1e9)));
 }
 
