@@ -90,6 +90,10 @@ add_dependencies(sweep_tests lagr)
 lagr_add_test_suite(sweep_smoke WHOLE COST_S 200 lagr_sweep lagr_test_support LABELS sweep long)
 add_dependencies(sweep_smoke_tests lagr)
 set_tests_properties(sweep_smoke PROPERTIES FIXTURES_SETUP smoke_sweep)
+# A sweep of task eval for real: two `lagr eval` cells, the summary against
+# their eval.json (tests/eval_sweep/, about 2 minutes).
+lagr_add_test_suite(eval_sweep WHOLE COST_S 130 lagr_sweep lagr_test_support LABELS sweep long)
+add_dependencies(eval_sweep_tests lagr)
 lagr_add_test_suite(slurm WHOLE COST_S 150 LAUNCHER ${LAGR_SOURCE_DIR}/tools/slurm/local_cluster.sh
                     lagr_sweep lagr_test_support LABELS sweep long)
 add_dependencies(slurm_tests lagr)

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/program_run.h"
+#include "tests/sweep/experiment_file_helpers.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/config_error.h"
 #include "tools/sweep/eval_metrics.h"
@@ -32,22 +33,10 @@ using ::testing::HasSubstr;
 const std::vector<std::string> kFeatures = {"all", "no-texture", "no-color", "only-color"};
 
 std::string Write(const std::string& dir, const std::string& name, const std::string& text) {
-  const std::string path = dir + "/" + name;
-  std::ofstream(path) << text;
-  return path;
+  return WriteTestFile(dir, name, text);
 }
 
-std::string ErrorOf(const std::string& text) {
-  const std::string dir = lagr::test_support::FreshDir("eval_experiment_error");
-  const std::string path = Write(dir, "x.yaml", text);
-  try {
-    LoadExperiment(path, {"learn", "geometry"}, kFeatures);
-  } catch (const ConfigError& e) {
-    const std::string what = e.what();
-    return what.rfind(path, 0) == 0 ? "x.yaml" + what.substr(path.size()) : what;
-  }
-  return "";
-}
+std::string ErrorOf(const std::string& text) { return ExperimentErrorOf(text, {"learn", "geometry"}, kFeatures); }
 
 TEST(EvalExperimentTest, DecodesToEvalCellsOfOneModeNamedEval) {
   const std::string dir = lagr::test_support::FreshDir("eval_experiment_good");
@@ -257,15 +246,11 @@ TEST_F(EvalSummaryTest, GroupsAreWorldFilesFamiliesAndAll) {
   EXPECT_EQ(barrier.group, "barrier-*");
   EXPECT_THAT(barrier.worlds, ElementsAre("barrier-1001", "barrier-1002", "barrier-1003", "barrier-1004"));
   EXPECT_EQ(all.group, "all");
-  EXPECT_EQ(barrier.cells, 4);
-  EXPECT_EQ(barrier.complete, 4);
-  // Pooled point counts.
-  EXPECT_EQ(barrier.points, 400);
-  EXPECT_EQ(barrier.obstacle_points, 130);
-  EXPECT_EQ(barrier.ground_points, 270);
-  EXPECT_EQ(all.points, 500);
-  EXPECT_EQ(all.obstacle_points, 150);
-  EXPECT_EQ(all.ground_points, 350);
+  EXPECT_THAT(std::vector<int>({barrier.cells, barrier.complete, all.cells, all.complete}), ElementsAre(4, 4, 5, 5));
+  // Pooled point counts: all, truly obstacle, truly ground.
+  EXPECT_THAT(std::vector<int64_t>({barrier.points, barrier.obstacle_points, barrier.ground_points}),
+              ElementsAre(400, 130, 270));
+  EXPECT_THAT(std::vector<int64_t>({all.points, all.obstacle_points, all.ground_points}), ElementsAre(500, 150, 350));
 }
 
 TEST_F(EvalSummaryTest, MetricsAreIqmAndMedianOverCellsUndefinedOnesLeftOut) {

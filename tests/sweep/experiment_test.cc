@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/program_run.h"
+#include "tests/sweep/experiment_file_helpers.h"
 #include "tools/common/config_error.h"
 #include "tools/generate/course_family.h"
 #include "tools/generate/world_yaml.h"
@@ -23,22 +24,10 @@ using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
 std::string Write(const std::string& dir, const std::string& name, const std::string& text) {
-  const std::string path = dir + "/" + name;
-  std::ofstream(path) << text;
-  return path;
+  return WriteTestFile(dir, name, text);
 }
 
-std::string ErrorOf(const std::string& text) {
-  const std::string dir = lagr::test_support::FreshDir("experiment_error");
-  const std::string path = Write(dir, "x.yaml", text);
-  try {
-    LoadExperiment(path);
-  } catch (const ConfigError& e) {
-    const std::string what = e.what();
-    return what.rfind(path, 0) == 0 ? "x.yaml" + what.substr(path.size()) : what;
-  }
-  return "";
-}
+std::string ErrorOf(const std::string& text) { return ExperimentErrorOf(text); }
 
 TEST(ExperimentTest, DecodesWorldsModesSeedsAndCourseOptions) {
   const std::string dir = lagr::test_support::FreshDir("experiment_full");
