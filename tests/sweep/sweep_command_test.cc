@@ -113,5 +113,49 @@ TEST(SweepCommandTest, SlurmPutsCarriedCellsInASecondArray) {
                                "--dependency=afterany:${jid%%;*} " + dir + "/slurm_out/sweep-carried.sbatch\n"));
 }
 
+// An experiment of task eval through the commands: a bad `eval:` value exits
+// 2 naming lagr eval's own settings; --slurm writes the array and the lagr
+// eval cells; a Slurm task (sweep-cell) runs one, here refused by lagr eval
+// (a broken world), recorded as failed; --collect then exits 4.
+TEST(SweepCommandTest, AnEvalExperimentRunsItsCellsAsLagrEval) {
+  const std::string dir = lagr::test_support::FreshDir("sweep_eval_commands");
+  std::ofstream(dir + "/broken.yaml") << "name: broken\nsize_m: big\n";
+  std::ofstream(dir + "/bad.yaml") << "task: eval\nworlds: [quick]\nseeds: [1]\neval: {features: colour}\n";
+  const auto bad = lagr::test_support::RunCommand(
+      lagr::test_support::LagrProgram() + " sweep " + dir + "/bad.yaml --out " + dir + "/bad_out", dir);
+  EXPECT_EQ(bad.exit_status, 2) << bad.err;
+  EXPECT_THAT(bad.err, HasSubstr(dir + "/bad.yaml:4:8: eval.features: 'colour' is not one of: all, no-texture, "
+                                       "no-color, only-color, all-multiscale, no-color-multiscale"));
+  EXPECT_FALSE(fs::exists(dir + "/bad_out"));
+
+  std::ofstream(dir + "/x.yaml") << "task: eval\nworlds: [broken.yaml, {family: grass, seeds: [1001]}]\nseeds: [2]\n"
+                                    "eval: {points_per_frame: 5}\n";
+  const auto s = lagr::test_support::RunCommand(
+      lagr::test_support::LagrProgram() + " sweep " + dir + "/x.yaml --out " + dir + "/out --slurm", dir);
+  ASSERT_EQ(s.exit_status, 0) << s.err;
+  EXPECT_THAT(ReadFileToString(dir + "/out/sweep.sbatch"), HasSubstr("#SBATCH --array=0-1%16\n"));
+  const std::string tsv = ReadFileToString(dir + "/out/cells.tsv");
+  const std::string broken = fs::absolute(dir + "/broken.yaml").lexically_normal().string();
+  EXPECT_THAT(tsv, HasSubstr("0\tbroken\teval\t2\tcells/broken/eval/seed-2\teval\t" + broken +
+                             "\t--seed\t2\t--quiet\t--points-per-frame\t5\n"));
+  EXPECT_THAT(tsv, HasSubstr("1\tgrass-1001\teval\t2\tcells/grass-1001/eval/seed-2\teval\t"
+                             "{sweep}/worlds/grass-1001.yaml\t--seed\t2\t--quiet\t--points-per-frame\t5\n"));
+  EXPECT_TRUE(fs::is_regular_file(dir + "/out/worlds/grass-1001.yaml"));
+  const auto c = lagr::test_support::RunCommand(lagr::test_support::LagrProgram() + " sweep-cell " + dir + "/out 0", dir);
+  EXPECT_EQ(c.exit_status, 1) << c.err;
+  const auto failed = nlohmann::json::parse(ReadFileToString(dir + "/out/cells/broken/eval/seed-2/failed.json"));
+  EXPECT_EQ(failed["reason"], "exit status 2");
+  EXPECT_EQ(failed["args"][0], "eval");
+  EXPECT_THAT(failed["stderr_tail"].get<std::string>(), HasSubstr(broken + ":2:1: size_m: unknown key"));
+  const auto collect = lagr::test_support::RunCommand(
+      lagr::test_support::LagrProgram() + " sweep " + dir + "/x.yaml --out " + dir + "/out --collect", dir);
+  EXPECT_EQ(collect.exit_status, 4) << collect.out << collect.err;
+  EXPECT_THAT(collect.out, HasSubstr("sweep x: 2 cells, 0 complete, 1 failed, 1 missing"));
+  const auto summary = nlohmann::json::parse(ReadFileToString(dir + "/out/summary.json"));
+  EXPECT_EQ(summary["task"], "eval");
+  EXPECT_EQ(summary["cell_results"][0]["state"], "failed");
+  EXPECT_TRUE(summary["groups"][0]["metrics"]["percent_correct"].is_null());
+}
+
 }  // namespace
 }  // namespace lagr::tools
