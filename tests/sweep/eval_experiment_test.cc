@@ -194,7 +194,7 @@ void WriteEvalCell(const std::string& dir, const SweepCell& cell, const nlohmann
 }
 
 double Metric(const EvalGroupSummary& g, const std::string& name, int* n = nullptr) {
-  const Estimate& e = g.metrics.at(static_cast<std::size_t>(FindEvalMetric(name) - EvalMetrics().data()));
+  const Estimate& e = g.metrics.at(EvalMetricIndex(name));
   if (n) *n = e.n;
   return e.iqm;
 }

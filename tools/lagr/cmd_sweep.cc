@@ -52,7 +52,7 @@ void PrintEvalSummary(const SweepSummary& s, const std::string& out) {
     fmt::print("{:<{}} {:>7} {:>9} {:>9}", g.group, group_w, fmt::format("{}/{}", g.complete, g.cells), g.points,
                g.obstacle_points);
     for (const std::string& m : shown) {
-      const Estimate& e = g.metrics[static_cast<std::size_t>(FindEvalMetric(m) - EvalMetrics().data())];
+      const Estimate& e = g.metrics[EvalMetricIndex(m)];
       fmt::print("  {:>30}", Interval(e, 1));
     }
     fmt::print("\n");

@@ -31,6 +31,12 @@ const EvalMetric* FindEvalMetric(const std::string& name) {
   return nullptr;
 }
 
+std::size_t EvalMetricIndex(const std::string& name) {
+  const EvalMetric* m = FindEvalMetric(name);
+  if (!m) throw std::invalid_argument("no eval metric " + name);
+  return static_cast<std::size_t>(m - EvalMetrics().data());
+}
+
 std::vector<std::string> EvalMetricNames() {
   std::vector<std::string> names;
   for (const EvalMetric& m : EvalMetrics()) names.push_back(m.name);

@@ -24,6 +24,8 @@ struct EvalMetric {
 // Every metric, in the order the summary lists them.
 const std::vector<EvalMetric>& EvalMetrics();
 const EvalMetric* FindEvalMetric(const std::string& name);
+// The position of metric `name` in EvalMetrics(); throws std::invalid_argument for no such metric.
+std::size_t EvalMetricIndex(const std::string& name);
 std::vector<std::string> EvalMetricNames();
 
 // The metric's value in a cell's eval.json; nullopt where it is undefined (a

@@ -350,8 +350,8 @@ Experiment LoadExperiment(const std::string& path, const std::vector<std::string
     // An evaluation is one drive with the vehicle file's learner: no modes, no runs, no course options.
     for (const char* key : {"modes", "runs", "course_options"}) {
       if (root.Has(key)) {
-        root.Fail(key, fmt::format("not with task: eval (`lagr eval` drives once, in learn mode, with the vehicle "
-                                   "file's learner; each world x seed is one cell; its options go in `eval:`)"));
+        root.Fail(key, "not with task: eval (`lagr eval` drives once, in learn mode, with the vehicle file's learner; "
+                       "each world x seed is one cell; its options go in `eval:`)");
       }
     }
     x.runs = 1;

@@ -244,9 +244,8 @@ std::string EvalMetricTable(const SweepSummary& s, const std::string& title, con
   std::vector<std::size_t> columns;
   std::string html = fmt::format("<h2>{}</h2>\n<table><tr><th>world group</th>", EscapeMarkup(title));
   for (const std::string& name : names) {
-    const EvalMetric* m = FindEvalMetric(name);
-    columns.push_back(static_cast<std::size_t>(m - EvalMetrics().data()));
-    html += fmt::format("<th>{}: IQM [95 % CI], median (n)</th>", EscapeMarkup(m->doc));
+    columns.push_back(EvalMetricIndex(name));
+    html += fmt::format("<th>{}: IQM [95 % CI], median (n)</th>", EscapeMarkup(EvalMetrics()[columns.back()].doc));
   }
   html += "</tr>\n";
   for (const EvalGroupSummary& g : s.eval_groups) {
@@ -263,7 +262,7 @@ std::string EvalMetricTable(const SweepSummary& s, const std::string& title, con
 std::string EvalCellRows(const SweepSummary& s) {
   std::string html;
   const auto value = [](const CellResult& r, const char* name) {
-    const std::optional<double>& v = r.eval.metrics.at(static_cast<std::size_t>(FindEvalMetric(name) - EvalMetrics().data()));
+    const std::optional<double>& v = r.eval.metrics.at(EvalMetricIndex(name));
     return v ? Num(*v, 1) : std::string("n/a");
   };
   for (const CellResult& r : s.cells_results) {

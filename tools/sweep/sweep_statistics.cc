@@ -203,10 +203,7 @@ std::vector<stats::Stratum> SweepStatistics::PerSeed(
 }
 
 Estimate SweepStatistics::EvalMetricOf(const std::string& scope, const std::string& metric) const {
-  const std::vector<EvalMetric>& metrics = EvalMetrics();
-  const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const EvalMetric& m) { return m.name == metric; });
-  if (it == metrics.end()) throw std::invalid_argument("no eval metric " + metric);
-  const std::size_t k = static_cast<std::size_t>(it - metrics.begin());
+  const std::size_t k = EvalMetricIndex(metric);
   const auto strata = PerSeed(scope, kEvalModeName, [&](const CellResult& r) {
     const bool defined = k < r.eval.metrics.size() && r.eval.metrics[k].has_value();
     return defined ? stats::Sample{*r.eval.metrics[k]} : stats::Sample{};
