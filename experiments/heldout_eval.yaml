@@ -6,9 +6,10 @@
 # the IQM and its 95 % interval of percent correct, recall per class and
 # balanced accuracy, beside the trivial baselines (docs/experiments.md,
 # "Evaluation experiments"). `seeds` is the pixel sampling's seed; the drive
-# is the world's own course seed. Its expectation is the goal of
-# docs/evaluation.md (the paper's Table 5: 86 % correct overall); it has not
-# been run yet.
+# is the world's own course seed. Its expectations are the goal of
+# docs/evaluation.md (the paper's Table 5: 86 % correct overall) and the goals
+# beyond stereo range on held-out courses: balanced accuracy at least 80 %,
+# obstacle recall at least 70 % (medians over the 20 worlds).
 #
 #   lagr sweep experiments/heldout_eval.yaml --out out/heldout_eval
 name: heldout_eval
@@ -23,3 +24,6 @@ seeds: [1]
 timeout_s: 5400
 expect:
   - {world: all, metric: percent_correct, at_least: 86, on: median}
+  # The goal for courses the learner was not tuned on, beyond stereo range.
+  - {world: all, metric: beyond_stereo_balanced_accuracy, at_least: 80, on: median}
+  - {world: all, metric: beyond_stereo_obstacle_recall, at_least: 70, on: median}

@@ -41,6 +41,7 @@ const std::vector<std::pair<std::string, nlohmann::json::json_pointer>> kMetrics
     {"ground_recall", nlohmann::json::json_pointer("/all/ground/recall")},
     {"balanced_accuracy", nlohmann::json::json_pointer("/all/balanced_accuracy")},
     {"beyond_stereo_balanced_accuracy", nlohmann::json::json_pointer("/beyond_stereo/balanced_accuracy")},
+    {"beyond_stereo_obstacle_recall", nlohmann::json::json_pointer("/beyond_stereo/obstacle/recall")},
     {"always_ground_percent_correct", nlohmann::json::json_pointer("/all/baselines/always_ground")},
     {"majority_percent_correct", nlohmann::json::json_pointer("/all/baselines/majority")},
 };

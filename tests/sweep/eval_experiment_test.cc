@@ -115,7 +115,8 @@ TEST(EvalExperimentTest, BadEvalFilesNameFileLineAndKey) {
       {w + "expect: [{world: quick, metric: time_s, at_least: 1}]\n",
        "x.yaml:4:25: expect[0].metric: 'time_s' is not one of: percent_correct, within_stereo_percent_correct, "
        "beyond_stereo_percent_correct, obstacle_recall, ground_recall, balanced_accuracy, "
-       "beyond_stereo_balanced_accuracy, always_ground_percent_correct, majority_percent_correct"},
+       "beyond_stereo_balanced_accuracy, beyond_stereo_obstacle_recall, always_ground_percent_correct, "
+       "majority_percent_correct"},
       {w + "expect: [{world: lane-*, metric: percent_correct, at_least: 1}]\n",
        "x.yaml:4:11: expect[0].world: 'lane-*' is not a world group of this experiment (one of: quick; or all)"},
       {w + "expect: [{world: quick, mode: learn, metric: percent_correct, at_least: 1}]\n",

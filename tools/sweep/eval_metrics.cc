@@ -16,6 +16,7 @@ const std::vector<EvalMetric>& EvalMetrics() {
       {"balanced_accuracy", "all", "balanced_accuracy", "balanced accuracy (%), all points"},
       {"beyond_stereo_balanced_accuracy", "beyond_stereo", "balanced_accuracy",
        "balanced accuracy (%) beyond stereo range"},
+      {"beyond_stereo_obstacle_recall", "beyond_stereo", "obstacle.recall", "obstacle recall (%) beyond stereo range"},
       {"always_ground_percent_correct", "all", "baselines.always_ground",
        "baseline: percent correct of always GROUND, all points"},
       {"majority_percent_correct", "all", "baselines.majority",

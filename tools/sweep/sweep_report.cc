@@ -312,7 +312,8 @@ truly obstacle point for obstacle recall) is left out of it, and n counts the ce
                           {"percent_correct", "within_stereo_percent_correct", "beyond_stereo_percent_correct",
                            "always_ground_percent_correct", "majority_percent_correct"});
   html += EvalMetricTable(s, "Recall per class and balanced accuracy",
-                          {"obstacle_recall", "ground_recall", "balanced_accuracy", "beyond_stereo_balanced_accuracy"});
+                          {"obstacle_recall", "ground_recall", "balanced_accuracy", "beyond_stereo_balanced_accuracy",
+                           "beyond_stereo_obstacle_recall"});
   html += "<h2>Cells</h2>\n<table><tr><th>world</th><th>seed</th><th>state</th><th>reached goal</th>"
           "<th>points (obstacle / ground)</th><th>% correct</th><th>beyond stereo % correct</th>"
           "<th>obstacle recall</th><th>balanced accuracy</th><th>eval.md</th></tr>\n" +
