@@ -66,9 +66,9 @@ std::vector<SweepCell> ExpandEvalCells(const Experiment& x) {
 
 }  // namespace
 
-const char* CellResultFile(const SweepCell& cell) {
-  return !cell.course_args.empty() && cell.course_args.front() == "eval" ? "eval.json" : "results.json";
-}
+bool IsEvalCell(const SweepCell& cell) { return !cell.course_args.empty() && cell.course_args.front() == "eval"; }
+
+const char* CellResultFile(const SweepCell& cell) { return IsEvalCell(cell) ? "eval.json" : "results.json"; }
 
 std::vector<SweepCell> ExpandCells(const Experiment& x) {
   if (x.task == ExperimentTask::kEval) return ExpandEvalCells(x);

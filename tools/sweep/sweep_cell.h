@@ -29,6 +29,9 @@ struct SweepCell {
   std::string models_source_dir{};
 };
 
+// Whether the cell runs `lagr eval` (an experiment of task eval) rather than `lagr course`.
+bool IsEvalCell(const SweepCell& cell);
+
 // The file whose presence in a cell's folder says its program succeeded:
 // results.json for `lagr course`, eval.json for `lagr eval`.
 const char* CellResultFile(const SweepCell& cell);

@@ -73,7 +73,7 @@ std::vector<CellResult> ReadCellResults(const std::string& sweep_dir, const std:
     r.cell = cell;
     r.state = ReadCellState(sweep_dir, cell);
     const fs::path dir = fs::path(sweep_dir) / cell.dir;
-    if (r.state == CellState::kComplete && std::string(CellResultFile(cell)) == "eval.json") {
+    if (r.state == CellState::kComplete && IsEvalCell(cell)) {
       ReadEvalCell(dir, r);
     } else if (r.state == CellState::kComplete) {
       const std::string path = (dir / "results.json").string();
