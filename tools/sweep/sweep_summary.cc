@@ -29,7 +29,6 @@ nlohmann::json Json(const ModeComparison& c) {
           {"probability_of_improvement", Json(c.probability_of_improvement)}};
 }
 
-
 // The worlds a comparison is reported for: each, and all of them together when there are several.
 std::vector<std::string> Scopes(const Experiment& x) {
   std::vector<std::string> scopes;
