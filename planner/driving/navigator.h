@@ -86,6 +86,9 @@ class Navigator {
   const Replanner& replanner() const { return replanner_; }
   const Reflexes& reflexes() const { return reflexes_; }
   int hit_count() const { return hit_count_; }
+  // The learner's latest estimate that a sensed-only obstacle is passable (1/2
+  // until the learner sends one; see sensed_passable_p_).
+  double sensed_passable_p() const { return sensed_passable_p_; }
 
  private:
   static PlannerOptions WithSeed(PlannerOptions options, uint64_t seed);

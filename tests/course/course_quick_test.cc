@@ -9,6 +9,8 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -122,17 +124,23 @@ TEST_F(QuickCourseTest, TraceHasOneRowPerControlTickOfEveryRun) {
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
   EXPECT_EQ(line.rfind("run,t_s,x_m,y_m,", 0), 0u) << line;
+  EXPECT_TRUE(line.ends_with(",sensed_passable_p")) << line;
   std::map<int, int> rows;
+  std::vector<double> passable_p;
   std::map<int, double> length_m;
   std::map<int, Eigen::Vector2d> last;
   while (std::getline(in, line)) {
     int run = 0;
     double t = 0, x = 0, y = 0;
     ASSERT_EQ(std::sscanf(line.c_str(), "%d,%lf,%lf,%lf", &run, &t, &x, &y), 4) << line;
+    passable_p.push_back(std::stod(line.substr(line.rfind(',') + 1)));
     if (last.count(run)) length_m[run] += (Eigen::Vector2d(x, y) - last[run]).norm();
     last[run] = Eigen::Vector2d(x, y);
     ++rows[run];
   }
+  ASSERT_FALSE(passable_p.empty());
+  EXPECT_DOUBLE_EQ(passable_p.front(), 0.5) << "even odds before any probe";
+  for (const double p : passable_p) ASSERT_TRUE(p > 0.0 && p < 1.0) << "sensed_passable_p " << p;
   for (const RunResult& r : output_->results.runs) {
     EXPECT_NEAR(rows[r.run], r.time_s / 0.05, 2.0) << "run " << r.run << " lasted " << r.time_s << " s";
     EXPECT_NEAR(length_m[r.run], r.path_length_m, 0.05 * r.path_length_m) << "run " << r.run;

@@ -11,7 +11,7 @@ namespace lagr::tools {
 
 TraceWriter::TraceWriter(std::string path)
     : path_(std::move(path)),
-      csv_("run,t_s,x_m,y_m,yaw_deg,est_x_m,est_y_m,est_yaw_deg,left_mps,right_mps,status,reflex,replanned,reason\n") {}
+      csv_("run,t_s,x_m,y_m,yaw_deg,est_x_m,est_y_m,est_yaw_deg,left_mps,right_mps,status,reflex,replanned,reason,sensed_passable_p\n") {}
 
 void TraceWriter::OnControlTick(const ControlTickView& v) {
   static constexpr const char* kReflex[] = {"", "bumper", "stall", "stuck"};
@@ -22,10 +22,11 @@ void TraceWriter::OnControlTick(const ControlTickView& v) {
   const double yaw_deg = std::atan2(v.X_WV_true.linear()(1, 0), v.X_WV_true.linear()(0, 0)) * 180.0 / M_PI;
   std::string reason = out.replan.planned ? out.replan.reason : "";
   std::replace(reason.begin(), reason.end(), ',', ';');
-  csv_ += fmt::format("{},{:.3f},{:.3f},{:.3f},{:.1f},{:.3f},{:.3f},{:.1f},{:.3f},{:.3f},{},{},{},{}\n", v.run, v.t_run_s,
+  csv_ += fmt::format("{},{:.3f},{:.3f},{:.3f},{:.1f},{:.3f},{:.3f},{:.1f},{:.3f},{:.3f},{},{},{},{},{:.4f}\n", v.run, v.t_run_s,
                       p.x(), p.y(), yaw_deg, e.x(), e.y(), estimate.yaw_rad * 180.0 / M_PI, out.command.left_mps,
                       out.command.right_mps, planner::ToString(out.status),
-                      kReflex[static_cast<int>(out.reflex_event)], out.replan.path_changed ? 1 : 0, reason);
+                      kReflex[static_cast<int>(out.reflex_event)], out.replan.path_changed ? 1 : 0, reason,
+                      v.stack->navigator() ? v.stack->navigator()->sensed_passable_p() : 0.5);
 }
 
 void TraceWriter::OnRunEnd(const RunResult& /*result*/, const onboard::OnboardStack& /*stack*/) {
