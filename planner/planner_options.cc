@@ -196,6 +196,10 @@ const Settings<NavigatorOptions>& NavigatorOptions::Declaration() {
             "INS tilt (body up axis from the vertical) beyond which the vehicle counts as tipping");
     s.Field("tip_time_s", &O::tip_time_s, Range::NonNegative(), "s",
             "tilted past `tip_angle_deg` this long = tipped: the run ends");
+    s.Field("felt_radius_m", &O::felt_radius_m, Range::NonNegative(), "m",
+            "with probing, a bumper hit, stall or stuck push also makes felt (lethal) every sensed obstacle cell "
+            "within this radius of it, not only its own cell: the obstacle stereo saw there is the one the "
+            "vehicle felt; 0: its own cell only");
     return s;
   }();
   return s;

@@ -177,6 +177,9 @@ struct NavigatorOptions {
   // bounce or a brief lurch over a ledge pass.
   double tip_angle_deg = 60.0;
   double tip_time_s = 2.0;
+  // With probing (cost_map.probe_cost > 0): a hit also makes felt, so lethal,
+  // the sensed obstacle cells within this radius of it; 0 = the hit cell only.
+  double felt_radius_m = 0.0;
 
   void Validate() const;
   static const Settings<NavigatorOptions>& Declaration();

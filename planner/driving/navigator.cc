@@ -111,7 +111,13 @@ NavigatorOutput Navigator::Step(const NavigatorInput& in) {
   out.reflex_event = reflex.event;
   if (reflex.event != ReflexEvent::kNone) {
     ++hit_count_;
-    for (const CellEvidence& c : reflex.hit_cells) world_model_->MarkHit(c.position_W_m, c.source);
+    for (const CellEvidence& c : reflex.hit_cells) {
+      world_model_->MarkHit(c.position_W_m, c.source);
+      // Without probing every sensed obstacle is lethal already: nothing to mark.
+      if (options_.cost_map.probe_cost > 0.0 && options_.navigator.felt_radius_m > 0.0)
+        world_model_->MarkFeltAround(c.position_W_m, options_.navigator.felt_radius_m,
+                                     options_.cost_map.lethal_probability);
+    }
     if (reflex.event != ReflexEvent::kStuck) {
       out.learner_feedback = reflex.hit_cells;
     } else {

@@ -170,6 +170,32 @@ bool WorldModel::MarkHit(const Eigen::Vector2d& p_W_m, EvidenceSource source) {
   return AddObservation(p_W_m, 1.0f, source);
 }
 
+int WorldModel::MarkFeltAround(const Eigen::Vector2d& p_W_m, double radius_m, double min_obstacle_probability) {
+  const double res = geometry_.resolution_m;
+  const auto clamp_cell = [&](double v_m, double origin_m, int n) {
+    return std::clamp(static_cast<int>(std::floor((v_m - origin_m) / res)), 0, n - 1);
+  };
+  const Eigen::Vector2d& o = geometry_.origin_W_m;
+  const int x0 = clamp_cell(p_W_m.x() - radius_m, o.x(), geometry_.width);
+  const int x1 = clamp_cell(p_W_m.x() + radius_m, o.x(), geometry_.width);
+  const int y0 = clamp_cell(p_W_m.y() - radius_m, o.y(), geometry_.height);
+  const int y1 = clamp_cell(p_W_m.y() + radius_m, o.y(), geometry_.height);
+  int flagged = 0;
+  for (int iy = y0; iy <= y1; ++iy)
+    for (int ix = x0; ix <= x1; ++ix) {
+      const Eigen::Vector2d centre = geometry_.CenterOf(ix, iy);
+      if ((centre - p_W_m).squaredNorm() > radius_m * radius_m) continue;
+      uint8_t& flags = flags_[geometry_.Flat(ix, iy)];
+      if (flags & kHitFlag) continue;
+      const auto p = ObstacleProbability(ix, iy);
+      if (!p || *p < min_obstacle_probability) continue;
+      flags |= kHitFlag;
+      ++flagged;
+    }
+  if (flagged > 0) ++revision_;
+  return flagged;
+}
+
 int WorldModel::AddInfraredRay(const Eigen::Vector2d& sensor_W_m, double yaw_rad, double range_m,
                                double max_range_m) {
   const Eigen::Vector2d dir(std::cos(yaw_rad), std::sin(yaw_rad));

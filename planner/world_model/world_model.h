@@ -98,6 +98,12 @@ class WorldModel {
   int MarkDrivenOver(const Eigen::Vector2d& center_W_m, double yaw_rad, double length_m, double width_m);
   // A bumper hit or a stall at a point: strong obstacle evidence there.
   bool MarkHit(const Eigen::Vector2d& p_W_m, EvidenceSource source);
+  // After a hit at p_W_m: flags as hit every cell whose centre lies within
+  // radius_m of it and whose obstacle probability is at least
+  // min_obstacle_probability (what the cost map calls an obstacle), leaving
+  // its probability as it is. The obstacle stereo saw around the point the
+  // vehicle felt is taken to be the one it felt. Returns the cells flagged.
+  int MarkFeltAround(const Eigen::Vector2d& p_W_m, double radius_m, double min_obstacle_probability);
   // An IR return: the ray from the sensor is clear up to range, and an obstacle
   // at range when it is under max_range. Returns the cells changed.
   int AddInfraredRay(const Eigen::Vector2d& sensor_W_m, double yaw_rad, double range_m, double max_range_m);

@@ -177,5 +177,34 @@ TEST_F(WorldModelTest, SensedObstaclesAreProbedFeltOnesAreLethal) {
   EXPECT_FALSE(CostMap::FromWorldModel(wm_, learn).IsLethalAt({3.1, 3.1}));
 }
 
+// A hit makes the sensed obstacle around it felt, within the radius and only
+// where the world model holds an obstacle; ground and far cells stay as they are.
+TEST_F(WorldModelTest, FeltAroundAHitFlagsOnlyTheSensedObstacleWithinTheRadius) {
+  for (double x = 3.1; x < 7.0; x += 0.2) Observe(x, 5.1, 1.0f, EvidenceSource::kStereoGeometry);  // a wall
+  Observe(5.1, 5.5, 0.0f, EvidenceSource::kStereoGeometry);  // ground beside it
+  const float before = P(4.3, 5.1);
+  const uint64_t revision = wm_.revision();
+  const int flagged = wm_.MarkFeltAround({5.1, 5.1}, 1.05, 0.65);
+  EXPECT_EQ(flagged, 11) << "the wall's cells whose centres are within 1.05 m: x 4.1 .. 6.1";
+  EXPECT_GT(wm_.revision(), revision);
+  const auto felt = [&](double x, double y) {
+    const auto c = wm_.geometry().CellOf({x, y});
+    return wm_.ObstacleIsFelt(c->ix, c->iy);
+  };
+  EXPECT_TRUE(felt(4.1, 5.1));
+  EXPECT_TRUE(felt(6.1, 5.1));
+  EXPECT_FALSE(felt(3.9, 5.1)) << "beyond the radius";
+  EXPECT_FALSE(felt(5.1, 5.5)) << "ground is not made an obstacle";
+  EXPECT_FALSE(felt(5.1, 5.9)) << "nor an unobserved cell";
+  EXPECT_FLOAT_EQ(P(4.3, 5.1), before) << "the probability is left as it was";
+  EXPECT_TRUE(CostMap::FromWorldModel(wm_, [] {
+                CostMapOptions o;
+                o.probe_cost = 6.0;
+                return o;
+              }()).IsLethalAt({4.3, 5.1}))
+      << "felt, so lethal even where sensed obstacles are probed";
+  EXPECT_EQ(wm_.MarkFeltAround({5.1, 5.1}, 1.05, 0.65), 0) << "flagged once";
+}
+
 }  // namespace
 }  // namespace lagr::planner
