@@ -249,6 +249,50 @@ TEST(ExperimentTest, BadModelsSourcesNameTheItem) {
   });
 }
 
+// A mode may run its preset with its own planner or vehicle file (beside the
+// experiment file), given after course_options' flags; never both for one file.
+TEST(ExperimentTest, AModeRunsItsPresetWithItsOwnPlannerFile) {
+  const std::string dir = lagr::test_support::FreshDir("experiment_mode_planner");
+  Write(dir, "tuned.yaml", "planner: {}\n");
+  const std::string path = Write(dir, "exp.yaml",
+                                 "worlds: [quick]\nseeds: [1]\ncourse_options: {trace: true}\nmodes:\n  - learn\n"
+                                 "  - {name: learn-tuned, preset: learn, planner: tuned.yaml}\n");
+  const Experiment x = LoadExperiment(path, {"learn"});
+  ASSERT_EQ(x.modes.size(), 2u);
+  EXPECT_FALSE(x.modes[0].varies_preset());
+  EXPECT_TRUE(x.modes[1].varies_preset());
+  const std::string tuned = (std::filesystem::path(dir) / "tuned.yaml").lexically_normal().string();
+  EXPECT_THAT(x.modes[1].course_flags, ElementsAre("--planner", tuned));
+  const std::vector<SweepCell> cells = ExpandCells(x);
+  ASSERT_EQ(cells.size(), 2u);
+  EXPECT_THAT(cells[0].course_args, ::testing::Not(::testing::Contains("--planner")));
+  const std::vector<std::string>& args = cells[1].course_args;
+  ASSERT_GE(args.size(), 3u);
+  EXPECT_THAT(std::vector<std::string>(args.end() - 3, args.end()), ElementsAre("--trace", "--planner", tuned));
+}
+
+TEST(ExperimentTest, AModesPlannerFileMayNotAlsoBeACourseOption) {
+  const std::string dir = lagr::test_support::FreshDir("experiment_mode_planner_twice");
+  Write(dir, "tuned.yaml", "planner: {}\n");
+  const std::string path = Write(dir, "x.yaml",
+                                 "worlds: [quick]\nseeds: [1]\ncourse_options: {planner: tuned.yaml}\nmodes:\n"
+                                 "  - {name: t, preset: learn, planner: tuned.yaml}\n");
+  try {
+    LoadExperiment(path, {"learn"});
+    ADD_FAILURE() << "decoded";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), ::testing::EndsWith("x.yaml:5:30: modes[0].planner: course_options gives every mode a "
+                                              "planner file already; give it in one place"));
+  }
+  Write(dir, "y.yaml", "worlds: [quick]\nseeds: [1]\nmodes:\n  - {name: t, preset: learn, vehicle: none.yaml}\n");
+  try {
+    LoadExperiment(dir + "/y.yaml", {"learn"});
+    ADD_FAILURE() << "decoded";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("y.yaml:4:30: modes[0].vehicle: no file "));
+  }
+}
+
 TEST(ExperimentTest, TheCommittedExperimentsDecode) {
   // Every file in experiments/ decodes, and is named after its file.
   int files = 0;

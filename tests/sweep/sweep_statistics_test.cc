@@ -268,6 +268,31 @@ TEST_F(SweepStatisticsTest, AttributionComparesLearnNoXWithLearn) {
   EXPECT_NEAR(s.attribution[3].comparison.time_ratio.iqm, 1.7, 1e-12);
 }
 
+// A mode that runs its preset with its own planner file is paired, by seed,
+// with the same preset as shipped, at every run.
+TEST_F(SweepStatisticsTest, AModeWithItsOwnPlannerFileIsComparedWithItsPreset) {
+  x_.modes.push_back({.name = "learn-tuned", .seeds = {1, 2}, .preset = "learn",
+                      .course_flags = {"--planner", "/abs/tuned.yaml"}});
+  cells_ = ExpandCells(x_);
+  EXPECT_EQ(CellOf(cells_, "a", "learn-tuned", 1).course_args.back(), "/abs/tuned.yaml");
+  WriteComplete(dir_, CellOf(cells_, "a", "learn-tuned", 1), {45, 50, 45}, {true, true, true});
+  WriteComplete(dir_, CellOf(cells_, "a", "learn-tuned", 2), {40, 50, 80}, {true, true, true});
+  const SweepSummary s = Summarize(Statistics());
+  std::vector<const ModeComparison*> tuned;
+  for (const ModeComparison& c : s.comparisons) {
+    if (c.mode == "learn-tuned") tuned.push_back(&c);
+  }
+  ASSERT_EQ(tuned.size(), 9u) << "runs 1..3, each for a, b and all";
+  EXPECT_EQ(tuned[0]->baseline, "learn");
+  EXPECT_EQ(tuned[0]->world, "a");
+  EXPECT_EQ(tuned[0]->paired_seeds, 2);
+  // Run 1 per seed: 45/90 = 0.5, 40/80 = 0.5; run 3: 45/45 = 1, 80/40 = 2.
+  EXPECT_DOUBLE_EQ(tuned[0]->time_ratio.iqm, 0.5);
+  EXPECT_EQ(tuned[6]->run, 3);
+  EXPECT_DOUBLE_EQ(tuned[6]->time_ratio.iqm, 1.5);
+  EXPECT_TRUE(s.attribution.empty()) << "not a learn-no-* mode";
+}
+
 Expectation Expect(const std::string& metric, const std::string& on, std::optional<double> at_most,
                    std::optional<double> at_least, int run = 0, const std::string& baseline = "") {
   return {.world = "a", .mode = "learn", .metric = metric, .run = run, .baseline = baseline, .on = on,

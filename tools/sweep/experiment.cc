@@ -138,7 +138,8 @@ ModelsSource DecodeModelsSource(YamlMap& m, const std::vector<ExperimentWorld>& 
 
 std::vector<ExperimentMode> DecodeModes(YamlMap& root, const std::optional<std::vector<int>>& seeds,
                                         const std::vector<ExperimentWorld>& worlds,
-                                        const std::vector<std::string>& mode_names) {
+                                        const std::vector<std::string>& mode_names,
+                                        const std::vector<std::string>& course_flags) {
   if (!root.Has("modes")) root.FailHere("missing required key 'modes'");
   std::vector<ExperimentMode> modes;
   std::vector<std::string> locations;  // of each mode's item, for the models_from checks
@@ -154,7 +155,7 @@ std::vector<ExperimentMode> DecodeModes(YamlMap& root, const std::optional<std::
       mode.seeds = *seeds;
     } else {
       YamlMap& m = *item.map;
-      m.RejectUnknownKeys({"name", "seeds", "preset", "models_from"});
+      m.RejectUnknownKeys({"name", "seeds", "preset", "models_from", "planner", "vehicle"});
       mode.name = m.RequireString("name");
       if (m.Has("seeds")) {
         mode.seeds = DecodeSeeds(m, "seeds");
@@ -167,6 +168,14 @@ std::vector<ExperimentMode> DecodeModes(YamlMap& root, const std::optional<std::
       if (std::optional<YamlMap> source = m.GetMap("models_from")) {
         mode.models_from = DecodeModelsSource(*source, worlds);
         source_location = fmt::format("{}: {}.models_from.mode", source->Location("mode"), item.name);
+      }
+      for (const char* key : {"planner", "vehicle"}) {
+        if (!m.Has(key)) continue;
+        const std::string flag = std::string("--") + key;
+        if (std::find(course_flags.begin(), course_flags.end(), flag) != course_flags.end()) {
+          m.Fail(key, fmt::format("course_options gives every mode a {} file already; give it in one place", key));
+        }
+        mode.course_flags.insert(mode.course_flags.end(), {flag, DecodeFileOption(m, key)});
       }
       m.Finish();
     }
@@ -368,8 +377,8 @@ Experiment LoadExperiment(const std::string& path, const std::vector<std::string
     x.modes = {ExperimentMode{kEvalModeName, *seeds}};
     x.eval_flags = DecodeEvalOptions(root, feature_names);
   } else {
-    x.modes = DecodeModes(root, seeds, x.worlds, mode_names);
     x.course_flags = DecodeCourseOptions(root, x.runs);
+    x.modes = DecodeModes(root, seeds, x.worlds, mode_names, x.course_flags);
   }
   for (YamlMap& e : root.GetMapList("expect")) {
     x.expectations.push_back(eval ? DecodeEvalExpectation(e, x) : DecodeExpectation(e, x));

@@ -33,8 +33,14 @@ struct ExperimentMode {
   std::vector<int> seeds;  // this mode's seeds (the experiment's, unless the mode names its own)
   std::string preset{};    // passed to `lagr course --mode`; empty: the name
   std::optional<ModelsSource> models_from{};  // run 1 starts with these models, not cold
+  // The mode's own planner and vehicle files as `lagr course` flags
+  // (--planner PATH, --vehicle PATH; absolute), after course_options' flags.
+  std::vector<std::string> course_flags{};
 
   const std::string& course_mode() const { return preset.empty() ? name : preset; }
+  // The mode is its preset changed (other models to start from, its own
+  // planner or vehicle file): the summary pairs it with the preset as shipped.
+  bool varies_preset() const { return models_from.has_value() || !course_flags.empty(); }
 };
 
 // Placeholders in a cell's arguments, filled in when the cell is launched

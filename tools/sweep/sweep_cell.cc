@@ -96,6 +96,7 @@ std::vector<SweepCell> ExpandCells(const Experiment& x) {
                                                         kCellMemoryFile)});
         }
         c.course_args.insert(c.course_args.end(), x.course_flags.begin(), x.course_flags.end());
+        c.course_args.insert(c.course_args.end(), mode.course_flags.begin(), mode.course_flags.end());
         cells.push_back(std::move(c));
       }
     }

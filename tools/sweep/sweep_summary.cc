@@ -151,12 +151,13 @@ SweepSummary Summarize(const SweepStatistics& statistics) {
     if (!x.FindMode("learn") || !x.FindMode(baseline)) continue;
     for (ModeComparison& c : at_every_run("learn", baseline)) s.comparisons.push_back(std::move(c));
   }
-  // A mode that starts from other cells' models against the same preset
-  // starting cold (the first such mode without models_from), at every run.
+  // A mode that changes its preset (starts from other cells' models, or runs
+  // its own planner or vehicle file) against the same preset as shipped (the
+  // first mode of that preset that changes nothing), at every run.
   for (const ExperimentMode& mode : x.modes) {
-    if (!mode.models_from) continue;
+    if (!mode.varies_preset()) continue;
     const auto cold = std::find_if(x.modes.begin(), x.modes.end(), [&](const ExperimentMode& m) {
-      return !m.models_from && m.course_mode() == mode.course_mode();
+      return !m.varies_preset() && m.course_mode() == mode.course_mode();
     });
     if (cold == x.modes.end()) continue;
     for (ModeComparison& c : at_every_run(mode.name, cold->name)) s.comparisons.push_back(std::move(c));
