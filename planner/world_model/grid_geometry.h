@@ -5,6 +5,7 @@
 // cost map and the planners so that a cell index means the same place in all.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -38,6 +39,20 @@ struct GridGeometry {
     const double fy = (p_W_m.y() - origin_W_m.y()) / resolution_m;
     if (!(fx >= 0.0 && fy >= 0.0 && fx < width && fy < height)) return std::nullopt;
     return CellIndex{static_cast<int>(fx), static_cast<int>(fy)};
+  }
+  // The cells a box [p - half, p + half] touches, clipped to the grid: lo..hi
+  // on each axis, both ends included; empty (lo > hi) where it misses the grid.
+  struct CellRange {
+    CellIndex lo, hi;
+  };
+  CellRange CellsCovering(const Eigen::Vector2d& p_W_m, double half_x_m, double half_y_m) const {
+    const auto index = [&](double v_m, double origin_m) {
+      return static_cast<int>(std::floor((v_m - origin_m) / resolution_m));
+    };
+    return {{std::max(0, index(p_W_m.x() - half_x_m, origin_W_m.x())),
+             std::max(0, index(p_W_m.y() - half_y_m, origin_W_m.y()))},
+            {std::min(width - 1, index(p_W_m.x() + half_x_m, origin_W_m.x())),
+             std::min(height - 1, index(p_W_m.y() + half_y_m, origin_W_m.y()))}};
   }
   Eigen::Vector2d CenterOf(int ix, int iy) const {
     return origin_W_m + resolution_m * Eigen::Vector2d(ix + 0.5, iy + 0.5);

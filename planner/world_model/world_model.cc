@@ -141,15 +141,11 @@ int WorldModel::MarkDrivenOver(const Eigen::Vector2d& center_W_m, double yaw_rad
   const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
   const double hl = 0.5 * length_m, hw = 0.5 * width_m;
   const double ex = std::abs(c) * hl + std::abs(s) * hw, ey = std::abs(s) * hl + std::abs(c) * hw;
-  const double res = geometry_.resolution_m;
-  const int x0 = static_cast<int>(std::floor((center_W_m.x() - ex - geometry_.origin_W_m.x()) / res));
-  const int x1 = static_cast<int>(std::floor((center_W_m.x() + ex - geometry_.origin_W_m.x()) / res));
-  const int y0 = static_cast<int>(std::floor((center_W_m.y() - ey - geometry_.origin_W_m.y()) / res));
-  const int y1 = static_cast<int>(std::floor((center_W_m.y() + ey - geometry_.origin_W_m.y()) / res));
+  const GridGeometry::CellRange box = geometry_.CellsCovering(center_W_m, ex, ey);
   int touched = 0;
   const float w = WeightOf(EvidenceSource::kDrivenOver);
-  for (int iy = std::max(0, y0); iy <= std::min(geometry_.height - 1, y1); ++iy) {
-    for (int ix = std::max(0, x0); ix <= std::min(geometry_.width - 1, x1); ++ix) {
+  for (int iy = box.lo.iy; iy <= box.hi.iy; ++iy) {
+    for (int ix = box.lo.ix; ix <= box.hi.ix; ++ix) {
       const Eigen::Vector2d d = geometry_.CenterOf(ix, iy) - center_W_m;
       const double along = c * d.x() + s * d.y(), across = -s * d.x() + c * d.y();
       if (std::abs(along) > hl || std::abs(across) > hw) continue;
@@ -171,18 +167,10 @@ bool WorldModel::MarkHit(const Eigen::Vector2d& p_W_m, EvidenceSource source) {
 }
 
 int WorldModel::MarkFeltAround(const Eigen::Vector2d& p_W_m, double radius_m, double min_obstacle_probability) {
-  const double res = geometry_.resolution_m;
-  const auto clamp_cell = [&](double v_m, double origin_m, int n) {
-    return std::clamp(static_cast<int>(std::floor((v_m - origin_m) / res)), 0, n - 1);
-  };
-  const Eigen::Vector2d& o = geometry_.origin_W_m;
-  const int x0 = clamp_cell(p_W_m.x() - radius_m, o.x(), geometry_.width);
-  const int x1 = clamp_cell(p_W_m.x() + radius_m, o.x(), geometry_.width);
-  const int y0 = clamp_cell(p_W_m.y() - radius_m, o.y(), geometry_.height);
-  const int y1 = clamp_cell(p_W_m.y() + radius_m, o.y(), geometry_.height);
+  const GridGeometry::CellRange box = geometry_.CellsCovering(p_W_m, radius_m, radius_m);
   int flagged = 0;
-  for (int iy = y0; iy <= y1; ++iy)
-    for (int ix = x0; ix <= x1; ++ix) {
+  for (int iy = box.lo.iy; iy <= box.hi.iy; ++iy)
+    for (int ix = box.lo.ix; ix <= box.hi.ix; ++ix) {
       const Eigen::Vector2d centre = geometry_.CenterOf(ix, iy);
       if ((centre - p_W_m).squaredNorm() > radius_m * radius_m) continue;
       uint8_t& flags = flags_[geometry_.Flat(ix, iy)];

@@ -272,25 +272,14 @@ TEST(ExperimentTest, AModeRunsItsPresetWithItsOwnPlannerFile) {
 }
 
 TEST(ExperimentTest, AModesPlannerFileMayNotAlsoBeACourseOption) {
-  const std::string dir = lagr::test_support::FreshDir("experiment_mode_planner_twice");
-  Write(dir, "tuned.yaml", "planner: {}\n");
-  const std::string path = Write(dir, "x.yaml",
-                                 "worlds: [quick]\nseeds: [1]\ncourse_options: {planner: tuned.yaml}\nmodes:\n"
-                                 "  - {name: t, preset: learn, planner: tuned.yaml}\n");
-  try {
-    LoadExperiment(path, {"learn"});
-    ADD_FAILURE() << "decoded";
-  } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), ::testing::EndsWith("x.yaml:5:30: modes[0].planner: course_options gives every mode a "
-                                              "planner file already; give it in one place"));
-  }
-  Write(dir, "y.yaml", "worlds: [quick]\nseeds: [1]\nmodes:\n  - {name: t, preset: learn, vehicle: none.yaml}\n");
-  try {
-    LoadExperiment(dir + "/y.yaml", {"learn"});
-    ADD_FAILURE() << "decoded";
-  } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("y.yaml:4:30: modes[0].vehicle: no file "));
-  }
+  const std::string planner = lagr::test_support::SourceDir() + "/planner/planner.yaml";
+  ExpectErrors({
+      {"worlds: [quick]\nseeds: [1]\ncourse_options: {planner: " + planner + "}\nmodes:\n"
+       "  - {name: t, preset: learn, planner: " + planner + "}\n",
+       "x.yaml:5:30: modes[0].planner: course_options gives every mode a planner file already; give it in one place"},
+      {"worlds: [quick]\nseeds: [1]\nmodes:\n  - {name: t, preset: learn, vehicle: none.yaml}\n",
+       "x.yaml:4:30: modes[0].vehicle: no file ", /*prefix=*/true},
+  });
 }
 
 TEST(ExperimentTest, TheCommittedExperimentsDecode) {
