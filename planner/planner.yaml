@@ -29,6 +29,7 @@ planner:
     cost_inflation_m: 0.7
     inflation_cost: 3.0
     probe_cost: 6.0
+    probe_crossing_cost_m: 0.0
   ompl:
     planner: bitstar
     budget_iterations: 5000

@@ -64,6 +64,10 @@ const Settings<CostMapOptions>& CostMapOptions::Declaration() {
             "reports), which the `probing` learning component probes instead of treating as lethal; 0: lethal "
             "(planner/planner.yaml sets 6; a run without `probing`, as geometry and oracle mode are, uses 0; see the "
             "cost measure)");
+    s.Field("probe_crossing_cost_m", &O::probe_crossing_cost_m, nonneg, "m",
+            "with `probe_cost` > 0: added path cost of one crossing of a sensed-only obstacle at even odds (scaled "
+            "by the same odds), whatever its depth, paid half going in and half coming out; 0: off (see the cost "
+            "measure)");
     s.Retired("vehicle_length_m", "the footprint is the robot's: body.length_m of the vehicle file");
     s.Retired("vehicle_width_m", "the footprint is the robot's: body.width_m of the vehicle file");
     s.Rules([](const O& o, const SettingsRules& r) {

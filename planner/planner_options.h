@@ -75,6 +75,13 @@ struct CostMapOptions {
   // lethal (the geometry baseline's rule, and what this struct defaults to);
   // planner/planner.yaml sets the value learn mode uses.
   double probe_cost = 0.0;
+  // With probing, what one crossing of a sensed-only obstacle costs on top of
+  // probe_cost per metre, at even odds (scaled by the same odds): the price of
+  // a probe that fails (backing off and replanning) does not depend on how deep
+  // the obstacle is, and stereo sees only the face of a wall. Paid in the
+  // outermost cell ring of the grown obstacle, half going in and half coming
+  // out. 0: off.
+  double probe_crossing_cost_m = 0.0;
 
   void Validate() const;
   static const Settings<CostMapOptions>& Declaration();

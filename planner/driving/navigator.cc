@@ -138,7 +138,9 @@ NavigatorOutput Navigator::Step(const NavigatorInput& in) {
   if (!cost_map_ || (map_due && (world_model_->revision() != cost_map_revision_ ||
                                   sensed_passable_p_ != cost_map_passable_p_))) {
     CostMapOptions cost_options = options_.cost_map;
-    cost_options.probe_cost *= (1.0 - sensed_passable_p_) / sensed_passable_p_;
+    const double odds_against = (1.0 - sensed_passable_p_) / sensed_passable_p_;
+    cost_options.probe_cost *= odds_against;
+    cost_options.probe_crossing_cost_m *= odds_against;
     cost_map_ = std::make_unique<CostMap>(CostMap::FromWorldModel(*world_model_, cost_options));
     cost_map_revision_ = world_model_->revision();
     cost_map_passable_p_ = sensed_passable_p_;

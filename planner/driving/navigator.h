@@ -106,8 +106,9 @@ class Navigator {
   uint64_t cost_map_revision_ = 0;
   // The learner's latest estimate that a sensed-only obstacle is passable
   // (TraversabilityEvidence), and the one the cost map was built with: the
-  // probe cost per metre is cost_map.probe_cost x (1 - p) / p, the odds
-  // against a probe paying off (1 at p = 1/2, before any probe).
+  // probe costs (cost_map.probe_cost per metre, probe_crossing_cost_m per
+  // crossing) are scaled by (1 - p) / p, the odds against a probe paying off
+  // (1 at p = 1/2, before any probe).
   double sensed_passable_p_ = 0.5;
   double cost_map_passable_p_ = -1.0;
   double next_cost_map_t_s_ = -1e300;

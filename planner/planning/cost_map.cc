@@ -95,6 +95,26 @@ CostMap CostMap::FromRawCosts(const GridGeometry& geometry, std::vector<float> r
       m.cost_[i] = raw_cost[i] + std::max(extra[i], probed.empty() ? 0.0f : probe_extra[i]);
     }
   }
+  // The crossing cost sits in the grown obstacle's outermost ring: its cells
+  // with a neighbour, diagonals included, outside it. Every way from outside
+  // to the cells within runs at least one resolution through that ring (the
+  // outside and the inner cells are two cells apart on one axis at least), so
+  // (crossing / 2) / resolution per metre there charges each way in or out at
+  // least half the crossing cost, and a cut corner no less.
+  if (!probed.empty() && options.probe_crossing_cost_m > 0.0) {
+    const float ring_cost = static_cast<float>(0.5 * options.probe_crossing_cost_m / res);
+    for (int iy = 0; iy < h; ++iy) {
+      for (int ix = 0; ix < w; ++ix) {
+        const int64_t f = geometry.Flat(ix, iy);
+        if (!probed[f] || m.lethal_[f]) continue;
+        bool ring = false;
+        for (int dy = -1; dy <= 1 && !ring; ++dy)
+          for (int dx = -1; dx <= 1 && !ring; ++dx)
+            ring = geometry.Contains(ix + dx, iy + dy) && !probed[geometry.Flat(ix + dx, iy + dy)];
+        if (ring) m.cost_[f] += ring_cost;
+      }
+    }
+  }
   return m;
 }
 

@@ -8,8 +8,9 @@
 // From the world model: obstacle probability p >= lethal_probability is lethal
 // (with probe_cost > 0, as learn mode runs, only where the obstacle is felt:
 // a hit or felt model evidence; sensed-only obstacles then cost probe_cost per
-// metre, so the planner drives into them when going round costs more, and
-// what the vehicle then feels, driving on or bumping, decides; §3.1 step 4);
+// metre, plus probe_crossing_cost_m once per crossing, so the planner drives
+// into them when going round costs more, and what the vehicle then feels,
+// driving on or bumping, decides; §3.1 step 4);
 // otherwise cost = cost_per_probability * max(0, p - free_probability);
 // never-observed cells cost unknown_cost (optimistic). With cost 6 p, ground
 // read at p = 0.05 through label noise costs three times as much as unknown
@@ -44,7 +45,8 @@ class CostMap {
   // for lethal. Applies the inflation of `options`. `unknown` may be empty.
   // `sensed` (may be empty) marks sensed-only obstacles: they and their
   // lethal_inflation_m ring cost at least options.probe_cost, and the decaying
-  // inflation cost surrounds them as it does lethal cells.
+  // inflation cost surrounds them as it does lethal cells; the grown region's
+  // outermost ring also carries options.probe_crossing_cost_m.
   static CostMap FromRawCosts(const GridGeometry& geometry, std::vector<float> raw_cost,
                               const CostMapOptions& options, std::vector<uint8_t> unknown = {},
                               const std::vector<uint8_t>& sensed = {});

@@ -80,5 +80,56 @@ TEST(CostMapTest, SensedObstaclesGrowIntoProbeCostNotLethal) {
   EXPECT_LT(*c, 9.8 + 6.0 * 0.8 + 2.0 * 3.0 * 0.35);
 }
 
+// probe_crossing_cost_m: one crossing of the sensed wall costs that much more,
+// straight or slanted, whatever the wall's depth; a way beside it costs nothing more.
+class CostMapCrossingTest : public ::testing::Test {
+ protected:
+  // A sensed-only wall `depth_m` deep from x = 5 across the whole map.
+  static CostMap WallMap(double depth_m, double crossing_cost_m) {
+    RawMap raw(14, 6);
+    raw.Box(5.0, 0.0, 5.0 + depth_m, 6.0, 0.0f);
+    std::vector<uint8_t> sensed(raw.cost.size(), 0);
+    const GridGeometry& g = raw.geometry;
+    for (int iy = 0; iy < g.height; ++iy) {
+      for (int ix = 0; ix < g.width; ++ix) {
+        const double x_m = g.origin_W_m.x() + (ix + 0.5) * g.resolution_m;
+        if (x_m > 5.0 && x_m < 5.0 + depth_m) sensed[g.Flat(ix, iy)] = 1;
+      }
+    }
+    CostMapOptions o;
+    o.probe_cost = 6.0;
+    o.probe_crossing_cost_m = crossing_cost_m;
+    return CostMap::FromRawCosts(raw.geometry, raw.cost, o, {}, sensed);
+  }
+  // What the crossing cost adds to the segment a-b.
+  static double Added(double depth_m, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const auto with = WallMap(depth_m, 20.0).SegmentCost(a, b), without = WallMap(depth_m, 0.0).SegmentCost(a, b);
+    EXPECT_TRUE(with && without);
+    return with && without ? *with - *without : -1.0;
+  }
+};
+
+TEST_F(CostMapCrossingTest, AStraightCrossingPaysItOnceAndNoMore) {
+  EXPECT_NEAR(Added(0.4, {0.1, 3.1}, {13.9, 3.1}), 20.0, 0.5);
+}
+
+TEST_F(CostMapCrossingTest, ADeepWallCostsNoMoreToCrossThanAThinOne) {
+  EXPECT_NEAR(Added(4.0, {0.1, 3.1}, {13.9, 3.1}), Added(0.4, {0.1, 3.1}, {13.9, 3.1}), 0.5);
+}
+
+TEST_F(CostMapCrossingTest, ASlantedCrossingPaysAtLeastIt) {
+  const double added = Added(0.4, {0.1, 0.3}, {13.9, 5.9});
+  EXPECT_GE(added, 20.0);
+  EXPECT_LE(added, 20.0 * 1.5) << "slanted at 22 degrees";
+}
+
+TEST_F(CostMapCrossingTest, StoppingInsidePaysHalf) {
+  EXPECT_NEAR(Added(4.0, {0.1, 3.1}, {7.1, 3.1}), 10.0, 0.5);
+}
+
+TEST_F(CostMapCrossingTest, AWayBesideTheWallPaysNothingMore) {
+  EXPECT_NEAR(Added(0.4, {0.1, 3.1}, {3.9, 3.1}), 0.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace lagr::planner

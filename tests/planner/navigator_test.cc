@@ -113,9 +113,11 @@ class NavigatorProbeTest : public NavigatorLoop {
   // The way round either end: about 16 m longer than the 22 m straight line.
   NavigatorProbeTest() { wall_ = {12.0, -5.0, 12.4, 25.0}; }
   // Whether the first plan crosses the wall (x = 12..12.4) or finds none.
-  std::optional<bool> FirstPlanCrossesTheWall(double probe_cost, double passable_probability) {
+  std::optional<bool> FirstPlanCrossesTheWall(double probe_cost, double passable_probability,
+                                              double crossing_cost_m = 0.0) {
     PlannerOptions o;
     o.cost_map.probe_cost = probe_cost;
+    o.cost_map.probe_crossing_cost_m = crossing_cost_m;
     Navigator nav(o, RobotDescription{}, &wm_, {25, 10}, 42, 0.0);
     TraversabilityEvidence e = WallEvidence();
     e.sensed_obstacle_passable_probability = passable_probability;
@@ -135,6 +137,21 @@ TEST_F(NavigatorProbeTest, ASensedWallIsProbedWhenNothingSaysProbesFail) {
 TEST_F(NavigatorProbeTest, TheOddsOfFailedProbesMakeItLethalInEffect) {
   // 1 in 50: probe cost 6 x 49 per metre, far more than the way round.
   EXPECT_EQ(FirstPlanCrossesTheWall(6.0, 0.02), std::optional<bool>(false));
+}
+
+// probe_crossing_cost_m: at 1/m the 0.4 m wall costs little per metre; a
+// crossing cost of 8 m is well under the 17 m way round, 40 m well over it,
+// and 8 m at odds of 3 against (two probes failed, none paid off) is 24 m.
+TEST_F(NavigatorProbeTest, ACrossingCheaperThanTheWayRoundIsProbed) {
+  EXPECT_EQ(FirstPlanCrossesTheWall(1.0, 0.5, 8.0), std::optional<bool>(true));
+}
+
+TEST_F(NavigatorProbeTest, ACrossingDearerThanTheWayRoundIsNot) {
+  EXPECT_EQ(FirstPlanCrossesTheWall(1.0, 0.5, 40.0), std::optional<bool>(false));
+}
+
+TEST_F(NavigatorProbeTest, TheCrossingCostRisesWithTheOdds) {
+  EXPECT_EQ(FirstPlanCrossesTheWall(1.0, 0.25, 8.0), std::optional<bool>(false));
 }
 
 TEST_F(NavigatorProbeTest, ProbeCostZeroKeepsTheWallLethal) {
