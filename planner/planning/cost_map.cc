@@ -9,6 +9,21 @@
 #include "planner/world_model/world_model.h"
 
 namespace lagr::planner {
+namespace {
+
+// Whether cell (ix, iy) of `mask` has a neighbour in the grid outside the mask:
+// one of its 4 sides, or of its 8 neighbours with `diagonals`.
+bool OnMaskEdge(const GridGeometry& g, const std::vector<uint8_t>& mask, int ix, int iy, bool diagonals) {
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      if ((dx == 0 && dy == 0) || (!diagonals && dx != 0 && dy != 0)) continue;
+      if (g.Contains(ix + dx, iy + dy) && !mask[g.Flat(ix + dx, iy + dy)]) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
 
 CostMap CostMap::FromRawCosts(const GridGeometry& geometry, std::vector<float> raw_cost,
                               const CostMapOptions& options, std::vector<uint8_t> unknown,
@@ -56,13 +71,7 @@ CostMap CostMap::FromRawCosts(const GridGeometry& geometry, std::vector<float> r
   const auto grow = [&](const std::vector<uint8_t>& mask, std::vector<uint8_t>& grown, std::vector<float>& extra) {
     for (int iy = 0; iy < h; ++iy) {
       for (int ix = 0; ix < w; ++ix) {
-        if (!mask[geometry.Flat(ix, iy)]) continue;
-        bool boundary = false;
-        for (int k = 0; k < 4 && !boundary; ++k) {
-          const int nx = ix + (k == 0) - (k == 1), ny = iy + (k == 2) - (k == 3);
-          boundary = geometry.Contains(nx, ny) && !mask[geometry.Flat(nx, ny)];
-        }
-        if (!boundary) continue;
+        if (!mask[geometry.Flat(ix, iy)] || !OnMaskEdge(geometry, mask, ix, iy, /*diagonals=*/false)) continue;
         for (const Offset& o : offsets) {
           const int nx = ix + o.dx, ny = iy + o.dy;
           if (!geometry.Contains(nx, ny)) continue;
@@ -106,12 +115,8 @@ CostMap CostMap::FromRawCosts(const GridGeometry& geometry, std::vector<float> r
     for (int iy = 0; iy < h; ++iy) {
       for (int ix = 0; ix < w; ++ix) {
         const int64_t f = geometry.Flat(ix, iy);
-        if (!probed[f] || m.lethal_[f]) continue;
-        bool ring = false;
-        for (int dy = -1; dy <= 1 && !ring; ++dy)
-          for (int dx = -1; dx <= 1 && !ring; ++dx)
-            ring = geometry.Contains(ix + dx, iy + dy) && !probed[geometry.Flat(ix + dx, iy + dy)];
-        if (ring) m.cost_[f] += ring_cost;
+        if (probed[f] && !m.lethal_[f] && OnMaskEdge(geometry, probed, ix, iy, /*diagonals=*/true))
+          m.cost_[f] += ring_cost;
       }
     }
   }

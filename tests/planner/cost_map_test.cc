@@ -86,13 +86,12 @@ class CostMapCrossingTest : public ::testing::Test {
  protected:
   // A sensed-only wall `depth_m` deep from x = 5 across the whole map.
   static CostMap WallMap(double depth_m, double crossing_cost_m) {
-    RawMap raw(14, 6);
-    raw.Box(5.0, 0.0, 5.0 + depth_m, 6.0, 0.0f);
+    const RawMap raw(14, 6);
     std::vector<uint8_t> sensed(raw.cost.size(), 0);
     const GridGeometry& g = raw.geometry;
     for (int iy = 0; iy < g.height; ++iy) {
       for (int ix = 0; ix < g.width; ++ix) {
-        const double x_m = g.origin_W_m.x() + (ix + 0.5) * g.resolution_m;
+        const double x_m = g.CenterOf(ix, iy).x();
         if (x_m > 5.0 && x_m < 5.0 + depth_m) sensed[g.Flat(ix, iy)] = 1;
       }
     }
