@@ -1,6 +1,7 @@
 // Automated course tests on worlds/quick.yaml: the full system —
 // Bullet, OSMesa, real stereo, the learner, OMPL — three runs in learn mode,
 // recorded; then determinism, replay and the report checked on that one run.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +26,15 @@ namespace lagr::tools {
 namespace {
 
 namespace fs = std::filesystem;
+
+// trace.csv's fields hold no commas (the writer replaces them in `reason`).
+std::vector<std::string> SplitCsvLine(const std::string& line) {
+  std::vector<std::string> cells;
+  std::istringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
 
 // Results without the wall-clock fields, for comparing two runs.
 nlohmann::json WithoutWallTime(nlohmann::json j) {
@@ -125,6 +135,15 @@ TEST_F(QuickCourseTest, TraceHasOneRowPerControlTickOfEveryRun) {
   ASSERT_TRUE(std::getline(in, line));
   EXPECT_EQ(line.rfind("run,t_s,x_m,y_m,", 0), 0u) << line;
   EXPECT_TRUE(line.ends_with(",sensed_passable_p")) << line;
+  const std::vector<std::string> header = SplitCsvLine(line);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name << " missing from " << line;
+    return static_cast<size_t>(it - header.begin());
+  };
+  const size_t roll = column("roll_deg"), pitch = column("pitch_deg");
+  const size_t est_roll = column("est_roll_deg"), est_pitch = column("est_pitch_deg");
+  double worst_tilt_deg = 0.0, worst_attitude_error_deg = 0.0;
   std::map<int, int> rows;
   std::vector<double> passable_p;
   std::map<int, double> length_m;
@@ -134,11 +153,24 @@ TEST_F(QuickCourseTest, TraceHasOneRowPerControlTickOfEveryRun) {
     double t = 0, x = 0, y = 0;
     ASSERT_EQ(std::sscanf(line.c_str(), "%d,%lf,%lf,%lf", &run, &t, &x, &y), 4) << line;
     passable_p.push_back(std::stod(line.substr(line.rfind(',') + 1)));
+    const std::vector<std::string> cells = SplitCsvLine(line);
+    ASSERT_EQ(cells.size(), header.size()) << line;
+    worst_tilt_deg = std::max({worst_tilt_deg, std::abs(std::stod(cells[roll])), std::abs(std::stod(cells[pitch]))});
+    worst_attitude_error_deg =
+        std::max({worst_attitude_error_deg, std::abs(std::stod(cells[est_roll]) - std::stod(cells[roll])),
+                  std::abs(std::stod(cells[est_pitch]) - std::stod(cells[pitch]))});
     if (last.count(run)) length_m[run] += (Eigen::Vector2d(x, y) - last[run]).norm();
     last[run] = Eigen::Vector2d(x, y);
     ++rows[run];
   }
   ASSERT_FALSE(passable_p.empty());
+  // quick is nearly flat (relief of about 0.1 m): a few degrees of tilt, and
+  // the INS attitude within a few degrees of the truth (it levels toward the
+  // accelerometers' gravity, which the vehicle's own acceleration tilts).
+  std::printf("largest |roll| or |pitch| %.1f deg, INS attitude error %.1f deg\n", worst_tilt_deg,
+              worst_attitude_error_deg);
+  EXPECT_LT(worst_tilt_deg, 10.0);
+  EXPECT_LT(worst_attitude_error_deg, 5.0);
   EXPECT_DOUBLE_EQ(passable_p.front(), 0.5) << "even odds before any probe";
   for (const double p : passable_p) ASSERT_TRUE(p > 0.0 && p < 1.0) << "sensed_passable_p " << p;
   for (const RunResult& r : output_->results.runs) {

@@ -8,10 +8,18 @@
 #include "tools/common/atomic_file.h"
 
 namespace lagr::tools {
+namespace {
+
+// Roll and pitch (Z-Y-X Euler angles, deg) of a body whose rotation in W is R.
+Eigen::Vector2d RollPitchDeg(const Eigen::Matrix3d& R) {
+  return Eigen::Vector2d(std::atan2(R(2, 1), R(2, 2)), -std::asin(std::clamp(R(2, 0), -1.0, 1.0))) * 180.0 / M_PI;
+}
+
+}  // namespace
 
 TraceWriter::TraceWriter(std::string path)
     : path_(std::move(path)),
-      csv_("run,t_s,x_m,y_m,yaw_deg,est_x_m,est_y_m,est_yaw_deg,left_mps,right_mps,status,reflex,replanned,reason,sensed_passable_p\n") {}
+      csv_("run,t_s,x_m,y_m,yaw_deg,est_x_m,est_y_m,est_yaw_deg,roll_deg,pitch_deg,est_roll_deg,est_pitch_deg,left_mps,right_mps,status,reflex,replanned,reason,sensed_passable_p\n") {}
 
 void TraceWriter::OnControlTick(const ControlTickView& v) {
   static constexpr const char* kReflex[] = {"", "bumper", "stall", "stuck"};
@@ -20,10 +28,13 @@ void TraceWriter::OnControlTick(const ControlTickView& v) {
   const Eigen::Vector3d p = v.X_WV_true.translation();
   const Eigen::Vector3d e = estimate.X_WV.translation();
   const double yaw_deg = std::atan2(v.X_WV_true.linear()(1, 0), v.X_WV_true.linear()(0, 0)) * 180.0 / M_PI;
+  const Eigen::Vector2d roll_pitch_deg = RollPitchDeg(v.X_WV_true.linear());
+  const Eigen::Vector2d est_roll_pitch_deg = RollPitchDeg(estimate.X_WV.linear());
   std::string reason = out.replan.planned ? out.replan.reason : "";
   std::replace(reason.begin(), reason.end(), ',', ';');
-  csv_ += fmt::format("{},{:.3f},{:.3f},{:.3f},{:.1f},{:.3f},{:.3f},{:.1f},{:.3f},{:.3f},{},{},{},{},{:.4f}\n", v.run, v.t_run_s,
-                      p.x(), p.y(), yaw_deg, e.x(), e.y(), estimate.yaw_rad * 180.0 / M_PI, out.command.left_mps,
+  csv_ += fmt::format("{},{:.3f},{:.3f},{:.3f},{:.1f},{:.3f},{:.3f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.3f},{:.3f},{},{},{},{},{:.4f}\n", v.run, v.t_run_s,
+                      p.x(), p.y(), yaw_deg, e.x(), e.y(), estimate.yaw_rad * 180.0 / M_PI, roll_pitch_deg.x(),
+                      roll_pitch_deg.y(), est_roll_pitch_deg.x(), est_roll_pitch_deg.y(), out.command.left_mps,
                       out.command.right_mps, planner::ToString(out.status),
                       kReflex[static_cast<int>(out.reflex_event)], out.replan.path_changed ? 1 : 0, reason,
                       v.stack->navigator() ? v.stack->navigator()->sensed_passable_p() : 0.5);
