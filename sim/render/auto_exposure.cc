@@ -3,8 +3,28 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 
 namespace lagr::sim {
+
+const std::vector<std::pair<std::string, ExposureMode>>& ExposureModeChoices() {
+  static const std::vector<std::pair<std::string, ExposureMode>> kChoices = {{"fixed", ExposureMode::kFixed},
+                                                                             {"auto", ExposureMode::kAuto}};
+  return kChoices;
+}
+
+std::vector<std::string> ExposureModeNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, mode] : ExposureModeChoices()) names.push_back(name);
+  return names;
+}
+
+const std::string& ToString(ExposureMode mode) {
+  for (const auto& [name, m] : ExposureModeChoices()) {
+    if (m == mode) return name;
+  }
+  throw std::logic_error("ExposureMode: not a declared mode");
+}
 
 const Settings<AutoExposureOptions>& AutoExposureOptions::Declaration() {
   using O = AutoExposureOptions;

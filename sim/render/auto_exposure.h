@@ -15,6 +15,10 @@
 // after one time constant. Ground truth (depth, labels) never sees the gain.
 #pragma once
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "tools/common/settings.h"
 #include "vehicle/interface/sensor_msgs.h"
 
@@ -24,6 +28,12 @@ enum class ExposureMode {
   kFixed,  // the rig's exposure_gain on every frame
   kAuto,   // AutoExposure, starting each run from exposure_gain
 };
+
+// The modes by name, as the vehicle file's `cameras.exposure` and `lagr course
+// --exposure` take them: fixed, auto.
+const std::vector<std::pair<std::string, ExposureMode>>& ExposureModeChoices();
+std::vector<std::string> ExposureModeNames();
+const std::string& ToString(ExposureMode mode);
 
 struct AutoExposureOptions {
   double target_grey = 105.0;    // metered mean the gain drives toward (8-bit)

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 namespace lagr::sim {
@@ -21,16 +20,6 @@ SunAngles SolarPosition(double latitude_deg, int day_of_year, double solar_time_
   s.elevation_rad = std::asin(std::clamp(sin_el, -1.0, 1.0));
   s.azimuth_rad = std::remainder(std::numbers::pi / 2 - azimuth_from_north, 2.0 * std::numbers::pi);
   return s;
-}
-
-std::optional<double> ParseTimeOfDayH(const std::string& text) {
-  int hours = -1, minutes = -1;
-  char colon = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &hours, &colon, &minutes, &extra) != 3 || colon != ':' || hours < 0 ||
-      hours > 23 || minutes < 0 || minutes > 59) {
-    return std::nullopt;
-  }
-  return hours + minutes / 60.0;
 }
 
 }  // namespace lagr::sim

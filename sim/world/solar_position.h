@@ -5,9 +5,6 @@
 // or refraction): within about a degree, which is all lighting needs.
 #pragma once
 
-#include <optional>
-#include <string>
-
 namespace lagr::sim {
 
 inline constexpr int kDefaultDayOfYear = 172;  // 21 June
@@ -22,8 +19,5 @@ struct SunAngles {
 
 // latitude_deg in [-90, 90], day_of_year in [1, 366], solar_time_h in [0, 24).
 SunAngles SolarPosition(double latitude_deg, int day_of_year, double solar_time_h);
-
-// "HH:MM" (00:00 to 23:59) in hours; nullopt for anything else.
-std::optional<double> ParseTimeOfDayH(const std::string& text);
 
 }  // namespace lagr::sim

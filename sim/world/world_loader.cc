@@ -20,6 +20,7 @@
 #include "sim/world/polygon.h"
 #include "sim/world/solar_position.h"
 #include "tools/common/config_error.h"
+#include "tools/common/lighting_spec.h"
 #include "tools/common/yaml_map.h"
 #include "tools/common/data_dir.h"
 

@@ -131,6 +131,7 @@ nlohmann::json ToJson(const CourseResults& r) {
           {"output_digest", r.output_digest},
           {"faults_file", r.faults_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.faults_path)},
           {"faults", faults},
+          {"camera_exposure", r.camera_exposure},
           {"runs", runs},
           {"ratio_run2_run1", ratio(2)},
           {"ratio_run3_run1", ratio(3)},

@@ -64,6 +64,7 @@ struct CourseResults {
   std::string output_digest;        // hex FNV-1a of the onboard output (onboard::OnboardStack::output_digest)
   vehicle::FaultSchedule faults;    // the world's faults: and --faults FILE's, in that order
   std::string faults_path;          // --faults FILE
+  std::string camera_exposure;      // the cameras' exposure mode in force: the vehicle file's, or --exposure
 
   // run k time / run 1 time, when both runs exist; nullopt otherwise.
   std::optional<double> RatioToRun1(int run) const;

@@ -96,6 +96,10 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   sim::World world = sim::LoadWorld(world_path);
   if (options.seed) world.course.seed = *options.seed;
   if (!options.lighting.empty()) world.course.run_lighting = ParseLightingOption(options.lighting, world.course);
+  if (options.shadows) {
+    world.course.lighting.shadows = *options.shadows;
+    for (sim::Lighting& l : world.course.run_lighting) l.shadows = *options.shadows;
+  }
   const uint64_t seed = world.course.seed;
   const std::string vehicle_yaml = options.vehicle_yaml.empty() ? DataPath("vehicle/lagr.yaml") : options.vehicle_yaml;
   const std::string planner_yaml = options.planner_yaml.empty() ? DataPath("planner/planner.yaml") : options.planner_yaml;
@@ -107,7 +111,8 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   const sim::TrueMap truth = sim::TrueMap::Build(world, heightfield);
   const vehicle::VehicleConfig vehicle_config = vehicle::VehicleConfig::LoadFile(vehicle_yaml);
   const vehicle::SensorConfig sensor_config = vehicle::SensorConfig::LoadFile(vehicle_yaml);
-  const vehicle::CameraRigConfig rig = vehicle::CameraRigConfig::LoadFile(vehicle_yaml);
+  vehicle::CameraRigConfig rig = vehicle::CameraRigConfig::LoadFile(vehicle_yaml);
+  if (options.exposure) rig.exposure = *options.exposure;
   onboard::OnboardConfig onboard_config = onboard::OnboardConfig::Load(vehicle_yaml, planner_yaml);
   if (options.adjust_perception) {
     options.adjust_perception(onboard_config.perception);
@@ -198,6 +203,7 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
   results.time_limit_s = world.course.time_limit_s;
   results.faults = faults;
   results.faults_path = options.faults_path;
+  results.camera_exposure = sim::ToString(rig.exposure);
   PoseErrorMeter pose_error;
 
   Referee referee(truth, task, simulation.step_s());

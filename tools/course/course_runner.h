@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/render/auto_exposure.h"
 #include "tools/course/course_observer.h"
 #include "tools/course/course_results.h"
 #include "tools/course/light_variant.h"
@@ -40,6 +41,10 @@ struct CourseRunOptions {
   std::vector<int> no_stereo_runs;     // runs that navigate on learned models and memory alone
   std::string faults_path;             // a file of `faults:` (docs/faults.md), after the world's own
   std::string lighting;                // a lighting schedule in place of the world's (tools/course/lighting_option.h)
+  // Whether every run casts shadows, in place of the world's `course.shadows`
+  // and its schedule entries' (after `lighting`); nullopt: the world's.
+  std::optional<bool> shadows;
+  std::optional<sim::ExposureMode> exposure;  // overrides the vehicle file's `cameras.exposure`
   // Each camera tick also rendered under these lights (CourseSimulation),
   // for the observers (CameraTickView::light_ticks); the robot sees the course's own.
   std::vector<LightVariant> light_variants;

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "tools/common/config_error.h"
+#include "tools/common/lighting_spec.h"
 #include "tools/course/lighting_option.h"
 
 namespace lagr::tools {
@@ -65,7 +66,7 @@ std::vector<LightVariant> ParseLightVariants(const std::string& list) {
         } else if (const SunAnglesText sun = ParseSunAnglesDeg(term); sun.matched) {
           if (!sun.error.empty()) fail(sun.error);
           if (v.sun) fail("sun angles given twice");
-          v.sun = sun.angles;
+          v.sun = sim::SunAngles{sun.azimuth_rad, sun.elevation_rad};
         } else {
           fail(term.empty() ? std::string("an empty term") : fmt::format("'{}' is not a lighting term", term));
         }

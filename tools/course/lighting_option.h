@@ -3,11 +3,11 @@
 // by commas (the last entry holds for later runs); an entry is a local solar
 // time `HH:MM` (at the world origin's latitude, on `day_of_year`, 21 June
 // unless given) or sun angles `AZIMUTH/ELEVATION` in degrees (azimuth
-// from east, CCW). Sky, overcast and shadows stay the course's own.
+// from east, CCW); the syntax is tools/common/lighting_spec.h's. Sky,
+// overcast and shadows stay the course's own (`--shadows` sets the last).
 //   --lighting 09:00,15:00      run 1 in the morning, runs 2 and later in the afternoon
 #pragma once
 
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,14 +19,5 @@ namespace lagr::tools {
 // Throws ConfigError naming --lighting and the entry that is wrong.
 std::vector<sim::Lighting> ParseLightingOption(const std::string& spec, const sim::Course& course,
                                                int day_of_year = sim::kDefaultDayOfYear);
-
-// `AZIMUTH/ELEVATION` in degrees (both options' syntax): `matched` false when
-// `text` has not that form; `error` says what is out of range when it has.
-struct SunAnglesText {
-  bool matched = false;
-  sim::SunAngles angles;  // radians
-  std::string error;      // empty: valid
-};
-SunAnglesText ParseSunAnglesDeg(const std::string& text);
 
 }  // namespace lagr::tools

@@ -1,9 +1,11 @@
 // `lagr course [WORLD] [--runs 3] [--out DIR] [--seed N] [--mode PRESET | --components LIST]
 //              [--memory FILE] [--models FILE] [--no-stereo RUNS] [--record] [--trace] [--snapshots PERIOD_S]
-//              [--stereo sgbm|ideal] [--faults FILE] [--lighting SPEC]`
+//              [--stereo sgbm|ideal] [--faults FILE] [--lighting SPEC] [--shadows on|off]
+//              [--exposure fixed|auto]`
 // The main job: a course run three times from the same start, learning carried
 // from run to run (tools/course/course_runner.h).
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "tools/lagr/command_registry.h"
 #include "tools/course/course_runner.h"
@@ -17,6 +19,8 @@ CommandRun SetUpCourse(CLI::App& app) {
     std::string mode = "learn";
     std::string components;
     std::string stereo;
+    std::string shadows;
+    std::string exposure;
     uint64_t seed = 0;
   };
   auto args = std::make_shared<Args>();
@@ -45,6 +49,14 @@ CommandRun SetUpCourse(CLI::App& app) {
   app.add_option("--lighting", args->options.lighting,
                  "Light of each run, in place of the world's course.lighting: HH:MM (solar time) or AZ/EL (deg) per "
                  "run, separated by commas, e.g. 09:00,15:00 (docs/worlds.md)");
+  app.add_option("--shadows", args->shadows,
+                 "on or off: whether every run casts shadows, in place of the world's course.shadows and its "
+                 "lighting entries' (docs/worlds.md)")
+      ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--exposure", args->exposure,
+                 fmt::format("{}: the cameras' exposure mode, overriding the vehicle file's cameras.exposure "
+                             "(docs/cameras.md)", fmt::join(sim::ExposureModeNames(), " or ")))
+      ->check(CLI::IsMember(sim::ExposureModeNames()));
   app.add_option("--faults", args->options.faults_path,
                  "A file of sensor faults (a `faults:` list, docs/faults.md), added to the world file's own");
   app.add_flag("--record", args->options.record, "Write DIR/robot_log.db (see docs/logs.md)");
@@ -68,6 +80,10 @@ CommandRun SetUpCourse(CLI::App& app) {
                  : onboard::OnboardMode::WithComponents(onboard::LearningComponents::Parse(args->components));
     if (seed->count() > 0) o.seed = args->seed;
     if (!args->stereo.empty()) o.stereo_mode = args->stereo;
+    if (!args->shadows.empty()) o.shadows = args->shadows == "on";
+    for (const auto& [name, mode] : sim::ExposureModeChoices()) {
+      if (name == args->exposure) o.exposure = mode;
+    }
     const CourseRunOutput out = RunCourse(o);
     const CourseResults& r = out.results;
     fmt::print("course {} ({} mode, seed {}): straight line {:.1f} m\n", r.world, r.mode, r.seed, r.straight_line_m);

@@ -11,9 +11,13 @@
 
 #include <fmt/format.h>
 
+#include "sim/render/auto_exposure.h"
+#include "sim/world/world_loader.h"
 #include "tools/common/atomic_file.h"
 #include "tools/common/config_error.h"
+#include "tools/course/lighting_option.h"
 #include "tools/eval/evaluation.h"
+#include "tools/generate/world_yaml.h"
 #include "tools/lagr/command_registry.h"
 #include "tools/sweep/eval_metrics.h"
 #include "tools/sweep/cell_process.h"
@@ -85,6 +89,26 @@ void PrintSummary(const SweepSummary& s, const std::string& out) {
   PrintFiles(s, out);
 }
 
+// course_options.lighting at every world, as each cell's course reads it: a
+// solar time when the sun stands too low at a world's latitude stops the sweep
+// here, naming the experiment's key, not in every cell of that world.
+void CheckLightingAtEveryWorld(const Experiment& x) {
+  if (x.course_lighting.empty()) return;
+  for (const ExperimentWorld& w : x.worlds) {
+    const sim::World world =
+        w.generated() ? sim::LoadWorldFromString(generate::WorldYaml(generate::GenerateWorld(w.family, w.generator_seed)),
+                                                 w.name + ".yaml")
+                      : sim::LoadWorld(sim::ResolveWorldPath(w.argument));
+    try {
+      ParseLightingOption(x.course_lighting, world.course);
+    } catch (const ConfigError& e) {
+      std::string what = e.what();
+      if (what.rfind("--lighting: ", 0) == 0) what.erase(0, std::string("--lighting: ").size());
+      throw ConfigError(fmt::format("{}: course_options.lighting: world {}: {}", x.course_lighting_location, w.name, what));
+    }
+  }
+}
+
 CommandRun SetUpSweep(CLI::App& app) {
   struct Args {
     std::string experiment;
@@ -113,7 +137,9 @@ CommandRun SetUpSweep(CLI::App& app) {
   app.add_flag("--quiet", args->quiet, "No progress lines");
   return [args]() {
     if (args->slurm && args->collect) throw ConfigError("--slurm and --collect: choose one");
-    Experiment x = LoadExperiment(args->experiment, onboard::OnboardPresetNames(), FeatureSettingNames());
+    Experiment x = LoadExperiment(args->experiment, onboard::OnboardPresetNames(), FeatureSettingNames(),
+                                  sim::ExposureModeNames());
+    CheckLightingAtEveryWorld(x);
     if (args->timeout_s > 0) x.timeout_s = args->timeout_s;
     const std::string out = args->out;
     const std::vector<SweepCell> cells = ExpandCells(x);

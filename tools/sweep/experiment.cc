@@ -9,6 +9,7 @@
 #include <fmt/ranges.h>
 
 #include "tools/common/data_dir.h"
+#include "tools/common/lighting_spec.h"
 #include "tools/common/yaml_map.h"
 #include "tools/generate/course_family.h"
 #include "tools/generate/world_yaml.h"
@@ -213,13 +214,32 @@ std::vector<ExperimentMode> DecodeModes(YamlMap& root, const std::optional<std::
 }
 
 // course_options -> `lagr course` flags, in a fixed order whatever the file's.
-std::vector<std::string> DecodeCourseOptions(YamlMap& root, int runs) {
-  std::vector<std::string> flags;
+void DecodeCourseOptions(YamlMap& root, const std::vector<std::string>& exposure_modes, Experiment& x) {
+  std::vector<std::string>& flags = x.course_flags;
+  const int runs = x.runs;
   std::optional<YamlMap> o = root.GetMap("course_options");
-  if (!o) return flags;
+  if (!o) return;
   o->RejectUnknownKeys({"stereo", "no_stereo", "render_threads", "vehicle", "planner", "faults", "trace",
-                        "record", "snapshots", "report"});
+                        "record", "snapshots", "report", "shadows", "exposure", "lighting"});
   if (o->Has("stereo")) flags.insert(flags.end(), {"--stereo", o->GetEnum("stereo", "sgbm", {"sgbm", "ideal"})});
+  if (o->Has("shadows")) flags.insert(flags.end(), {"--shadows", o->GetBool("shadows", false) ? "on" : "off"});
+  if (o->Has("exposure")) {
+    const std::string mode = exposure_modes.empty() ? o->GetString("exposure", "")
+                                                    : o->GetEnum("exposure", exposure_modes.front(), exposure_modes);
+    flags.insert(flags.end(), {"--exposure", mode});
+  }
+  if (o->Has("lighting")) {
+    // The course's own syntax here; the sun's height at each world's latitude
+    // is the program's to check (Experiment::course_lighting).
+    x.course_lighting = o->GetString("lighting", "");
+    x.course_lighting_location = o->Location("lighting");
+    try {
+      ParseLightingSpec(x.course_lighting);
+    } catch (const ConfigError& e) {
+      o->Fail("lighting", e.what());
+    }
+    flags.insert(flags.end(), {"--lighting", x.course_lighting});
+  }
   if (o->Has("no_stereo")) {
     const std::vector<int> r = o->GetIntList("no_stereo", Range::Closed(1, runs));
     if (!r.empty()) flags.insert(flags.end(), {"--no-stereo", fmt::format("{}", fmt::join(r, ","))});
@@ -235,7 +255,6 @@ std::vector<std::string> DecodeCourseOptions(YamlMap& root, int runs) {
   if (o->Has("snapshots")) flags.insert(flags.end(), {"--snapshots", fmt::format("{}", o->Get("snapshots", 0.0, Range::NonNegative()))});
   if (!o->GetBool("report", true)) flags.push_back("--no-report");
   o->Finish();
-  return flags;
 }
 
 // An expectation of task eval: `{world: W | FAMILY-* | all, metric: M, on: ..., at_least/at_most}`.
@@ -344,7 +363,8 @@ bool Experiment::HasWorld(const std::string& world_name) const {
 }
 
 Experiment LoadExperiment(const std::string& path, const std::vector<std::string>& mode_names,
-                          const std::vector<std::string>& feature_names) {
+                          const std::vector<std::string>& feature_names,
+                          const std::vector<std::string>& exposure_modes) {
   YamlMap root = YamlMap::LoadFile(path);
   root.RejectUnknownKeys({"name", "description", "task", "worlds", "modes", "seeds", "runs", "timeout_s",
                           "course_options", "eval", "expect"});
@@ -377,7 +397,7 @@ Experiment LoadExperiment(const std::string& path, const std::vector<std::string
     x.modes = {ExperimentMode{kEvalModeName, *seeds}};
     x.eval_flags = DecodeEvalOptions(root, feature_names);
   } else {
-    x.course_flags = DecodeCourseOptions(root, x.runs);
+    DecodeCourseOptions(root, exposure_modes, x);
     x.modes = DecodeModes(root, seeds, x.worlds, mode_names, x.course_flags);
   }
   for (YamlMap& e : root.GetMapList("expect")) {

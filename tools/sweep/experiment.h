@@ -99,6 +99,11 @@ struct Experiment {
   int runs = 3;                           // task eval: 1 (one drive)
   double timeout_s = 3600.0;              // per cell, wall clock
   std::vector<std::string> course_flags;  // course_options as `lagr course` flags
+  // course_options.lighting as given and its "file:line:col" (empty: none):
+  // the program checks the sun of each entry at each world's latitude
+  // (the sweep library loads no world).
+  std::string course_lighting;
+  std::string course_lighting_location;
   std::vector<std::string> eval_flags;    // task eval: the `eval:` options as `lagr eval` flags
   std::vector<Expectation> expectations;
 
@@ -115,9 +120,13 @@ struct Experiment {
 // not empty (the sweep library does not know the onboard presets; the
 // program passes them, so a misspelt mode fails here, not in every cell);
 // likewise `eval: {features: ...}` one of feature_names (`lagr eval
-// --features`'s settings).
+// --features`'s settings), and `course_options.exposure` one of
+// exposure_modes (the camera's, sim::ExposureModeNames()).
+// `course_options.lighting` is checked with the course's syntax
+// (tools/common/lighting_spec.h).
 Experiment LoadExperiment(const std::string& path, const std::vector<std::string>& mode_names = {},
-                          const std::vector<std::string>& feature_names = {});
+                          const std::vector<std::string>& feature_names = {},
+                          const std::vector<std::string>& exposure_modes = {});
 
 // A file named by `key` of `m`, relative to the experiment file's folder
 // (or absolute), as an absolute path; throws ConfigError at the key when it

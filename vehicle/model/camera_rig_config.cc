@@ -46,8 +46,7 @@ const Settings<CameraRigConfig>& CameraRigConfig::Declaration() {
     s.Field("exposure_gain", &CameraRigConfig::exposure_gain, Range::LeftOpen(0, 4), "factor",
             "multiplies every channel before the noise, then clamped to [0, 255]; with `exposure: auto` the "
             "gain each run starts from (within `auto_exposure`'s limits)");
-    s.Choice("exposure", &CameraRigConfig::exposure,
-             {{"fixed", sim::ExposureMode::kFixed}, {"auto", sim::ExposureMode::kAuto}},
+    s.Choice("exposure", &CameraRigConfig::exposure, sim::ExposureModeChoices(),
              "`fixed`: `exposure_gain` on every frame; `auto`: each pair adapts its gain to its images "
              "(`auto_exposure`)");
     s.Section(&CameraRigConfig::auto_exposure);
