@@ -15,11 +15,12 @@ std::string WriteTestFile(const std::string& dir, const std::string& name, const
 }
 
 std::string ExperimentErrorOf(const std::string& text, const std::vector<std::string>& mode_names,
-                              const std::vector<std::string>& feature_names) {
+                              const std::vector<std::string>& feature_names,
+                              const std::vector<std::string>& exposure_modes) {
   const std::string dir = lagr::test_support::FreshDir("experiment_error");
   const std::string path = WriteTestFile(dir, "x.yaml", text);
   try {
-    LoadExperiment(path, mode_names, feature_names);
+    LoadExperiment(path, mode_names, feature_names, exposure_modes);
   } catch (const ConfigError& e) {
     const std::string what = e.what();
     return what.rfind(path, 0) == 0 ? "x.yaml" + what.substr(path.size()) : what;

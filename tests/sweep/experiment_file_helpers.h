@@ -14,6 +14,7 @@ std::string WriteTestFile(const std::string& dir, const std::string& name, const
 // The ConfigError message of LoadExperiment on `text` written as x.yaml, the
 // path shortened to "x.yaml"; "" when it decodes.
 std::string ExperimentErrorOf(const std::string& text, const std::vector<std::string>& mode_names = {},
-                              const std::vector<std::string>& feature_names = {});
+                              const std::vector<std::string>& feature_names = {},
+                              const std::vector<std::string>& exposure_modes = {});
 
 }  // namespace lagr::tools

@@ -175,7 +175,7 @@ TEST(ExperimentTest, BadInputNamesFileLineAndKey) {
        "x.yaml:5:30: course_options.no_stereo[0]: 3 is out of range: must be [1, 2]"},
       {"worlds: [quick]\nmodes: [learn]\nseeds: [1]\ncourse_options: {seed: 3}\n",
        "x.yaml:4:18: course_options.seed: unknown key (expected one of: stereo, no_stereo, render_threads, "
-       "vehicle, planner, faults, trace, record, snapshots, report)"},
+       "vehicle, planner, faults, trace, record, snapshots, report, shadows, exposure, lighting)"},
       {"worlds: [quick]\nmodes: [learn]\nseeds: [1]\nruns: 0\n",
        "x.yaml:4:1: runs: 0 is out of range: must be [1, 20]"},
   });
@@ -300,6 +300,14 @@ TEST(ExperimentTest, TheCommittedExperimentsDecode) {
   EXPECT_EQ(a.modes[2].seeds.size(), 8u);
   EXPECT_EQ(a.modes[5].name, "learn-no-probing");
   EXPECT_EQ(a.modes[5].seeds.size(), 5u);
+  // Shadows, auto exposure and a change of sun after run 1 on barrier and lane, as course options.
+  const Experiment l = LoadExperiment(lagr::test_support::SourceDir() + "/experiments/lighting_change.yaml");
+  ASSERT_EQ(l.worlds.size(), 2u);
+  EXPECT_EQ(l.worlds[1].name, "lane");
+  EXPECT_THAT(l.course_flags, ElementsAre("--shadows", "on", "--exposure", "auto", "--lighting", "09:00,15:00"));
+  ASSERT_EQ(l.expectations.size(), 2u);
+  EXPECT_EQ(l.expectations[0].Describe(), "barrier/learn: time_ratio run 3 vs geometry (iqm) <= 0.5");
+  EXPECT_EQ(l.expectations[1].Describe(), "barrier/learn: run3_over_run1 (iqm) <= 0.5");
   const Experiment h = LoadExperiment(lagr::test_support::SourceDir() + "/experiments/heldout_barrier.yaml");
   ASSERT_EQ(h.worlds.size(), 8u);
   EXPECT_EQ(h.worlds[0].name, "barrier-1001");

@@ -95,10 +95,15 @@ void PrintSummary(const SweepSummary& s, const std::string& out) {
 void CheckLightingAtEveryWorld(const Experiment& x) {
   if (x.course_lighting.empty()) return;
   for (const ExperimentWorld& w : x.worlds) {
-    const sim::World world =
-        w.generated() ? sim::LoadWorldFromString(generate::WorldYaml(generate::GenerateWorld(w.family, w.generator_seed)),
-                                                 w.name + ".yaml")
-                      : sim::LoadWorld(sim::ResolveWorldPath(w.argument));
+    sim::World world;
+    try {
+      world = w.generated()
+                  ? sim::LoadWorldFromString(generate::WorldYaml(generate::GenerateWorld(w.family, w.generator_seed)),
+                                             w.name + ".yaml")
+                  : sim::LoadWorld(sim::ResolveWorldPath(w.argument));
+    } catch (const ConfigError&) {
+      continue;  // a world that does not decode fails in its cells, as without lighting
+    }
     try {
       ParseLightingOption(x.course_lighting, world.course);
     } catch (const ConfigError& e) {

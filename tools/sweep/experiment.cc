@@ -233,6 +233,7 @@ void DecodeCourseOptions(YamlMap& root, const std::vector<std::string>& exposure
     // is the program's to check (Experiment::course_lighting).
     x.course_lighting = o->GetString("lighting", "");
     x.course_lighting_location = o->Location("lighting");
+    if (x.course_lighting.find_first_of("\t\n") != std::string::npos) o->Fail("lighting", "a tab or a line break");
     try {
       ParseLightingSpec(x.course_lighting);
     } catch (const ConfigError& e) {
