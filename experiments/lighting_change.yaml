@@ -6,8 +6,9 @@
 # seeds 1..8: 32 cells. No copy of a world or vehicle file: the light, the
 # shadows and the exposure are course options (`lagr course --lighting
 # 09:00,15:00 --shadows on --exposure auto`). Its expectations are the
-# learning goals on barrier: learn's run 3 at least twice as fast as
-# geometry's, and learn's run 3 at most half of its run 1 (IQMs over the seeds).
+# learning goals: on barrier and lane learn's run 3 at least twice as fast as
+# geometry's, and on barrier learn's run 3 at most half of its run 1 (IQMs
+# over the seeds).
 #
 #   lagr sweep experiments/lighting_change.yaml --out out/lighting_change
 name: lighting_change
@@ -22,4 +23,5 @@ course_options:
   lighting: "09:00,15:00"
 expect:
   - {world: barrier, mode: learn, metric: time_ratio, baseline: geometry, run: 3, at_most: 0.5}
+  - {world: lane, mode: learn, metric: time_ratio, baseline: geometry, run: 3, at_most: 0.5}
   - {world: barrier, mode: learn, metric: run3_over_run1, at_most: 0.5}
