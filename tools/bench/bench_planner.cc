@@ -214,15 +214,19 @@ nlohmann::json RunPlannerBench(const BenchOptions& bench) {
   planner::SeedOmplOnce(static_cast<uint64_t>(defaults.seed));
   std::vector<Config> configs;
   auto add = [&](const std::string& planner_name, int budget, const std::string& heuristic, bool refine,
-                 double corridor = -1.0) {
+                 double corridor = -1.0, double coarse_resolution_m = -1.0) {
     Config c;
     c.options = defaults;
     if (corridor >= 0.0) c.options.corridor_fraction = corridor;
+    if (coarse_resolution_m > 0.0) c.options.coarse_resolution_m = coarse_resolution_m;
     c.options.planner = planner_name;
     c.options.budget_iterations = budget;
     c.options.heuristic = heuristic;
     c.options.refine = refine;
-    c.label = fmt::format("{}/{}{}/{}/{}", planner_name, heuristic,
+    c.label = fmt::format("{}/{}{}{}/{}/{}", planner_name, heuristic,
+                          heuristic == "coarse_grid" && c.options.coarse_resolution_m != defaults.coarse_resolution_m
+                              ? fmt::format("@{}m", c.options.coarse_resolution_m)
+                              : "",
                           heuristic == "coarse_grid" ? fmt::format("+corridor{}", c.options.corridor_fraction) : "",
                           refine ? "refine" : "raw", budget);
     configs.push_back(c);
@@ -234,6 +238,8 @@ nlohmann::json RunPlannerBench(const BenchOptions& bench) {
     for (int b : {1000, 3000, 10000}) add("bitstar", b, "coarse_grid", false);
     for (int b : {1000, 3000, 10000, 20000}) add("bitstar", b, "coarse_grid", true);
     for (int b : {3000, 10000}) add("bitstar", b, "coarse_grid", true, 0.0);  // heuristic, no corridor
+    // The cost-to-go on finer cells, down to the map's own (0.2 m: nothing pooled).
+    for (double r : {0.4, 0.2}) add("bitstar", defaults.budget_iterations, "coarse_grid", true, -1.0, r);
     for (int b : {3000, 10000}) add("abitstar", b, "coarse_grid", true);
     for (int b : {3000, 10000}) add("rrtstar", b, "euclidean", true);
     for (int b : {3000, 10000}) add("informed_rrtstar", b, "coarse_grid", true);
