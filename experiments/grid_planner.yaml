@@ -7,7 +7,9 @@
 # thin band of sensed obstacle, which learn mode may cross at a probe cost:
 # where BIT* has found only the way through, learn takes it whatever it costs.
 # On `barrier` and `lane`, and on `tall-grass`, whose passable grass must
-# still be probed. The `learn` cells are those of attribution.yaml (barrier,
+# still be probed. `geometry-grid` is the baseline with the grid planner:
+# the run-1 goal compares learn with geometry, and a default planner changes
+# both (its `geometry` cells are attribution.yaml's). The `learn` cells are those of attribution.yaml (barrier,
 # lane) and probing.yaml (tall-grass): copy them in rather than run them
 # again (experiments/results/grid_planner/ holds them so).
 #
@@ -18,6 +20,7 @@ modes:
   - learn
   - {name: learn-grid, preset: learn, planner: planners/grid.yaml}
   - {name: learn-grid-crossing-25, preset: learn, planner: planners/grid_crossing_25.yaml}
+  - {name: geometry-grid, preset: geometry, planner: planners/grid.yaml}
 seeds: {from: 1, to: 8}
 runs: 3
 timeout_s: 3600
