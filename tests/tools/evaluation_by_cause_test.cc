@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "planner/world_model/world_model.h"
 #include "sim/render/renderer.h"
 #include "sim/truth/ground_truth.h"
 #include "sim/world/heightfield.h"
@@ -57,23 +58,27 @@ Eigen::Isometry3d CameraLookingEast() {
   return X_WC;
 }
 
+PinholeIntrinsics Intrinsics() {
+  PinholeIntrinsics K;
+  K.width = kW, K.height = kH;
+  K.fx_px = K.fy_px = 0.5 * kW / std::tan(0.5 * 70.0 * std::numbers::pi / 180.0);
+  K.cx_px = 0.5 * (kW - 1), K.cy_px = 0.5 * (kH - 1);
+  return K;
+}
+
 class EvaluationByCauseTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     const sim::World world = sim::LoadWorldFromString(kWorld, "faces_and_drops.yaml");
     const sim::Heightfield hf = sim::Heightfield::Build(world);
     sim::Renderer renderer(world, hf);
-    PinholeIntrinsics K;
-    K.width = kW, K.height = kH;
-    K.fx_px = K.fy_px = 0.5 * kW / std::tan(0.5 * 70.0 * std::numbers::pi / 180.0);
-    K.cx_px = 0.5 * (kW - 1), K.cy_px = 0.5 * (kH - 1);
-    view_ = new sim::RenderedView(renderer.Render(CameraLookingEast(), K));
+    view_ = new sim::RenderedView(renderer.Render(CameraLookingEast(), Intrinsics()));
   }
   static void TearDownTestSuite() { delete view_; }
 
   // Every pixel within stereo range; the learner and stereo call the left half
   // OBSTACLE and the right half GROUND.
-  static EvaluationScores Score() {
+  static EvaluationScores Score(const RobotMapsAtView* maps = nullptr) {
     perception::WindowClassification classes;
     classes.Reset(kW, kH, kWin);
     for (int row = 0; row < classes.rows; ++row) {
@@ -87,6 +92,8 @@ class EvaluationByCauseTest : public ::testing::Test {
     range.width = stereo.width = kW;
     range.height = stereo.height = kH;
     range.state.assign(kW * kH, RangeState::kNear);
+    range.X_WV = Eigen::Isometry3d::Identity();  // the vehicle at the origin: the camera's pose is X_VC
+    range.X_VC = CameraLookingEast();
     stereo.label.assign(kW * kH, PointLabel::kGround);
     for (int v = 0; v < kH; ++v) {
       for (int u = 0; u < kW / 2; ++u) stereo.label[static_cast<std::size_t>(v) * kW + u] = PointLabel::kObstacle;
@@ -94,7 +101,7 @@ class EvaluationByCauseTest : public ::testing::Test {
     EvaluationOptions o;
     o.all_pixels = true;
     Evaluator e(o);
-    e.ScoreView(view_->labels, classes, &range, &stereo);
+    e.ScoreView(view_->labels, classes, &range, &stereo, maps);
     return e.scores();
   }
 
@@ -162,6 +169,46 @@ TEST_F(EvaluationByCauseTest, TalliesObstacleRecallWithinStereoByCause) {
   int64_t sum = 0;
   for (const ScoreTally& t : learner) sum += t.obstacle_points;
   EXPECT_EQ(sum, s.within_stereo.obstacle_points);
+}
+
+// What the robot holds at the points: a world model that says OBSTACLE north
+// of the line (the face) and GROUND south of it (the ditch), and a learner
+// that has seen nothing. Each point is placed by its true depth through the
+// range image's camera, so the face's points must land in the north half.
+TEST_F(EvaluationByCauseTest, TalliesTheCellsAndTheWorldModelAtEachPointsTrueDepth) {
+  planner::WorldModel world_model(planner::WorldModelOptions{},
+                                  planner::GridGeometry::Covering({-10, -14}, {30, 14}, 0.0, 0.2));
+  const planner::GridGeometry& g = world_model.geometry();
+  for (int iy = 0; iy < g.height; ++iy) {
+    for (int ix = 0; ix < g.width; ++ix) {
+      const Eigen::Vector2d c = g.CenterOf(ix, iy);
+      if (std::abs(c.y()) <= 0.5) continue;  // the crate's row: neither
+      world_model.AddObservation(c, c.y() > 0 ? 1.0f : 0.0f, EvidenceSource::kStereoGeometry);
+    }
+  }
+  const perception::TraversabilityLearner learner(perception::PerceptionOptions{}, RobotDescription{});
+  const RobotMapsAtView maps{&view_->depth_m, Intrinsics(), &learner, &world_model};
+  const EvaluationScores s = Score(&maps);
+  const ScoreTally& face = s.world_model_by_cause[static_cast<int>(TrueCause::kSlope)];
+  const ScoreTally& drop = s.world_model_by_cause[static_cast<int>(TrueCause::kDrop)];
+  const ScoreTally& face_cells = s.cells_by_cause[static_cast<int>(TrueCause::kSlope)];
+  std::printf("[ figures  ] world model: faces %lld points, recall %.1f %%, %lld unknown; drops %lld points, recall "
+              "%.1f %%, %lld called GROUND; cells: faces %lld unknown\n",
+              static_cast<long long>(face.obstacle_points), face.obstacle_recall().value_or(-1),
+              static_cast<long long>(face.unknown), static_cast<long long>(drop.obstacle_points),
+              drop.obstacle_recall().value_or(-1), static_cast<long long>(drop.ground_for_obstacle),
+              static_cast<long long>(face_cells.unknown));
+  EXPECT_EQ(face.obstacle_points, Pixels(TrueCause::kSlope, 0, kW)) << "the same points as the windows'";
+  EXPECT_GT(face.obstacle_recall().value_or(0.0), 99.0) << "the face's points land north of the line";
+  EXPECT_LT(drop.obstacle_recall().value_or(100.0), 1.0) << "the ditch's points land south of it";
+  EXPECT_GT(drop.ground_for_obstacle, 0.99 * drop.obstacle_points);
+  EXPECT_EQ(face_cells.unknown, face_cells.obstacle_points) << "a learner that has seen nothing holds nothing";
+  const nlohmann::json c = ScoresToJson(s)["obstacle_by_cause"];
+  EXPECT_NEAR(c["slope"]["world_model"]["recall"].get<double>(), face.obstacle_recall().value(), 1e-9);
+  EXPECT_TRUE(c["slope"]["learner_cells"]["recall"].is_number()) << c["slope"];
+  EXPECT_NE(SummaryLine(s).find("cells 0.0 %, world model"), std::string::npos) << SummaryLine(s);
+  const RobotMapsAtView no_depth;
+  EXPECT_THROW(Score(&no_depth), std::invalid_argument) << "maps without a depth image";
 }
 
 TEST_F(EvaluationByCauseTest, JsonAndSummaryLineReportFacesAndDrops) {

@@ -1,6 +1,7 @@
 #include "tools/eval/evaluation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
@@ -94,7 +95,8 @@ WindowClass ToWindowClass(PointLabel label) {
 Evaluator::Evaluator(const EvaluationOptions& options) : options_((options.Validate(), options)), rng_(options.seed) {}
 
 void Evaluator::ScoreView(const sim::LabelImage& truth, const perception::WindowClassification& classes,
-                          const perception::RangeImage* range, const perception::ObstacleLabels* stereo_labels) {
+                          const perception::RangeImage* range, const perception::ObstacleLabels* stereo_labels,
+                          const RobotMapsAtView* maps) {
   const std::size_t n = static_cast<std::size_t>(truth.width) * truth.height;
   if (truth.material_id.size() != n || truth.true_class.size() != n) {
     throw std::invalid_argument("evaluation: label image buffers do not match its size");
@@ -109,6 +111,11 @@ void Evaluator::ScoreView(const sim::LabelImage& truth, const perception::Window
   if (stereo_labels && (stereo_labels->width != truth.width || stereo_labels->height != truth.height)) {
     throw std::invalid_argument("evaluation: stereo label image size differs from the label image");
   }
+  if (maps && (!maps->true_depth_m || maps->true_depth_m->width != truth.width ||
+               maps->true_depth_m->height != truth.height || !maps->learner || !maps->world_model || !range)) {
+    throw std::invalid_argument("evaluation: the robot's maps need a true depth image of the label image's size, "
+                                "a learner, a world model and a range");
+  }
   ++scores_.frames;
   scorable_.clear();
   for (std::size_t i = 0; i < n; ++i) {
@@ -116,7 +123,7 @@ void Evaluator::ScoreView(const sim::LabelImage& truth, const perception::Window
   }
   const auto score = [&](uint32_t i) {
     ScorePixel(truth, i, static_cast<int>(i % truth.width), static_cast<int>(i / truth.width), classes, range,
-               stereo_labels);
+               stereo_labels, maps);
   };
   if (options_.all_pixels) {
     for (uint32_t i : scorable_) score(i);
@@ -134,9 +141,39 @@ void Evaluator::ScoreView(const sim::LabelImage& truth, const perception::Window
   }
 }
 
+namespace {
+// Obstacle probability as a class: OBSTACLE at 0.5 or more; unknown without a value.
+WindowClass ClassOf(std::optional<float> obstacle_probability) {
+  if (!obstacle_probability) return WindowClass::kUnknown;
+  return *obstacle_probability >= 0.5f ? WindowClass::kObstacle : WindowClass::kGround;
+}
+
+// The learner's cell value and the world model's at the point pixel (u, v)
+// shows: its true depth along the optical axis, placed by the range image's
+// camera and pose estimate.
+std::pair<WindowClass, WindowClass> RobotClassesAt(const RobotMapsAtView& maps, const perception::RangeImage& range,
+                                                   std::size_t i, int u, int v) {
+  const float depth_m = maps.true_depth_m->data[i];
+  if (!std::isfinite(depth_m)) return {WindowClass::kUnknown, WindowClass::kUnknown};
+  const PinholeIntrinsics& K = maps.intrinsics;
+  const Eigen::Vector3d p_C((u - K.cx_px) / K.fx_px * depth_m, (v - K.cy_px) / K.fy_px * depth_m, depth_m);
+  const Eigen::Vector2d p_W = (range.X_WV * (range.X_VC * p_C)).head<2>();
+  std::optional<float> cell;
+  const auto& grid = maps.learner->grid();
+  if (const auto index = grid.Find(p_W)) {
+    if (const auto value = maps.learner->ValueOf(grid.at(*index))) cell = value->obstacle_probability;
+  }
+  std::optional<float> map;
+  if (const auto c = maps.world_model->geometry().CellOf(p_W)) {
+    map = maps.world_model->ObstacleProbability(c->ix, c->iy);
+  }
+  return {ClassOf(cell), ClassOf(map)};
+}
+}  // namespace
+
 void Evaluator::ScorePixel(const sim::LabelImage& truth, std::size_t i, int u, int v,
                            const perception::WindowClassification& classes, const perception::RangeImage* range,
-                           const perception::ObstacleLabels* stereo_labels) {
+                           const perception::ObstacleLabels* stereo_labels, const RobotMapsAtView* maps) {
   const sim::TrueClass t = truth.true_class[i];
   const perception::WindowResult* window = classes.WindowAtPixel(u, v);
   const WindowClass predicted = window ? window->cls : WindowClass::kUnknown;
@@ -147,7 +184,14 @@ void Evaluator::ScorePixel(const sim::LabelImage& truth, std::size_t i, int u, i
   // Why the truth is OBSTACLE, where the label image says.
   const bool by_cause = t == sim::TrueClass::kObstacle && truth.true_cause.size() == truth.true_class.size();
   const std::size_t cause = by_cause ? static_cast<std::size_t>(truth.true_cause[i]) : 0;
-  if (by_cause && !beyond) scores_.within_stereo_by_cause.at(cause).Add(t, predicted);
+  if (by_cause && !beyond) {
+    scores_.within_stereo_by_cause.at(cause).Add(t, predicted);
+    if (maps) {
+      const auto [cell, map] = RobotClassesAt(*maps, *range, i, u, v);
+      scores_.cells_by_cause.at(cause).Add(t, cell);
+      scores_.world_model_by_cause.at(cause).Add(t, map);
+    }
+  }
   // As in the paper's Table 6: only points the detector labelled (near range).
   if (range && stereo_labels && range->state[i] == RangeState::kNear &&
       stereo_labels->label[i] != PointLabel::kNone) {
@@ -203,7 +247,9 @@ nlohmann::json ByCauseJson(const EvaluationScores& s) {
   nlohmann::json j = nlohmann::json::object();
   for (sim::TrueCause c : kObstacleCauses) {
     j[sim::ToString(c)] = {{"within_stereo", CauseToJson(Of(s.within_stereo_by_cause, c))},
-                           {"stereo_obstacle_detection", CauseToJson(Of(s.stereo_detection_by_cause, c))}};
+                           {"stereo_obstacle_detection", CauseToJson(Of(s.stereo_detection_by_cause, c))},
+                           {"learner_cells", CauseToJson(Of(s.cells_by_cause, c))},
+                           {"world_model", CauseToJson(Of(s.world_model_by_cause, c))}};
   }
   return j;
 }
@@ -217,18 +263,24 @@ std::string RecallOf(const ScoreTally& t) {
 std::string CauseTableMarkdown(const EvaluationScores& s) {
   std::string md = "### Obstacle recall within stereo range, by cause\n\n";
   md += "| Cause | Learner: points | Learner: recall (%) | Learner: unknown | Learner: called GROUND | Stereo: points "
-        "| Stereo: recall (%) | Stereo: called GROUND |\n";
-  md += "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+        "| Stereo: recall (%) | Stereo: called GROUND | Cells: recall (%) | Cells: called GROUND "
+        "| World model: recall (%) | World model: called GROUND |\n";
+  md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (sim::TrueCause c : kObstacleCauses) {
     const ScoreTally& l = Of(s.within_stereo_by_cause, c);
     const ScoreTally& d = Of(s.stereo_detection_by_cause, c);
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", sim::ToString(c), l.obstacle_points,
-                      Pct(l.obstacle_recall()), l.unknown, l.ground_for_obstacle, d.obstacle_points,
-                      Pct(d.obstacle_recall()), d.ground_for_obstacle);
+    const ScoreTally& cells = Of(s.cells_by_cause, c);
+    const ScoreTally& map = Of(s.world_model_by_cause, c);
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", sim::ToString(c),
+                      l.obstacle_points, Pct(l.obstacle_recall()), l.unknown, l.ground_for_obstacle, d.obstacle_points,
+                      Pct(d.obstacle_recall()), d.ground_for_obstacle, Pct(cells.obstacle_recall()),
+                      cells.ground_for_obstacle, Pct(map.obstacle_recall()), map.ground_for_obstacle);
   }
   md += "\n`slope`: ground steeper than 25 deg standing up from its surroundings (a face); `drop`: steep ground "
         "leading down below them (a bank of a ditch); `solid`, `vegetation`, `material`: a solid's footprint, "
-        "impassable vegetation, an obstacle-class ground material.\n\n";
+        "impassable vegetation, an obstacle-class ground material. Learner: its §3.2 window (what the paper scored); "
+        "cells and world model: what the robot holds at the point (the learner's cell value, step 5, and the planner's "
+        "map), OBSTACLE at 0.5 or more, on the learner's points.\n\n";
   return md;
 }
 
@@ -306,11 +358,16 @@ std::string SummaryLine(const EvaluationScores& s) {
   const ScoreTally& a = s.all;
   const ScoreTally& b = s.beyond_stereo;
   const auto faces_and_drops = fmt::format(
-      "; within stereo, obstacle recall of steep faces {} (stereo {}), of drops {} (stereo {})",
+      "; within stereo, obstacle recall of steep faces {} (stereo {}; cells {} %, world model {} %), of drops {} "
+      "(stereo {}; cells {} %, world model {} %)",
       RecallOf(Of(s.within_stereo_by_cause, sim::TrueCause::kSlope)),
       RecallOf(Of(s.stereo_detection_by_cause, sim::TrueCause::kSlope)),
+      Pct(Of(s.cells_by_cause, sim::TrueCause::kSlope).obstacle_recall()),
+      Pct(Of(s.world_model_by_cause, sim::TrueCause::kSlope).obstacle_recall()),
       RecallOf(Of(s.within_stereo_by_cause, sim::TrueCause::kDrop)),
-      RecallOf(Of(s.stereo_detection_by_cause, sim::TrueCause::kDrop)));
+      RecallOf(Of(s.stereo_detection_by_cause, sim::TrueCause::kDrop)),
+      Pct(Of(s.cells_by_cause, sim::TrueCause::kDrop).obstacle_recall()),
+      Pct(Of(s.world_model_by_cause, sim::TrueCause::kDrop).obstacle_recall()));
   return fmt::format(
       "{} points ({} obstacle), {:.1f} % correct, balanced {} % (ground recall {} %, obstacle recall {} %); beyond "
       "stereo {} points ({} obstacle): {:.1f} % correct, balanced {} %, obstacle recall {} %; baselines always GROUND "
@@ -395,8 +452,8 @@ std::string Table7Row(const std::string& label, FeatureSetting setting, const Ev
                      paper ? fmt::format("{:.1f} / {:.1f}", paper->test7, paper->test9) : std::string("—"));
 }
 
-void ScoreCameraTick(const onboard::OnboardStack& stack, const std::vector<sim::RenderedView>& left_truth,
-                     Evaluator& evaluator) {
+void ScoreCameraTick(const onboard::OnboardStack& stack, const CameraTick& tick,
+                     const std::vector<sim::RenderedView>& left_truth, Evaluator& evaluator) {
   const auto& learner = stack.learner();
   const auto& classes = learner.last_classifications();
   const auto& labels = learner.last_labels();
@@ -406,7 +463,13 @@ void ScoreCameraTick(const onboard::OnboardStack& stack, const std::vector<sim::
     throw std::logic_error(fmt::format("evaluation: {} truth views but {} classifications, {} label images, {} ranges",
                                        pairs, classes.size(), labels.size(), ranges.size()));
   }
-  for (std::size_t k = 0; k < pairs; ++k) evaluator.ScoreView(left_truth[k].labels, classes[k], &ranges[k], &labels[k]);
+  if (tick.frames.size() != pairs) {
+    throw std::logic_error(fmt::format("evaluation: {} truth views but {} camera frames", pairs, tick.frames.size()));
+  }
+  for (std::size_t k = 0; k < pairs; ++k) {
+    const RobotMapsAtView maps{&left_truth[k].depth_m, tick.frames[k].model.intrinsics, &learner, &stack.world_model()};
+    evaluator.ScoreView(left_truth[k].labels, classes[k], &ranges[k], &labels[k], &maps);
+  }
 }
 
 CourseRunOptions EvaluationCourseRun(const std::string& world, const std::string& out_dir,
@@ -443,7 +506,8 @@ CourseEvaluation EvaluateCourse(const CourseEvaluationOptions& options) {
                                              options.vehicle_yaml, options.progress);
   const FeatureSetting features = options.features;
   run.adjust_perception = [features](perception::PerceptionOptions& p) { ApplyFeatureSetting(features, &p); };
-  CameraTickHook hook([&evaluator](const CameraTickView& obs) { ScoreCameraTick(*obs.stack, *obs.left_truth, evaluator); });
+  CameraTickHook hook(
+      [&evaluator](const CameraTickView& obs) { ScoreCameraTick(*obs.stack, *obs.tick, *obs.left_truth, evaluator); });
   run.observers = {&hook};
   return RunOneOf(RunCourse(run), evaluator.scores());
 }

@@ -26,6 +26,14 @@
 // window within stereo) and for stereo detection alone, so that the recall
 // of steep faces and drops, which look like the ground around them, can be
 // read apart from that of fences and brush.
+//
+// Within stereo range the robot does not use the window classes: the learner
+// sends its cells (§3.1 step 5) and the planner plans on the world model. So
+// the same truly OBSTACLE points within stereo range are also tallied by the
+// learner's cell value and by the world model's value at the point the pixel
+// shows (its true depth, placed with the robot's own pose estimate, where the
+// robot would map it with perfect range): OBSTACLE at an obstacle probability
+// of 0.5 or more, unknown where the cell holds nothing.
 #pragma once
 
 #include <array>
@@ -102,6 +110,10 @@ struct EvaluationScores {
   ScoreTally stereo_obstacle_detection;  // the range labels alone, within near range
   CauseTallies within_stereo_by_cause;   // the learner's obstacle points within stereo, by cause
   CauseTallies stereo_detection_by_cause;  // stereo detection's obstacle points, by cause
+  // The learner's obstacle points within stereo, by cause, as the robot holds
+  // them: the learner's cell value (step 5) and the world model's, at the point.
+  CauseTallies cells_by_cause;
+  CauseTallies world_model_by_cause;
   int64_t frames = 0;                    // views scored
 };
 
@@ -113,6 +125,16 @@ struct EvaluationOptions {
   void Validate() const;  // throws ConfigError naming the option
 };
 
+// What the robot holds at the points of a view, for the tallies by cause:
+// the view's true depth (along the optical axis) and camera, with the
+// learner's grid and the world model.
+struct RobotMapsAtView {
+  const ImageF32* true_depth_m = nullptr;
+  PinholeIntrinsics intrinsics;
+  const perception::TraversabilityLearner* learner = nullptr;
+  const planner::WorldModel* world_model = nullptr;
+};
+
 class Evaluator {
  public:
   explicit Evaluator(const EvaluationOptions& options);
@@ -120,15 +142,18 @@ class Evaluator {
   // Scores one view: the true labels of a left image, the learner's window
   // classes for it, and (both or neither may be null) its stereo range and
   // obstacle labels. Throws std::invalid_argument on mismatched sizes.
+  // With `maps` (and a range, for its camera pose), the truly OBSTACLE points
+  // within stereo range are also scored by the cells and the world model.
   void ScoreView(const sim::LabelImage& truth, const perception::WindowClassification& classes,
-                 const perception::RangeImage* range, const perception::ObstacleLabels* stereo_labels);
+                 const perception::RangeImage* range, const perception::ObstacleLabels* stereo_labels,
+                 const RobotMapsAtView* maps = nullptr);
 
   const EvaluationScores& scores() const { return scores_; }
 
  private:
   void ScorePixel(const sim::LabelImage& truth, std::size_t i, int u, int v,
                   const perception::WindowClassification& classes, const perception::RangeImage* range,
-                  const perception::ObstacleLabels* stereo_labels);
+                  const perception::ObstacleLabels* stereo_labels, const RobotMapsAtView* maps);
 
   const EvaluationOptions options_;
   std::mt19937_64 rng_;
@@ -153,7 +178,8 @@ perception::WindowClass ToWindowClass(perception::PointLabel label);
 // ScoresToJson also adds `obstacle_by_cause`: for each cause but ground
 // ("solid", "vegetation", "material", "slope", "drop") {"within_stereo":
 // {...}, "stereo_obstacle_detection": {...}}, each {points, correct,
-// recall (or null), unknown, ground_for_obstacle} (CauseToJson).
+// recall (or null), unknown, ground_for_obstacle} (CauseToJson), and the same
+// for "learner_cells" and "world_model" (the robot's cells and map there).
 nlohmann::json TallyToJson(const ScoreTally& tally);
 nlohmann::json CauseToJson(const ScoreTally& tally);
 nlohmann::json ScoresToJson(const EvaluationScores& scores);
@@ -240,11 +266,11 @@ CourseRunOptions EvaluationCourseRun(const std::string& world, const std::string
 CourseEvaluation RunOneOf(const CourseRunOutput& out, const EvaluationScores& scores);
 
 // Scores what `stack` made of the camera tick it just processed (its
-// learner's window classes and stereo labels) against the tick's left-eye
-// truth, one view per stereo pair. Throws std::logic_error when the counts
-// of views differ.
-void ScoreCameraTick(const onboard::OnboardStack& stack, const std::vector<sim::RenderedView>& left_truth,
-                     Evaluator& evaluator);
+// learner's window classes and stereo labels, its cells and world model)
+// against the tick's left-eye truth, one view per stereo pair. Throws
+// std::logic_error when the counts of views differ.
+void ScoreCameraTick(const onboard::OnboardStack& stack, const CameraTick& tick,
+                     const std::vector<sim::RenderedView>& left_truth, Evaluator& evaluator);
 
 // The paper's Table 7 figures (percent correct, Test 7 and Test 9) of a
 // setting; `all` is Tables 3 and 4; none for the settings beyond the paper.

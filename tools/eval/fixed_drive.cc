@@ -95,7 +95,7 @@ class ShadowScorer : public CourseObserver {
   }
 
   void OnCameraTick(const CameraTickView& v) override {
-    ScoreCameraTick(*v.stack, *v.left_truth, drive_);
+    ScoreCameraTick(*v.stack, *v.tick, *v.left_truth, drive_);
     const std::size_t lights = sets_.size() - 1;
     if (lights > 0 && (!v.light_ticks || v.light_ticks->size() != lights)) {
       throw std::logic_error(fmt::format("fixed drive: {} light variants but {} renderings of the tick", lights,
@@ -112,7 +112,7 @@ class ShadowScorer : public CourseObserver {
         for (auto& s : set.stacks) s->Receive(input);
       }
       for (std::size_t k = 0; k < set.stacks.size(); ++k) {
-        ScoreCameraTick(*set.stacks[k], *v.left_truth, set.evaluators[k]);
+        ScoreCameraTick(*set.stacks[k], *v.tick, *v.left_truth, set.evaluators[k]);
       }
     }
   }
