@@ -30,6 +30,7 @@ planner:
     inflation_cost: 3.0
     probe_cost: 6.0
     probe_crossing_cost_m: 0.0
+    probe_measured: true
   ompl:
     planner: bitstar
     budget_iterations: 5000

@@ -68,6 +68,9 @@ const Settings<CostMapOptions>& CostMapOptions::Declaration() {
             "with `probe_cost` > 0: added path cost of one crossing of a sensed-only obstacle at even odds (scaled "
             "by the same odds), whatever its depth, paid half going in and half coming out; 0: off (see the cost "
             "measure)");
+    s.Field("probe_measured", &O::probe_measured,
+            "with `probe_cost` > 0: probe a sensed-only obstacle whose cell's own stereo points say obstacle too; "
+            "false: such an obstacle is lethal, and only what appearance alone calls an obstacle is probed");
     s.Retired("vehicle_length_m", "the footprint is the robot's: body.length_m of the vehicle file");
     s.Retired("vehicle_width_m", "the footprint is the robot's: body.width_m of the vehicle file");
     s.Rules([](const O& o, const SettingsRules& r) {

@@ -82,6 +82,12 @@ struct CostMapOptions {
   // outermost cell ring of the grown obstacle, half going in and half coming
   // out. 0: off.
   double probe_crossing_cost_m = 0.0;
+  // With probing, whether a sensed-only obstacle that stereo measured in the
+  // cell itself (WorldModel::ObstacleIsMeasured: its own points an OBSTACLE
+  // majority) is probed too. false: it is lethal, as in the geometry
+  // baseline, and only what the learner's appearance alone calls an obstacle
+  // is probed.
+  bool probe_measured = true;
 
   void Validate() const;
   static const Settings<CostMapOptions>& Declaration();

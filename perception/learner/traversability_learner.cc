@@ -231,7 +231,8 @@ std::optional<TraversabilityLearner::CellValue> TraversabilityLearner::ValueOf(c
       if (n > 0 && !library_.IsTraversable(own_p) && library_.IsTraversable(model_p) &&
           library_.IsTraversable(m->appearance.LabelObstacleProbability()))
         return CellValue{static_cast<float>(own_p), EvidenceSource::kStereoGeometry};
-      return CellValue{static_cast<float>(model_p), EvidenceSource::kLearnedNear, m->ExperienceSaysObstacle()};
+      return CellValue{static_cast<float>(model_p), EvidenceSource::kLearnedNear, m->ExperienceSaysObstacle(),
+                       n > 0 && !library_.IsTraversable(own_p)};
     }
   }
   if (n == 0) return std::nullopt;
@@ -255,7 +256,11 @@ void TraversabilityLearner::EmitChangedCells(std::vector<CellEvidence>* out) {
     cell.sent_probability = value->obstacle_probability;
     cell.sent_source = value->source;
     cell.sent_felt = value->felt;
-    out->push_back({grid_.CenterOf(grid_.IndexOfSlot(slot)), value->obstacle_probability, value->source, value->felt});
+    // `measured` rides on the sends the value makes (a change of it alone is
+    // not sent): a send is an observation, so sending more would change the
+    // world model's sums whether or not the planner uses the flag.
+    out->push_back({grid_.CenterOf(grid_.IndexOfSlot(slot)), value->obstacle_probability, value->source, value->felt,
+                    value->measured});
   }
   active_slots_.resize(kept);
 }

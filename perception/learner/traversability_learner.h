@@ -140,7 +140,8 @@ class TraversabilityLearner {
   struct CellValue {
     float obstacle_probability;
     EvidenceSource source;
-    bool felt = false;  // CellEvidence::felt
+    bool felt = false;      // CellEvidence::felt
+    bool measured = false;  // CellEvidence::measured
   };
   std::optional<CellValue> ValueOf(const LearnerCell& cell) const;
   // What the cell's value said before any hit there: obstacle (>= 1/2).

@@ -136,7 +136,8 @@ CostMap CostMap::FromWorldModel(const WorldModel& wm, const CostMapOptions& opti
       if (!p) {
         raw[f] = static_cast<float>(options.unknown_cost);
         unknown[f] = 1;
-      } else if (*p >= options.lethal_probability && !sensed.empty() && !wm.ObstacleIsFelt(ix, iy)) {
+      } else if (*p >= options.lethal_probability && !sensed.empty() && !wm.ObstacleIsFelt(ix, iy) &&
+                 (options.probe_measured || !wm.ObstacleIsMeasured(ix, iy))) {
         raw[f] = static_cast<float>(options.probe_cost);
         sensed[f] = 1;
       } else if (*p >= options.lethal_probability) {

@@ -119,12 +119,20 @@ int WorldModel::AddEvidence(const TraversabilityEvidence& evidence,
       continue;
     if (!std::isfinite(e.obstacle_probability) || !e.position_W_m.allFinite()) continue;
     bool felt_changed = false;
-    if (e.felt || e.source == EvidenceSource::kLearnedNear) {
+    const bool near = e.source == EvidenceSource::kLearnedNear || e.source == EvidenceSource::kStereoGeometry;
+    if (e.felt || near) {
       if (const auto c = geometry_.CellOf(e.position_W_m)) {
         uint8_t& flags = flags_[geometry_.Flat(c->ix, c->iy)];
         const uint8_t before = flags;
-        flags = e.felt ? (flags | kFeltFlag) : (flags & static_cast<uint8_t>(~kFeltFlag));
-        felt_changed = flags != before;
+        if (e.felt || e.source == EvidenceSource::kLearnedNear)
+          flags = e.felt ? (flags | kFeltFlag) : (flags & static_cast<uint8_t>(~kFeltFlag));
+        if (near) {
+          const bool measured = e.source == EvidenceSource::kStereoGeometry ? e.obstacle_probability >= 0.5f : e.measured;
+          flags = measured ? (flags | kMeasuredFlag) : (flags & static_cast<uint8_t>(~kMeasuredFlag));
+        }
+        // A change of kMeasuredFlag alone arrives with a value change (it rides
+        // on the learner's sends), so only kFeltFlag's counts here.
+        felt_changed = ((flags ^ before) & kFeltFlag) != 0;
         if (felt_changed) ++revision_;
       }
     }

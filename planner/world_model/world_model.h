@@ -75,6 +75,9 @@ class WorldModel {
   // The latest model evidence of the cell was felt (CellEvidence::felt): the
   // vehicle's experience of that model says obstacle.
   static constexpr uint8_t kFeltFlag = 4;
+  // The latest near evidence of the cell said obstacle from its own stereo
+  // points (kStereoGeometry at obstacle odds, or CellEvidence::measured).
+  static constexpr uint8_t kMeasuredFlag = 8;
 
   WorldModel(const WorldModelOptions& options, const GridGeometry& geometry);
   // The grid of a course: the start/goal box plus options.margin_m on every side.
@@ -115,6 +118,9 @@ class WorldModel {
   // The cell's obstacle evidence includes the vehicle's own experience: a hit
   // there, or felt model evidence. Cheap.
   bool ObstacleIsFelt(int ix, int iy) const { return (Flags(ix, iy) & (kHitFlag | kFeltFlag)) != 0; }
+  // The cell's near evidence rests on an obstacle stereo measured there
+  // (kMeasuredFlag), not on its appearance alone. Cheap.
+  bool ObstacleIsMeasured(int ix, int iy) const { return (Flags(ix, iy) & kMeasuredFlag) != 0; }
   // W + E_w: all near evidence of the cell.
   float Weight(int ix, int iy) const {
     const int64_t f = geometry_.Flat(ix, iy);

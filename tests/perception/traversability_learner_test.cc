@@ -129,6 +129,27 @@ TEST_F(TraversabilityLearnerTest, ACellWhoseOwnGeometrySaysObstacleIsNotSentAsIt
   EXPECT_TRUE(c2 == nullptr || c2->source == EvidenceSource::kLearnedNear);
 }
 
+// A cell linked to an OBSTACLE-labelled model over its own OBSTACLE points is
+// sent the model's value marked measured (stereo saw the obstacle there); a
+// ground model's value is not. (The mark rides on the sends the value makes:
+// a cell whose own points turn mostly GROUND while its model's value stays is
+// not sent again, so the world model keeps the last mark.)
+TEST_F(TraversabilityLearnerTest, AModelsValueIsMeasuredWhereTheCellsOwnPointsSayObstacle) {
+  const auto e1 = Step(learner_, CellFrame(kCell, 0, 600), StateAt(0.0));
+  const CellEvidence* c1 = EvidenceAt(e1, kCell);
+  ASSERT_NE(c1, nullptr);
+  EXPECT_EQ(c1->source, EvidenceSource::kLearnedNear);
+  EXPECT_GE(c1->obstacle_probability, 0.5f);
+  EXPECT_TRUE(c1->measured) << "600 of 600 points OBSTACLE";
+  const Eigen::Vector2d ground(3.0, 0.0);
+  const auto e2 = Step(learner_, CellFrame(ground, 600, 0, {200, 180, 90}, 2), StateAt(0.1));
+  const CellEvidence* c2 = EvidenceAt(e2, ground);
+  ASSERT_NE(c2, nullptr);
+  EXPECT_EQ(c2->source, EvidenceSource::kLearnedNear);
+  EXPECT_LT(c2->obstacle_probability, 0.5f);
+  EXPECT_FALSE(c2->measured);
+}
+
 // ... but a model labelled OBSTACLE that driving made traversable (tall grass)
 // wins over the OBSTACLE labels of its cells: they are the model's own labels,
 // which experience overruled.

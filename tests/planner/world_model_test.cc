@@ -177,6 +177,45 @@ TEST_F(WorldModelTest, SensedObstaclesAreProbedFeltOnesAreLethal) {
   EXPECT_FALSE(CostMap::FromWorldModel(wm_, learn).IsLethalAt({3.1, 3.1}));
 }
 
+// probe_measured false: a sensed-only obstacle stereo measured in its cell (a
+// stereo estimate at obstacle odds, or a model's value sent as measured) is
+// lethal; one the learner's appearance alone calls an obstacle is still
+// probed. A later unmeasured send clears the mark; far evidence leaves it.
+TEST_F(WorldModelTest, WithoutProbingMeasuredObstaclesOnlyAppearanceObstaclesAreProbed) {
+  CostMapOptions learn;
+  learn.probe_cost = 6.0;
+  CostMapOptions appearance_only = learn;
+  appearance_only.probe_measured = false;
+  TraversabilityEvidence e;
+  e.cells = {{{5.1, 5.1}, 1.0f, EvidenceSource::kStereoGeometry},
+             {{3.1, 3.1}, 0.9f, EvidenceSource::kLearnedNear, /*felt=*/false, /*measured=*/true},
+             {{7.1, 7.1}, 0.9f, EvidenceSource::kLearnedNear, /*felt=*/false, /*measured=*/false}};
+  wm_.AddEvidence(e);
+  const auto measured = [&](double x, double y) {
+    const auto c = wm_.geometry().CellOf({x, y});
+    return wm_.ObstacleIsMeasured(c->ix, c->iy);
+  };
+  EXPECT_TRUE(measured(5.1, 5.1));
+  EXPECT_TRUE(measured(3.1, 3.1));
+  EXPECT_FALSE(measured(7.1, 7.1));
+  {
+    const CostMap m = CostMap::FromWorldModel(wm_, learn);
+    for (const Eigen::Vector2d& p : {Eigen::Vector2d(5.1, 5.1), Eigen::Vector2d(3.1, 3.1), Eigen::Vector2d(7.1, 7.1)})
+      EXPECT_NEAR(m.CostAt(p), 6.0, 1e-6) << "probed as shipped, at " << p.transpose();
+    const CostMap a = CostMap::FromWorldModel(wm_, appearance_only);
+    EXPECT_TRUE(a.IsLethalAt({5.1, 5.1})) << "stereo measured it";
+    EXPECT_TRUE(a.IsLethalAt({3.1, 3.1})) << "the model's value over the cell's own obstacle points";
+    EXPECT_NEAR(a.CostAt({7.1, 7.1}), 6.0, 1e-6) << "appearance alone: probed";
+  }
+  TraversabilityEvidence later;
+  later.cells = {{{3.1, 3.1}, 0.9f, EvidenceSource::kLearnedNear, /*felt=*/false, /*measured=*/false},
+                 {{7.1, 7.1}, 0.9f, EvidenceSource::kLearnedFar, /*felt=*/false, /*measured=*/true}};
+  wm_.AddEvidence(later);
+  EXPECT_FALSE(measured(3.1, 3.1)) << "its own points now say ground";
+  EXPECT_FALSE(measured(7.1, 7.1)) << "far evidence says nothing of a cell's own points";
+  EXPECT_NEAR(CostMap::FromWorldModel(wm_, appearance_only).CostAt({3.1, 3.1}), 6.0, 1e-6);
+}
+
 // A hit makes the sensed obstacle around it felt, within the radius and only
 // where the world model holds an obstacle; ground and far cells stay as they are.
 TEST_F(WorldModelTest, FeltAroundAHitFlagsOnlyTheSensedObstacleWithinTheRadius) {

@@ -34,6 +34,12 @@ struct CellEvidence {
   // never felt as one) is not felt; learn mode's planner may probe it
   // (planner/planning/cost_map.h).
   bool felt = false;
+  // A learned model's value (kLearnedNear) for a cell whose own stereo points
+  // are an OBSTACLE majority: the obstacle is one stereo measured there, not
+  // only one the cell's appearance suggests. (kStereoGeometry evidence is
+  // measured by its source.) Learn mode's planner may be told to probe only
+  // what is not measured (cost_map.probe_measured).
+  bool measured = false;
 };
 
 // One frame's worth of changed cells (§3.1 step 5: only changed cells are sent).
