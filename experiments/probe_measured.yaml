@@ -1,0 +1,19 @@
+# Probing only what appearance suggests: learn with planners/probe_appearance.yaml
+# (cost_map.probe_measured false: a sensed-only obstacle that stereo measured
+# in its own cell is lethal, as in the geometry baseline; what the learner's
+# models alone call an obstacle is still probed) against learn as shipped,
+# paired by seed. On `barrier` and `lane`, where probing solid walls is the
+# whole of learn's run-1 loss and the learner's own false obstacles must still
+# be probed open, and on `tall-grass`, whose passable grass stereo measures as
+# an obstacle. The `learn` cells are those of attribution.yaml (barrier, lane)
+# and probing.yaml (tall-grass): copy them in rather than run them again.
+#
+#   lagr sweep experiments/probe_measured.yaml --out out/probe_measured
+name: probe_measured
+worlds: [barrier, lane, tall-grass]
+modes:
+  - learn
+  - {name: learn-probe-appearance, preset: learn, planner: planners/probe_appearance.yaml}
+seeds: {from: 1, to: 8}
+runs: 3
+timeout_s: 3600
