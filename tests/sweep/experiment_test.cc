@@ -305,9 +305,10 @@ TEST(ExperimentTest, TheCommittedExperimentsDecode) {
   ASSERT_EQ(l.worlds.size(), 2u);
   EXPECT_EQ(l.worlds[1].name, "lane");
   EXPECT_THAT(l.course_flags, ElementsAre("--shadows", "on", "--exposure", "auto", "--lighting", "09:00,15:00"));
-  ASSERT_EQ(l.expectations.size(), 2u);
+  ASSERT_EQ(l.expectations.size(), 3u);
   EXPECT_EQ(l.expectations[0].Describe(), "barrier/learn: time_ratio run 3 vs geometry (iqm) <= 0.5");
-  EXPECT_EQ(l.expectations[1].Describe(), "barrier/learn: run3_over_run1 (iqm) <= 0.5");
+  EXPECT_EQ(l.expectations[1].Describe(), "lane/learn: time_ratio run 3 vs geometry (iqm) <= 0.5");
+  EXPECT_EQ(l.expectations[2].Describe(), "barrier/learn: run3_over_run1 (iqm) <= 0.5");
   const Experiment h = LoadExperiment(lagr::test_support::SourceDir() + "/experiments/heldout_barrier.yaml");
   ASSERT_EQ(h.worlds.size(), 8u);
   EXPECT_EQ(h.worlds[0].name, "barrier-1001");
