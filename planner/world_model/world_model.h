@@ -50,6 +50,9 @@
 // replaces it. Learn mode's cost map makes only felt obstacles lethal and lets
 // the planner probe sensed-only ones at a cost (planner/planning/cost_map.h), which is
 // how the vehicle finds out that tall grass is not an obstacle (§1, §3.1 step 4).
+// Near evidence also marks whether the cell's own stereo points said obstacle
+// (kMeasuredFlag), so that the cost map may be told to probe only what the
+// learner's appearance alone suggests (cost_map.probe_measured).
 #pragma once
 
 #include <cstdint>
