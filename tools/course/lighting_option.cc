@@ -9,13 +9,14 @@
 
 namespace lagr::tools {
 
-std::vector<sim::Lighting> ParseLightingOption(const std::string& spec, const sim::Course& course, int day_of_year) {
+std::vector<sim::Lighting> ParseLightingOption(const std::string& spec, const sim::Course& course, int day_of_year,
+                                               const std::string& option) {
   constexpr double kDeg = std::numbers::pi / 180.0;
   std::vector<LightingSpecEntry> entries;
   try {
     entries = ParseLightingSpec(spec);
   } catch (const ConfigError& e) {
-    throw ConfigError(fmt::format("--lighting: {}", e.what()));
+    throw ConfigError(fmt::format("{}: {}", option, e.what()));
   }
   std::vector<sim::Lighting> out;
   for (const LightingSpecEntry& entry : entries) {
@@ -25,9 +26,9 @@ std::vector<sim::Lighting> ParseLightingOption(const std::string& spec, const si
     if (entry.solar_time_h) {
       const sim::SunAngles sun = sim::SolarPosition(course.origin_latitude_deg, day_of_year, *entry.solar_time_h);
       if (sun.elevation_rad < sim::kMinLightingSunElevationRad) {
-        throw ConfigError(fmt::format("--lighting: '{}': the sun stands {:.1f} deg high then at latitude {:g} deg; "
+        throw ConfigError(fmt::format("{}: '{}': the sun stands {:.1f} deg high then at latitude {:g} deg; "
                                       "lighting needs it at least {:g} deg above the horizon",
-                                      entry.text, sun.elevation_rad / kDeg, course.origin_latitude_deg,
+                                      option, entry.text, sun.elevation_rad / kDeg, course.origin_latitude_deg,
                                       sim::kMinLightingSunElevationRad / kDeg));
       }
       l.sun_azimuth_rad = sun.azimuth_rad;

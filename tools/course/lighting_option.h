@@ -16,8 +16,10 @@
 
 namespace lagr::tools {
 
-// Throws ConfigError naming --lighting and the entry that is wrong.
+// Throws ConfigError naming `option` (what the user gave the spec as) and the
+// entry that is wrong.
 std::vector<sim::Lighting> ParseLightingOption(const std::string& spec, const sim::Course& course,
-                                               int day_of_year = sim::kDefaultDayOfYear);
+                                               int day_of_year = sim::kDefaultDayOfYear,
+                                               const std::string& option = "--lighting");
 
 }  // namespace lagr::tools

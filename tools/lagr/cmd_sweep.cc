@@ -104,13 +104,8 @@ void CheckLightingAtEveryWorld(const Experiment& x) {
     } catch (const ConfigError&) {
       continue;  // a world that does not decode fails in its cells, as without lighting
     }
-    try {
-      ParseLightingOption(x.course_lighting, world.course);
-    } catch (const ConfigError& e) {
-      std::string what = e.what();
-      if (what.rfind("--lighting: ", 0) == 0) what.erase(0, std::string("--lighting: ").size());
-      throw ConfigError(fmt::format("{}: course_options.lighting: world {}: {}", x.course_lighting_location, w.name, what));
-    }
+    ParseLightingOption(x.course_lighting, world.course, sim::kDefaultDayOfYear,
+                        fmt::format("{}: course_options.lighting: world {}", x.course_lighting_location, w.name));
   }
 }
 
