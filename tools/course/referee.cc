@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "tools/common/euler_angles.h"
 #include "tools/course/course_simulation.h"
 
 namespace lagr::tools {
@@ -42,8 +43,9 @@ bool Referee::OnStep(double t_s, const Eigen::Isometry3d& X_WV_true) {
   if (truth_.TrueClassAt(xy.x(), xy.y()) == sim::TrueClass::kObstacle) rr_.time_in_untraversable_s += step_s_;
   const Eigen::Matrix3d& R = X_WV_true.linear();
   constexpr double kDeg = 180.0 / std::numbers::pi;
-  rr_.max_roll_deg = std::max(rr_.max_roll_deg, std::abs(std::atan2(R(2, 1), R(2, 2))) * kDeg);
-  rr_.max_pitch_deg = std::max(rr_.max_pitch_deg, std::abs(std::asin(std::clamp(-R(2, 0), -1.0, 1.0))) * kDeg);
+  const EulerAnglesZyx attitude = EulerAnglesZyxOf(R);
+  rr_.max_roll_deg = std::max(rr_.max_roll_deg, std::abs(attitude.roll_rad) * kDeg);
+  rr_.max_pitch_deg = std::max(rr_.max_pitch_deg, std::abs(attitude.pitch_rad) * kDeg);
   if (std::acos(std::clamp(R(2, 2), -1.0, 1.0)) * kDeg >= kTippedTiltDeg) rr_.tipped = true;
   if (step_ % path_sample_steps_ == 0) rr_.driven_path_W_m.push_back(xy);
   to_goal_m_ = (xy - task_.goal_W_m).norm();

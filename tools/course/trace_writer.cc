@@ -6,16 +6,9 @@
 #include <fmt/format.h>
 
 #include "tools/common/atomic_file.h"
+#include "tools/common/euler_angles.h"
 
 namespace lagr::tools {
-namespace {
-
-// Roll and pitch (Z-Y-X Euler angles, deg) of a body whose rotation in W is R.
-Eigen::Vector2d RollPitchDeg(const Eigen::Matrix3d& R) {
-  return Eigen::Vector2d(std::atan2(R(2, 1), R(2, 2)), -std::asin(std::clamp(R(2, 0), -1.0, 1.0))) * 180.0 / M_PI;
-}
-
-}  // namespace
 
 TraceWriter::TraceWriter(std::string path)
     : path_(std::move(path)),
@@ -28,13 +21,15 @@ void TraceWriter::OnControlTick(const ControlTickView& v) {
   const Eigen::Vector3d p = v.X_WV_true.translation();
   const Eigen::Vector3d e = estimate.X_WV.translation();
   const double yaw_deg = std::atan2(v.X_WV_true.linear()(1, 0), v.X_WV_true.linear()(0, 0)) * 180.0 / M_PI;
-  const Eigen::Vector2d roll_pitch_deg = RollPitchDeg(v.X_WV_true.linear());
-  const Eigen::Vector2d est_roll_pitch_deg = RollPitchDeg(estimate.X_WV.linear());
+  constexpr double kDeg = 180.0 / M_PI;
+  const EulerAnglesZyx attitude = EulerAnglesZyxOf(v.X_WV_true.linear());
+  const EulerAnglesZyx est_attitude = EulerAnglesZyxOf(estimate.X_WV.linear());
   std::string reason = out.replan.planned ? out.replan.reason : "";
   std::replace(reason.begin(), reason.end(), ',', ';');
   csv_ += fmt::format("{},{:.3f},{:.3f},{:.3f},{:.1f},{:.3f},{:.3f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.3f},{:.3f},{},{},{},{},{:.4f}\n", v.run, v.t_run_s,
-                      p.x(), p.y(), yaw_deg, e.x(), e.y(), estimate.yaw_rad * 180.0 / M_PI, roll_pitch_deg.x(),
-                      roll_pitch_deg.y(), est_roll_pitch_deg.x(), est_roll_pitch_deg.y(), out.command.left_mps,
+                      p.x(), p.y(), yaw_deg, e.x(), e.y(), estimate.yaw_rad * 180.0 / M_PI, attitude.roll_rad * kDeg,
+                      attitude.pitch_rad * kDeg, est_attitude.roll_rad * kDeg, est_attitude.pitch_rad * kDeg,
+                      out.command.left_mps,
                       out.command.right_mps, planner::ToString(out.status),
                       kReflex[static_cast<int>(out.reflex_event)], out.replan.path_changed ? 1 : 0, reason,
                       v.stack->navigator() ? v.stack->navigator()->sensed_passable_p() : 0.5);

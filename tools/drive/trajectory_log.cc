@@ -6,15 +6,10 @@
 #include <fmt/format.h>
 
 #include "tools/common/atomic_file.h"
+#include "tools/common/euler_angles.h"
 
 namespace lagr::tools {
 namespace {
-
-void Rpy(const Eigen::Matrix3d& R, double* roll, double* pitch, double* yaw) {
-  *yaw = std::atan2(R(1, 0), R(0, 0));
-  *pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  *roll = std::atan2(R(2, 1), R(2, 2));
-}
 
 // Fixed precision, and never "-0.000000", so identical states print identically.
 void Num(std::string& out, double v, int decimals) {
@@ -46,14 +41,13 @@ void TrajectoryLog::Append(const vehicle::RobotStepResult& step, const Eigen::Is
                            const PoseEstimate& est, const WheelCommand& cmd) {
   std::string& o = text_;
   o += fmt::format("{:.6f}", step.t_s);
-  double roll, pitch, yaw;
-  Rpy(X.linear(), &roll, &pitch, &yaw);
+  const EulerAnglesZyx attitude = EulerAnglesZyxOf(X.linear());
   Num(o, X.translation().x(), 4);
   Num(o, X.translation().y(), 4);
   Num(o, X.translation().z(), 4);
-  Num(o, roll, 5);
-  Num(o, pitch, 5);
-  Num(o, yaw, 5);
+  Num(o, attitude.roll_rad, 5);
+  Num(o, attitude.pitch_rad, 5);
+  Num(o, attitude.yaw_rad, 5);
   Num(o, true_speed_mps, 4);
   Num(o, est.X_WV.translation().x(), 4);
   Num(o, est.X_WV.translation().y(), 4);
