@@ -71,12 +71,19 @@ const Settings<CostMapOptions>& CostMapOptions::Declaration() {
     s.Field("probe_measured", &O::probe_measured,
             "with `probe_cost` > 0: probe a sensed-only obstacle whose cell's own stereo points say obstacle too; "
             "false: such an obstacle is lethal, and only what appearance alone calls an obstacle is probed");
+    s.Field("measured_probe_factor", &O::measured_probe_factor, nonneg, "",
+            "with `probe_measured` false: a sensed-only obstacle whose cell's own stereo points say obstacle costs "
+            "this times `probe_cost` and is probed only when every other way is dearer; 0: lethal");
     s.Retired("vehicle_length_m", "the footprint is the robot's: body.length_m of the vehicle file");
     s.Retired("vehicle_width_m", "the footprint is the robot's: body.width_m of the vehicle file");
     s.Rules([](const O& o, const SettingsRules& r) {
       r.Require(o.free_probability <= o.lethal_probability,
                 fmt::format("free_probability ({}) must not exceed lethal_probability ({})", o.free_probability,
                             o.lethal_probability));
+      r.Require(o.measured_probe_factor == 0.0 || !o.probe_measured,
+                fmt::format("measured_probe_factor ({}) prices measured obstacles apart, which needs probe_measured "
+                            "false (with true they are probed at probe_cost like any other)",
+                            o.measured_probe_factor));
     });
     return s;
   }();

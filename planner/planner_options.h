@@ -88,6 +88,11 @@ struct CostMapOptions {
   // baseline, and only what the learner's appearance alone calls an obstacle
   // is probed.
   bool probe_measured = true;
+  // With probe_measured false, what such a measured obstacle costs per metre,
+  // as a multiple of probe_cost: it is probed only when every way round is
+  // dearer still (a wall is not worth a probe beside an open way; the
+  // learner's own false obstacles that close every way are). 0: lethal.
+  double measured_probe_factor = 0.0;
 
   void Validate() const;
   static const Settings<CostMapOptions>& Declaration();

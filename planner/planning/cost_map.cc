@@ -137,8 +137,10 @@ CostMap CostMap::FromWorldModel(const WorldModel& wm, const CostMapOptions& opti
         raw[f] = static_cast<float>(options.unknown_cost);
         unknown[f] = 1;
       } else if (*p >= options.lethal_probability && !sensed.empty() && !wm.ObstacleIsFelt(ix, iy) &&
-                 (options.probe_measured || !wm.ObstacleIsMeasured(ix, iy))) {
-        raw[f] = static_cast<float>(options.probe_cost);
+                 (options.probe_measured || options.measured_probe_factor > 0.0 ||
+                  !wm.ObstacleIsMeasured(ix, iy))) {
+        const bool priced = !options.probe_measured && wm.ObstacleIsMeasured(ix, iy);
+        raw[f] = static_cast<float>(options.probe_cost * (priced ? options.measured_probe_factor : 1.0));
         sensed[f] = 1;
       } else if (*p >= options.lethal_probability) {
         raw[f] = std::numeric_limits<float>::infinity();

@@ -216,6 +216,32 @@ TEST_F(WorldModelTest, WithoutProbingMeasuredObstaclesOnlyAppearanceObstaclesAre
   EXPECT_NEAR(CostMap::FromWorldModel(wm_, appearance_only).CostAt({3.1, 3.1}), 6.0, 1e-6);
 }
 
+// measured_probe_factor: a measured sensed-only obstacle is priced at factor x
+// probe_cost instead of lethal; an appearance-only one keeps probe_cost, a
+// felt one stays lethal.
+TEST_F(WorldModelTest, MeasuredProbeFactorPricesMeasuredObstaclesInsteadOfMakingThemLethal) {
+  CostMapOptions priced;
+  priced.probe_cost = 6.0;
+  priced.probe_measured = false;
+  priced.measured_probe_factor = 10.0;
+  TraversabilityEvidence e;
+  e.cells = {{{5.1, 5.1}, 1.0f, EvidenceSource::kStereoGeometry},
+             {{3.1, 3.1}, 0.9f, EvidenceSource::kLearnedNear, /*felt=*/false, /*measured=*/false},
+             {{7.1, 7.1}, 0.9f, EvidenceSource::kLearnedNear, /*felt=*/true, /*measured=*/true}};
+  wm_.AddEvidence(e);
+  const CostMap m = CostMap::FromWorldModel(wm_, priced);
+  EXPECT_FALSE(m.IsLethalAt({5.1, 5.1})) << "measured, priced";
+  EXPECT_NEAR(m.CostAt({5.1, 5.1}), 60.0, 1e-4) << "10 x probe_cost";
+  EXPECT_NEAR(m.CostAt({3.1, 3.1}), 6.0, 1e-6) << "appearance alone: probe_cost";
+  EXPECT_TRUE(m.IsLethalAt({7.1, 7.1})) << "felt stays lethal";
+  CostMapOptions lethal = priced;
+  lethal.measured_probe_factor = 0.0;
+  EXPECT_TRUE(CostMap::FromWorldModel(wm_, lethal).IsLethalAt({5.1, 5.1})) << "factor 0: lethal";
+  CostMapOptions misuse = priced;
+  misuse.probe_measured = true;
+  EXPECT_THROW(misuse.Validate(), std::exception) << "the factor needs probe_measured false";
+}
+
 // A hit makes the sensed obstacle around it felt, within the radius and only
 // where the world model holds an obstacle; ground and far cells stay as they are.
 TEST_F(WorldModelTest, FeltAroundAHitFlagsOnlyTheSensedObstacleWithinTheRadius) {
