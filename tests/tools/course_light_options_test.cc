@@ -3,7 +3,7 @@
 // the ground the cameras see. The flags override the world's lighting schedule
 // and the vehicle file; results.json records what was in force; shadows and
 // auto exposure change what the robot sees (its output digest), and the same
-// flags give the same digest.
+// flags give the same digest. A recorded log names the exposure in force.
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -14,6 +14,7 @@
 
 #include "tests/support/program_run.h"
 #include "tools/common/atomic_file.h"
+#include "tools/log/robot_log.h"
 
 namespace lagr::tools {
 namespace {
@@ -38,6 +39,7 @@ course:
 struct Course {
   nlohmann::json results;  // results.json
   std::string said;        // what the program printed, for failures
+  std::string out_dir;
 };
 
 // `lagr course WORLD --runs 1 FLAGS` into a folder of its own.
@@ -47,6 +49,7 @@ Course RunWith(const std::string& name, const std::string& flags) {
   const test_support::ProgramRun r = test_support::RunLagr(
       "course '" + dir + "/fence_shadow.yaml' --runs 1 --quiet --no-report --out '" + dir + "/out' " + flags, dir);
   Course c;
+  c.out_dir = dir + "/out";
   c.said = "exit status " + std::to_string(r.exit_status) + "\nstdout:\n" + r.out + "stderr:\n" + r.err;
   EXPECT_EQ(r.exit_status, 0) << c.said;
   if (r.exit_status == 0) c.results = nlohmann::json::parse(ReadFileToString(dir + "/out/results.json"));
@@ -60,13 +63,15 @@ TEST(CourseLightOptionsTest, ShadowsAndExposureOverrideTheFilesAndChangeWhatTheR
   const Course off = RunWith("off", "--shadows off");
   const Course on = RunWith("on", "--shadows on");
   const Course on_again = RunWith("on_again", "--shadows on");
-  const Course exposed = RunWith("auto", "--shadows off --exposure auto");
+  const Course exposed = RunWith("auto", "--shadows off --exposure auto --record");
   ASSERT_FALSE(off.results.is_null() || on.results.is_null() || on_again.results.is_null() || exposed.results.is_null());
 
   EXPECT_FALSE(ShadowsOf(off)) << "--shadows off overrides the world's schedule entry\n" << off.said;
   EXPECT_TRUE(ShadowsOf(on)) << on.said;
   EXPECT_EQ(off.results.at("camera_exposure"), "fixed") << "the vehicle file's";
   EXPECT_EQ(exposed.results.at("camera_exposure"), "auto");
+  EXPECT_EQ(RobotLogReader(exposed.out_dir + "/robot_log.db").RequireMetadata("camera_exposure"), "auto")
+      << "the log records the exposure in force, not the vehicle file's";
   EXPECT_FALSE(ShadowsOf(exposed));
 
   EXPECT_NE(DigestOf(on), DigestOf(off)) << "the fence's shadow in view changes the robot's output";

@@ -160,7 +160,8 @@ CourseRunOutput RunCourse(const CourseRunOptions& options) {
     owned.push_back(std::make_unique<LogRecorder>(
         out_dir + "/robot_log.db",
         LogRecorderSetup{world.name, options.mode, models_digest, task,
-                         ReadFileToString(vehicle_yaml), ReadFileToString(planner_yaml), ideal_depth}));
+                         ReadFileToString(vehicle_yaml), ReadFileToString(planner_yaml), ideal_depth,
+                         sim::ToString(rig.exposure)}));
   }
   if (options.trace) owned.push_back(std::make_unique<TraceWriter>(out_dir + "/trace.csv"));
   if (options.snapshot_period_s > 0.0) {

@@ -11,6 +11,7 @@ LogRecorder::LogRecorder(const std::string& path, const LogRecorderSetup& setup)
   writer_.SetMetadata("vehicle_yaml", setup.vehicle_yaml_text);
   writer_.SetMetadata("planner_yaml", setup.planner_yaml_text);
   writer_.SetMetadata("stereo_mode", setup.ideal_stereo ? "ideal" : "sgbm");
+  writer_.SetMetadata("camera_exposure", setup.camera_exposure);
   writer_.SetMetadata("completed_runs", "0");  // marks a course's log unfinished until it ends (docs/logs.md)
 }
 

@@ -20,6 +20,10 @@ struct LogRecorderSetup {
   std::string vehicle_yaml_text;   // the configuration files' text, as the stack loaded them
   std::string planner_yaml_text;
   bool ideal_stereo = false;
+  // How the simulated cameras made the images (for people: the replay reads
+  // the images, not these): the exposure in force, which `--exposure` may
+  // have changed from what vehicle_yaml_text says.
+  std::string camera_exposure;
 };
 
 class LogRecorder : public CourseObserver {
