@@ -127,7 +127,7 @@ lagr_fuzz_target(world lagr_sim)
 lagr_fuzz_target(config lagr_onboard lagr_vehicle)
 lagr_fuzz_target(memory lagr_perception lagr_planner)
 lagr_fuzz_target(robot_log lagr_log SQLite::SQLite3)
-lagr_fuzz_target(experiment lagr_sweep lagr_onboard)
+lagr_fuzz_target(experiment lagr_sweep lagr_onboard lagr_eval)
 
 # ---- The architecture, enforced by the build --------------------------------
 # No test greps the sources: the build refuses what the architecture forbids.
