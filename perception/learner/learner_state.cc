@@ -11,7 +11,9 @@
 //            side, cell size, centre, clocks, ModelLibrary::Save, cells
 //   u64      FNV-1a 64 checksum of the payload
 // Version 3 (before the texture choice) reads as texture lbp: its bytes are
-// version 4's without the texture byte. A short blob, a wrong magic or
+// version 4's without the texture byte. Version 5 adds each cell's
+// relief_total (u32, after obstacle_total); versions 3 and 4 read it as 0
+// (their cells' points are counted as not relief until seen again). A short blob, a wrong magic or
 // version, a bad checksum, a texture other than the options', or (for
 // LoadState) a grid that does not match the options is a ConfigError naming
 // what is wrong.
@@ -35,7 +37,7 @@ namespace lagr::perception {
 namespace {
 
 constexpr std::array<uint8_t, 8> kMagic = {'L', 'A', 'G', 'R', 'L', 'R', 'N', 0};
-constexpr uint32_t kLearnerStateVersion = 4;  // 2: cells keep sent_felt; 3: failed probes; 4: texture
+constexpr uint32_t kLearnerStateVersion = 5;  // 2: cells keep sent_felt; 3: failed probes; 4: texture; 5: relief_total
 constexpr uint32_t kOldestReadableVersion = 3;
 constexpr std::size_t kHeaderBytes = 8 + 4 + 8;
 
@@ -43,6 +45,7 @@ void PutCell(ByteWriter& w, const LearnerCell& c, TextureFeature texture) {
   PutAppearance(w, c.acc, texture);
   w.Put(c.ground_total);
   w.Put(c.obstacle_total);
+  w.Put(c.relief_total);
   w.Put<int32_t>(c.model_id);
   w.Put(c.experience);
   w.Put(c.experience_probability);
@@ -51,11 +54,15 @@ void PutCell(ByteWriter& w, const LearnerCell& c, TextureFeature texture) {
   w.Put<uint8_t>(c.sent_felt ? 1 : 0);
 }
 
-LearnerCell GetCell(ByteReader& r, TextureFeature texture) {
+LearnerCell GetCell(ByteReader& r, TextureFeature texture, uint32_t version) {
   LearnerCell c;
   c.acc = GetAppearance(r, texture);
   c.ground_total = r.Get<uint32_t>();
   c.obstacle_total = r.Get<uint32_t>();
+  if (version >= 5) {
+    c.relief_total = r.Get<uint32_t>();
+    if (c.relief_total > c.obstacle_total) throw ConfigError("a cell has more relief points than obstacle points");
+  }
   c.model_id = r.Get<int32_t>();
   c.experience = r.Get<CellExperience>();
   if (static_cast<uint8_t>(c.experience) > 2) throw ConfigError("a cell has an unknown experience kind");
@@ -173,7 +180,7 @@ TraversabilityLearner::DecodedState TraversabilityLearner::DecodeState(std::span
     for (uint32_t k = 0; k < count; ++k) {
       const uint32_t s = r.Get<uint32_t>();
       if (s >= slots) fail(fmt::format("cell slot {} outside the grid", s));
-      LearnerCell cell = GetCell(r, texture);
+      LearnerCell cell = GetCell(r, texture, version);
       if (cell.model_id >= library.next_id())
         fail(fmt::format("a cell links to model {}, which never existed", cell.model_id));
       cells.emplace_back(s, std::move(cell));

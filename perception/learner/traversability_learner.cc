@@ -101,8 +101,12 @@ void TraversabilityLearner::BinPoints(const CameraView& view, const FeatureImage
     const std::size_t slot = last_slot;
     LearnerCell& cell = grid_.slot(slot);
     cell.acc.AddLabelled(f[i], label);  // step 2, whatever the point's height
-    if (label == PointLabel::kGround) ++cell.ground_total;
-    else ++cell.obstacle_total;
+    if (label == PointLabel::kGround) {
+      ++cell.ground_total;
+    } else {
+      ++cell.obstacle_total;
+      if (!labels.relief.empty() && labels.relief[i]) ++cell.relief_total;
+    }
     if (!cell.touched) {
       cell.touched = true;
       touched_.push_back(slot);
@@ -219,6 +223,10 @@ std::optional<TraversabilityLearner::CellValue> TraversabilityLearner::ValueOf(c
     return CellValue{cell.experience_probability, EvidenceSource::kDrivenOver, cell.experience_probability >= 0.5f};
   const uint32_t n = cell.ground_total + cell.obstacle_total;
   const double own_p = n > 0 ? static_cast<double>(cell.obstacle_total) / n : 0.0;
+  const bool own_obstacle = n > 0 && !library_.IsTraversable(own_p);
+  // The cell's own points say OBSTACLE, and mostly because of the ground's
+  // shape: an IR ray over the cell says nothing of it (CellEvidence::relief).
+  const bool relief = own_obstacle && 2 * static_cast<uint64_t>(cell.relief_total) > cell.obstacle_total;
   if (cell.model_id >= 0) {
     if (const Model* m = library_.Find(cell.model_id)) {
       const double model_p = m->ObstacleProbability();
@@ -228,15 +236,15 @@ std::optional<TraversabilityLearner::CellValue> TraversabilityLearner::ValueOf(c
       // is not sent as traversable; it keeps its own geometry's value. A model
       // labelled OBSTACLE that experience made traversable (tall grass) still
       // wins: there the cell's labels are the model's, and driving overruled them.
-      if (n > 0 && !library_.IsTraversable(own_p) && library_.IsTraversable(model_p) &&
+      if (own_obstacle && library_.IsTraversable(model_p) &&
           library_.IsTraversable(m->appearance.LabelObstacleProbability()))
-        return CellValue{static_cast<float>(own_p), EvidenceSource::kStereoGeometry};
+        return CellValue{static_cast<float>(own_p), EvidenceSource::kStereoGeometry, false, false, relief};
       return CellValue{static_cast<float>(model_p), EvidenceSource::kLearnedNear, m->ExperienceSaysObstacle(),
-                       n > 0 && !library_.IsTraversable(own_p)};
+                       own_obstacle, relief};
     }
   }
   if (n == 0) return std::nullopt;
-  return CellValue{static_cast<float>(own_p), EvidenceSource::kStereoGeometry};
+  return CellValue{static_cast<float>(own_p), EvidenceSource::kStereoGeometry, false, false, relief};
 }
 
 void TraversabilityLearner::EmitChangedCells(std::vector<CellEvidence>* out) {
@@ -256,11 +264,11 @@ void TraversabilityLearner::EmitChangedCells(std::vector<CellEvidence>* out) {
     cell.sent_probability = value->obstacle_probability;
     cell.sent_source = value->source;
     cell.sent_felt = value->felt;
-    // `measured` rides on the sends the value makes (a change of it alone is
-    // not sent): a send is an observation, so sending more would change the
-    // world model's sums whether or not the planner uses the flag.
+    // `measured` and `relief` ride on the sends the value makes (a change of
+    // them alone is not sent): a send is an observation, so sending more
+    // would change the world model's sums whether or not anything uses the flag.
     out->push_back({grid_.CenterOf(grid_.IndexOfSlot(slot)), value->obstacle_probability, value->source, value->felt,
-                    value->measured});
+                    value->measured, value->relief});
   }
   active_slots_.resize(kept);
 }

@@ -26,7 +26,9 @@
 //      cell's own label ratio (kStereoGeometry) otherwise; each marked felt
 //      when it rests on experience of an obstacle (a press or stall at the
 //      cell, a model whose experience says obstacle), so the planner knows
-//      which obstacles are only sensed;
+//      which obstacles are only sensed; and marked relief when the cell's
+//      own points are an OBSTACLE majority made mostly of relief points (the
+//      ground's shape: a steep face, a drop), which an IR ray cannot see;
 //   §3.2 each pair's whole image is classified by windows; the beyond-stereo
 //      results are appended as kLearnedFar.
 // Values are obstacle probabilities (0 = traversable, 1 = obstacle).
@@ -59,6 +61,7 @@ struct LearnerCell {
   AppearanceHistograms acc;      // since the last match (zeroed when linked)
   uint32_t ground_total = 0;     // the cell's own label counts (never zeroed)
   uint32_t obstacle_total = 0;
+  uint32_t relief_total = 0;     // of obstacle_total, relief OBSTACLE points (ObstacleLabels::relief)
   int model_id = -1;             // linked model (resolve through the library)
   CellExperience experience = CellExperience::kNone;
   float experience_probability = 0.0f;
@@ -142,6 +145,7 @@ class TraversabilityLearner {
     EvidenceSource source;
     bool felt = false;      // CellEvidence::felt
     bool measured = false;  // CellEvidence::measured
+    bool relief = false;    // CellEvidence::relief
   };
   std::optional<CellValue> ValueOf(const LearnerCell& cell) const;
   // What the cell's value said before any hit there: obstacle (>= 1/2).

@@ -17,6 +17,7 @@ void ObstacleDetector::Detect(const RangeImage& range, ObstacleLabels* out) {
   out->width = range.width;
   out->height = range.height;
   out->label.assign(n, PointLabel::kNone);
+  out->relief.assign(n, 0);
   steep_.assign(n, kUnlabelled);
   const float d = static_cast<float>(options_.max_step_m);
   const float slope = static_cast<float>(options_.max_ground_slope);
@@ -37,7 +38,8 @@ void ObstacleDetector::Detect(const RangeImage& range, ObstacleLabels* out) {
       const bool abrupt = dz * dz > slope2 * (dx * dx + dy * dy);
       if (std::fabs(dz) > d && abrupt) {
         out->label[i] = PointLabel::kObstacle;
-        steep_[i] = kSteepObstacle;
+        steep_[i] = dz < 0.0f ? kFallingObstacle : kSteepObstacle;
+        out->relief[i] = dz < 0.0f ? 1 : 0;
       } else {
         out->label[i] = PointLabel::kGround;
         if (!abrupt) ref = p, steep_[i] = kGentle;
@@ -49,23 +51,33 @@ void ObstacleDetector::Detect(const RangeImage& range, ObstacleLabels* out) {
   // but not reachable along a drivable slope) that lead, without gentle ground
   // between, up to OBSTACLE pixels belong to the same surface patch. Walking
   // each column top-down (the scan reversed), they become OBSTACLE. A step
-  // lower than d never reaches an OBSTACLE pixel and stays GROUND.
+  // lower than d never reaches an OBSTACLE pixel and stays GROUND. The foot
+  // of a falling run (a drop's bank leading down to its bed) is relief too.
   in_obstacle_.assign(range.width, 0);
   for (int v = 0; v < range.height; ++v) {
     for (int u = 0; u < range.width; ++u) {
       const std::size_t i = range.index(u, v);
       switch (steep_[i]) {
-        case kSteepObstacle: in_obstacle_[u] = 1; break;
+        case kSteepObstacle:
+        case kFallingObstacle: in_obstacle_[u] = steep_[i]; break;
         case kGentle: in_obstacle_[u] = 0; break;
         case kSteepGround:
-          if (in_obstacle_[u]) out->label[i] = PointLabel::kObstacle;
+          if (in_obstacle_[u]) {
+            out->label[i] = PointLabel::kObstacle;
+            out->relief[i] = in_obstacle_[u] == kFallingObstacle ? 1 : 0;
+          }
           break;
         default: break;
       }
     }
   }
+  // The markers turn GROUND to OBSTACLE only: what they turned is relief.
+  before_markers_ = out->label;
   last_steep_pixels_ = steep_marker_.Mark(range, &out->label);
   last_drop_lips_ = options_.detect_drops ? drop_marker_.Mark(range, &out->label) : 0;
+  if (last_steep_pixels_ > 0 || last_drop_lips_ > 0)
+    for (std::size_t i = 0; i < n; ++i)
+      if (before_markers_[i] != out->label[i]) out->relief[i] = 1;
 }
 
 }  // namespace lagr::perception

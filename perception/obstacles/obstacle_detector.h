@@ -22,6 +22,14 @@
 // above cannot see a hazard: smooth faces steeper than max_climb_slope_deg
 // (steep_ground_marker.h) and, with detect_drops (off by default), the lips
 // of drops (drop_lip_marker.h).
+// Each OBSTACLE pixel also records whether it is a relief obstacle
+// (ObstacleLabels::relief): one the ground's own shape makes, not something
+// standing on it. Those are the markers' pixels and the column test's points
+// lying more than d below the ground reference (a drop's bed or far bank), with
+// the foot of such a run; points rising above the reference are not, since
+// grass, brush and solids rise too. A horizontal IR ranger above the ground
+// cannot see a relief obstacle, so the world model keeps its clear rays off
+// cells whose obstacle points are mostly relief (planner/world_model/world_model.h).
 #pragma once
 
 #include <vector>
@@ -41,8 +49,11 @@ struct ObstacleLabels {
   int width = 0;
   int height = 0;
   std::vector<PointLabel> label;  // row-major, rows top-down, like the RangeImage
+  // Per pixel, 1 where the label is a relief OBSTACLE (see the file comment).
+  std::vector<uint8_t> relief;
 
   PointLabel at(int u, int v) const { return label[static_cast<std::size_t>(v) * width + u]; }
+  bool relief_at(int u, int v) const { return relief[static_cast<std::size_t>(v) * width + u] != 0; }
   int Count(PointLabel l) const;
 };
 
@@ -67,10 +78,12 @@ class ObstacleDetector {
   const PerceptionOptions options_;
   const double front_wheel_contact_x_m_;
   // Scratch, reused across frames.
-  enum : uint8_t { kUnlabelled = 0, kGentle = 1, kSteepGround = 2, kSteepObstacle = 3 };
+  // kFallingObstacle: an OBSTACLE more than d below the reference.
+  enum : uint8_t { kUnlabelled = 0, kGentle = 1, kSteepGround = 2, kSteepObstacle = 3, kFallingObstacle = 4 };
   std::vector<Eigen::Vector3f> refs_;  // per-column ground reference
   std::vector<uint8_t> steep_;         // per pixel, how it was labelled
-  std::vector<uint8_t> in_obstacle_;   // per column, during the second pass
+  std::vector<uint8_t> in_obstacle_;   // per column, during the second pass: 0, or the obstacle's kind
+  std::vector<PointLabel> before_markers_;  // the labels the markers were given
   SteepGroundMarker steep_marker_;
   DropLipMarker drop_marker_;
   int last_steep_pixels_ = 0;

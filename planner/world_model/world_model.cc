@@ -129,9 +129,10 @@ int WorldModel::AddEvidence(const TraversabilityEvidence& evidence,
         if (near) {
           const bool measured = e.source == EvidenceSource::kStereoGeometry ? e.obstacle_probability >= 0.5f : e.measured;
           flags = measured ? (flags | kMeasuredFlag) : (flags & static_cast<uint8_t>(~kMeasuredFlag));
+          flags = e.relief ? (flags | kReliefFlag) : (flags & static_cast<uint8_t>(~kReliefFlag));
         }
-        // A change of kMeasuredFlag alone arrives with a value change (it rides
-        // on the learner's sends), so only kFeltFlag's counts here.
+        // A change of kMeasuredFlag or kReliefFlag alone arrives with a value
+        // change (they ride on the learner's sends), so only kFeltFlag's counts here.
         felt_changed = ((flags ^ before) & kFeltFlag) != 0;
         if (felt_changed) ++revision_;
       }
@@ -207,7 +208,11 @@ int WorldModel::AddInfraredRay(const Eigen::Vector2d& sensor_W_m, double yaw_rad
     const auto c = geometry_.CellOf(sensor_W_m + d * dir);
     if (!c || (last && *c == *last) || (hit_cell && *c == *hit_cell)) continue;
     last = c;
-    changed += Observe(geometry_.Flat(c->ix, c->iy), 0.0f, w) ? 1 : 0;
+    const int64_t flat = geometry_.Flat(c->ix, c->iy);
+    // The ray passes over a relief obstacle (the foot of a steep face, a
+    // drop): its clear says nothing of the ground below it.
+    if (flags_[flat] & kReliefFlag) continue;
+    changed += Observe(flat, 0.0f, w) ? 1 : 0;
   }
   if (hit_cell) changed += Observe(geometry_.Flat(hit_cell->ix, hit_cell->iy), 1.0f, w) ? 1 : 0;
   return changed;

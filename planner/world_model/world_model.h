@@ -53,6 +53,19 @@
 // Near evidence also marks whether the cell's own stereo points said obstacle
 // (kMeasuredFlag), so that the cost map may be told to probe only what the
 // learner's appearance alone suggests (cost_map.probe_measured).
+//
+// IR rays. A return clears the cells along the ray (p = 0, weight
+// infrared_weight each) and marks the cell it ends in (p = 1). The ranger is
+// low and horizontal: its clear says the air at its height is empty, which
+// speaks for grass it sees through (the simulated rangers do not see passable
+// grass, and those clears are part of what lets the map forget it) but not
+// for ground below it: the foot of a face too steep to climb, the bed and
+// banks of a ditch. So near evidence marks relief cells (kReliefFlag, from
+// CellEvidence::relief: the cell's own stereo obstacle points are mostly the
+// ground's shape, perception/obstacles/obstacle_detector.h), and a clear ray
+// leaves a relief cell's evidence as it is; it still marks the cell it ends
+// in. The flag follows the latest near send of the cell, like kMeasuredFlag;
+// it is not a change by itself (it rides on sends the value makes).
 #pragma once
 
 #include <cstdint>
@@ -81,6 +94,9 @@ class WorldModel {
   // The latest near evidence of the cell said obstacle from its own stereo
   // points (kStereoGeometry at obstacle odds, or CellEvidence::measured).
   static constexpr uint8_t kMeasuredFlag = 8;
+  // The latest near evidence of the cell said obstacle mostly because of the
+  // ground's shape (CellEvidence::relief): clear IR rays leave the cell alone.
+  static constexpr uint8_t kReliefFlag = 16;
 
   WorldModel(const WorldModelOptions& options, const GridGeometry& geometry);
   // The grid of a course: the start/goal box plus options.margin_m on every side.
@@ -110,8 +126,9 @@ class WorldModel {
   // its probability as it is. The obstacle stereo saw around the point the
   // vehicle felt is taken to be the one it felt. Returns the cells flagged.
   int MarkFeltAround(const Eigen::Vector2d& p_W_m, double radius_m, double min_obstacle_probability);
-  // An IR return: the ray from the sensor is clear up to range, and an obstacle
-  // at range when it is under max_range. Returns the cells changed.
+  // An IR return: the ray from the sensor is clear up to range (except over
+  // cells flagged kReliefFlag, left as they are), and an obstacle at range
+  // when it is under max_range. Returns the cells changed.
   int AddInfraredRay(const Eigen::Vector2d& sensor_W_m, double yaw_rad, double range_m, double max_range_m);
 
   // Fused obstacle probability; nullopt for a cell never observed.
@@ -124,6 +141,8 @@ class WorldModel {
   // The cell's near evidence rests on an obstacle stereo measured there
   // (kMeasuredFlag), not on its appearance alone. Cheap.
   bool ObstacleIsMeasured(int ix, int iy) const { return (Flags(ix, iy) & kMeasuredFlag) != 0; }
+  // The cell's near evidence is a relief obstacle (kReliefFlag). Cheap.
+  bool ObstacleIsRelief(int ix, int iy) const { return (Flags(ix, iy) & kReliefFlag) != 0; }
   // W + E_w: all near evidence of the cell.
   float Weight(int ix, int iy) const {
     const int64_t f = geometry_.Flat(ix, iy);

@@ -1,5 +1,9 @@
 #include "perception/obstacles/obstacle_detector.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "tests/perception/learner_test_helpers.h"
@@ -143,6 +147,68 @@ TEST_F(ObstacleDetectorTest, AVerticalFaceIsObstacleFromItsFootAndAGentleSlopeOf
   const RangeImage low = RisingSurface(0.15, 0.0, ground_rows, surface_rows, columns);
   detector_.Detect(low, &labels_);
   EXPECT_EQ(count(low, true, PointLabel::kObstacle), 0);
+}
+
+// Hand-made columns, all alike, of points (x, z) in V, bottom-up (near to far).
+RangeImage Columns(const std::vector<Eigen::Vector2f>& profile, int columns = 40) {
+  RangeImage r;
+  r.width = columns;
+  r.height = static_cast<int>(profile.size());
+  const std::size_t n = static_cast<std::size_t>(r.width) * r.height;
+  r.points_V.resize(n);
+  r.points_W.resize(n);
+  r.state.assign(n, RangeState::kNear);
+  r.range_m.assign(n, 3.0f);
+  for (int k = 0; k < r.height; ++k)
+    for (int u = 0; u < r.width; ++u) {
+      const std::size_t i = r.index(u, r.height - 1 - k);
+      r.points_V[i] = r.points_W[i] = Eigen::Vector3f(profile[k].x(), 0.05f * u, profile[k].y());
+    }
+  return r;
+}
+
+// Relief obstacles (ObstacleLabels::relief) are the ground's shape: what lies
+// more than d below the ground reference (a ditch's bed seen from its lip) and
+// what the steep-face marker turns; what rises above the ground (grass, a box,
+// a wall) is not, and ground is never relief.
+TEST(ObstacleDetectorReliefTest, PointsBelowTheGroundAndSteepFacesAreReliefRisingObstaclesAreNot) {
+  ObstacleDetector detector{PerceptionOptions{}, RobotDescription{}};
+  ObstacleLabels labels;
+  const auto tally = [&](const RangeImage& r, float lo_x, float hi_x) {
+    std::array<int, 3> t{0, 0, 0};  // ground, obstacle, relief obstacle
+    for (std::size_t i = 0; i < labels.label.size(); ++i) {
+      const float x = r.points_V[i].x();
+      if (x < lo_x || x >= hi_x) continue;
+      if (labels.label[i] == PointLabel::kGround) {
+        EXPECT_EQ(labels.relief[i], 0) << "ground is never relief";
+      }
+      t[0] += labels.label[i] == PointLabel::kGround;
+      t[1] += labels.label[i] == PointLabel::kObstacle;
+      t[2] += labels.label[i] == PointLabel::kObstacle && labels.relief[i] != 0;
+    }
+    return t;
+  };
+  std::vector<Eigen::Vector2f> ditch, wall, face;
+  for (float x = 0.8f; x < 3.0f; x += 0.02f) ditch.emplace_back(x, 0.0f), wall.emplace_back(x, 0.0f);
+  for (float x = 3.2f; x < 4.0f; x += 0.02f) ditch.emplace_back(x, -1.0f), wall.emplace_back(x, 1.0f);
+  const RangeImage d = Columns(ditch);
+  detector.Detect(d, &labels);
+  auto t = tally(d, 3.1f, 9.0f);
+  EXPECT_GT(t[1], 0);
+  EXPECT_EQ(t[2], t[1]) << "the bed, 1 m below the lip";
+  const RangeImage w = Columns(wall);
+  detector.Detect(w, &labels);
+  t = tally(w, 3.1f, 9.0f);
+  EXPECT_GT(t[1], 0);
+  EXPECT_EQ(t[2], 0) << "a wall rising 1 m";
+  // A 26-degree face, gentle enough for the column scan (0.49 rise over run)
+  // but too steep to climb: only the marker finds it, and its points are relief.
+  for (float x = 0.8f; x < 5.0f; x += 0.02f) face.emplace_back(x, std::max(0.0f, x - 2.0f) * std::tan(0.4538f));
+  RangeImage f = Columns(face, 61);
+  detector.Detect(f, &labels);
+  t = tally(f, 2.6f, 9.0f);
+  EXPECT_GT(t[1], 0);
+  EXPECT_EQ(t[2], t[1]) << t[1] << " OBSTACLE pixels on the face";
 }
 
 }  // namespace

@@ -150,6 +150,49 @@ TEST_F(TraversabilityLearnerTest, AModelsValueIsMeasuredWhereTheCellsOwnPointsSa
   EXPECT_FALSE(c2->measured);
 }
 
+// A cell whose own OBSTACLE points lie more than d below the ground (a drop's
+// bed seen from its lip) is sent relief; one whose obstacle points rise above
+// it (grass, a wall) is not. The mark follows the cell's own points: once
+// rising points are the majority of its obstacle points it is no longer relief.
+TEST_F(TraversabilityLearnerTest, ACellOfPointsBelowTheGroundIsSentAsRelief) {
+  auto drop = CellFrame(kCell, 0, 600);
+  for (std::size_t i = 0; i < drop.range.points_V.size(); ++i)
+    if (drop.range.state[i] == RangeState::kNear) drop.range.points_V[i].z() = -1.0f;
+  const auto e1 = Step(learner_, drop, StateAt(0.0));
+  ASSERT_GT(learner_.last_labels()[0].Count(PointLabel::kObstacle), 0);
+  const CellEvidence* c1 = EvidenceAt(e1, kCell);
+  ASSERT_NE(c1, nullptr);
+  EXPECT_GE(c1->obstacle_probability, 0.5f);
+  EXPECT_TRUE(c1->relief) << "600 of 600 obstacle points below the ground";
+  EXPECT_TRUE(c1->measured);
+  EXPECT_EQ(CellAt(kCell).relief_total, 600u);
+
+  const Eigen::Vector2d wall(3.0, 0.0);
+  const auto e2 = Step(learner_, CellFrame(wall, 0, 600, {200, 180, 90}, 2), StateAt(0.1));
+  const CellEvidence* c2 = EvidenceAt(e2, wall);
+  ASSERT_NE(c2, nullptr);
+  EXPECT_GE(c2->obstacle_probability, 0.5f);
+  EXPECT_FALSE(c2->relief) << "obstacle points rising above the ground";
+
+  Step(learner_, CellFrame(kCell, 0, 700), StateAt(0.2));
+  EXPECT_EQ(CellAt(kCell).relief_total, 600u);
+  const auto value = learner_.ValueOf(CellAt(kCell));
+  ASSERT_TRUE(value.has_value());
+  EXPECT_FALSE(value->relief) << "600 relief points of 1300 obstacle points";
+}
+
+// The relief count is part of the saved state (version 5).
+TEST_F(TraversabilityLearnerTest, TheReliefCountRoundTrips) {
+  auto drop = CellFrame(kCell, 100, 300);
+  for (std::size_t i = 0; i < drop.range.points_V.size(); ++i)
+    if (drop.range.points_V[i].z() > 0.5f) drop.range.points_V[i].z() = -1.0f;
+  Step(learner_, drop, StateAt(0.0));
+  ASSERT_EQ(CellAt(kCell).relief_total, 300u);
+  TraversabilityLearner restored{PerceptionOptions{}, RobotDescription{}};
+  restored.LoadState(learner_.SaveState());
+  EXPECT_EQ(restored.grid().at(*restored.grid().Find(kCell)).relief_total, 300u);
+}
+
 // ... but a model labelled OBSTACLE that driving made traversable (tall grass)
 // wins over the OBSTACLE labels of its cells: they are the model's own labels,
 // which experience overruled.
@@ -541,25 +584,62 @@ TEST_F(TraversabilityLearnerTest, TheRiu2TextureLearnsItsHistogramsAndItsStatesS
   }
 }
 
-TEST_F(TraversabilityLearnerTest, AVersion3StateReadsAsThePapersTexture) {
-  Step(learner_, CellFrame(kCell, 600, 0), StateAt(0.0));
-  const std::vector<uint8_t> v4 = learner_.SaveState();
-  // Version 3 is version 4 without the texture byte that opens the payload.
+// `learner`'s state in an older format, for a state whose cells hold no relief
+// points (so the older bytes mean the same): version 4 is version 5 without
+// each cell's relief count (a u32, 19 bytes before the end of the cell's
+// record, whose size is the same for every cell); version 3 is version 4
+// without the texture byte that opens the payload.
+std::vector<uint8_t> OldState(const TraversabilityLearner& learner, uint32_t version) {
+  const std::vector<uint8_t> v5 = learner.SaveState();
+  std::size_t cells = 0;
+  for (std::size_t s = 0; s < learner.grid().size(); ++s) {
+    const LearnerCell& c = learner.grid().slot(s);
+    EXPECT_EQ(c.relief_total, 0u);
+    cells += c.has_data() || !c.acc.empty();
+  }
+  EXPECT_GT(cells, 0u);
+  TraversabilityLearner bare{learner.options(), learner.robot()};
+  bare.LoadState(v5);
+  bare.ForgetMap();
+  const std::size_t record = (v5.size() - bare.SaveState().size()) / cells;  // slot and cell
   constexpr std::size_t kPayload = 8 + 4 + 8;
-  ASSERT_EQ(v4[kPayload], 0) << "texture lbp";
-  const std::vector<uint8_t> payload(v4.begin() + kPayload + 1, v4.end() - 8);
+  const std::size_t end = v5.size() - 8, first_cell = end - cells * record;
+  std::vector<uint8_t> payload(v5.begin() + kPayload + (version < 4 ? 1 : 0), v5.begin() + first_cell);
+  for (std::size_t at = first_cell; at < end; at += record) {
+    payload.insert(payload.end(), v5.begin() + at, v5.begin() + at + record - 19);
+    payload.insert(payload.end(), v5.begin() + at + record - 15, v5.begin() + at + record);
+  }
   ByteWriter w;
-  for (int k = 0; k < 8; ++k) w.Put(v4[k]);
-  w.Put<uint32_t>(3);
+  for (int k = 0; k < 8; ++k) w.Put(v5[k]);
+  w.Put<uint32_t>(version);
   w.PutBytes(payload);
   w.Put(Fnv1a64::Of(payload));
+  return w.TakeBytes();
+}
+
+TEST_F(TraversabilityLearnerTest, AVersion3StateReadsAsThePapersTexture) {
+  Step(learner_, CellFrame(kCell, 600, 0), StateAt(0.0));
+  const std::vector<uint8_t> v5 = learner_.SaveState();
+  ASSERT_EQ(v5[8 + 4 + 8], 0) << "texture lbp";
+  const std::vector<uint8_t> v3 = OldState(learner_, 3);
   TraversabilityLearner old{PerceptionOptions{}, RobotDescription{}};
-  old.LoadState(w.bytes());
-  EXPECT_EQ(old.SaveState(), v4);
+  old.LoadState(v3);
+  EXPECT_EQ(old.SaveState(), v5);
   PerceptionOptions riu2;
   riu2.texture = TextureFeature::kLbpRiu2Multiscale;
   TraversabilityLearner other{riu2, RobotDescription{}};
-  EXPECT_THROW(other.LoadState(w.bytes()), ConfigError) << "a version-3 state has the paper's texture";
+  EXPECT_THROW(other.LoadState(v3), ConfigError) << "a version-3 state has the paper's texture";
+}
+
+// A version-4 state (before the relief count) loads, its cells with no relief points.
+TEST_F(TraversabilityLearnerTest, AVersion4StateReadsWithoutReliefPoints) {
+  Step(learner_, CellFrame(kCell, 600, 0), StateAt(0.0));
+  Step(learner_, CellFrame(Eigen::Vector2d(3.0, 0.0), 0, 600, {200, 180, 90}, 2), StateAt(0.1));
+  const std::vector<uint8_t> v4 = OldState(learner_, 4);
+  ASSERT_EQ(v4[8], 4);
+  TraversabilityLearner old{PerceptionOptions{}, RobotDescription{}};
+  old.LoadState(v4);
+  EXPECT_EQ(old.SaveState(), learner_.SaveState());
 }
 
 TEST_F(TraversabilityLearnerTest, ForgetMapClearsEveryCellAndKeepsTheModels) {

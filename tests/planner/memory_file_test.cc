@@ -21,6 +21,11 @@ class MemoryFileTest : public ::testing::Test {
     memory_.world_model->MarkHit({4.0, 4.0}, EvidenceSource::kBumper);
     memory_.world_model->SetEstimate({3.0, 1.0}, 0.8f, EvidenceSource::kLearnedNear);  // the estimate layer too
     memory_.world_model->MarkDrivenOver({0.0, 0.0}, 0.3, 1.2, 0.7);
+    TraversabilityEvidence relief;  // the relief mark (WorldModel::kReliefFlag) too
+    relief.cell_estimates = true;
+    relief.cells = {{{6.0, 3.0}, 1.0f, EvidenceSource::kStereoGeometry}};
+    relief.cells[0].relief = true;
+    memory_.world_model->AddEvidence(relief);
     memory_.driven_paths = {Path{{{0, 0}, {1.5, 0.25}, {3.0, 1.0 / 3.0}}}, Path{{{0, 0}, {2, 2}}}};
     memory_.sections["learner/models"] = std::string("\x00\x01\xffmodels", 9);
     file_ = (std::filesystem::temp_directory_path() / "lagr_planner_memory_test.mem").string();
@@ -48,6 +53,8 @@ TEST_F(MemoryFileTest, RoundTripsExactly) {
   EXPECT_EQ(back.driven_paths, memory_.driven_paths);
   EXPECT_EQ(back.sections, memory_.sections);
   EXPECT_EQ(EncodeMemory(back), EncodeMemory(memory_)) << "re-encoding must give the same bytes";
+  const auto c = back.world_model->geometry().CellOf({6.0, 3.0});
+  EXPECT_TRUE(back.world_model->ObstacleIsRelief(c->ix, c->iy));
 }
 
 TEST_F(MemoryFileTest, TruncatedFileIsAClearError) {

@@ -126,6 +126,75 @@ TEST_F(WorldModelTest, StereoBeyondRangeIsIgnoredAndIrMarksItsReturn) {
   EXPECT_FLOAT_EQ(P(3.5, 3.1), 0.0f);
 }
 
+// A clear IR ray clears a cell stereo called an obstacle (grass the ranger
+// sees through) but leaves a relief cell (a face's foot, a ditch: ground
+// below the ray) as it is; a ray ending in a relief cell still marks it.
+TEST_F(WorldModelTest, ClearIrRaysClearGrassButLeaveReliefCells) {
+  TraversabilityEvidence e;
+  e.cell_estimates = true;  // the learner's cells
+  CellEvidence grass{{3.5, 3.1}, 1.0f, EvidenceSource::kStereoGeometry};
+  CellEvidence foot{{3.5, 5.1}, 1.0f, EvidenceSource::kStereoGeometry};
+  foot.relief = true;
+  CellEvidence bank{{3.5, 7.1}, 0.9f, EvidenceSource::kLearnedNear, /*felt=*/false, /*measured=*/true};
+  bank.relief = true;
+  e.cells = {grass, foot, bank};
+  EXPECT_EQ(wm_.AddEvidence(e), 3);
+  const auto relief = [&](double x, double y) {
+    const auto c = wm_.geometry().CellOf({x, y});
+    return wm_.ObstacleIsRelief(c->ix, c->iy);
+  };
+  EXPECT_FALSE(relief(3.5, 3.1));
+  EXPECT_TRUE(relief(3.5, 5.1));
+  EXPECT_TRUE(relief(3.5, 7.1));
+  for (int k = 0; k < 40; ++k)
+    for (double y : {3.1, 5.1, 7.1}) wm_.AddInfraredRay({3.0, y}, 0.0, 1.0, 1.0);  // clear to 1 m
+  EXPECT_LT(P(3.5, 3.1), 0.05f) << "the rays cleared the grass";
+  EXPECT_FLOAT_EQ(P(3.5, 5.1), 1.0f) << "the rays passed over the foot of a face";
+  EXPECT_FLOAT_EQ(P(3.5, 7.1), 0.9f) << "the rays passed over a bank";
+  EXPECT_FLOAT_EQ(P(3.2, 5.1), 0.0f) << "cells the rays cross with no relief are cleared";
+  wm_.AddInfraredRay({3.0, 5.1}, 0.0, 0.5, 1.0);
+  EXPECT_FLOAT_EQ(P(3.5, 5.1), 1.0f) << "a return in a relief cell still marks it";
+}
+
+// The relief mark follows the cell's latest near send: a later send without
+// it clears it (and the rays clear the cell again); a send of the same value
+// that only changes the mark is no change; far evidence leaves it.
+TEST_F(WorldModelTest, TheReliefMarkIsSetAndClearedByLaterSends) {
+  TraversabilityEvidence e;
+  e.cell_estimates = true;
+  CellEvidence foot{{3.5, 5.1}, 1.0f, EvidenceSource::kStereoGeometry};
+  foot.relief = true;
+  e.cells = {foot};
+  wm_.AddEvidence(e);
+  const auto c = wm_.geometry().CellOf({3.5, 5.1});
+  ASSERT_TRUE(wm_.ObstacleIsRelief(c->ix, c->iy));
+  EXPECT_EQ(wm_.Flags(c->ix, c->iy), WorldModel::kMeasuredFlag | WorldModel::kReliefFlag);
+
+  TraversabilityEvidence far;
+  CellEvidence f{{3.5, 5.1}, 0.0f, EvidenceSource::kLearnedFar};
+  far.cells = {f};
+  wm_.AddEvidence(far);
+  EXPECT_TRUE(wm_.ObstacleIsRelief(c->ix, c->iy)) << "far evidence says nothing of the cell's own points";
+
+  const uint64_t revision = wm_.revision();
+  e.cells[0].relief = false;
+  EXPECT_EQ(wm_.AddEvidence(e), 0) << "the same value: the mark alone is no change";
+  EXPECT_EQ(wm_.revision(), revision);
+  EXPECT_FALSE(wm_.ObstacleIsRelief(c->ix, c->iy));
+  for (int k = 0; k < 40; ++k) wm_.AddInfraredRay({3.0, 5.1}, 0.0, 1.0, 1.0);
+  EXPECT_LT(P(3.5, 5.1), 0.05f) << "no longer relief: the rays clear it";
+
+  e.cells[0].relief = true;
+  e.cells[0].obstacle_probability = 0.8f;
+  EXPECT_EQ(wm_.AddEvidence(e), 1);
+  EXPECT_TRUE(wm_.ObstacleIsRelief(c->ix, c->iy));
+  TraversabilityEvidence grass;
+  grass.cell_estimates = true;
+  grass.cells = {{{3.5, 5.1}, 0.9f, EvidenceSource::kLearnedNear}};
+  wm_.AddEvidence(grass);
+  EXPECT_FALSE(wm_.ObstacleIsRelief(c->ix, c->iy)) << "a model's value without the mark clears it";
+}
+
 TEST_F(WorldModelTest, CostMapUsesLethalThresholdAndOptimisticUnknown) {
   Observe(5.1, 5.1, 0.9f, EvidenceSource::kStereoGeometry);
   Observe(3.1, 3.1, 0.5f, EvidenceSource::kStereoGeometry);

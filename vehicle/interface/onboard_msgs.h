@@ -40,6 +40,13 @@ struct CellEvidence {
   // measured by its source.) Learn mode's planner may be told to probe only
   // what is not measured (cost_map.probe_measured).
   bool measured = false;
+  // Near evidence (kStereoGeometry or kLearnedNear) of a cell whose own stereo
+  // points are an OBSTACLE majority made mostly of relief points: the
+  // ground's shape (a face too steep to climb, a drop below the vehicle's
+  // ground), not something standing on it (perception/obstacles/obstacle_detector.h).
+  // A horizontal IR ranger above the ground cannot see such an obstacle, so
+  // the world model does not let its clear rays erase the cell.
+  bool relief = false;
 };
 
 // One frame's worth of changed cells (§3.1 step 5: only changed cells are sent).
