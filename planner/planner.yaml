@@ -32,6 +32,7 @@ planner:
     probe_crossing_cost_m: 0.0
     probe_measured: true
     measured_probe_factor: 0.0
+    probe_relief: true
   ompl:
     planner: bitstar
     budget_iterations: 5000

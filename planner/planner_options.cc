@@ -74,6 +74,9 @@ const Settings<CostMapOptions>& CostMapOptions::Declaration() {
     s.Field("measured_probe_factor", &O::measured_probe_factor, nonneg, "",
             "with `probe_measured` false: a sensed-only obstacle whose cell's own stereo points say obstacle costs "
             "this times `probe_cost` and is probed only when every other way is dearer; 0: lethal");
+    s.Field("probe_relief", &O::probe_relief,
+            "with `probe_cost` > 0: probe a sensed-only obstacle whose cell's own stereo points are mostly relief "
+            "(a face too steep to climb, a drop: the world model's relief mark); false: such an obstacle is lethal");
     s.Retired("vehicle_length_m", "the footprint is the robot's: body.length_m of the vehicle file");
     s.Retired("vehicle_width_m", "the footprint is the robot's: body.width_m of the vehicle file");
     s.Rules([](const O& o, const SettingsRules& r) {

@@ -93,6 +93,12 @@ struct CostMapOptions {
   // dearer still (a wall is not worth a probe beside an open way; the
   // learner's own false obstacles that close every way are). 0: lethal.
   double measured_probe_factor = 0.0;
+  // With probing, whether a sensed-only relief obstacle (WorldModel::
+  // ObstacleIsRelief: a face too steep to climb, a drop, by the cell's own
+  // stereo points) is probed too. false: it is lethal. A probe finds out
+  // whether what looks like an obstacle is passable; a bumper never feels a
+  // drop, and driving onto a steep face or over a bank tips the vehicle.
+  bool probe_relief = true;
 
   void Validate() const;
   static const Settings<CostMapOptions>& Declaration();

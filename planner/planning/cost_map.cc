@@ -138,7 +138,8 @@ CostMap CostMap::FromWorldModel(const WorldModel& wm, const CostMapOptions& opti
         unknown[f] = 1;
       } else if (*p >= options.lethal_probability && !sensed.empty() && !wm.ObstacleIsFelt(ix, iy) &&
                  (options.probe_measured || options.measured_probe_factor > 0.0 ||
-                  !wm.ObstacleIsMeasured(ix, iy))) {
+                  !wm.ObstacleIsMeasured(ix, iy)) &&
+                 (options.probe_relief || !wm.ObstacleIsRelief(ix, iy))) {
         const bool priced = !options.probe_measured && wm.ObstacleIsMeasured(ix, iy);
         raw[f] = static_cast<float>(options.probe_cost * (priced ? options.measured_probe_factor : 1.0));
         sensed[f] = 1;

@@ -195,6 +195,28 @@ TEST_F(WorldModelTest, TheReliefMarkIsSetAndClearedByLaterSends) {
   EXPECT_FALSE(wm_.ObstacleIsRelief(c->ix, c->iy)) << "a model's value without the mark clears it";
 }
 
+// probe_relief false: a sensed-only relief obstacle (a face, a drop) is
+// lethal; a sensed-only obstacle without the mark is still probed. As
+// shipped (true) both are probed.
+TEST_F(WorldModelTest, WithoutProbingReliefReliefObstaclesAreLethal) {
+  CostMapOptions learn;
+  learn.probe_cost = 6.0;
+  CostMapOptions no_relief = learn;
+  no_relief.probe_relief = false;
+  TraversabilityEvidence e;
+  e.cell_estimates = true;
+  CellEvidence bank{{3.1, 3.1}, 1.0f, EvidenceSource::kStereoGeometry};
+  bank.relief = true;
+  e.cells = {bank, {{7.1, 7.1}, 1.0f, EvidenceSource::kStereoGeometry}};
+  wm_.AddEvidence(e);
+  const CostMap m = CostMap::FromWorldModel(wm_, learn);
+  EXPECT_NEAR(m.CostAt({3.1, 3.1}), 6.0, 1e-6);
+  EXPECT_NEAR(m.CostAt({7.1, 7.1}), 6.0, 1e-6);
+  const CostMap r = CostMap::FromWorldModel(wm_, no_relief);
+  EXPECT_TRUE(r.IsLethalAt({3.1, 3.1})) << "a drop is not probed";
+  EXPECT_NEAR(r.CostAt({7.1, 7.1}), 6.0, 1e-6) << "grass still is";
+}
+
 TEST_F(WorldModelTest, CostMapUsesLethalThresholdAndOptimisticUnknown) {
   Observe(5.1, 5.1, 0.9f, EvidenceSource::kStereoGeometry);
   Observe(3.1, 3.1, 0.5f, EvidenceSource::kStereoGeometry);
