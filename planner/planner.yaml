@@ -12,6 +12,7 @@ planner:
     estimate_weight_scale: 1.0
     learned_far_max_probability: 0.6
     infrared_weight: 1.0
+    infrared_clears_relief: true
     driven_weight: 4.0
     bumper_weight: 40.0
     stall_weight: 40.0

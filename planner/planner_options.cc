@@ -21,6 +21,9 @@ const Settings<WorldModelOptions>& WorldModelOptions::Declaration() {
             "far evidence alone never exceeds this (keep it under `lethal_probability`: far classification raises "
             "cost, never blocks)");
     s.Field("infrared_weight", &O::infrared_weight, pos, "", "IR ray cells");
+    s.Field("infrared_clears_relief", &O::infrared_clears_relief,
+            "a clear IR ray clears relief cells too (a steep face's foot, a drop's bank and bed: ground below the "
+            "ray); false: it leaves them as they are");
     s.Field("driven_weight", &O::driven_weight, pos, "", "a footprint pass");
     s.Field("bumper_weight", &O::bumper_weight, pos, "", "a bumper hit");
     s.Field("stall_weight", &O::stall_weight, pos, "", "a stall or stuck event");

@@ -30,6 +30,11 @@ struct WorldModelOptions {
   // (below cost_map.lethal_probability: far classification raises cost, never blocks).
   double learned_far_max_probability = 0.6;
   double infrared_weight = 1.0;
+  // Whether a clear IR ray clears a relief cell too (kReliefFlag: the foot of
+  // a steep face, a drop's bank and bed, ground below the ray). false keeps the
+  // rays off them: the map then holds more of the faces and drops, but on
+  // `ford` the vehicle tipped more often (docs/planner.md, IR rays and relief).
+  bool infrared_clears_relief = true;
   double driven_weight = 4.0;
   double bumper_weight = 40.0;
   double stall_weight = 40.0;

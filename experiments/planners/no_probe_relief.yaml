@@ -1,7 +1,9 @@
-# The shipped planner file (planner/planner.yaml) with one change: a
-# sensed-only relief obstacle (a face too steep to climb, a drop, by the
-# cell's own stereo points: the world model's relief mark) is lethal, not
-# probed (cost_map.probe_relief false; docs/planner.md).
+# The shipped planner file (planner/planner.yaml) with two changes: clear IR
+# rays leave relief cells as they are (world_model.infrared_clears_relief
+# false), and a sensed-only relief obstacle (a face too steep to climb, a
+# drop, by the cell's own stereo points: the world model's relief mark) is
+# lethal, not probed (cost_map.probe_relief false; docs/planner.md). Used by
+# experiments/relief_ir.yaml.
 planner:
   world_model:
     resolution_m: 0.2
@@ -12,6 +14,7 @@ planner:
     estimate_weight_scale: 1.0
     learned_far_max_probability: 0.6
     infrared_weight: 1.0
+    infrared_clears_relief: false
     driven_weight: 4.0
     bumper_weight: 40.0
     stall_weight: 40.0

@@ -210,8 +210,9 @@ int WorldModel::AddInfraredRay(const Eigen::Vector2d& sensor_W_m, double yaw_rad
     last = c;
     const int64_t flat = geometry_.Flat(c->ix, c->iy);
     // The ray passes over a relief obstacle (the foot of a steep face, a
-    // drop): its clear says nothing of the ground below it.
-    if (flags_[flat] & kReliefFlag) continue;
+    // drop): its clear says nothing of the ground below it, unless told to
+    // clear it all the same (the default; world_model.h).
+    if (!options_.infrared_clears_relief && (flags_[flat] & kReliefFlag)) continue;
     changed += Observe(flat, 0.0f, w) ? 1 : 0;
   }
   if (hit_cell) changed += Observe(geometry_.Flat(hit_cell->ix, hit_cell->iy), 1.0f, w) ? 1 : 0;

@@ -62,9 +62,11 @@
 // for ground below it: the foot of a face too steep to climb, the bed and
 // banks of a ditch. So near evidence marks relief cells (kReliefFlag, from
 // CellEvidence::relief: the cell's own stereo obstacle points are mostly the
-// ground's shape, perception/obstacles/obstacle_detector.h), and a clear ray
-// leaves a relief cell's evidence as it is; it still marks the cell it ends
-// in. The flag follows the latest near send of the cell, like kMeasuredFlag;
+// ground's shape, perception/obstacles/obstacle_detector.h), and with
+// infrared_clears_relief false a clear ray leaves a relief cell's evidence as
+// it is (it still marks the cell it ends in). That is not the default: kept in
+// the map, the ditch drew plans along its lip, and `ford` tipped the vehicle
+// more often (docs/planner.md). The flag follows the latest near send of the cell, like kMeasuredFlag;
 // it is not a change by itself (it rides on sends the value makes).
 #pragma once
 
@@ -95,7 +97,8 @@ class WorldModel {
   // points (kStereoGeometry at obstacle odds, or CellEvidence::measured).
   static constexpr uint8_t kMeasuredFlag = 8;
   // The latest near evidence of the cell said obstacle mostly because of the
-  // ground's shape (CellEvidence::relief): clear IR rays leave the cell alone.
+  // ground's shape (CellEvidence::relief): with infrared_clears_relief false,
+  // clear IR rays leave the cell alone.
   static constexpr uint8_t kReliefFlag = 16;
 
   WorldModel(const WorldModelOptions& options, const GridGeometry& geometry);
@@ -126,8 +129,8 @@ class WorldModel {
   // its probability as it is. The obstacle stereo saw around the point the
   // vehicle felt is taken to be the one it felt. Returns the cells flagged.
   int MarkFeltAround(const Eigen::Vector2d& p_W_m, double radius_m, double min_obstacle_probability);
-  // An IR return: the ray from the sensor is clear up to range (except over
-  // cells flagged kReliefFlag, left as they are), and an obstacle at range
+  // An IR return: the ray from the sensor is clear up to range (except, with
+  // infrared_clears_relief false, over cells flagged kReliefFlag), and an obstacle at range
   // when it is under max_range. Returns the cells changed.
   int AddInfraredRay(const Eigen::Vector2d& sensor_W_m, double yaw_rad, double range_m, double max_range_m);
 

@@ -9,7 +9,8 @@ namespace {
 
 class WorldModelTest : public ::testing::Test {
  protected:
-  WorldModelTest() : wm_(WorldModelOptions{}, GridGeometry::Covering({0, 0}, {10, 10}, 0.0, 0.2)) {}
+  explicit WorldModelTest(const WorldModelOptions& options = {})
+      : wm_(options, GridGeometry::Covering({0, 0}, {10, 10}, 0.0, 0.2)) {}
   float P(double x, double y) const {
     const auto c = wm_.geometry().CellOf({x, y});
     return wm_.ObstacleProbability(c->ix, c->iy).value_or(-1.0f);
@@ -18,6 +19,17 @@ class WorldModelTest : public ::testing::Test {
     for (int i = 0; i < times; ++i) wm_.AddObservation({x, y}, p, s);
   }
   WorldModel wm_;
+};
+
+// The world model with infrared_clears_relief false: clear IR rays spare relief cells.
+WorldModelOptions SparingRelief() {
+  WorldModelOptions o;
+  o.infrared_clears_relief = false;
+  return o;
+}
+class ReliefSparedTest : public WorldModelTest {
+ protected:
+  ReliefSparedTest() : WorldModelTest(SparingRelief()) {}
 };
 
 TEST_F(WorldModelTest, UnknownUntilObserved) {
@@ -126,10 +138,23 @@ TEST_F(WorldModelTest, StereoBeyondRangeIsIgnoredAndIrMarksItsReturn) {
   EXPECT_FLOAT_EQ(P(3.5, 3.1), 0.0f);
 }
 
-// A clear IR ray clears a cell stereo called an obstacle (grass the ranger
-// sees through) but leaves a relief cell (a face's foot, a ditch: ground
-// below the ray) as it is; a ray ending in a relief cell still marks it.
-TEST_F(WorldModelTest, ClearIrRaysClearGrassButLeaveReliefCells) {
+// With infrared_clears_relief false, a clear IR ray clears a cell stereo
+// called an obstacle (grass the ranger sees through) but leaves a relief cell
+// (a face's foot, a ditch: ground below the ray) as it is; a ray ending in a
+// relief cell still marks it. As shipped (true) it clears both.
+TEST_F(ReliefSparedTest, ClearIrRaysClearGrassButLeaveReliefCells) {
+  {
+    WorldModel shipped(WorldModelOptions{}, wm_.geometry());
+    TraversabilityEvidence e;
+    e.cell_estimates = true;
+    CellEvidence foot{{3.5, 5.1}, 1.0f, EvidenceSource::kStereoGeometry};
+    foot.relief = true;
+    e.cells = {foot};
+    shipped.AddEvidence(e);
+    for (int k = 0; k < 40; ++k) shipped.AddInfraredRay({3.0, 5.1}, 0.0, 1.0, 1.0);
+    const auto c = shipped.geometry().CellOf({3.5, 5.1});
+    EXPECT_LT(shipped.ObstacleProbability(c->ix, c->iy).value_or(-1.0f), 0.05f) << "as shipped the rays clear it";
+  }
   TraversabilityEvidence e;
   e.cell_estimates = true;  // the learner's cells
   CellEvidence grass{{3.5, 3.1}, 1.0f, EvidenceSource::kStereoGeometry};
@@ -159,7 +184,7 @@ TEST_F(WorldModelTest, ClearIrRaysClearGrassButLeaveReliefCells) {
 // The relief mark follows the cell's latest near send: a later send without
 // it clears it (and the rays clear the cell again); a send of the same value
 // that only changes the mark is no change; far evidence leaves it.
-TEST_F(WorldModelTest, TheReliefMarkIsSetAndClearedByLaterSends) {
+TEST_F(ReliefSparedTest, TheReliefMarkIsSetAndClearedByLaterSends) {
   TraversabilityEvidence e;
   e.cell_estimates = true;
   CellEvidence foot{{3.5, 5.1}, 1.0f, EvidenceSource::kStereoGeometry};
