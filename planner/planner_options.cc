@@ -21,6 +21,9 @@ const Settings<WorldModelOptions>& WorldModelOptions::Declaration() {
             "far evidence alone never exceeds this (keep it under `lethal_probability`: far classification raises "
             "cost, never blocks)");
     s.Field("infrared_weight", &O::infrared_weight, pos, "", "IR ray cells");
+    s.Field("infrared_clears_relief", &O::infrared_clears_relief,
+            "a clear IR ray clears relief cells too (a steep face's foot, a drop's bank and bed: ground below the "
+            "ray); false: it leaves them as they are");
     s.Field("driven_weight", &O::driven_weight, pos, "", "a footprint pass");
     s.Field("bumper_weight", &O::bumper_weight, pos, "", "a bumper hit");
     s.Field("stall_weight", &O::stall_weight, pos, "", "a stall or stuck event");
@@ -74,6 +77,9 @@ const Settings<CostMapOptions>& CostMapOptions::Declaration() {
     s.Field("measured_probe_factor", &O::measured_probe_factor, nonneg, "",
             "with `probe_measured` false: a sensed-only obstacle whose cell's own stereo points say obstacle costs "
             "this times `probe_cost` and is probed only when every other way is dearer; 0: lethal");
+    s.Field("probe_relief", &O::probe_relief,
+            "with `probe_cost` > 0: probe a sensed-only obstacle whose cell's own stereo points are mostly relief "
+            "(a face too steep to climb, a drop: the world model's relief mark); false: such an obstacle is lethal");
     s.Retired("vehicle_length_m", "the footprint is the robot's: body.length_m of the vehicle file");
     s.Retired("vehicle_width_m", "the footprint is the robot's: body.width_m of the vehicle file");
     s.Rules([](const O& o, const SettingsRules& r) {

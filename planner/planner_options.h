@@ -30,6 +30,11 @@ struct WorldModelOptions {
   // (below cost_map.lethal_probability: far classification raises cost, never blocks).
   double learned_far_max_probability = 0.6;
   double infrared_weight = 1.0;
+  // Whether a clear IR ray clears a relief cell too (kReliefFlag: the foot of
+  // a steep face, a drop's bank and bed, ground below the ray). false keeps the
+  // rays off them: the map then holds more of the faces and drops, but on
+  // `ford` the vehicle tipped more often (docs/planner.md, IR rays and relief).
+  bool infrared_clears_relief = true;
   double driven_weight = 4.0;
   double bumper_weight = 40.0;
   double stall_weight = 40.0;
@@ -93,6 +98,12 @@ struct CostMapOptions {
   // dearer still (a wall is not worth a probe beside an open way; the
   // learner's own false obstacles that close every way are). 0: lethal.
   double measured_probe_factor = 0.0;
+  // With probing, whether a sensed-only relief obstacle (WorldModel::
+  // ObstacleIsRelief: a face too steep to climb, a drop, by the cell's own
+  // stereo points) is probed too. false: it is lethal. A probe finds out
+  // whether what looks like an obstacle is passable; a bumper never feels a
+  // drop, and driving onto a steep face or over a bank tips the vehicle.
+  bool probe_relief = true;
 
   void Validate() const;
   static const Settings<CostMapOptions>& Declaration();
