@@ -15,6 +15,11 @@ class WorldModelTest : public ::testing::Test {
     const auto c = wm_.geometry().CellOf({x, y});
     return wm_.ObstacleProbability(c->ix, c->iy).value_or(-1.0f);
   }
+  // Whether the cell at (x, y) has any of `flags` (WorldModel::kFeltFlag, ...).
+  bool HasFlag(double x, double y, uint8_t flags) const {
+    const auto c = wm_.geometry().CellOf({x, y});
+    return (wm_.Flags(c->ix, c->iy) & flags) != 0;
+  }
   void Observe(double x, double y, float p, EvidenceSource s, int times = 1) {
     for (int i = 0; i < times; ++i) wm_.AddObservation({x, y}, p, s);
   }
@@ -26,6 +31,22 @@ WorldModelOptions SparingRelief() {
   WorldModelOptions o;
   o.infrared_clears_relief = false;
   return o;
+}
+// The cost map of learn mode: sensed-only obstacles probed at 6 per metre.
+CostMapOptions LearnCostMap() {
+  CostMapOptions o;
+  o.probe_cost = 6.0;
+  return o;
+}
+
+// The learner's send of one relief cell at (3.5, 5.1): the foot of a face.
+TraversabilityEvidence ReliefFootSend() {
+  TraversabilityEvidence e;
+  e.cell_estimates = true;
+  CellEvidence foot{{3.5, 5.1}, 1.0f, EvidenceSource::kStereoGeometry};
+  foot.relief = true;
+  e.cells = {foot};
+  return e;
 }
 class ReliefSparedTest : public WorldModelTest {
  protected:
@@ -145,12 +166,7 @@ TEST_F(WorldModelTest, StereoBeyondRangeIsIgnoredAndIrMarksItsReturn) {
 TEST_F(ReliefSparedTest, ClearIrRaysClearGrassButLeaveReliefCells) {
   {
     WorldModel shipped(WorldModelOptions{}, wm_.geometry());
-    TraversabilityEvidence e;
-    e.cell_estimates = true;
-    CellEvidence foot{{3.5, 5.1}, 1.0f, EvidenceSource::kStereoGeometry};
-    foot.relief = true;
-    e.cells = {foot};
-    shipped.AddEvidence(e);
+    shipped.AddEvidence(ReliefFootSend());
     for (int k = 0; k < 40; ++k) shipped.AddInfraredRay({3.0, 5.1}, 0.0, 1.0, 1.0);
     const auto c = shipped.geometry().CellOf({3.5, 5.1});
     EXPECT_LT(shipped.ObstacleProbability(c->ix, c->iy).value_or(-1.0f), 0.05f) << "as shipped the rays clear it";
@@ -164,10 +180,7 @@ TEST_F(ReliefSparedTest, ClearIrRaysClearGrassButLeaveReliefCells) {
   bank.relief = true;
   e.cells = {grass, foot, bank};
   EXPECT_EQ(wm_.AddEvidence(e), 3);
-  const auto relief = [&](double x, double y) {
-    const auto c = wm_.geometry().CellOf({x, y});
-    return wm_.ObstacleIsRelief(c->ix, c->iy);
-  };
+  const auto relief = [&](double x, double y) { return HasFlag(x, y, WorldModel::kReliefFlag); };
   EXPECT_FALSE(relief(3.5, 3.1));
   EXPECT_TRUE(relief(3.5, 5.1));
   EXPECT_TRUE(relief(3.5, 7.1));
@@ -185,11 +198,7 @@ TEST_F(ReliefSparedTest, ClearIrRaysClearGrassButLeaveReliefCells) {
 // it clears it (and the rays clear the cell again); a send of the same value
 // that only changes the mark is no change; far evidence leaves it.
 TEST_F(ReliefSparedTest, TheReliefMarkIsSetAndClearedByLaterSends) {
-  TraversabilityEvidence e;
-  e.cell_estimates = true;
-  CellEvidence foot{{3.5, 5.1}, 1.0f, EvidenceSource::kStereoGeometry};
-  foot.relief = true;
-  e.cells = {foot};
+  TraversabilityEvidence e = ReliefFootSend();
   wm_.AddEvidence(e);
   const auto c = wm_.geometry().CellOf({3.5, 5.1});
   ASSERT_TRUE(wm_.ObstacleIsRelief(c->ix, c->iy));
@@ -224,8 +233,7 @@ TEST_F(ReliefSparedTest, TheReliefMarkIsSetAndClearedByLaterSends) {
 // lethal; a sensed-only obstacle without the mark is still probed. As
 // shipped (true) both are probed.
 TEST_F(WorldModelTest, WithoutProbingReliefReliefObstaclesAreLethal) {
-  CostMapOptions learn;
-  learn.probe_cost = 6.0;
+  const CostMapOptions learn = LearnCostMap();
   CostMapOptions no_relief = learn;
   no_relief.probe_relief = false;
   TraversabilityEvidence e;
@@ -262,8 +270,7 @@ TEST_F(WorldModelTest, CostMapUsesLethalThresholdAndOptimisticUnknown) {
 // Learn mode (probe_cost > 0): an obstacle only sensed costs probe_cost and
 // can be planned through; a hit or felt model evidence makes it lethal again.
 TEST_F(WorldModelTest, SensedObstaclesAreProbedFeltOnesAreLethal) {
-  CostMapOptions learn;
-  learn.probe_cost = 6.0;
+  const CostMapOptions learn = LearnCostMap();
   Observe(5.1, 5.1, 1.0f, EvidenceSource::kStereoGeometry);
   TraversabilityEvidence e;
   e.cells = {{{3.1, 3.1}, 0.9f, EvidenceSource::kLearnedNear, /*felt=*/false}};
@@ -298,8 +305,7 @@ TEST_F(WorldModelTest, SensedObstaclesAreProbedFeltOnesAreLethal) {
 // lethal; one the learner's appearance alone calls an obstacle is still
 // probed. A later unmeasured send clears the mark; far evidence leaves it.
 TEST_F(WorldModelTest, WithoutProbingMeasuredObstaclesOnlyAppearanceObstaclesAreProbed) {
-  CostMapOptions learn;
-  learn.probe_cost = 6.0;
+  const CostMapOptions learn = LearnCostMap();
   CostMapOptions appearance_only = learn;
   appearance_only.probe_measured = false;
   TraversabilityEvidence e;
@@ -307,10 +313,7 @@ TEST_F(WorldModelTest, WithoutProbingMeasuredObstaclesOnlyAppearanceObstaclesAre
              {{3.1, 3.1}, 0.9f, EvidenceSource::kLearnedNear, /*felt=*/false, /*measured=*/true},
              {{7.1, 7.1}, 0.9f, EvidenceSource::kLearnedNear, /*felt=*/false, /*measured=*/false}};
   wm_.AddEvidence(e);
-  const auto measured = [&](double x, double y) {
-    const auto c = wm_.geometry().CellOf({x, y});
-    return wm_.ObstacleIsMeasured(c->ix, c->iy);
-  };
+  const auto measured = [&](double x, double y) { return HasFlag(x, y, WorldModel::kMeasuredFlag); };
   EXPECT_TRUE(measured(5.1, 5.1));
   EXPECT_TRUE(measured(3.1, 3.1));
   EXPECT_FALSE(measured(7.1, 7.1));
@@ -336,8 +339,7 @@ TEST_F(WorldModelTest, WithoutProbingMeasuredObstaclesOnlyAppearanceObstaclesAre
 // probe_cost instead of lethal; an appearance-only one keeps probe_cost, a
 // felt one stays lethal.
 TEST_F(WorldModelTest, MeasuredProbeFactorPricesMeasuredObstaclesInsteadOfMakingThemLethal) {
-  CostMapOptions priced;
-  priced.probe_cost = 6.0;
+  CostMapOptions priced = LearnCostMap();
   priced.probe_measured = false;
   priced.measured_probe_factor = 10.0;
   TraversabilityEvidence e;
@@ -368,10 +370,7 @@ TEST_F(WorldModelTest, FeltAroundAHitFlagsOnlyTheSensedObstacleWithinTheRadius) 
   const int flagged = wm_.MarkFeltAround({5.1, 5.1}, 1.05, 0.65);
   EXPECT_EQ(flagged, 11) << "the wall's cells whose centres are within 1.05 m: x 4.1 .. 6.1";
   EXPECT_GT(wm_.revision(), revision);
-  const auto felt = [&](double x, double y) {
-    const auto c = wm_.geometry().CellOf({x, y});
-    return wm_.ObstacleIsFelt(c->ix, c->iy);
-  };
+  const auto felt = [&](double x, double y) { return HasFlag(x, y, WorldModel::kHitFlag | WorldModel::kFeltFlag); };
   EXPECT_TRUE(felt(4.1, 5.1));
   EXPECT_TRUE(felt(6.1, 5.1));
   EXPECT_FALSE(felt(3.9, 5.1)) << "beyond the radius";
