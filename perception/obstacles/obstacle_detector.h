@@ -53,7 +53,6 @@ struct ObstacleLabels {
   std::vector<uint8_t> relief;
 
   PointLabel at(int u, int v) const { return label[static_cast<std::size_t>(v) * width + u]; }
-  bool relief_at(int u, int v) const { return relief[static_cast<std::size_t>(v) * width + u] != 0; }
   int Count(PointLabel l) const;
 };
 

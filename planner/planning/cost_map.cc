@@ -136,12 +136,15 @@ CostMap CostMap::FromWorldModel(const WorldModel& wm, const CostMapOptions& opti
       if (!p) {
         raw[f] = static_cast<float>(options.unknown_cost);
         unknown[f] = 1;
-      } else if (*p >= options.lethal_probability && !sensed.empty() && !wm.ObstacleIsFelt(ix, iy) &&
-                 (options.probe_measured || options.measured_probe_factor > 0.0 ||
-                  !wm.ObstacleIsMeasured(ix, iy)) &&
-                 (options.probe_relief || !wm.ObstacleIsRelief(ix, iy))) {
-        const bool priced = !options.probe_measured && wm.ObstacleIsMeasured(ix, iy);
-        raw[f] = static_cast<float>(options.probe_cost * (priced ? options.measured_probe_factor : 1.0));
+        continue;
+      }
+      // A measured obstacle kept apart from probing: lethal, or priced at
+      // measured_probe_factor times the probe cost.
+      const bool measured_apart = !options.probe_measured && wm.ObstacleIsMeasured(ix, iy);
+      if (*p >= options.lethal_probability && !sensed.empty() && !wm.ObstacleIsFelt(ix, iy) &&
+          (!measured_apart || options.measured_probe_factor > 0.0) &&
+          (options.probe_relief || !wm.ObstacleIsRelief(ix, iy))) {
+        raw[f] = static_cast<float>(options.probe_cost * (measured_apart ? options.measured_probe_factor : 1.0));
         sensed[f] = 1;
       } else if (*p >= options.lethal_probability) {
         raw[f] = std::numeric_limits<float>::infinity();

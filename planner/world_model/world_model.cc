@@ -9,6 +9,14 @@
 #include "tools/common/config_error.h"
 
 namespace lagr::planner {
+namespace {
+
+// `flags` with `flag` set when `on`, cleared otherwise.
+uint8_t WithFlag(uint8_t flags, uint8_t flag, bool on) {
+  return on ? static_cast<uint8_t>(flags | flag) : static_cast<uint8_t>(flags & ~flag);
+}
+
+}  // namespace
 
 WorldModel::WorldModel(const WorldModelOptions& options, const GridGeometry& geometry)
     : options_(options),
@@ -125,11 +133,10 @@ int WorldModel::AddEvidence(const TraversabilityEvidence& evidence,
         uint8_t& flags = flags_[geometry_.Flat(c->ix, c->iy)];
         const uint8_t before = flags;
         if (e.felt || e.source == EvidenceSource::kLearnedNear)
-          flags = e.felt ? (flags | kFeltFlag) : (flags & static_cast<uint8_t>(~kFeltFlag));
+          flags = WithFlag(flags, kFeltFlag, e.felt);
         if (near) {
           const bool measured = e.source == EvidenceSource::kStereoGeometry ? e.obstacle_probability >= 0.5f : e.measured;
-          flags = measured ? (flags | kMeasuredFlag) : (flags & static_cast<uint8_t>(~kMeasuredFlag));
-          flags = e.relief ? (flags | kReliefFlag) : (flags & static_cast<uint8_t>(~kReliefFlag));
+          flags = WithFlag(WithFlag(flags, kMeasuredFlag, measured), kReliefFlag, e.relief);
         }
         // A change of kMeasuredFlag or kReliefFlag alone arrives with a value
         // change (they ride on the learner's sends), so only kFeltFlag's counts here.

@@ -20,9 +20,9 @@ void TraceWriter::OnControlTick(const ControlTickView& v) {
   const PoseEstimate estimate = v.stack->pose_estimate();
   const Eigen::Vector3d p = v.X_WV_true.translation();
   const Eigen::Vector3d e = estimate.X_WV.translation();
-  const double yaw_deg = std::atan2(v.X_WV_true.linear()(1, 0), v.X_WV_true.linear()(0, 0)) * 180.0 / M_PI;
   constexpr double kDeg = 180.0 / M_PI;
   const EulerAnglesZyx attitude = EulerAnglesZyxOf(v.X_WV_true.linear());
+  const double yaw_deg = attitude.yaw_rad * 180.0 / M_PI;
   const EulerAnglesZyx est_attitude = EulerAnglesZyxOf(estimate.X_WV.linear());
   std::string reason = out.replan.planned ? out.replan.reason : "";
   std::replace(reason.begin(), reason.end(), ',', ';');
