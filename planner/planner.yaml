@@ -61,6 +61,7 @@ planner:
     min_speed_mps: 0.2
     slow_cost: 3.0
     slow_window_m: 2.0
+    turn_clearance_m: 0.0
   reflexes:
     backup_distance_m: 1.0
     backup_speed_mps: 0.4

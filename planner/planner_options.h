@@ -154,6 +154,11 @@ struct PathFollowerOptions {
   double min_speed_mps = 0.2;            // floor of the ramps, so the vehicle arrives
   double slow_cost = 3.0;                // a cell cost at which speed is halved
   double slow_window_m = 2.0;            // how far ahead along the path costs slow the vehicle
+  // A turn in place needs the nearest obstacle cell this far from the vehicle
+  // centre (the body's corners swing out to its circumscribed radius); nearer,
+  // the vehicle first moves along its heading, whichever way the clearance
+  // grows. 0: it turns wherever it stands.
+  double turn_clearance_m = 0.0;
 
   void Validate() const;
   void CheckFor(const RobotDescription& robot) const;  // the top speed: see PlannerOptions

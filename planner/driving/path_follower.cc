@@ -4,6 +4,12 @@
 #include <cmath>
 
 namespace lagr::planner {
+namespace {
+
+// The speed of a move made to gain room for a turn, as a fraction of the top speed.
+constexpr double kClearingSpeedFraction = 0.25;
+
+}  // namespace
 
 PathFollower::PathFollower(const PathFollowerOptions& options, const RobotDescription& robot)
     : options_(options),
@@ -55,6 +61,26 @@ FollowerOutput PathFollower::Update(const PoseEstimate& pose, const Path& path, 
   out.heading_error_rad = alpha;
   if (std::abs(alpha) > options_.turn_in_place_rad) turning_ = true;
   if (turning_ && std::abs(alpha) < 0.5 * options_.turn_in_place_rad) turning_ = false;
+  if (turning_ && map != nullptr && options_.turn_clearance_m > 0.0) {
+    // The corners swing out to the circumscribed radius: on a ditch's lip or
+    // beside a wall the turn would put them over the drop or into the wall.
+    // Step along the heading, forward or back, while that gains clearance.
+    const double clearance_m = options_.turn_clearance_m;
+    const double here_m = map->ObstacleDistanceWithin(p, clearance_m);
+    if (here_m < clearance_m) {
+      const double step_m = map->geometry().resolution_m;
+      const Eigen::Vector2d heading(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad));
+      const double v_clear = std::min(kClearingSpeedFraction * max_speed_mps_, speed_limit_mps);
+      const double ahead_m = v_clear > 0.0 ? map->ObstacleDistanceWithin(p + step_m * heading, clearance_m) : 0.0;
+      const double behind_m = map->ObstacleDistanceWithin(p - step_m * heading, clearance_m);
+      if (std::max(ahead_m, behind_m) > here_m + 1e-6) {
+        out.clearing_for_turn = true;
+        out.speed_mps = ahead_m > behind_m ? v_clear : -kClearingSpeedFraction * max_speed_mps_;
+        out.command = ToWheels(pose.t_s, out.speed_mps, 0.0);
+        return out;
+      }
+    }
+  }
   if (turning_) {
     out.turning_in_place = true;
     // Slow the turn as the error closes, so it does not overshoot.

@@ -7,7 +7,11 @@
 // Nav2's regulated pure pursuit). With heading error alpha to that point, the arc through
 // it has curvature k = 2 sin(alpha) / d. When |alpha| exceeds
 // turn_in_place_rad the vehicle turns on the spot (skid steer can) until the
-// error falls under half that; otherwise it drives the arc. Forward speed is
+// error falls under half that; otherwise it drives the arc. With
+// turn_clearance_m > 0 a turn waits for room: while the nearest obstacle cell
+// is nearer than that and a step along the heading, forward or back, would
+// take the centre farther from it, the vehicle makes that move at a quarter of
+// its top speed (the body's corners sweep its circumscribed radius in a turn). Forward speed is
 // the top speed at most (max_speed_mps, or the robot's), reduced
 //   - in costly cells: by 1 / (1 + c / slow_cost), c the highest cell cost
 //     within slow_window_m ahead on the path (inflation costs near obstacles
@@ -31,6 +35,7 @@ struct FollowerOutput {
   WheelCommand command;
   double heading_error_rad = 0.0;
   bool turning_in_place = false;
+  bool clearing_for_turn = false;  // moving along the heading to gain room for a turn
   double speed_mps = 0.0;     // forward speed commanded
   double yaw_rate_radps = 0.0;
   double remaining_m = 0.0;   // path length left beyond the projection

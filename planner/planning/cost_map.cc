@@ -85,6 +85,9 @@ CostMap CostMap::FromRawCosts(const GridGeometry& geometry, std::vector<float> r
   std::vector<uint8_t> grown = m.lethal_;
   std::vector<float> extra(raw_cost.size(), 0.0f);
   grow(m.lethal_, grown, extra);
+  m.obstacle_ = m.lethal_;
+  if (!sensed.empty())
+    for (size_t i = 0; i < sensed.size(); ++i) m.obstacle_[i] |= sensed[i];
   m.lethal_ = std::move(grown);
   std::vector<uint8_t> probed;
   std::vector<float> probe_extra;
@@ -165,6 +168,23 @@ double CostMap::CostAt(const Eigen::Vector2d& p) const {
   const auto c = geometry_.CellOf(p);
   if (!c || IsLethal(c->ix, c->iy)) return std::numeric_limits<double>::infinity();
   return Cost(c->ix, c->iy);
+}
+
+double CostMap::ObstacleDistanceWithin(const Eigen::Vector2d& p, double max_m) const {
+  const double res = geometry_.resolution_m;
+  const auto c = geometry_.CellOf(p);
+  if (!c) return 0.0;
+  const int reach = static_cast<int>(std::ceil(max_m / res)) + 1;
+  double best = max_m;
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const int ix = c->ix + dx, iy = c->iy + dy;
+      const double d = (geometry_.CenterOf(ix, iy) - p).norm();
+      if (d >= best) continue;
+      if (!geometry_.Contains(ix, iy) || obstacle_[geometry_.Flat(ix, iy)]) best = d;
+    }
+  }
+  return best;
 }
 
 int64_t CostMap::lethal_count() const { return std::count(lethal_.begin(), lethal_.end(), 1); }

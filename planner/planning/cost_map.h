@@ -61,6 +61,10 @@ class CostMap {
   bool IsLethalAt(const Eigen::Vector2d& p_W_m) const;
   // Cost per metre at a point (lethal and outside: +inf).
   double CostAt(const Eigen::Vector2d& p_W_m) const;
+  // Distance from p to the centre of the nearest obstacle cell (lethal or
+  // sensed-only, before inflation), if one lies within max_m; else max_m.
+  // Outside the grid counts as obstacle. Cost grows with (max_m / res)^2.
+  double ObstacleDistanceWithin(const Eigen::Vector2d& p_W_m, double max_m) const;
 
   // Exact integral of (1 + cost) along the segment a-b; nullopt if the segment
   // passes through a lethal cell or leaves the grid.
@@ -76,6 +80,7 @@ class CostMap {
   GridGeometry geometry_;
   std::vector<float> cost_;
   std::vector<uint8_t> lethal_;
+  std::vector<uint8_t> obstacle_;  // lethal or sensed-only, before inflation
   std::vector<uint8_t> unknown_;
 };
 

@@ -1,5 +1,7 @@
 #include "planner/planning/cost_map.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "planner/planning/path.h"
@@ -78,6 +80,11 @@ TEST(CostMapTest, SensedObstaclesGrowIntoProbeCostNotLethal) {
   ASSERT_TRUE(c.has_value());
   EXPECT_GT(*c, 9.8 + 6.0 * 0.8);
   EXPECT_LT(*c, 9.8 + 6.0 * 0.8 + 2.0 * 3.0 * 0.35);
+  // The distance to an obstacle counts the sensed cells themselves (centres
+  // from x = 5.1), never their inflation, and stops at its limit.
+  EXPECT_NEAR(m.ObstacleDistanceWithin({4.3, 2.1}, 1.5), 0.8, 1e-9);
+  EXPECT_NEAR(m.ObstacleDistanceWithin({4.3, 2.1}, 0.5), 0.5, 1e-12) << "none within the limit";
+  EXPECT_NEAR(m.ObstacleDistanceWithin({0.1, 2.1}, 0.5), 0.2, 1e-9) << "the cell beyond the edge counts";
 }
 
 // probe_crossing_cost_m: one crossing of the sensed wall costs that much more,

@@ -97,5 +97,57 @@ TEST(PathFollowerTest, DoesNotCutACornerThroughAWall) {
   }
 }
 
+// The vehicle faces a wall 0.5 m ahead (cell centres) and its path leads back
+// the way it came. A turn there would swing the 1.2 m body's corners (0.69 m
+// out) into the wall; with turn_clearance_m 0.7 it first backs off, straight,
+// until the wall is 0.7 m away, and only then turns.
+TEST(PathFollowerTest, BacksOffAWallBeforeTurningWhenAskedForClearance) {
+  const CostMap m = testing::RawMap(10, 4).Box(5.4, 0, 6, 4, testing::kLethal).Build(CostMapOptions{});
+  const Path back{{{5, 2}, {0, 2.3}}};
+  const auto first_turn_x = [&](double clearance_m, bool* backed_up) {
+    PathFollowerOptions options;
+    options.turn_clearance_m = clearance_m;
+    PathFollower f{options, RobotDescription{}};
+    Unicycle car;
+    car.x = 5.0;
+    car.y = 2.0;
+    *backed_up = false;
+    while (car.t < 10.0) {
+      const FollowerOutput o = f.Update(car.Pose(), back, &m, 1.3);
+      if (o.turning_in_place) return car.x;
+      if (o.clearing_for_turn) {
+        *backed_up = true;
+        EXPECT_LT(o.speed_mps, 0.0) << "the room is behind";
+        EXPECT_NEAR(o.command.left_mps, o.command.right_mps, 1e-12) << "straight back";
+      }
+      car.Step(o.command, 0.05);
+    }
+    return 1e9;
+  };
+  bool backed_up = false;
+  EXPECT_NEAR(first_turn_x(0.0, &backed_up), 5.0, 1e-9) << "without clearance it turns where it stands";
+  EXPECT_FALSE(backed_up);
+  const double x = first_turn_x(0.7, &backed_up);
+  EXPECT_TRUE(backed_up);
+  // The wall's nearest cell centre is at x = 5.5; turning starts 0.7 m from it,
+  // give or take a step of the 20 Hz loop at a quarter of the top speed.
+  EXPECT_NEAR(5.5 - x, 0.7, 0.03) << "turned at x = " << x;
+}
+
+// Room is not always to be had: beside a wall along the heading no step forward or
+// back gains clearance, and the vehicle turns where it stands.
+TEST(PathFollowerTest, TurnsWhereItStandsWhenNoStepGainsClearance) {
+  const CostMap m = testing::RawMap(10, 4).Box(0, 2.4, 10, 4, testing::kLethal).Build(CostMapOptions{});
+  PathFollowerOptions options;
+  options.turn_clearance_m = 0.7;
+  PathFollower f{options, RobotDescription{}};
+  Unicycle car;
+  car.x = 5.0;
+  car.y = 1.9;
+  const FollowerOutput o = f.Update(car.Pose(), Path{{{5, 1.9}, {0, 1.6}}}, &m, 1.3);
+  EXPECT_TRUE(o.turning_in_place);
+  EXPECT_FALSE(o.clearing_for_turn);
+}
+
 }  // namespace
 }  // namespace lagr::planner
