@@ -105,10 +105,13 @@ ReplanStatus Replanner::Update(double t_s, const CostMap& map, const Eigen::Vect
   st.planned = true;
   st.reason = need;
   last_plan_t_s_ = t_s;
+  if (remainder) st.remainder_cost = *remainder;
   PlanResult r = PlanFrom(map, position, goal);
   if (r.solved) {
     const auto new_cost = RemainderCost(map, r.path, position);
-    if (!remainder || need != "periodic" || (new_cost && *new_cost < *remainder)) {
+    if (new_cost) st.plan_cost = *new_cost;
+    const bool compare = need == "periodic" || (options_.keep_cheaper_path && need == "path cost rose");
+    if (!remainder || !compare || (new_cost && *new_cost < *remainder)) {
       path_ = std::move(r.path);
       st.path_changed = true;
       last_remainder_cost_ = RemainderCost(map, path_, position);

@@ -4,7 +4,8 @@
 //     enters a lethal cell, or its cost rose by more than
 //     cost_increase_fraction since the last cycle, it replans at once.
 //   - Every replan_period_s it plans afresh and keeps the new path only if it
-//     is cheaper than the remainder of the current one.
+//     is cheaper than the remainder of the current one (a plan made because
+//     the cost rose too, with keep_cheaper_path).
 //   - A caller can force a plan (after a bumper reflex).
 //   - When OMPL fails, the last path is kept if it is still valid, the
 //     failure is counted and reported, and a retry follows after
@@ -15,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -34,6 +36,10 @@ struct ReplanStatus {
   bool plan_failed = false;
   bool has_path = false;
   std::string reason;        // why it planned ("no path", "path blocked", ...) or why it failed
+  // When planned: the current path's remainder cost before the plan and the
+  // new plan's cost, from the vehicle (NaN where there is none).
+  double remainder_cost = std::numeric_limits<double>::quiet_NaN();
+  double plan_cost = std::numeric_limits<double>::quiet_NaN();
 };
 
 class Replanner {

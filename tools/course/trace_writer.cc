@@ -9,10 +9,16 @@
 #include "tools/common/euler_angles.h"
 
 namespace lagr::tools {
+namespace {
+
+// A plan's cost to two decimals, or empty when there is none.
+std::string CostField(double cost) { return std::isfinite(cost) ? fmt::format("{:.2f}", cost) : std::string(); }
+
+}  // namespace
 
 TraceWriter::TraceWriter(std::string path)
     : path_(std::move(path)),
-      csv_("run,t_s,x_m,y_m,yaw_deg,est_x_m,est_y_m,est_yaw_deg,roll_deg,pitch_deg,est_roll_deg,est_pitch_deg,left_mps,right_mps,status,reflex,replanned,reason,sensed_passable_p\n") {}
+      csv_("run,t_s,x_m,y_m,yaw_deg,est_x_m,est_y_m,est_yaw_deg,roll_deg,pitch_deg,est_roll_deg,est_pitch_deg,left_mps,right_mps,status,reflex,replanned,reason,sensed_passable_p,remainder_cost,plan_cost\n") {}
 
 void TraceWriter::OnControlTick(const ControlTickView& v) {
   static constexpr const char* kReflex[] = {"", "bumper", "stall", "stuck"};
@@ -26,13 +32,14 @@ void TraceWriter::OnControlTick(const ControlTickView& v) {
   const EulerAnglesZyx est_attitude = EulerAnglesZyxOf(estimate.X_WV.linear());
   std::string reason = out.replan.planned ? out.replan.reason : "";
   std::replace(reason.begin(), reason.end(), ',', ';');
-  csv_ += fmt::format("{},{:.3f},{:.3f},{:.3f},{:.1f},{:.3f},{:.3f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.3f},{:.3f},{},{},{},{},{:.4f}\n", v.run, v.t_run_s,
+  csv_ += fmt::format("{},{:.3f},{:.3f},{:.3f},{:.1f},{:.3f},{:.3f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.3f},{:.3f},{},{},{},{},{:.4f},{},{}\n", v.run, v.t_run_s,
                       p.x(), p.y(), yaw_deg, e.x(), e.y(), estimate.yaw_rad * 180.0 / M_PI, attitude.roll_rad * kDeg,
                       attitude.pitch_rad * kDeg, est_attitude.roll_rad * kDeg, est_attitude.pitch_rad * kDeg,
                       out.command.left_mps,
                       out.command.right_mps, planner::ToString(out.status),
                       kReflex[static_cast<int>(out.reflex_event)], out.replan.path_changed ? 1 : 0, reason,
-                      v.stack->navigator() ? v.stack->navigator()->sensed_passable_p() : 0.5);
+                      v.stack->navigator() ? v.stack->navigator()->sensed_passable_p() : 0.5,
+                      CostField(out.replan.remainder_cost), CostField(out.replan.plan_cost));
 }
 
 void TraceWriter::OnRunEnd(const RunResult& /*result*/, const onboard::OnboardStack& /*stack*/) {
