@@ -52,7 +52,6 @@ planner:
     replan_period_s: 2.0
     cost_increase_fraction: 0.05
     retry_period_s: 0.5
-    keep_cheaper_path: false
   follower:
     lookahead_m: 1.2
     turn_in_place_rad: 0.9

@@ -134,9 +134,6 @@ const Settings<ReplannerOptions>& ReplannerOptions::Declaration() {
     s.Field("cost_increase_fraction", &O::cost_increase_fraction, Range::NonNegative(), "",
             "remainder cost rise that replans at once");
     s.Field("retry_period_s", &O::retry_period_s, pos, "s", "retry after a failed plan");
-    s.Field("keep_cheaper_path", &O::keep_cheaper_path,
-            "a plan made because the path's cost rose replaces it only if cheaper than its remainder (as a "
-            "periodic plan does); false: it always replaces it");
     return s;
   }();
   return s;

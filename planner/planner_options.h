@@ -136,9 +136,6 @@ struct ReplannerOptions {
   double replan_period_s = 2.0;  // plan afresh this often even if nothing changed
   double cost_increase_fraction = 0.05;  // remaining-path cost rise that triggers a replan now
   double retry_period_s = 0.5;           // after a failed plan, try again this soon
-  // A plan made because the path's cost rose replaces the path only when it is
-  // cheaper than the path's remainder, as a periodic plan does; false: always.
-  bool keep_cheaper_path = false;
 
   void Validate() const;
   static const Settings<ReplannerOptions>& Declaration();

@@ -110,8 +110,7 @@ ReplanStatus Replanner::Update(double t_s, const CostMap& map, const Eigen::Vect
   if (r.solved) {
     const auto new_cost = RemainderCost(map, r.path, position);
     if (new_cost) st.plan_cost = *new_cost;
-    const bool compare = need == "periodic" || (options_.keep_cheaper_path && need == "path cost rose");
-    if (!remainder || !compare || (new_cost && *new_cost < *remainder)) {
+    if (!remainder || need != "periodic" || (new_cost && *new_cost < *remainder)) {
       path_ = std::move(r.path);
       st.path_changed = true;
       last_remainder_cost_ = RemainderCost(map, path_, position);

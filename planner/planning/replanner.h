@@ -4,8 +4,7 @@
 //     enters a lethal cell, or its cost rose by more than
 //     cost_increase_fraction since the last cycle, it replans at once.
 //   - Every replan_period_s it plans afresh and keeps the new path only if it
-//     is cheaper than the remainder of the current one (a plan made because
-//     the cost rose too, with keep_cheaper_path).
+//     is cheaper than the remainder of the current one.
 //   - A caller can force a plan (after a bumper reflex).
 //   - When OMPL fails, the last path is kept if it is still valid, the
 //     failure is counted and reported, and a retry follows after

@@ -71,30 +71,20 @@ TEST_F(ReplannerTest, PeriodicReplanKeepsAValidPathWhenNotCheaper) {
 }
 
 // A costly band appears across the whole map: the straight path's cost rises
-// past cost_increase_fraction and a plan is made, but no way can be cheaper
-// than the straight one. As shipped the new plan replaces the path anyway;
-// with keep_cheaper_path the path stays. Either way the status carries both costs.
-TEST(ReplannerKeepCheaperTest, APlanMadeBecauseTheCostRoseReplacesThePathOnlyIfCheaper) {
+// past cost_increase_fraction and a plan is made; the status carries the
+// remainder's cost and the plan's, and no way is cheaper than the straight one.
+TEST_F(ReplannerTest, APlanMadeBecauseTheCostRoseReportsBothCosts) {
   const CostMap open = RawMap(30, 20).Build();
   const CostMap banded = RawMap(30, 20).Box(14, 0, 16, 20, 5.0f).Build(testing::NoInflation());
-  const Eigen::Vector2d start{2, 10}, goal{28, 10};
-  for (const bool keep : {false, true}) {
-    ReplannerOptions options;
-    options.keep_cheaper_path = keep;
-    Replanner replanner(options, OmplPlannerOptions{});
-    ASSERT_TRUE(replanner.Update(0.0, open, start, goal, false).path_changed);
-    const Path before = replanner.path();
-    const ReplanStatus st = replanner.Update(0.2, banded, start, goal, false);
-    ASSERT_TRUE(st.planned);
-    EXPECT_EQ(st.reason, "path cost rose");
-    // The straight remainder: 26 m plus 5/m over 2 m of band.
-    EXPECT_NEAR(st.remainder_cost, 26.0 + 10.0, 0.05) << "keep " << keep;
-    ASSERT_TRUE(std::isfinite(st.plan_cost));
-    EXPECT_GE(st.plan_cost, st.remainder_cost - 1e-6) << "nothing beats the straight line";
-    EXPECT_EQ(st.path_changed, !keep) << "keep " << keep << ": remainder " << st.remainder_cost << ", plan "
-                                      << st.plan_cost;
-    if (keep) EXPECT_EQ(replanner.path().points_W_m, before.points_W_m);
-  }
+  ASSERT_TRUE(Update(0.0, open).path_changed);
+  const ReplanStatus st = Update(0.2, banded);
+  ASSERT_TRUE(st.planned);
+  EXPECT_EQ(st.reason, "path cost rose");
+  // The straight remainder: 26 m plus 5/m over 2 m of band.
+  EXPECT_NEAR(st.remainder_cost, 26.0 + 10.0, 0.05);
+  ASSERT_TRUE(std::isfinite(st.plan_cost));
+  EXPECT_GE(st.plan_cost, st.remainder_cost - 1e-6) << "nothing beats the straight line";
+  EXPECT_TRUE(st.path_changed) << "adopted whatever it costs";
 }
 
 }  // namespace
