@@ -134,7 +134,7 @@ TEST_F(QuickCourseTest, TraceHasOneRowPerControlTickOfEveryRun) {
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
   EXPECT_EQ(line.rfind("run,t_s,x_m,y_m,", 0), 0u) << line;
-  EXPECT_TRUE(line.ends_with(",sensed_passable_p")) << line;
+  EXPECT_TRUE(line.ends_with(",sensed_passable_p,remainder_cost,plan_cost")) << line;
   const std::vector<std::string> header = SplitCsvLine(line);
   const auto column = [&](const std::string& name) {
     const auto it = std::find(header.begin(), header.end(), name);
@@ -143,6 +143,9 @@ TEST_F(QuickCourseTest, TraceHasOneRowPerControlTickOfEveryRun) {
   };
   const size_t roll = column("roll_deg"), pitch = column("pitch_deg");
   const size_t est_roll = column("est_roll_deg"), est_pitch = column("est_pitch_deg");
+  const size_t passable = column("sensed_passable_p"), reason = column("reason");
+  const size_t remainder_cost = column("remainder_cost"), plan_cost = column("plan_cost");
+  int plans = 0, periodic_plans = 0;
   double worst_tilt_deg = 0.0, worst_attitude_error_deg = 0.0;
   std::map<int, int> rows;
   std::vector<double> passable_p;
@@ -152,9 +155,21 @@ TEST_F(QuickCourseTest, TraceHasOneRowPerControlTickOfEveryRun) {
     int run = 0;
     double t = 0, x = 0, y = 0;
     ASSERT_EQ(std::sscanf(line.c_str(), "%d,%lf,%lf,%lf", &run, &t, &x, &y), 4) << line;
-    passable_p.push_back(std::stod(line.substr(line.rfind(',') + 1)));
     const std::vector<std::string> cells = SplitCsvLine(line);
     ASSERT_EQ(cells.size(), header.size()) << line;
+    passable_p.push_back(std::stod(cells[passable]));
+    // A plan's costs appear on its row only; a periodic plan always had a
+    // path to compare with, and a cost is the path's length at least.
+    if (cells[reason].empty()) {
+      ASSERT_TRUE(cells[remainder_cost].empty() && cells[plan_cost].empty()) << line;
+    } else {
+      ++plans;
+      if (cells[reason] == "periodic") {
+        ++periodic_plans;
+        ASSERT_FALSE(cells[remainder_cost].empty()) << line;
+      }
+      if (!cells[plan_cost].empty()) ASSERT_GT(std::stod(cells[plan_cost]), 0.0) << line;
+    }
     worst_tilt_deg = std::max({worst_tilt_deg, std::abs(std::stod(cells[roll])), std::abs(std::stod(cells[pitch]))});
     worst_attitude_error_deg =
         std::max({worst_attitude_error_deg, std::abs(std::stod(cells[est_roll]) - std::stod(cells[roll])),
@@ -164,6 +179,7 @@ TEST_F(QuickCourseTest, TraceHasOneRowPerControlTickOfEveryRun) {
     ++rows[run];
   }
   ASSERT_FALSE(passable_p.empty());
+  EXPECT_GT(periodic_plans, 0) << plans << " plans, none periodic";
   // quick is nearly flat (relief of about 0.1 m): a few degrees of tilt, and
   // the INS attitude within a few degrees of the truth (it levels toward the
   // accelerometers' gravity, which the vehicle's own acceleration tilts).
