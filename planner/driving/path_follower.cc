@@ -6,8 +6,10 @@
 namespace lagr::planner {
 namespace {
 
-// The speed of a move made to gain room for a turn, as a fraction of the top speed.
+// A move made to gain room for a turn: its speed, as a fraction of the top
+// speed, and the radius of its arc (the inner wheels at 30 % of the outer).
 constexpr double kClearingSpeedFraction = 0.25;
+constexpr double kClearingTurnRadiusM = 0.5;
 
 }  // namespace
 
@@ -64,19 +66,36 @@ FollowerOutput PathFollower::Update(const PoseEstimate& pose, const Path& path, 
   if (turning_ && map != nullptr && options_.turn_clearance_m > 0.0) {
     // The corners swing out to the circumscribed radius: on a ditch's lip or
     // beside a wall the turn would put them over the drop or into the wall.
-    // Step along the heading, forward or back, while that gains clearance.
+    // Make the one-cell move, forward or back, straight or on a tight arc
+    // that already turns the right way, that gains the most clearance.
     const double clearance_m = options_.turn_clearance_m;
     const double here_m = map->ObstacleDistanceWithin(p, clearance_m);
     if (here_m < clearance_m) {
       const double step_m = map->geometry().resolution_m;
-      const Eigen::Vector2d heading(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad));
-      const double v_clear = std::min(kClearingSpeedFraction * max_speed_mps_, speed_limit_mps);
-      const double ahead_m = v_clear > 0.0 ? map->ObstacleDistanceWithin(p + step_m * heading, clearance_m) : 0.0;
-      const double behind_m = map->ObstacleDistanceWithin(p - step_m * heading, clearance_m);
-      if (std::max(ahead_m, behind_m) > here_m + 1e-6) {
+      const double v_forward = std::min(kClearingSpeedFraction * max_speed_mps_, speed_limit_mps);
+      const double v_back = -kClearingSpeedFraction * max_speed_mps_;
+      const double turn_sign = alpha >= 0.0 ? 1.0 : -1.0;
+      double best_m = here_m + 1e-6, best_v = 0.0, best_w = 0.0;
+      for (const double v : {v_forward, v_back}) {
+        if (v == 0.0) continue;
+        for (const double curvature : {0.0, turn_sign / kClearingTurnRadiusM}) {
+          // Straight first, so that an arc wins only by gaining more.
+          const double ds = std::copysign(step_m, v), dtheta = step_m * curvature;
+          const double mid_yaw = pose.yaw_rad + 0.5 * dtheta;
+          const Eigen::Vector2d q = p + ds * Eigen::Vector2d(std::cos(mid_yaw), std::sin(mid_yaw));
+          const double gained_m = map->ObstacleDistanceWithin(q, clearance_m);
+          if (gained_m > best_m) {
+            best_m = gained_m;
+            best_v = v;
+            best_w = std::abs(v) * curvature;
+          }
+        }
+      }
+      if (best_v != 0.0) {
         out.clearing_for_turn = true;
-        out.speed_mps = ahead_m > behind_m ? v_clear : -kClearingSpeedFraction * max_speed_mps_;
-        out.command = ToWheels(pose.t_s, out.speed_mps, 0.0);
+        out.speed_mps = best_v;
+        out.yaw_rate_radps = best_w;
+        out.command = ToWheels(pose.t_s, best_v, best_w);
         return out;
       }
     }

@@ -9,9 +9,10 @@
 // turn_in_place_rad the vehicle turns on the spot (skid steer can) until the
 // error falls under half that; otherwise it drives the arc. With
 // turn_clearance_m > 0 a turn waits for room: while the nearest obstacle cell
-// is nearer than that and a step along the heading, forward or back, would
-// take the centre farther from it, the vehicle makes that move at a quarter of
-// its top speed (the body's corners sweep its circumscribed radius in a turn). Forward speed is
+// is nearer than that and a one-cell move, forward or back, straight or on a
+// 0.5 m arc turning the way the turn would, takes the centre farther from it,
+// the vehicle makes the move that gains most, at a quarter of its top speed
+// (the body's corners sweep its circumscribed radius in a turn). Forward speed is
 // the top speed at most (max_speed_mps, or the robot's), reduced
 //   - in costly cells: by 1 / (1 + c / slow_cost), c the highest cell cost
 //     within slow_window_m ahead on the path (inflation costs near obstacles

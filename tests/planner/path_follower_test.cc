@@ -134,17 +134,52 @@ TEST(PathFollowerTest, BacksOffAWallBeforeTurningWhenAskedForClearance) {
   EXPECT_NEAR(5.5 - x, 0.7, 0.03) << "turned at x = " << x;
 }
 
-// Room is not always to be had: beside a wall along the heading no step forward or
-// back gains clearance, and the vehicle turns where it stands.
-TEST(PathFollowerTest, TurnsWhereItStandsWhenNoStepGainsClearance) {
-  const CostMap m = testing::RawMap(10, 4).Box(0, 2.4, 10, 4, testing::kLethal).Build(CostMapOptions{});
-  PathFollowerOptions options;
-  options.turn_clearance_m = 0.7;
-  PathFollower f{options, RobotDescription{}};
+// A follower whose turns wait for 0.7 m of room, the vehicle at (5, 1.9)
+// heading east, its path behind it and to the right: a clockwise turn.
+struct TurnForRoom {
+  static PathFollowerOptions Options() {
+    PathFollowerOptions o;
+    o.turn_clearance_m = 0.7;
+    return o;
+  }
+  TurnForRoom() {
+    car.x = 5.0;
+    car.y = 1.9;
+  }
+  FollowerOutput Update(const CostMap& m) { return follower.Update(car.Pose(), back, &m, 1.3); }
+  PathFollower follower{Options(), RobotDescription{}};
   Unicycle car;
-  car.x = 5.0;
-  car.y = 1.9;
-  const FollowerOutput o = f.Update(car.Pose(), Path{{{5, 1.9}, {0, 1.6}}}, &m, 1.3);
+  const Path back{{{5, 1.9}, {0, 1.6}}};
+};
+
+// Beside a wall along the heading (a ditch alongside, on its lip) no straight
+// step gains room, but an arc that already turns the way the turn will, away
+// from the wall, does: the vehicle makes that one first.
+TEST(PathFollowerTest, ArcsAwayFromAWallAlongsideBeforeTurning) {
+  const CostMap m = testing::RawMap(10, 4).Box(0, 2.4, 10, 4, testing::kLethal).Build(CostMapOptions{});
+  TurnForRoom d;
+  const FollowerOutput o = d.Update(m);
+  EXPECT_TRUE(o.clearing_for_turn);
+  EXPECT_GT(o.speed_mps, 0.0) << "forward";
+  EXPECT_LT(o.yaw_rate_radps, 0.0) << "turning clockwise already, the front away from the wall";
+  d.car.Step(o.command, 0.05);
+  for (int k = 0; k < 60; ++k) {
+    const FollowerOutput next = d.Update(m);
+    if (next.turning_in_place) break;
+    d.car.Step(next.command, 0.05);
+  }
+  EXPECT_LT(d.car.y, 1.9 - 0.05) << "the centre should move off the wall before the turn: y = " << d.car.y;
+}
+
+// Room is not always to be had: midway along a corridor every move brings
+// one wall nearer, and the vehicle turns where it stands.
+TEST(PathFollowerTest, TurnsWhereItStandsWhenNoMoveGainsClearance) {
+  const CostMap m = testing::RawMap(10, 4)
+                        .Box(0, 2.4, 10, 4, testing::kLethal)
+                        .Box(0, 0, 10, 1.4, testing::kLethal)
+                        .Build(CostMapOptions{});
+  TurnForRoom d;
+  const FollowerOutput o = d.Update(m);
   EXPECT_TRUE(o.turning_in_place);
   EXPECT_FALSE(o.clearing_for_turn);
 }
