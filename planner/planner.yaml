@@ -31,8 +31,8 @@ planner:
     inflation_cost: 3.0
     probe_cost: 6.0
     probe_crossing_cost_m: 0.0
-    probe_measured: true
-    measured_probe_factor: 0.0
+    probe_measured: false
+    measured_probe_factor: 10.0
     probe_relief: true
   ompl:
     planner: bitstar

@@ -89,15 +89,16 @@ struct CostMapOptions {
   double probe_crossing_cost_m = 0.0;
   // With probing, whether a sensed-only obstacle that stereo measured in the
   // cell itself (WorldModel::ObstacleIsMeasured: its own points an OBSTACLE
-  // majority) is probed too. false: it is lethal, as in the geometry
-  // baseline, and only what the learner's appearance alone calls an obstacle
-  // is probed.
-  bool probe_measured = true;
+  // majority) is probed at probe_cost too. false (as shipped): it costs
+  // measured_probe_factor times that, or is lethal as in the geometry
+  // baseline with the factor 0, and only what the learner's appearance alone
+  // calls an obstacle is probed at probe_cost.
+  bool probe_measured = false;
   // With probe_measured false, what such a measured obstacle costs per metre,
   // as a multiple of probe_cost: it is probed only when every way round is
   // dearer still (a wall is not worth a probe beside an open way; the
   // learner's own false obstacles that close every way are). 0: lethal.
-  double measured_probe_factor = 0.0;
+  double measured_probe_factor = 10.0;
   // With probing, whether a sensed-only relief obstacle (WorldModel::
   // ObstacleIsRelief: a face too steep to climb, a drop, by the cell's own
   // stereo points) is probed too. false: it is lethal. A probe finds out

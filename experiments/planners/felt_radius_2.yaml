@@ -28,6 +28,8 @@ planner:
     cost_inflation_m: 0.7
     inflation_cost: 3.0
     probe_cost: 6.0
+    probe_measured: true
+    measured_probe_factor: 0.0
   ompl:
     planner: bitstar
     budget_iterations: 5000

@@ -30,6 +30,8 @@ planner:
     inflation_cost: 3.0
     probe_cost: 6.0
     probe_crossing_cost_m: 0.0
+    probe_measured: true
+    measured_probe_factor: 0.0
   ompl:
     planner: grid
     budget_iterations: 5000

@@ -32,6 +32,7 @@ planner:
     probe_cost: 6.0
     probe_crossing_cost_m: 0.0
     probe_measured: false
+    measured_probe_factor: 0.0
   ompl:
     planner: bitstar
     budget_iterations: 5000

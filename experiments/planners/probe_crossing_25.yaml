@@ -32,6 +32,8 @@ planner:
     inflation_cost: 3.0
     probe_cost: 2.0
     probe_crossing_cost_m: 25.0
+    probe_measured: true
+    measured_probe_factor: 0.0
   ompl:
     planner: bitstar
     budget_iterations: 5000

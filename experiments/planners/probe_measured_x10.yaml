@@ -1,8 +1,10 @@
-# The shipped planner file (planner/planner.yaml) with one change: a
-# sensed-only obstacle whose cell's own stereo points say obstacle costs ten
-# times the probe cost instead of being lethal (cost_map.probe_measured false,
-# measured_probe_factor 10; docs/planner.md), so it is probed only when every
-# way round is dearer. Used by experiments/probe_measured.yaml.
+# A sensed-only obstacle whose cell's own stereo points say obstacle costs ten
+# times the probe cost instead of being probed at it (cost_map.probe_measured
+# false, measured_probe_factor 10; docs/planner.md), so it is probed only when
+# every way round is dearer. Used by experiments/probe_measured.yaml and the
+# experiments that measured it against the earlier default (probe_measured
+# true); these values are planner/planner.yaml's own now, and the file stays
+# so that those experiments keep naming what they ran.
 planner:
   world_model:
     resolution_m: 0.2

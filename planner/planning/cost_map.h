@@ -8,7 +8,9 @@
 // From the world model: obstacle probability p >= lethal_probability is lethal
 // (with probe_cost > 0, as learn mode runs, only where the obstacle is felt:
 // a hit or felt model evidence; sensed-only obstacles then cost probe_cost per
-// metre, plus probe_crossing_cost_m once per crossing, so the planner drives
+// metre -- measured_probe_factor times that where the cell's own stereo points
+// say obstacle, with probe_measured false as shipped --
+// plus probe_crossing_cost_m once per crossing, so the planner drives
 // into them when going round costs more, and what the vehicle then feels,
 // driving on or bumping, decides; §3.1 step 4);
 // otherwise cost = cost_per_probability * max(0, p - free_probability);

@@ -33,9 +33,13 @@ WorldModelOptions SparingRelief() {
   return o;
 }
 // The cost map of learn mode: sensed-only obstacles probed at 6 per metre.
+// Learn mode's probing with every sensed-only obstacle probed at probe_cost,
+// measured ones too (the default until measured ones were priced apart).
 CostMapOptions LearnCostMap() {
   CostMapOptions o;
   o.probe_cost = 6.0;
+  o.probe_measured = true;
+  o.measured_probe_factor = 0.0;
   return o;
 }
 
@@ -230,8 +234,8 @@ TEST_F(ReliefSparedTest, TheReliefMarkIsSetAndClearedByLaterSends) {
 }
 
 // probe_relief false: a sensed-only relief obstacle (a face, a drop) is
-// lethal; a sensed-only obstacle without the mark is still probed. As
-// shipped (true) both are probed.
+// lethal; a sensed-only obstacle without the mark is still probed. With
+// probe_relief true (as shipped) both are probed.
 TEST_F(WorldModelTest, WithoutProbingReliefReliefObstaclesAreLethal) {
   const CostMapOptions learn = LearnCostMap();
   CostMapOptions no_relief = learn;
@@ -320,7 +324,7 @@ TEST_F(WorldModelTest, WithoutProbingMeasuredObstaclesOnlyAppearanceObstaclesAre
   {
     const CostMap m = CostMap::FromWorldModel(wm_, learn);
     for (const Eigen::Vector2d& p : {Eigen::Vector2d(5.1, 5.1), Eigen::Vector2d(3.1, 3.1), Eigen::Vector2d(7.1, 7.1)})
-      EXPECT_NEAR(m.CostAt(p), 6.0, 1e-6) << "probed as shipped, at " << p.transpose();
+      EXPECT_NEAR(m.CostAt(p), 6.0, 1e-6) << "probed with probe_measured, at " << p.transpose();
     const CostMap a = CostMap::FromWorldModel(wm_, appearance_only);
     EXPECT_TRUE(a.IsLethalAt({5.1, 5.1})) << "stereo measured it";
     EXPECT_TRUE(a.IsLethalAt({3.1, 3.1})) << "the model's value over the cell's own obstacle points";
