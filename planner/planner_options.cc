@@ -73,7 +73,8 @@ const Settings<CostMapOptions>& CostMapOptions::Declaration() {
             "measure)");
     s.Field("probe_measured", &O::probe_measured,
             "with `probe_cost` > 0: probe a sensed-only obstacle whose cell's own stereo points say obstacle too; "
-            "false: such an obstacle is lethal, and only what appearance alone calls an obstacle is probed");
+            "false: it costs `measured_probe_factor` times `probe_cost` (lethal with the factor 0), and only what "
+            "appearance alone calls an obstacle is probed at `probe_cost`");
     s.Field("measured_probe_factor", &O::measured_probe_factor, nonneg, "",
             "with `probe_measured` false: a sensed-only obstacle whose cell's own stereo points say obstacle costs "
             "this times `probe_cost` and is probed only when every other way is dearer; 0: lethal");
