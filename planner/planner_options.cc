@@ -158,7 +158,7 @@ const Settings<PathFollowerOptions>& PathFollowerOptions::Declaration() {
     s.Field("slow_window_m", &O::slow_window_m, nonneg, "m", "look this far ahead for costs");
     s.Field("turn_clearance_m", &O::turn_clearance_m, Range::Closed(0.0, 3.0), "m",
             "a turn in place needs the nearest obstacle this far from the centre; nearer, the vehicle first "
-            "moves along its heading to gain it; 0: turns anywhere");
+            "moves forward or back, straight or on an arc, to gain it; 0: turns anywhere");
     s.Retired("track_width_m", "the wheel track is the robot's: drive.track_width_m of the vehicle file");
     s.Rules([](const O& o, const SettingsRules& r) {
       if (o.max_speed_mps) {

@@ -157,8 +157,9 @@ struct PathFollowerOptions {
   double slow_window_m = 2.0;            // how far ahead along the path costs slow the vehicle
   // A turn in place needs the nearest obstacle cell this far from the vehicle
   // centre (the body's corners swing out to its circumscribed radius); nearer,
-  // the vehicle first moves along its heading, whichever way the clearance
-  // grows. 0: it turns wherever it stands.
+  // the vehicle first makes the one-cell move, forward or back, straight or
+  // on an arc, that gains most room (PathFollower). 0: it turns wherever it
+  // stands.
   double turn_clearance_m = 0.0;
 
   void Validate() const;

@@ -36,7 +36,7 @@ struct FollowerOutput {
   WheelCommand command;
   double heading_error_rad = 0.0;
   bool turning_in_place = false;
-  bool clearing_for_turn = false;  // moving along the heading to gain room for a turn
+  bool clearing_for_turn = false;  // moving, straight or on an arc, to gain room for a turn
   double speed_mps = 0.0;     // forward speed commanded
   double yaw_rate_radps = 0.0;
   double remaining_m = 0.0;   // path length left beyond the projection

@@ -32,8 +32,7 @@ WorldModelOptions SparingRelief() {
   o.infrared_clears_relief = false;
   return o;
 }
-// The cost map of learn mode: sensed-only obstacles probed at 6 per metre.
-// Learn mode's probing with every sensed-only obstacle probed at probe_cost,
+// Learn mode's probing with every sensed-only obstacle probed at 6 per metre,
 // measured ones too (the default until measured ones were priced apart).
 CostMapOptions LearnCostMap() {
   CostMapOptions o;
