@@ -33,6 +33,7 @@ planner:
     probe_crossing_cost_m: 0.0
     probe_measured: false
     measured_probe_factor: 10.0
+    measured_depth_m: 0.0
     probe_relief: true
   ompl:
     planner: bitstar

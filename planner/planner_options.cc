@@ -78,6 +78,10 @@ const Settings<CostMapOptions>& CostMapOptions::Declaration() {
     s.Field("measured_probe_factor", &O::measured_probe_factor, nonneg, "",
             "with `probe_measured` false: a sensed-only obstacle whose cell's own stereo points say obstacle costs "
             "this times `probe_cost` and is probed only when every other way is dearer; 0: lethal");
+    s.Field("measured_depth_m", &O::measured_depth_m, nonneg, "m",
+            "with `measured_probe_factor` > 0: never-observed cells within this distance of a measured obstacle "
+            "(in cell steps through unknown cells) cost what it costs, since a face stereo measured hides what "
+            "lies behind it; 0: off");
     s.Field("probe_relief", &O::probe_relief,
             "with `probe_cost` > 0: probe a sensed-only obstacle whose cell's own stereo points are mostly relief "
             "(a face too steep to climb, a drop: the world model's relief mark); false: such an obstacle is lethal");
@@ -91,6 +95,10 @@ const Settings<CostMapOptions>& CostMapOptions::Declaration() {
                 fmt::format("measured_probe_factor ({}) prices measured obstacles apart, which needs probe_measured "
                             "false (with true they are probed at probe_cost like any other)",
                             o.measured_probe_factor));
+      r.Require(o.measured_depth_m == 0.0 || o.measured_probe_factor > 0.0,
+                fmt::format("measured_depth_m ({}) extends a priced measured obstacle, which needs "
+                            "measured_probe_factor > 0 and probe_measured false",
+                            o.measured_depth_m));
     });
     return s;
   }();

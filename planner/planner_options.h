@@ -99,6 +99,15 @@ struct CostMapOptions {
   // dearer still (a wall is not worth a probe beside an open way; the
   // learner's own false obstacles that close every way are). 0: lethal.
   double measured_probe_factor = 10.0;
+  // With a measured obstacle priced apart (factor > 0), how far it is taken
+  // to go on into never-observed cells: stereo sees the face of a bush wall
+  // or a stand of tall grass, and the face hides what lies behind it, so
+  // unknown cells within this many metres of a measured obstacle cell
+  // (counted in cell steps through unknown cells, diagonals included) cost
+  // what the measured cell costs. Without it a wall's face is a metre of cost
+  // in front of cheap unknown ground, and a probe through it looks cheaper
+  // than any long way round. 0: off.
+  double measured_depth_m = 0.0;
   // With probing, whether a sensed-only relief obstacle (WorldModel::
   // ObstacleIsRelief: a face too steep to climb, a drop, by the cell's own
   // stereo points) is probed too. false: it is lethal. A probe finds out

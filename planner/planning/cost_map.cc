@@ -23,6 +23,43 @@ bool OnMaskEdge(const GridGeometry& g, const std::vector<uint8_t>& mask, int ix,
   return false;
 }
 
+// Prices the never-observed cells within options.measured_depth_m of a
+// measured obstacle (`measured`), counted in 8-connected steps through unknown
+// cells only, at the measured price: the face stereo measured hides the
+// ground behind it. A breadth-first search from every measured cell, so each
+// cell is visited once.
+void ExtendMeasuredFaces(const GridGeometry& g, const std::vector<uint8_t>& measured,
+                         const std::vector<uint8_t>& unknown, const CostMapOptions& options, std::vector<float>& raw) {
+  const int max_steps = static_cast<int>(std::floor(options.measured_depth_m / g.resolution_m + 1e-9));
+  if (max_steps <= 0) return;
+  const float price = static_cast<float>(options.probe_cost * options.measured_probe_factor);
+  std::vector<int> steps(measured.size(), -1);
+  std::vector<int64_t> frontier, next;
+  for (int64_t f = 0; f < static_cast<int64_t>(measured.size()); ++f) {
+    if (measured[f]) {
+      steps[f] = 0;
+      frontier.push_back(f);
+    }
+  }
+  for (int step = 1; step <= max_steps && !frontier.empty(); ++step) {
+    next.clear();
+    for (const int64_t f : frontier) {
+      const int ix = static_cast<int>(f % g.width), iy = static_cast<int>(f / g.width);
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (!g.Contains(ix + dx, iy + dy)) continue;
+          const int64_t n = g.Flat(ix + dx, iy + dy);
+          if (steps[n] >= 0 || !unknown[n]) continue;
+          steps[n] = step;
+          raw[n] = std::max(raw[n], price);
+          next.push_back(n);
+        }
+      }
+    }
+    frontier.swap(next);
+  }
+}
+
 }  // namespace
 
 CostMap CostMap::FromRawCosts(const GridGeometry& geometry, std::vector<float> raw_cost,
@@ -132,6 +169,9 @@ CostMap CostMap::FromWorldModel(const WorldModel& wm, const CostMapOptions& opti
   std::vector<uint8_t> unknown(g.cell_count(), 0);
   std::vector<uint8_t> sensed;
   if (options.probe_cost > 0.0) sensed.assign(g.cell_count(), 0);
+  const bool extend_measured = options.measured_depth_m > 0.0 && options.probe_cost > 0.0;
+  std::vector<uint8_t> measured;
+  if (extend_measured) measured.assign(g.cell_count(), 0);
   for (int iy = 0; iy < g.height; ++iy) {
     for (int ix = 0; ix < g.width; ++ix) {
       const int64_t f = g.Flat(ix, iy);
@@ -144,6 +184,7 @@ CostMap CostMap::FromWorldModel(const WorldModel& wm, const CostMapOptions& opti
       // A measured obstacle kept apart from probing: lethal, or priced at
       // measured_probe_factor times the probe cost.
       const bool measured_apart = !options.probe_measured && wm.ObstacleIsMeasured(ix, iy);
+      if (extend_measured && measured_apart && *p >= options.lethal_probability) measured[f] = 1;
       if (*p >= options.lethal_probability && !sensed.empty() && !wm.ObstacleIsFelt(ix, iy) &&
           (!measured_apart || options.measured_probe_factor > 0.0) &&
           (options.probe_relief || !wm.ObstacleIsRelief(ix, iy))) {
@@ -156,6 +197,7 @@ CostMap CostMap::FromWorldModel(const WorldModel& wm, const CostMapOptions& opti
       }
     }
   }
+  if (extend_measured) ExtendMeasuredFaces(g, measured, unknown, options, raw);
   return FromRawCosts(g, std::move(raw), options, std::move(unknown), sensed);
 }
 

@@ -9,7 +9,8 @@
 // (with probe_cost > 0, as learn mode runs, only where the obstacle is felt:
 // a hit or felt model evidence; sensed-only obstacles then cost probe_cost per
 // metre -- measured_probe_factor times that where the cell's own stereo points
-// say obstacle, with probe_measured false as shipped --
+// say obstacle, with probe_measured false as shipped, and with
+// measured_depth_m the unknown cells that far behind such a cell too --
 // plus probe_crossing_cost_m once per crossing, so the planner drives
 // into them when going round costs more, and what the vehicle then feels,
 // driving on or bumping, decides; §3.1 step 4);

@@ -363,6 +363,33 @@ TEST_F(WorldModelTest, MeasuredProbeFactorPricesMeasuredObstaclesInsteadOfMaking
   EXPECT_THROW(misuse.Validate(), std::exception) << "the factor needs probe_measured false";
 }
 
+// measured_depth_m: never-observed cells behind a measured face cost what the
+// face costs, out to the depth and through unknown cells only; observed
+// ground in front keeps its own cost, and 0 leaves unknown cells at unknown_cost.
+TEST_F(WorldModelTest, MeasuredDepthPricesTheUnknownBehindAMeasuredFace) {
+  CostMapOptions deep = LearnCostMap();
+  deep.probe_measured = false;
+  deep.measured_probe_factor = 10.0;
+  deep.measured_depth_m = 1.0;
+  TraversabilityEvidence e;
+  for (double y = 3.1; y < 7.0; y += 0.2) {
+    e.cells.push_back({{5.1, y}, 1.0f, EvidenceSource::kStereoGeometry});  // the face
+    for (double x = 1.1; x < 4.2; x += 0.2) e.cells.push_back({{x, y}, 0.0f, EvidenceSource::kStereoGeometry});
+  }
+  wm_.AddEvidence(e);
+  const CostMap m = CostMap::FromWorldModel(wm_, deep);
+  EXPECT_NEAR(m.CostAt({5.9, 5.1}), 60.0, 1e-4) << "0.8 m behind the face, past its inflation: priced";
+  EXPECT_NEAR(m.CostAt({6.3, 5.1}), 0.1, 1e-6) << "1.2 m behind: beyond the depth, unknown_cost";
+  EXPECT_NEAR(m.CostAt({3.1, 5.1}), 0.0, 1e-6) << "observed ground in front keeps its cost";
+  EXPECT_NEAR(m.CostAt({5.9, 8.5}), 0.1, 1e-6) << "1.5 m past the face's end: beyond the depth";
+  CostMapOptions off = deep;
+  off.measured_depth_m = 0.0;
+  EXPECT_NEAR(CostMap::FromWorldModel(wm_, off).CostAt({5.9, 5.1}), 0.1, 1e-6) << "0: off";
+  CostMapOptions misuse = deep;
+  misuse.measured_probe_factor = 0.0;
+  EXPECT_THROW(misuse.Validate(), std::exception) << "the depth extends a priced measured obstacle";
+}
+
 // A hit makes the sensed obstacle around it felt, within the radius and only
 // where the world model holds an obstacle; ground and far cells stay as they are.
 TEST_F(WorldModelTest, FeltAroundAHitFlagsOnlyTheSensedObstacleWithinTheRadius) {
