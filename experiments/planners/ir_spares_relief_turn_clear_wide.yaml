@@ -11,7 +11,8 @@
 # plus about the 0.6 m of face the map misses there. `ford` seeds 1 to 5,
 # three runs each (lagr course ford --seed N --planner ...): no run tips
 # (0.7 m: 3 of 15; 1.0 m: 2 of 15); seed 1 run 1 reaches the 240 s limit
-# (236.1 s with 0.7 m).
+# (236.1 s with 0.7 m). `ridge` seeds 1 to 5: every run reaches the goal with
+# either; run 1 takes 422 s over the five seeds against 394 with 0.7 m.
 planner:
   world_model:
     resolution_m: 0.2
