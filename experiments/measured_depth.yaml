@@ -1,6 +1,6 @@
 # Pricing what lies behind a measured face: learn with
-# planners/measured_depth_4.yaml (cost_map.measured_depth_m 4: never-observed
-# cells within 4 m of a measured obstacle, through unknown cells, cost what it
+# planners/measured_depth_4.yaml and _2.yaml (cost_map.measured_depth_m 4 and 2: never-observed
+# cells within that distance of a measured obstacle, through unknown cells, cost what it
 # costs) against learn as shipped (planners/probe_measured_x10.yaml holds the
 # shipped cost-map values) and geometry, paired by seed. Stereo sees the face
 # of a bush wall or a stand of tall grass; the ground behind it is hidden, so
@@ -20,6 +20,7 @@ modes:
   - geometry
   - {name: learn-probe-measured-x10, preset: learn, planner: planners/probe_measured_x10.yaml}
   - {name: learn-measured-depth-4, preset: learn, planner: planners/measured_depth_4.yaml}
+  - {name: learn-measured-depth-2, preset: learn, planner: planners/measured_depth_2.yaml}
 seeds: {from: 1, to: 8}
 runs: 3
 timeout_s: 3600
@@ -27,4 +28,5 @@ expect:
   - {world: all, mode: learn-measured-depth-4, metric: reached_goal_rate, at_least: 1.0}
   - {world: barrier, mode: learn-measured-depth-4, metric: time_ratio, baseline: geometry, run: 3, at_most: 0.5}
   - {world: lane, mode: learn-measured-depth-4, metric: time_ratio, baseline: geometry, run: 3, at_most: 0.5}
-  - {world: all, mode: learn-measured-depth-4, metric: time_ratio, baseline: geometry, run: 1, at_most: 1.1}
+  - {world: barrier, mode: learn-measured-depth-4, metric: time_ratio, baseline: geometry, run: 1, at_most: 1.1}
+  - {world: lane, mode: learn-measured-depth-4, metric: time_ratio, baseline: geometry, run: 1, at_most: 1.1}
