@@ -26,20 +26,17 @@ bool OnMaskEdge(const GridGeometry& g, const std::vector<uint8_t>& mask, int ix,
 // Prices the never-observed cells within options.measured_depth_m of a
 // measured obstacle (`measured`), counted in 8-connected steps through unknown
 // cells only, at the measured price: the face stereo measured hides the
-// ground behind it. A breadth-first search from every measured cell, so each
-// cell is visited once.
+// ground behind it. A breadth-first search from every measured cell, one
+// ring of steps at a time, so each cell is visited once.
 void ExtendMeasuredFaces(const GridGeometry& g, const std::vector<uint8_t>& measured,
                          const std::vector<uint8_t>& unknown, const CostMapOptions& options, std::vector<float>& raw) {
   const int max_steps = static_cast<int>(std::floor(options.measured_depth_m / g.resolution_m + 1e-9));
   if (max_steps <= 0) return;
   const float price = static_cast<float>(options.probe_cost * options.measured_probe_factor);
-  std::vector<int> steps(measured.size(), -1);
+  std::vector<uint8_t> reached = measured;
   std::vector<int64_t> frontier, next;
   for (int64_t f = 0; f < static_cast<int64_t>(measured.size()); ++f) {
-    if (measured[f]) {
-      steps[f] = 0;
-      frontier.push_back(f);
-    }
+    if (measured[f]) frontier.push_back(f);
   }
   for (int step = 1; step <= max_steps && !frontier.empty(); ++step) {
     next.clear();
@@ -49,8 +46,8 @@ void ExtendMeasuredFaces(const GridGeometry& g, const std::vector<uint8_t>& meas
         for (int dx = -1; dx <= 1; ++dx) {
           if (!g.Contains(ix + dx, iy + dy)) continue;
           const int64_t n = g.Flat(ix + dx, iy + dy);
-          if (steps[n] >= 0 || !unknown[n]) continue;
-          steps[n] = step;
+          if (reached[n] || !unknown[n]) continue;
+          reached[n] = 1;
           raw[n] = std::max(raw[n], price);
           next.push_back(n);
         }
