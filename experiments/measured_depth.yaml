@@ -11,7 +11,9 @@
 # loss, and `tall-grass`, whose passable grass stereo measures as an obstacle
 # and which the depth must not close. The geometry and shipped cells are those
 # of attribution.yaml and probe_measured.yaml: copy them in rather than run
-# them again. Its expectations are the learning goals.
+# them again. The last mode takes the 2 m behind felt obstacles only
+# (cost_map.measured_depth_felt_only), so that grass no probe has found out
+# stays open. Its expectations are the learning goals.
 #
 #   lagr sweep experiments/measured_depth.yaml --out out/measured_depth
 name: measured_depth
@@ -21,6 +23,7 @@ modes:
   - {name: learn-probe-measured-x10, preset: learn, planner: planners/probe_measured_x10.yaml}
   - {name: learn-measured-depth-4, preset: learn, planner: planners/measured_depth_4.yaml}
   - {name: learn-measured-depth-2, preset: learn, planner: planners/measured_depth_2.yaml}
+  - {name: learn-measured-depth-2-felt, preset: learn, planner: planners/measured_depth_2_felt.yaml}
 seeds: {from: 1, to: 8}
 runs: 3
 timeout_s: 3600

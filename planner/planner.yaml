@@ -34,6 +34,7 @@ planner:
     probe_measured: false
     measured_probe_factor: 10.0
     measured_depth_m: 0.0
+    measured_depth_felt_only: false
     probe_relief: true
   ompl:
     planner: bitstar

@@ -1,6 +1,9 @@
 #include "planner/planner_options.h"
 
 #include <algorithm>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 namespace lagr::planner {
 
@@ -82,6 +85,9 @@ const Settings<CostMapOptions>& CostMapOptions::Declaration() {
             "with `measured_probe_factor` > 0: never-observed cells within this distance of a measured obstacle "
             "(in cell steps through unknown cells) cost what it costs, since a face stereo measured hides what "
             "lies behind it; 0: off");
+    s.Field("measured_depth_felt_only", &O::measured_depth_felt_only,
+            "with `measured_depth_m` > 0: the depth goes on only from obstacles the vehicle has felt (a hit, or a "
+            "model whose experience says obstacle); false: from every measured obstacle");
     s.Field("probe_relief", &O::probe_relief,
             "with `probe_cost` > 0: probe a sensed-only obstacle whose cell's own stereo points are mostly relief "
             "(a face too steep to climb, a drop: the world model's relief mark); false: such an obstacle is lethal");
@@ -260,6 +266,17 @@ const SettingsFile& PlannerFile() {
 
 void WorldModelOptions::Validate() const { Declaration().Validate(*this); }
 void CostMapOptions::Validate() const { Declaration().Validate(*this); }
+
+CostMapOptions CostMapOptions::AtPassableProbability(double passable_p) const {
+  if (!(passable_p > 0.0 && passable_p < 1.0)) {
+    throw std::invalid_argument(fmt::format("AtPassableProbability: p ({}) must lie in (0, 1)", passable_p));
+  }
+  CostMapOptions o = *this;
+  const double odds_against = (1.0 - passable_p) / passable_p;
+  o.probe_cost *= odds_against;
+  o.probe_crossing_cost_m *= odds_against;
+  return o;
+}
 void OmplPlannerOptions::Validate() const { Declaration().Validate(*this); }
 void ReplannerOptions::Validate() const { Declaration().Validate(*this); }
 void PathFollowerOptions::Validate() const { Declaration().Validate(*this); }

@@ -108,12 +108,25 @@ struct CostMapOptions {
   // in front of cheap unknown ground, and a probe through it looks cheaper
   // than any long way round. 0: off.
   double measured_depth_m = 0.0;
+  // With the depth, whether it goes on only from obstacles the vehicle has
+  // felt (WorldModel::ObstacleIsFelt: a hit there, or a model whose
+  // experience says obstacle) rather than from every measured one: stereo
+  // measures passable tall grass as an obstacle too, and the depth would close
+  // it before any probe found out; behind a wall the vehicle has pushed and
+  // failed to pass, the rest of the wall is priced.
+  bool measured_depth_felt_only = false;
   // With probing, whether a sensed-only relief obstacle (WorldModel::
   // ObstacleIsRelief: a face too steep to climb, a drop, by the cell's own
   // stereo points) is probed too. false: it is lethal. A probe finds out
   // whether what looks like an obstacle is passable; a bumper never feels a
   // drop, and driving onto a steep face or over a bank tips the vehicle.
   bool probe_relief = true;
+
+  // These options for a learner that holds a sensed-only obstacle passable
+  // with probability `passable_p` (in (0, 1)): probe_cost and
+  // probe_crossing_cost_m scaled by the odds against it, (1 - p) / p (even
+  // odds leave them as they are).
+  CostMapOptions AtPassableProbability(double passable_p) const;
 
   void Validate() const;
   static const Settings<CostMapOptions>& Declaration();

@@ -137,11 +137,8 @@ NavigatorOutput Navigator::Step(const NavigatorInput& in) {
   const bool map_due = t >= next_cost_map_t_s_ || force_replan_;
   if (!cost_map_ || (map_due && (world_model_->revision() != cost_map_revision_ ||
                                   sensed_passable_p_ != cost_map_passable_p_))) {
-    CostMapOptions cost_options = options_.cost_map;
-    const double odds_against = (1.0 - sensed_passable_p_) / sensed_passable_p_;
-    cost_options.probe_cost *= odds_against;
-    cost_options.probe_crossing_cost_m *= odds_against;
-    cost_map_ = std::make_unique<CostMap>(CostMap::FromWorldModel(*world_model_, cost_options));
+    cost_map_ = std::make_unique<CostMap>(
+        CostMap::FromWorldModel(*world_model_, options_.cost_map.AtPassableProbability(sensed_passable_p_)));
     cost_map_revision_ = world_model_->revision();
     cost_map_passable_p_ = sensed_passable_p_;
     next_cost_map_t_s_ = t + options_.replanner.cycle_period_s;

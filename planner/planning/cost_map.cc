@@ -24,7 +24,8 @@ bool OnMaskEdge(const GridGeometry& g, const std::vector<uint8_t>& mask, int ix,
 }
 
 // Prices the never-observed cells within options.measured_depth_m of a
-// measured obstacle (`measured`), counted in 8-connected steps through unknown
+// measured obstacle (`measured`: or a felt one, with
+// measured_depth_felt_only), counted in 8-connected steps through unknown
 // cells only, at the measured price: the face stereo measured hides the
 // ground behind it. A breadth-first search from every measured cell, one
 // ring of steps at a time, so each cell is visited once.
@@ -181,7 +182,9 @@ CostMap CostMap::FromWorldModel(const WorldModel& wm, const CostMapOptions& opti
       // A measured obstacle kept apart from probing: lethal, or priced at
       // measured_probe_factor times the probe cost.
       const bool measured_apart = !options.probe_measured && wm.ObstacleIsMeasured(ix, iy);
-      if (extend_measured && measured_apart && *p >= options.lethal_probability) measured[f] = 1;
+      if (extend_measured && *p >= options.lethal_probability &&
+          (options.measured_depth_felt_only ? wm.ObstacleIsFelt(ix, iy) : measured_apart))
+        measured[f] = 1;
       if (*p >= options.lethal_probability && !sensed.empty() && !wm.ObstacleIsFelt(ix, iy) &&
           (!measured_apart || options.measured_probe_factor > 0.0) &&
           (options.probe_relief || !wm.ObstacleIsRelief(ix, iy))) {

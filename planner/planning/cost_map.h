@@ -10,7 +10,8 @@
 // a hit or felt model evidence; sensed-only obstacles then cost probe_cost per
 // metre -- measured_probe_factor times that where the cell's own stereo points
 // say obstacle, with probe_measured false as shipped, and with
-// measured_depth_m the unknown cells that far behind such a cell too --
+// measured_depth_m the unknown cells that far behind such a cell (or, with
+// measured_depth_felt_only, behind a felt obstacle) too --
 // plus probe_crossing_cost_m once per crossing, so the planner drives
 // into them when going round costs more, and what the vehicle then feels,
 // driving on or bumping, decides; §3.1 step 4);

@@ -390,6 +390,47 @@ TEST_F(WorldModelTest, MeasuredDepthPricesTheUnknownBehindAMeasuredFace) {
   EXPECT_THROW(misuse.Validate(), std::exception) << "the depth extends a priced measured obstacle";
 }
 
+// The learner's estimate that a sensed-only obstacle is passable scales the
+// probe prices by the odds against it.
+TEST_F(WorldModelTest, PassableProbabilityScalesTheProbePricesByTheOdds) {
+  CostMapOptions o = LearnCostMap();
+  o.probe_crossing_cost_m = 2.0;
+  EXPECT_DOUBLE_EQ(o.AtPassableProbability(0.5).probe_cost, o.probe_cost) << "even odds leave the price";
+  const CostMapOptions failed = o.AtPassableProbability(1.0 / 3.0);
+  EXPECT_NEAR(failed.probe_cost, 2.0 * o.probe_cost, 1e-12) << "odds 2 against";
+  EXPECT_NEAR(failed.probe_crossing_cost_m, 4.0, 1e-12);
+  EXPECT_NEAR(o.AtPassableProbability(2.0 / 3.0).probe_cost, 0.5 * o.probe_cost, 1e-12) << "odds 2 for";
+  EXPECT_THROW(o.AtPassableProbability(0.0), std::invalid_argument);
+  EXPECT_THROW(o.AtPassableProbability(1.0), std::invalid_argument);
+}
+
+// With measured_depth_felt_only the depth goes on only behind an obstacle the
+// vehicle has felt: two measured faces, one of them hit.
+TEST_F(WorldModelTest, FeltOnlyDepthPricesTheUnknownBehindAFeltFaceAlone) {
+  CostMapOptions o = LearnCostMap();
+  o.probe_measured = false;
+  o.measured_probe_factor = 10.0;
+  o.measured_depth_m = 1.0;
+  o.measured_depth_felt_only = true;
+  TraversabilityEvidence e;
+  for (double y = 0.3; y < 3.8; y += 0.2) {
+    e.cells.push_back({{5.1, y}, 1.0f, EvidenceSource::kStereoGeometry});        // a face, to be felt
+    e.cells.push_back({{5.1, y + 6.0}, 1.0f, EvidenceSource::kStereoGeometry});  // a face never touched
+    for (double x = 1.1; x < 4.2; x += 0.2) {
+      e.cells.push_back({{x, y}, 0.0f, EvidenceSource::kStereoGeometry});
+      e.cells.push_back({{x, y + 6.0}, 0.0f, EvidenceSource::kStereoGeometry});
+    }
+  }
+  wm_.AddEvidence(e);
+  ASSERT_EQ(wm_.MarkFeltAround({5.1, 2.1}, 2.0, o.lethal_probability), 18) << "the whole first face";
+  const CostMap m = CostMap::FromWorldModel(wm_, o);
+  EXPECT_NEAR(m.CostAt({5.9, 2.1}), 60.0, 1e-4) << "0.8 m behind the felt face: priced";
+  EXPECT_NEAR(m.CostAt({5.9, 8.1}), 0.1, 1e-6) << "behind the untouched face: unknown_cost";
+  CostMapOptions all = o;
+  all.measured_depth_felt_only = false;
+  EXPECT_NEAR(CostMap::FromWorldModel(wm_, all).CostAt({5.9, 8.1}), 60.0, 1e-4) << "false: behind every face";
+}
+
 // A hit makes the sensed obstacle around it felt, within the radius and only
 // where the world model holds an obstacle; ground and far cells stay as they are.
 TEST_F(WorldModelTest, FeltAroundAHitFlagsOnlyTheSensedObstacleWithinTheRadius) {
