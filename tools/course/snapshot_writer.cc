@@ -1,5 +1,6 @@
 #include "tools/course/snapshot_writer.h"
 
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -22,10 +23,14 @@ void SnapshotWriter::OnCameraTick(const CameraTickView& v) {
   CreateOutputDirectory(dir_);
   const std::string stem = fmt::format("{}/run{}_t{:06.1f}", dir_, v.run, v.t_run_s);
   const onboard::OnboardStack& stack = *v.stack;
-  const planner::CostMap cost_map = planner::CostMap::FromWorldModel(stack.world_model(), cost_options_);
+  // The cost map the planner planned on (its probe prices scaled by the
+  // learner's odds); before the navigator's first step, one from the options.
+  std::optional<planner::CostMap> own;
+  const planner::CostMap* cost_map = stack.navigator() ? stack.navigator()->cost_map() : nullptr;
+  if (cost_map == nullptr) cost_map = &own.emplace(planner::CostMap::FromWorldModel(stack.world_model(), cost_options_));
   const planner::Path driven{v.so_far->driven_path_W_m};
   const planner::Path* planned = stack.navigator() ? &stack.navigator()->planned_path() : nullptr;
-  planner::WriteCostMapPng(stem + "_map.png", cost_map, planned, &driven);
+  planner::WriteCostMapPng(stem + "_map.png", *cost_map, planned, &driven);
   const std::vector<uint8_t> view = OperatorViewPng(LeftImages(*v.tick), stack.learner().last_classifications());
   WriteFileAtomically(stem + "_view.png", std::span<const uint8_t>(view));
 }
