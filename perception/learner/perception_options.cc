@@ -41,6 +41,13 @@ const Settings<PerceptionOptions>& PerceptionOptions::Declaration() {
     s.Field("slope_fit_max_rms_m", &O::slope_fit_max_rms_m, pos, "m",
             "a steep fit counts only if the cells' heights lie closer to the plane (RMS): a face, not grass or clutter");
     s.Field("slope_fit_min_points", &O::slope_fit_min_points, Range::Closed(3, 1e9), "points", "GROUND points a slope fit's patch needs");
+    s.Field("steep_edge_baseline_m", &O::steep_edge_baseline_m, Range::Closed(0.0, 2.0), "m",
+            "0: off. Otherwise a cell is also steep when the cell this far away (rounded to whole cells, along a row, "
+            "column or diagonal) has a median GROUND height lower than its own by more than tan(max_climb_slope_deg) "
+            "times their distance, its own being at most d above the vehicle's, both holding 10 GROUND points within "
+            "4 m of the vehicle: both cells and those between become OBSTACLE. It finds the convex edge of a bank falling away, which the "
+            "plane over slope_patch_m bends at too much to count as a face and an image column crossing the bank "
+            "obliquely follows down as gentle ground");
     s.Field("detect_drops", &O::detect_drops,
             "mark the lips of drops, ground ending in a jump down by more than d (off by default: see the text)");
     s.Field("drop_lip_margin_m", &O::drop_lip_margin_m, nonneg, "m",

@@ -43,6 +43,7 @@ struct PerceptionOptions {
   double slope_patch_m = 1.0;             // side of the square of cells whose heights a cell's plane is fitted to
   double slope_fit_max_rms_m = 0.04;      // a steep fit counts only if the heights lie this close to the plane
   int slope_fit_min_points = 200;         // GROUND points a patch needs for a fit
+  double steep_edge_baseline_m = 0.0;     // > 0: also steep where the ground falls that steeply over this (0: off)
   bool detect_drops = false;              // mark the lips of drops (off: false lips on flat courses, docs/learner.md)
   double drop_lip_margin_m = 0.6;         // before a drop's lip, this much of the approach is OBSTACLE
 

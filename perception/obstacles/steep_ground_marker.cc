@@ -9,6 +9,11 @@
 namespace lagr::perception {
 namespace {
 constexpr int kMinCells = 18;  // cells with a height a patch needs (of 25 with the default patch)
+// The edge test's cells: enough points for a steady median, and near enough
+// that stereo's height noise (growing with the square of range) stays well
+// under the edge's fall (0.19 m over 0.4 m at 25 deg).
+constexpr uint32_t kEdgeMinPoints = 10;
+constexpr double kEdgeReachM = 4.0;
 }  // namespace
 
 SteepGroundMarker::SteepGroundMarker(const PerceptionOptions& options)
@@ -17,7 +22,9 @@ SteepGroundMarker::SteepGroundMarker(const PerceptionOptions& options)
       max_gradient_(options.max_climb_slope_deg >= 90.0 ? std::numeric_limits<double>::infinity()
                                                         : std::tan(options.max_climb_slope_deg * M_PI / 180.0)),
       max_rms_m_(options.slope_fit_max_rms_m),
-      min_points_(options.slope_fit_min_points) {}
+      min_points_(options.slope_fit_min_points),
+      edge_cells_(static_cast<int>(std::lround(options.steep_edge_baseline_m / options.cell_size_m))),
+      max_edge_above_m_(static_cast<float>(options.max_step_m)) {}
 
 int SteepGroundMarker::Mark(const RangeImage& range, std::vector<PointLabel>* label) {
   const std::size_t n = range.state.size();
@@ -66,10 +73,41 @@ int SteepGroundMarker::Mark(const RangeImage& range, std::vector<PointLabel>* la
     std::nth_element(b, b + k / 2, b + k);
     median_z_[c] = b[k / 2];
   }
+  edge_.assign(cells, 0);
+  if (edge_cells_ > 0 && std::isfinite(max_gradient_)) {
+    const Eigen::Vector2d vehicle_W = range.X_WV.translation().head<2>();
+    auto usable = [&](int x, int y) {
+      const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
+      if (start_[c + 1] - start_[c] < kEdgeMinPoints || std::isnan(median_z_[c])) return false;
+      const Eigen::Vector2d centre = origin_W_ + cell_m_ * Eigen::Vector2d(x + 0.5, y + 0.5);
+      return (centre - vehicle_W).norm() <= kEdgeReachM;
+    };
+    const int k = edge_cells_;
+    const int steps[8][2] = {{k, 0}, {-k, 0}, {0, k}, {0, -k}, {k, k}, {k, -k}, {-k, k}, {-k, -k}};
+    for (int y = 0; y < ny_; ++y)
+      for (int x = 0; x < nx_; ++x) {
+        const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
+        if (median_z_[c] > max_edge_above_m_ || !usable(x, y)) continue;
+        for (const auto& s : steps) {
+          const int ox = x + s[0], oy = y + s[1];
+          if (ox < 0 || oy < 0 || ox >= nx_ || oy >= ny_ || !usable(ox, oy)) continue;
+          const std::size_t o = static_cast<std::size_t>(oy) * nx_ + ox;
+          const double run_m = cell_m_ * std::hypot(s[0], s[1]);
+          if (median_z_[c] - median_z_[o] <= max_gradient_ * run_m) continue;
+          // The fall lies between them: they and the cells between are the edge.
+          for (int j = 0; j <= k; ++j)
+            edge_[static_cast<std::size_t>(y + j * s[1] / k) * nx_ + (x + j * s[0] / k)] = 1;
+        }
+      }
+  }
   int changed = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!ground(i)) continue;
     const std::size_t c = cell_of(range.points_W[i]);
+    if (edge_[c]) {
+      (*label)[i] = PointLabel::kObstacle, ++changed;
+      continue;
+    }
     if (steep_[c] < 0) steep_[c] = FitPatch(static_cast<int>(c % nx_), static_cast<int>(c / nx_)).steep ? 1 : 0;
     if (steep_[c] == 1) (*label)[i] = PointLabel::kObstacle, ++changed;
   }

@@ -20,6 +20,19 @@
 //   - the plane is more than max_climb_slope_deg from level,
 //   - and the heights lie close to it (RMS under slope_fit_max_rms_m): a
 //     face, not the ragged heights of grass blades or clutter.
+// With steep_edge_baseline_m above 0, a cell is also steep at the convex edge
+// of a bank falling away: a cell of at least 10 GROUND points within 4 m of
+// the vehicle, its median height at most d above the vehicle's, and the cell
+// that baseline away along a row, column or diagonal (10 points too, within
+// 4 m) lower by more than tan(max_climb_slope_deg) times their distance; both
+// cells and those between them are steep. The patch's plane cannot see this: level ground and the
+// bank's upper part bend it past slope_fit_max_rms_m. Nor can the column scan
+// where an image column crosses the bank obliquely: along the column's trace
+// a 40-degree bank falls at 0.84 sin(angle to its contour), under
+// max_ground_slope below 37 degrees, so its ground reference follows the bank
+// down as gentle ground (measured on `ford`, docs/RESULTS.md). Only downward
+// edges from ground at the vehicle's level count, so stereo's mismatches at the
+// camera's height (the sky matched close by) make no edge with the ground.
 // Every GROUND pixel whose point falls in a steep cell becomes OBSTACLE. Only
 // GROUND points take part, and only GROUND labels change: what the column
 // scan called an obstacle stays one, and level ground is untouched.
@@ -62,6 +75,8 @@ class SteepGroundMarker {
   const double max_gradient_;     // tan(max_climb_slope_deg)
   const double max_rms_m_;
   const int min_points_;
+  const int edge_cells_;          // steep_edge_baseline_m in whole cells; 0: no edge test
+  const float max_edge_above_m_;  // d: an edge's upper cell lies at most this above the vehicle
   // Scratch, reused across frames: the bounding grid of the frame's GROUND points.
   int64_t ix0_ = 0, iy0_ = 0;
   int nx_ = 0, ny_ = 0;
@@ -70,6 +85,7 @@ class SteepGroundMarker {
   std::vector<float> z_;          // GROUND point heights, relative to the vehicle, grouped by cell
   std::vector<float> median_z_;   // per cell; NaN under 3 points
   std::vector<int8_t> steep_;  // -1 not yet fitted, 0 no, 1 yes
+  std::vector<uint8_t> edge_;  // per cell, 1 at a steep edge
   std::vector<uint32_t> scratch_fill_;
 };
 

@@ -101,5 +101,67 @@ TEST(SteepGroundMarkerTest, ObstaclePointsTakeNoPartAndStayObstacle) {
   EXPECT_EQ(marker.Mark(r, &labels), 0) << "only level GROUND points were left to fit";
 }
 
+
+// A bank's convex edge as the column scan leaves it on `ford`: level ground to
+// x = 2 m, then a face falling away at 40 deg, GROUND down to 0.3 m below the
+// lip (where an image column crossing the bank obliquely follows it down) and
+// OBSTACLE beyond, sampled every 2.5 cm from x = 0.5 to 3.5 m, y in [-1.5,
+// 1.5] (about 64 points a cell, as stereo gives within 3 m).
+struct EdgeShares {
+  double upper_bank = 0, level = 0;
+};
+EdgeShares MarkBankEdge(const PerceptionOptions& options, double slope_deg = 40.0) {
+  RangeImage r;
+  r.width = 121;
+  r.height = 121;
+  const std::size_t n = static_cast<std::size_t>(r.width) * r.height;
+  r.points_V.resize(n);
+  r.points_W.resize(n);
+  r.state.assign(n, RangeState::kNear);
+  r.range_m.assign(n, 2.5f);
+  std::vector<PointLabel> labels(n, PointLabel::kGround);
+  for (int v = 0; v < r.height; ++v)
+    for (int u = 0; u < r.width; ++u) {
+      const double x = 0.5 + 0.025 * (r.height - 1 - v), y = -1.5 + 0.025 * u;
+      const double z = -std::max(0.0, x - 2.0) * std::tan(slope_deg * M_PI / 180.0);
+      r.points_V[r.index(u, v)] = r.points_W[r.index(u, v)] = Eigen::Vector3d(x, y, z).cast<float>();
+      if (z < -0.3) labels[r.index(u, v)] = PointLabel::kObstacle;
+    }
+  SteepGroundMarker marker(options);
+  marker.Mark(r, &labels);
+  int upper = 0, upper_obstacle = 0, level = 0, level_obstacle = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f& p = r.points_V[i];
+    const bool obstacle = labels[i] == PointLabel::kObstacle;
+    // Away from the image's sides, whose cells hold too few points.
+    if (p.x() > 2.0f && p.z() >= -0.3f && std::fabs(p.y()) < 1.2f) ++upper, upper_obstacle += obstacle;
+    if (p.x() < 1.4f) ++level, level_obstacle += obstacle;
+  }
+  return {static_cast<double>(upper_obstacle) / upper, static_cast<double>(level_obstacle) / level};
+}
+
+TEST(SteepGroundMarkerTest, TheEdgeTestMarksTheUpperBankThePlaneFitLeavesGround) {
+  const EdgeShares off = MarkBankEdge(PerceptionOptions{});
+  EXPECT_LT(off.upper_bank, 0.2) << "the plane over 1 m bends at the lip: its RMS rules the face out";
+  PerceptionOptions o;
+  o.steep_edge_baseline_m = 0.4;
+  const EdgeShares on = MarkBankEdge(o);
+  std::printf("[ seen     ] upper bank OBSTACLE: %.1f %% without the edge test, %.1f %% with it\n", 100 * off.upper_bank,
+              100 * on.upper_bank);
+  EXPECT_DOUBLE_EQ(on.upper_bank, 1.0);
+  EXPECT_DOUBLE_EQ(on.level, 0.0) << "level ground 0.6 m or more before the lip stays GROUND";
+}
+
+TEST(SteepGroundMarkerTest, TheEdgeTestLeavesAClimbableDescentAndARiseGround) {
+  PerceptionOptions o;
+  o.steep_edge_baseline_m = 0.4;
+  EXPECT_DOUBLE_EQ(MarkBankEdge(o, 20.0).upper_bank, 0.0) << "a 20 deg descent is climbable";
+  EXPECT_DOUBLE_EQ(MarkBankEdge(o, 20.0).level, 0.0);
+  // Level ground with a 35 deg face rising from it (the plane fit's case): no
+  // downward edge from ground at the vehicle's level, so only the fit speaks.
+  EXPECT_DOUBLE_EQ(MarkPlane(0.0, 0.02, o).level, 0.0);
+  EXPECT_DOUBLE_EQ(MarkPlane(20.0, 0.02, o).incline, 0.0);
+}
+
 }  // namespace
 }  // namespace lagr::perception
