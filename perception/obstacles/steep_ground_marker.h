@@ -30,7 +30,7 @@
 // where an image column crosses the bank obliquely: along the column's trace
 // a 40-degree bank falls at 0.84 sin(angle to its contour), under
 // max_ground_slope below 37 degrees, so its ground reference follows the bank
-// down as gentle ground (measured on `ford`, docs/RESULTS.md). Only downward
+// down as gentle ground (measured on `ford`, docs/learner.md). Only downward
 // edges from ground at the vehicle's level count, so stereo's mismatches at the
 // camera's height (the sky matched close by) make no edge with the ground.
 // Every GROUND pixel whose point falls in a steep cell becomes OBSTACLE. Only
