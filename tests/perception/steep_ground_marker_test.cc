@@ -9,27 +9,37 @@
 namespace lagr::perception {
 namespace {
 
-// A hand-made range image: a plane rising at slope_deg along +x from x = 2 m
-// (level before it), sampled every 5 cm over x in [0.5, 5] and y in [-1.5,
-// 1.5], every point GROUND, with uniform height scatter of +-scatter_m.
-RangeImage Plane(double slope_deg, double scatter_m, std::vector<PointLabel>* labels, uint64_t seed = 1) {
+// A hand-made range image of cols x rows points, every step_m over x from 0.5
+// m (the bottom row) and y from -1.5 m, each at range range_m and height
+// z_of(x, y), called in the image's memory order (rows top-down).
+template <class HeightOf>
+RangeImage GridRange(int cols, int rows, double step_m, float range_m, HeightOf z_of) {
   RangeImage r;
-  r.width = 61;
-  r.height = 91;
+  r.width = cols;
+  r.height = rows;
   const std::size_t n = static_cast<std::size_t>(r.width) * r.height;
   r.points_V.resize(n);
   r.points_W.resize(n);
   r.state.assign(n, RangeState::kNear);
-  r.range_m.assign(n, 3.0f);
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> jitter(-scatter_m, scatter_m);
+  r.range_m.assign(n, range_m);
   for (int v = 0; v < r.height; ++v)
     for (int u = 0; u < r.width; ++u) {
-      const double x = 0.5 + 0.05 * (r.height - 1 - v), y = -1.5 + 0.05 * u;
-      const double z = std::max(0.0, x - 2.0) * std::tan(slope_deg * M_PI / 180.0) + jitter(rng);
-      r.points_V[r.index(u, v)] = r.points_W[r.index(u, v)] = Eigen::Vector3d(x, y, z).cast<float>();
+      const double x = 0.5 + step_m * (r.height - 1 - v), y = -1.5 + step_m * u;
+      r.points_V[r.index(u, v)] = r.points_W[r.index(u, v)] = Eigen::Vector3d(x, y, z_of(x, y)).cast<float>();
     }
-  labels->assign(n, PointLabel::kGround);
+  return r;
+}
+
+// A plane rising at slope_deg along +x from x = 2 m (level before it),
+// sampled every 5 cm over x in [0.5, 5] and y in [-1.5, 1.5], every point
+// GROUND, with uniform height scatter of +-scatter_m.
+RangeImage Plane(double slope_deg, double scatter_m, std::vector<PointLabel>* labels, uint64_t seed = 1) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> jitter(-scatter_m, scatter_m);
+  RangeImage r = GridRange(61, 91, 0.05, 3.0f, [&](double x, double) {
+    return std::max(0.0, x - 2.0) * std::tan(slope_deg * M_PI / 180.0) + jitter(rng);
+  });
+  labels->assign(r.points_V.size(), PointLabel::kGround);
   return r;
 }
 
@@ -111,22 +121,13 @@ struct EdgeShares {
   double upper_bank = 0, level = 0;
 };
 EdgeShares MarkBankEdge(const PerceptionOptions& options, double slope_deg = 40.0) {
-  RangeImage r;
-  r.width = 121;
-  r.height = 121;
-  const std::size_t n = static_cast<std::size_t>(r.width) * r.height;
-  r.points_V.resize(n);
-  r.points_W.resize(n);
-  r.state.assign(n, RangeState::kNear);
-  r.range_m.assign(n, 2.5f);
+  const RangeImage r = GridRange(121, 121, 0.025, 2.5f, [&](double x, double) {
+    return -std::max(0.0, x - 2.0) * std::tan(slope_deg * M_PI / 180.0);
+  });
+  const std::size_t n = r.points_V.size();
   std::vector<PointLabel> labels(n, PointLabel::kGround);
-  for (int v = 0; v < r.height; ++v)
-    for (int u = 0; u < r.width; ++u) {
-      const double x = 0.5 + 0.025 * (r.height - 1 - v), y = -1.5 + 0.025 * u;
-      const double z = -std::max(0.0, x - 2.0) * std::tan(slope_deg * M_PI / 180.0);
-      r.points_V[r.index(u, v)] = r.points_W[r.index(u, v)] = Eigen::Vector3d(x, y, z).cast<float>();
-      if (z < -0.3) labels[r.index(u, v)] = PointLabel::kObstacle;
-    }
+  for (std::size_t i = 0; i < n; ++i)
+    if (r.points_V[i].z() < -0.3f) labels[i] = PointLabel::kObstacle;
   SteepGroundMarker marker(options);
   marker.Mark(r, &labels);
   int upper = 0, upper_obstacle = 0, level = 0, level_obstacle = 0;
