@@ -75,23 +75,28 @@ int SteepGroundMarker::Mark(const RangeImage& range, std::vector<PointLabel>* la
   }
   edge_.assign(cells, 0);
   if (edge_cells_ > 0 && std::isfinite(max_gradient_)) {
+    // Which cells may take part, found once: each is tested as the upper
+    // cell and as the lower one of up to eight pairs.
     const Eigen::Vector2d vehicle_W = range.X_WV.translation().head<2>();
-    auto usable = [&](int x, int y) {
-      const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
-      if (start_[c + 1] - start_[c] < kEdgeMinPoints || std::isnan(median_z_[c])) return false;
-      const Eigen::Vector2d centre = origin_W_ + cell_m_ * Eigen::Vector2d(x + 0.5, y + 0.5);
-      return (centre - vehicle_W).norm() <= kEdgeReachM;
-    };
+    edge_usable_.assign(cells, 0);
+    for (int y = 0; y < ny_; ++y)
+      for (int x = 0; x < nx_; ++x) {
+        const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
+        if (start_[c + 1] - start_[c] < kEdgeMinPoints || std::isnan(median_z_[c])) continue;
+        const Eigen::Vector2d centre = origin_W_ + cell_m_ * Eigen::Vector2d(x + 0.5, y + 0.5);
+        edge_usable_[c] = (centre - vehicle_W).norm() <= kEdgeReachM ? 1 : 0;
+      }
     const int k = edge_cells_;
     const int steps[8][2] = {{k, 0}, {-k, 0}, {0, k}, {0, -k}, {k, k}, {k, -k}, {-k, k}, {-k, -k}};
     for (int y = 0; y < ny_; ++y)
       for (int x = 0; x < nx_; ++x) {
         const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
-        if (median_z_[c] > max_edge_above_m_ || !usable(x, y)) continue;
+        if (!edge_usable_[c] || median_z_[c] > max_edge_above_m_) continue;
         for (const auto& s : steps) {
           const int ox = x + s[0], oy = y + s[1];
-          if (ox < 0 || oy < 0 || ox >= nx_ || oy >= ny_ || !usable(ox, oy)) continue;
+          if (ox < 0 || oy < 0 || ox >= nx_ || oy >= ny_) continue;
           const std::size_t o = static_cast<std::size_t>(oy) * nx_ + ox;
+          if (!edge_usable_[o]) continue;
           const double run_m = cell_m_ * std::hypot(s[0], s[1]);
           if (median_z_[c] - median_z_[o] <= max_gradient_ * run_m) continue;
           // The fall lies between them: they and the cells between are the edge.

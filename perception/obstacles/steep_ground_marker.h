@@ -86,6 +86,7 @@ class SteepGroundMarker {
   std::vector<float> median_z_;   // per cell; NaN under 3 points
   std::vector<int8_t> steep_;  // -1 not yet fitted, 0 no, 1 yes
   std::vector<uint8_t> edge_;  // per cell, 1 at a steep edge
+  std::vector<uint8_t> edge_usable_;  // per cell, 1 where it may take part in the edge test
   std::vector<uint32_t> scratch_fill_;
 };
 
