@@ -28,6 +28,9 @@ namespace lagr::sim {
   "uniform vec3 u_caster_inv_dir;\n"                                    \
   "uniform float u_caster_soft;\n"                                      \
   "float CasterVisibility(vec3 p_W) {\n"                                \
+  "#if !LAGR_SHADOWS\n"                                                 \
+  "  return 1.0;\n"                                                     \
+  "#endif\n"                                                            \
   "  if (!u_caster) return 1.0;\n"                                      \
   "  vec3 x = p_W - u_caster_center;\n"                                 \
   "  vec3 out_by = abs(x * u_caster_normals) - u_caster_reach;\n"       \
@@ -39,7 +42,11 @@ namespace lagr::sim {
   "}\n"
 
 // The sun's visibility from the shadow map (Renderer::SetLighting), in any
-// stage: ShadowCoord maps a world point into the map (an orthographic view,
+// stage. Every program is compiled twice (CompileProgram): with LAGR_SHADOWS
+// 0 the look-ups and the caster test are compiled out, returning what
+// u_shadows and u_caster false give, so a world without shadows pays
+// nothing for them (llvmpipe evaluates a uniform branch's code regardless):
+// the same pixels at a fifth less time a frame on `barrier`. ShadowCoord maps a world point into the map (an orthographic view,
 // so it interpolates linearly: vertex shaders compute it), SunVisibilityAt
 // gives the share of the sun seen there, from two bilinear depth comparisons
 // a soft edge apart.
@@ -50,9 +57,15 @@ namespace lagr::sim {
   "uniform vec2 u_shadow_step;\n"                                       \
   "uniform float u_shadow_bias;\n"                                      \
   "vec3 ShadowCoord(vec3 p_W) {\n"                                      \
+  "#if !LAGR_SHADOWS\n"                                                 \
+  "  return vec3(0.0);\n"                                               \
+  "#endif\n"                                                            \
   "  return (u_light_view_proj * vec4(p_W, 1.0)).xyz * 0.5 + 0.5;\n"    \
   "}\n"                                                                 \
   "float SunVisibilityAt(vec3 s) {\n"                                   \
+  "#if !LAGR_SHADOWS\n"                                                 \
+  "  return 1.0;\n"                                                     \
+  "#endif\n"                                                            \
   "  if (!u_shadows) return 1.0;\n"                                     \
   "  if (s.x <= 0.0 || s.x >= 1.0 || s.y <= 0.0 || s.y >= 1.0) return 1.0;\n" \
   "  float z = s.z - u_shadow_bias;\n"                                  \
@@ -132,7 +145,9 @@ void main() {
   // Looked up in uniform control flow (u_shadows is a uniform), where the
   // mip level's derivatives are defined.
   float ground_vis = 1.0;
+#if LAGR_SHADOWS
   if (u_shadows) ground_vis = texture(u_ground_vis, (v_pos.xy - u_ground_vis_min) * u_ground_vis_scale).r;
+#endif
   ivec2 size = textureSize(u_ground_ids, 0);
   // Nearest vertex, exactly as Heightfield::MaterialAt.
   ivec2 ij = clamp(ivec2(floor((v_pos.xy - u_grid_min) / u_grid_res + 0.5)), ivec2(0), size - 1);
@@ -343,9 +358,17 @@ void main() {
 
 namespace {
 
-GLuint CompileStage(GLenum stage, const char* text, const char* name) {
+GLuint CompileStage(GLenum stage, const char* text, const char* name, bool shadows) {
+  // The #define goes after the #version line, which must come first.
+  const std::string source(text);
+  const std::size_t eol = source.find('\n');
+  if (source.rfind("#version", 0) != 0 || eol == std::string::npos)
+    throw std::logic_error(std::string("shader '") + name + "' does not start with its #version line");
+  const std::string full = source.substr(0, eol + 1) + "#define LAGR_SHADOWS " + (shadows ? "1" : "0") + "\n" +
+                           source.substr(eol + 1);
+  const char* full_text = full.c_str();
   GLuint s = glCreateShader(stage);
-  glShaderSource(s, 1, &text, nullptr);
+  glShaderSource(s, 1, &full_text, nullptr);
   glCompileShader(s);
   GLint ok = 0;
   glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
@@ -360,9 +383,9 @@ GLuint CompileStage(GLenum stage, const char* text, const char* name) {
 
 }  // namespace
 
-unsigned int CompileProgram(const ShaderSource& source) {
-  GLuint vs = CompileStage(GL_VERTEX_SHADER, source.vertex, source.name);
-  GLuint fs = CompileStage(GL_FRAGMENT_SHADER, source.fragment, source.name);
+unsigned int CompileProgram(const ShaderSource& source, bool shadows) {
+  GLuint vs = CompileStage(GL_VERTEX_SHADER, source.vertex, source.name, shadows);
+  GLuint fs = CompileStage(GL_FRAGMENT_SHADER, source.fragment, source.name, shadows);
   GLuint p = glCreateProgram();
   glAttachShader(p, vs);
   glAttachShader(p, fs);

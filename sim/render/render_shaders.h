@@ -21,8 +21,10 @@ extern const ShaderSource kSkyShader;
 // Bakes the ground's sun visibility from the shadow map into an x, y texture.
 extern const ShaderSource kGroundVisibilityShader;
 
-// Compiles and links; throws std::runtime_error with the GL info log. Returns
-// the program name. Needs a current context.
-unsigned int CompileProgram(const ShaderSource& source);
+// Compiles and links with LAGR_SHADOWS defined 1 or 0 (`shadows`: whether
+// the shadow map and the caster are looked up at all); throws
+// std::runtime_error with the GL info log. Returns the program name. Needs a
+// current context.
+unsigned int CompileProgram(const ShaderSource& source, bool shadows);
 
 }  // namespace lagr::sim

@@ -152,11 +152,20 @@ const Settings<RendererOptions>& RendererOptions::Declaration() {
 void RendererOptions::Validate() const { Declaration().Validate(*this); }
 
 struct Renderer::Gpu {
-  // Programs and their uniform locations.
+  // Programs and their uniform locations. The lit programs in use are the
+  // set for the light's shadows: lit[1] looks up the shadow map and the
+  // caster, lit[0] has them compiled out (render_shaders.cc LAGR_SHADOW).
+  struct LitPrograms {
+    GLuint terrain = 0, blade = 0, solid = 0;
+  };
+  std::array<LitPrograms, 2> lit;
   GLuint terrain_program = 0, blade_program = 0, solid_program = 0, sky_program = 0;
   GLuint ground_vis_program = 0;
+  void UseLitPrograms(bool shadows) {
+    terrain_program = lit[shadows].terrain, blade_program = lit[shadows].blade, solid_program = lit[shadows].solid;
+  }
   // The caster's uniforms in each lit program, set per view: looked up once.
-  std::array<std::pair<GLuint, CasterUniforms>, 3> caster_uniforms;
+  std::array<std::pair<GLuint, CasterUniforms>, 6> caster_uniforms;
   // Geometry.
   GLuint terrain_vao = 0, terrain_vbo = 0, terrain_ibo = 0;
   GLuint blade_vao = 0, blade_vbo = 0;
@@ -267,6 +276,7 @@ struct Renderer::Gpu {
   // it is needed for a sun it was not drawn for.
   void ApplyLighting(const Lighting& l, const RendererOptions& options) {
     lighting = l;
+    UseLitPrograms(l.shadows);
     const Eigen::Vector3d sun_W = l.sun_dir_W();
     if (l.shadows && (!shadow_map_valid || sun_W != shadow_sun_dir_W)) DrawShadowMap(sun_W, options);
     const bool plain = !l.shadows && l.sky_brightness == 1.0 && l.overcast == 0.0 && l.sky_color_rgb == Eigen::Vector3d::Ones();
@@ -526,14 +536,18 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   const auto gl = LockGl();
   context_->MakeCurrent();
 
-  g.terrain_program = CompileProgram(kTerrainShader);
-  g.blade_program = CompileProgram(kBladeShader);
-  g.solid_program = CompileProgram(kSolidShader);
-  g.sky_program = CompileProgram(kSkyShader);
-  g.ground_vis_program = CompileProgram(kGroundVisibilityShader);
-  g.caster_uniforms = {{{g.terrain_program, CasterUniforms::Of(g.terrain_program)},
-                        {g.blade_program, CasterUniforms::Of(g.blade_program)},
-                        {g.solid_program, CasterUniforms::Of(g.solid_program)}}};
+  for (const bool shadows : {false, true}) {
+    Gpu::LitPrograms& l = g.lit[shadows];
+    l.terrain = CompileProgram(kTerrainShader, shadows);
+    l.blade = CompileProgram(kBladeShader, shadows);
+    l.solid = CompileProgram(kSolidShader, shadows);
+    for (int k = 0; k < 3; ++k) {
+      const GLuint p = k == 0 ? l.terrain : (k == 1 ? l.blade : l.solid);
+      g.caster_uniforms[3 * shadows + k] = {p, CasterUniforms::Of(p)};
+    }
+  }
+  g.sky_program = CompileProgram(kSkyShader, false);
+  g.ground_vis_program = CompileProgram(kGroundVisibilityShader, true);
 
   // Textures: one layer per material, then the canopy layer.
   const int n_materials = static_cast<int>(world.materials.size());
@@ -691,21 +705,24 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
     glUniform1i(glGetUniformLocation(p, "u_textures"), 0);
     glUniform1i(glGetUniformLocation(p, "u_shadow_map"), kShadowUnit);
   };
-  common(g.terrain_program);
-  glUniform1i(glGetUniformLocation(g.terrain_program, "u_ground_ids"), 1);
-  glUniform1i(glGetUniformLocation(g.terrain_program, "u_jitter_field"), 3);
-  glUniform2fv(glGetUniformLocation(g.terrain_program, "u_grid_min"), 1, g.grid_min.data());
-  glUniform1f(glGetUniformLocation(g.terrain_program, "u_grid_res"), g.grid_res);
-  glUniform1i(glGetUniformLocation(g.terrain_program, "u_true_classes"), 4);
-  glUniform1i(glGetUniformLocation(g.terrain_program, "u_ground_vis"), kGroundVisUnit);
-  glUniform2fv(glGetUniformLocation(g.terrain_program, "u_true_min"), 1, g.true_min.data());
-  glUniform1f(glGetUniformLocation(g.terrain_program, "u_true_cell"), g.true_cell);
-  glUniform1f(glGetUniformLocation(g.terrain_program, "u_tex_scale"), static_cast<float>(1.0 / options_.ground_texture_m));
-  glUniform1f(glGetUniformLocation(g.terrain_program, "u_jitter_scale"),
-              static_cast<float>(1.0 / (4.0 * options_.ground_jitter_wavelength_m)));
-  common(g.blade_program);
-  common(g.solid_program);
-  glUniform1f(glGetUniformLocation(g.solid_program, "u_tex_scale"), static_cast<float>(1.0 / options_.solid_texture_m));
+  for (const bool shadows : {false, true}) {
+    g.UseLitPrograms(shadows);
+    common(g.terrain_program);
+    glUniform1i(glGetUniformLocation(g.terrain_program, "u_ground_ids"), 1);
+    glUniform1i(glGetUniformLocation(g.terrain_program, "u_jitter_field"), 3);
+    glUniform2fv(glGetUniformLocation(g.terrain_program, "u_grid_min"), 1, g.grid_min.data());
+    glUniform1f(glGetUniformLocation(g.terrain_program, "u_grid_res"), g.grid_res);
+    glUniform1i(glGetUniformLocation(g.terrain_program, "u_true_classes"), 4);
+    glUniform1i(glGetUniformLocation(g.terrain_program, "u_ground_vis"), kGroundVisUnit);
+    glUniform2fv(glGetUniformLocation(g.terrain_program, "u_true_min"), 1, g.true_min.data());
+    glUniform1f(glGetUniformLocation(g.terrain_program, "u_true_cell"), g.true_cell);
+    glUniform1f(glGetUniformLocation(g.terrain_program, "u_tex_scale"), static_cast<float>(1.0 / options_.ground_texture_m));
+    glUniform1f(glGetUniformLocation(g.terrain_program, "u_jitter_scale"),
+                static_cast<float>(1.0 / (4.0 * options_.ground_jitter_wavelength_m)));
+    common(g.blade_program);
+    common(g.solid_program);
+    glUniform1f(glGetUniformLocation(g.solid_program, "u_tex_scale"), static_cast<float>(1.0 / options_.solid_texture_m));
+  }
   glUseProgram(g.ground_vis_program);
   glUniform1i(glGetUniformLocation(g.ground_vis_program, "u_shadow_map"), kShadowUnit);
   glUseProgram(0);
@@ -729,9 +746,10 @@ Renderer::~Renderer() {
   const auto gl = gl_.owns_lock() ? std::move(gl_) : LockGl();  // views left in flight are dropped
   context_->MakeCurrent();
   Gpu& g = *gpu_;
-  for (GLuint p : {g.terrain_program, g.blade_program, g.solid_program, g.sky_program, g.ground_vis_program}) {
-    glDeleteProgram(p);
+  for (const Gpu::LitPrograms& l : g.lit) {
+    for (GLuint p : {l.terrain, l.blade, l.solid}) glDeleteProgram(p);
   }
+  for (GLuint p : {g.sky_program, g.ground_vis_program}) glDeleteProgram(p);
   GLuint vaos[] = {g.terrain_vao, g.blade_vao, g.solid_vao, g.sky_vao};
   glDeleteVertexArrays(4, vaos);
   GLuint buffers[] = {g.terrain_vbo, g.terrain_ibo, g.blade_vbo, g.solid_vbo, g.solid_ibo, g.solid_instances};
