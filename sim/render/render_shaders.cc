@@ -42,14 +42,13 @@ namespace lagr::sim {
   "}\n"
 
 // The sun's visibility from the shadow map (Renderer::SetLighting), in any
-// stage. Every program is compiled twice (CompileProgram): with LAGR_SHADOWS
-// 0 the look-ups and the caster test are compiled out, returning what
-// u_shadows and u_caster false give, so a world without shadows pays
-// nothing for them (llvmpipe evaluates a uniform branch's code regardless):
-// the same pixels at a fifth less time a frame on `barrier`. ShadowCoord maps a world point into the map (an orthographic view,
+// stage: ShadowCoord maps a world point into the map (an orthographic view,
 // so it interpolates linearly: vertex shaders compute it), SunVisibilityAt
 // gives the share of the sun seen there, from two bilinear depth comparisons
-// a soft edge apart.
+// a soft edge apart. Every program is compiled twice (CompileProgram): with
+// LAGR_SHADOWS 0 the look-ups and the caster test are compiled out, returning
+// what u_shadows and u_caster false give, so a light without shadows pays
+// nothing for them (llvmpipe evaluates a uniform branch's code regardless).
 #define LAGR_SHADOW                                                     \
   "uniform bool u_shadows;\n"                                           \
   "uniform sampler2DShadow u_shadow_map;\n"                             \

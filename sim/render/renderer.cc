@@ -164,8 +164,9 @@ struct Renderer::Gpu {
   void UseLitPrograms(bool shadows) {
     terrain_program = lit[shadows].terrain, blade_program = lit[shadows].blade, solid_program = lit[shadows].solid;
   }
-  // The caster's uniforms in each lit program, set per view: looked up once.
-  std::array<std::pair<GLuint, CasterUniforms>, 6> caster_uniforms;
+  // The caster's uniforms in each lit program with shadows (the caster is
+  // compiled out of the others), set per view: looked up once.
+  std::array<std::pair<GLuint, CasterUniforms>, 3> caster_uniforms;
   // Geometry.
   GLuint terrain_vao = 0, terrain_vbo = 0, terrain_ibo = 0;
   GLuint blade_vao = 0, blade_vbo = 0;
@@ -541,11 +542,11 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
     l.terrain = CompileProgram(kTerrainShader, shadows);
     l.blade = CompileProgram(kBladeShader, shadows);
     l.solid = CompileProgram(kSolidShader, shadows);
-    for (int k = 0; k < 3; ++k) {
-      const GLuint p = k == 0 ? l.terrain : (k == 1 ? l.blade : l.solid);
-      g.caster_uniforms[3 * shadows + k] = {p, CasterUniforms::Of(p)};
-    }
   }
+  const Gpu::LitPrograms& shadowed = g.lit[true];
+  g.caster_uniforms = {{{shadowed.terrain, CasterUniforms::Of(shadowed.terrain)},
+                        {shadowed.blade, CasterUniforms::Of(shadowed.blade)},
+                        {shadowed.solid, CasterUniforms::Of(shadowed.solid)}}};
   g.sky_program = CompileProgram(kSkyShader, false);
   g.ground_vis_program = CompileProgram(kGroundVisibilityShader, true);
 
