@@ -28,9 +28,9 @@ namespace lagr::sim {
   "uniform vec3 u_caster_inv_dir;\n"                                    \
   "uniform float u_caster_soft;\n"                                      \
   "float CasterVisibility(vec3 p_W) {\n"                                \
-  "#if !LAGR_SHADOWS\n"                                                 \
+  "#if !LAGR_CASTER_TEST\n"                                             \
   "  return 1.0;\n"                                                     \
-  "#endif\n"                                                            \
+  "#else\n"                                                             \
   "  if (!u_caster) return 1.0;\n"                                      \
   "  vec3 x = p_W - u_caster_center;\n"                                 \
   "  vec3 out_by = abs(x * u_caster_normals) - u_caster_reach;\n"       \
@@ -39,16 +39,18 @@ namespace lagr::sim {
   "  float exit_t = min(exits.x, min(exits.y, exits.z));\n"             \
   "  return 1.0 - (1.0 - smoothstep(-u_caster_soft, u_caster_soft, outside)) *\n" \
   "               smoothstep(-u_caster_soft, u_caster_soft, exit_t);\n" \
+  "#endif\n"                                                            \
   "}\n"
 
 // The sun's visibility from the shadow map (Renderer::SetLighting), in any
 // stage: ShadowCoord maps a world point into the map (an orthographic view,
 // so it interpolates linearly: vertex shaders compute it), SunVisibilityAt
 // gives the share of the sun seen there, from two bilinear depth comparisons
-// a soft edge apart. Every program is compiled twice (CompileProgram): with
-// LAGR_SHADOWS 0 the look-ups and the caster test are compiled out, returning
-// what u_shadows and u_caster false give, so a light without shadows pays
-// nothing for them (llvmpipe evaluates a uniform branch's code regardless).
+// a soft edge apart. Every program is compiled three times (CompileProgram,
+// ShadowCode): with LAGR_SHADOWS 0 the look-ups and the caster test are
+// compiled out, returning what u_shadows and u_caster false give, so a light
+// without shadows pays nothing for them; with LAGR_CASTER_TEST 0 the caster
+// test alone, for draws its shadow cannot reach (Renderer::Draw).
 #define LAGR_SHADOW                                                     \
   "uniform bool u_shadows;\n"                                           \
   "uniform sampler2DShadow u_shadow_map;\n"                             \
@@ -58,19 +60,21 @@ namespace lagr::sim {
   "vec3 ShadowCoord(vec3 p_W) {\n"                                      \
   "#if !LAGR_SHADOWS\n"                                                 \
   "  return vec3(0.0);\n"                                               \
-  "#endif\n"                                                            \
+  "#else\n"                                                             \
   "  return (u_light_view_proj * vec4(p_W, 1.0)).xyz * 0.5 + 0.5;\n"    \
+  "#endif\n"                                                            \
   "}\n"                                                                 \
   "float SunVisibilityAt(vec3 s) {\n"                                   \
   "#if !LAGR_SHADOWS\n"                                                 \
   "  return 1.0;\n"                                                     \
-  "#endif\n"                                                            \
+  "#else\n"                                                             \
   "  if (!u_shadows) return 1.0;\n"                                     \
   "  if (s.x <= 0.0 || s.x >= 1.0 || s.y <= 0.0 || s.y >= 1.0) return 1.0;\n" \
   "  float z = s.z - u_shadow_bias;\n"                                  \
   "  vec2 d = u_shadow_step;\n"                                         \
   "  return 0.5 * (texture(u_shadow_map, vec3(s.xy + d * vec2(-0.5, -0.25), z)) +\n" \
   "                texture(u_shadow_map, vec3(s.xy + d * vec2(0.5, 0.25), z)));\n"    \
+  "#endif\n"                                                            \
   "}\n"                                                                 \
   LAGR_CASTER                                                           \
   "float SunVisibility(vec3 p_W, vec3 s) {\n"                           \
@@ -357,14 +361,15 @@ void main() {
 
 namespace {
 
-GLuint CompileStage(GLenum stage, const char* text, const char* name, bool shadows) {
-  // The #define goes after the #version line, which must come first.
+GLuint CompileStage(GLenum stage, const char* text, const char* name, ShadowCode code) {
+  // The #defines go after the #version line, which must come first.
   const std::string source(text);
   const std::size_t eol = source.find('\n');
   if (source.rfind("#version", 0) != 0 || eol == std::string::npos)
     throw std::logic_error(std::string("shader '") + name + "' does not start with its #version line");
+  const bool shadows = code != ShadowCode::kNone, caster = code == ShadowCode::kMapAndCaster;
   const std::string full = source.substr(0, eol + 1) + "#define LAGR_SHADOWS " + (shadows ? "1" : "0") + "\n" +
-                           source.substr(eol + 1);
+                           "#define LAGR_CASTER_TEST " + (caster ? "1" : "0") + "\n" + source.substr(eol + 1);
   const char* full_text = full.c_str();
   GLuint s = glCreateShader(stage);
   glShaderSource(s, 1, &full_text, nullptr);
@@ -382,9 +387,9 @@ GLuint CompileStage(GLenum stage, const char* text, const char* name, bool shado
 
 }  // namespace
 
-unsigned int CompileProgram(const ShaderSource& source, bool shadows) {
-  GLuint vs = CompileStage(GL_VERTEX_SHADER, source.vertex, source.name, shadows);
-  GLuint fs = CompileStage(GL_FRAGMENT_SHADER, source.fragment, source.name, shadows);
+unsigned int CompileProgram(const ShaderSource& source, ShadowCode code) {
+  GLuint vs = CompileStage(GL_VERTEX_SHADER, source.vertex, source.name, code);
+  GLuint fs = CompileStage(GL_FRAGMENT_SHADER, source.fragment, source.name, code);
   GLuint p = glCreateProgram();
   glAttachShader(p, vs);
   glAttachShader(p, fs);

@@ -21,10 +21,17 @@ extern const ShaderSource kSkyShader;
 // Bakes the ground's sun visibility from the shadow map into an x, y texture.
 extern const ShaderSource kGroundVisibilityShader;
 
-// Compiles and links with LAGR_SHADOWS defined 1 or 0 (`shadows`: whether
-// the shadow map and the caster are looked up at all); throws
-// std::runtime_error with the GL info log. Returns the program name. Needs a
-// current context.
-unsigned int CompileProgram(const ShaderSource& source, bool shadows);
+// How much of the shadow code a program is compiled with. llvmpipe runs the
+// code under a uniform branch whether it is taken or not, so code a draw
+// does not need is compiled out instead: none for a light without shadows,
+// the shadow map alone where the caster's shadow cannot fall, both where it
+// may.
+enum class ShadowCode { kNone = 0, kMap = 1, kMapAndCaster = 2 };
+inline constexpr int kShadowCodeCount = 3;
+
+// Compiles and links with LAGR_SHADOWS and LAGR_CASTER_TEST defined 1 or 0
+// as `code` says; throws std::runtime_error with the GL info log. Returns
+// the program name. Needs a current context.
+unsigned int CompileProgram(const ShaderSource& source, ShadowCode code);
 
 }  // namespace lagr::sim

@@ -152,21 +152,29 @@ const Settings<RendererOptions>& RendererOptions::Declaration() {
 void RendererOptions::Validate() const { Declaration().Validate(*this); }
 
 struct Renderer::Gpu {
-  // Programs and their uniform locations. The lit programs in use are the
-  // set for the light's shadows: lit[1] looks up the shadow map and the
-  // caster, lit[0] has them compiled out (render_shaders.cc LAGR_SHADOW).
+  // Programs and their uniform locations. The lit programs come in one set
+  // per ShadowCode (render_shaders.h), indexed by it; `base` is the set a
+  // light uses where the caster's shadow cannot fall, `near_caster` where it
+  // may (the same set when the light has no shadows).
   struct LitPrograms {
     GLuint terrain = 0, blade = 0, solid = 0;
   };
-  std::array<LitPrograms, 2> lit;
-  GLuint terrain_program = 0, blade_program = 0, solid_program = 0, sky_program = 0;
+  std::array<LitPrograms, kShadowCodeCount> lit;
+  LitPrograms base, near_caster;
+  GLuint sky_program = 0;
   GLuint ground_vis_program = 0;
   void UseLitPrograms(bool shadows) {
-    terrain_program = lit[shadows].terrain, blade_program = lit[shadows].blade, solid_program = lit[shadows].solid;
+    base = lit[static_cast<int>(shadows ? ShadowCode::kMap : ShadowCode::kNone)];
+    near_caster = lit[static_cast<int>(shadows ? ShadowCode::kMapAndCaster : ShadowCode::kNone)];
   }
-  // The caster's uniforms in each lit program with shadows (the caster is
+  const LitPrograms& ProgramsFor(bool near) const { return near ? near_caster : base; }
+  // The caster's uniforms in each lit program with the caster test (it is
   // compiled out of the others), set per view: looked up once.
   std::array<std::pair<GLuint, CasterUniforms>, 3> caster_uniforms;
+  // Where the caster's shadow may fall in the views drawn next (ApplyCaster):
+  // a world box outside which the caster test gives exactly 1, or empty.
+  Eigen::AlignedBox3f caster_region;
+  bool NearCaster(const Eigen::AlignedBox3f& box) const { return !caster_region.isEmpty() && caster_region.intersects(box); }
   // Geometry.
   GLuint terrain_vao = 0, terrain_vbo = 0, terrain_ibo = 0;
   GLuint blade_vao = 0, blade_vbo = 0;
@@ -238,17 +246,35 @@ struct Renderer::Gpu {
     glActiveTexture(GL_TEXTURE0);
   }
 
-  // Every solid instance, with the solid program's view already set; returns
-  // how many were drawn.
-  int DrawSolidBatches() const {
-    glUseProgram(solid_program);
+  // A solid instance's world box (its footprint's circumscribed circle).
+  Eigen::AlignedBox3f SolidBox(const SolidInstance& i) const {
+    const float r = 0.5f * std::hypot(i.size_layer[0], i.size_layer[1]);
+    const Eigen::Vector3f base(i.center_yaw[0], i.center_yaw[1], i.center_yaw[2]);
+    return {base - Eigen::Vector3f(r, r, 0.0f), base + Eigen::Vector3f(r, r, i.size_layer[2])};
+  }
+
+  // Every solid instance, in order, with the solid programs' view already
+  // set: runs of instances near the caster with `near_caster`'s program, the
+  // rest with `base`'s. Returns how many were drawn; counts the draw calls
+  // with the caster test in `caster_draws`.
+  int DrawSolidBatches(int& caster_draws) const {
     glBindVertexArray(solid_vao);
     int drawn = 0;
+    GLuint in_use = 0;
     for (const SolidBatch& b : solids.batches) {
       const UnitMeshes::Range& r = unit_meshes.ranges[static_cast<int>(b.mesh)];
-      glDrawElementsInstancedBaseVertexBaseInstance(GL_TRIANGLES, static_cast<GLsizei>(r.index_count), GL_UNSIGNED_INT,
-                                                    Offset(r.first_index * sizeof(uint32_t)),
-                                                    static_cast<GLsizei>(b.count), r.base_vertex, b.first);
+      for (uint32_t first = b.first, end = b.first + b.count; first < end;) {
+        const bool near = NearCaster(SolidBox(solids.instances[first]));
+        uint32_t last = first + 1;
+        while (last < end && NearCaster(SolidBox(solids.instances[last])) == near) ++last;
+        const GLuint p = ProgramsFor(near).solid;
+        if (p != in_use) glUseProgram(in_use = p);
+        glDrawElementsInstancedBaseVertexBaseInstance(GL_TRIANGLES, static_cast<GLsizei>(r.index_count),
+                                                      GL_UNSIGNED_INT, Offset(r.first_index * sizeof(uint32_t)),
+                                                      static_cast<GLsizei>(last - first), r.base_vertex, first);
+        caster_draws += near && near_caster.solid != base.solid;
+        first = last;
+      }
       drawn += static_cast<int>(b.count);
     }
     return drawn;
@@ -285,13 +311,15 @@ struct Renderer::Gpu {
     const Eigen::Vector3f sky = (l.sky_color_rgb * l.sky_brightness * (a + l.overcast * (1.0 - a) * kOvercastSkyShare)).cast<float>();
     const Eigen::Vector3f sun = Eigen::Vector3f::Constant(static_cast<float>((1.0 - l.overcast) * (1.0 - a)));
     const Eigen::Vector3f sun_dir = sun_W.cast<float>();
-    for (GLuint p : {terrain_program, blade_program, solid_program}) {
-      glUseProgram(p);
-      glUniform3fv(glGetUniformLocation(p, "u_sun_dir"), 1, sun_dir.data());
-      glUniform1i(glGetUniformLocation(p, "u_plain_light"), plain ? 1 : 0);
-      glUniform3fv(glGetUniformLocation(p, "u_sky_light"), 1, sky.data());
-      glUniform3fv(glGetUniformLocation(p, "u_sun_light"), 1, sun.data());
-      SetShadowUniforms(p, l.shadows);
+    for (const LitPrograms& set : lit) {
+      for (GLuint p : {set.terrain, set.blade, set.solid}) {
+        glUseProgram(p);
+        glUniform3fv(glGetUniformLocation(p, "u_sun_dir"), 1, sun_dir.data());
+        glUniform1i(glGetUniformLocation(p, "u_plain_light"), plain ? 1 : 0);
+        glUniform3fv(glGetUniformLocation(p, "u_sky_light"), 1, sky.data());
+        glUniform3fv(glGetUniformLocation(p, "u_sun_light"), 1, sun.data());
+        SetShadowUniforms(p, l.shadows);
+      }
     }
     glUseProgram(sky_program);
     glUniform3fv(glGetUniformLocation(sky_program, "u_sun_dir"), 1, sun_dir.data());
@@ -300,10 +328,11 @@ struct Renderer::Gpu {
     glUseProgram(0);
   }
 
-  // The shadow caster's uniforms (render_shaders.cc LAGR_CASTER) for the views
-  // drawn next, or none. Uniforms are taken at each draw call, so views in
-  // flight keep theirs.
-  void ApplyCaster(const std::optional<ShadowCaster>& caster, const RendererOptions& options) const {
+  // The shadow caster's uniforms (render_shaders.cc LAGR_CASTER) and region
+  // for the views drawn next, or none. Uniforms are taken at each draw call,
+  // so views in flight keep theirs.
+  void ApplyCaster(const std::optional<ShadowCaster>& caster, const RendererOptions& options) {
+    caster_region.setEmpty();
     if (!caster) {
       for (const auto& [p, u] : caster_uniforms) {
         glUseProgram(p);
@@ -341,6 +370,7 @@ struct Renderer::Gpu {
     const Eigen::Matrix3f normals_f = normals.cast<float>(), R_BW_f = R_BW.cast<float>();
     // Half the soft edge: the shadow map's width (smoothstep needs it positive).
     const float soft = static_cast<float>(std::max(0.5 * options.shadow_softness_m, 1e-4));
+    caster_region = CasterRegion(*caster, s, soft);
     for (const auto& [p, u] : caster_uniforms) {
       glUseProgram(p);
       glUniform1i(u.enabled, 1);
@@ -352,6 +382,31 @@ struct Renderer::Gpu {
       glUniform3fv(u.inv_dir, 1, inv_dir_f.data());
       glUniform1f(u.soft, soft);
     }
+  }
+
+  // Where the caster test can give less than exactly 1: within `soft` of
+  // the box's outline seen along the sun and at most `soft` ahead of the box
+  // toward it. That lies inside the box grown by twice `soft` in its own
+  // axes, swept away from the sun down to the scene's floor: growing a box
+  // by e in its axes pushes each side of its outline out by at least e,
+  // since the side's normal lies in the plane of two of them. A margin covers rounding and blades drawn wider than their
+  // tile's box allows (distant tiles, thinned). A sun at or below the
+  // horizon gets the whole scene.
+  Eigen::AlignedBox3f CasterRegion(const ShadowCaster& caster, const Eigen::Vector3d& sun_W, float soft) const {
+    const Eigen::Vector3d grown_half = caster.half_extents_m + Eigen::Vector3d::Constant(2.0 * soft + 0.3);
+    Eigen::AlignedBox3d grown;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3d c_B((corner & 1) ? grown_half.x() : -grown_half.x(),
+                                (corner & 2) ? grown_half.y() : -grown_half.y(),
+                                (corner & 4) ? grown_half.z() : -grown_half.z());
+      grown.extend(caster.X_WB * c_B);
+    }
+    if (sun_W.z() < 1e-3) return scene_box;
+    const double sweep_m = (grown.max().z() - static_cast<double>(scene_box.min().z())) / sun_W.z() + 0.3;
+    Eigen::AlignedBox3d region = grown;
+    region.extend(grown.min() - sweep_m * sun_W);
+    region.extend(grown.max() - sweep_m * sun_W);
+    return region.cast<float>();
   }
 
   // The static scene's depth seen from the sun: an orthographic view along
@@ -421,21 +476,23 @@ struct Renderer::Gpu {
     glPolygonOffset(1.5f, 2.0f);
     const GLfloat clear_depth = 1.0f;
     glClearBufferfv(GL_DEPTH, 0, &clear_depth);
-    for (GLuint p : {terrain_program, blade_program, solid_program}) {
+    // Depth alone, with the programs without the caster.
+    caster_region.setEmpty();
+    for (GLuint p : {base.terrain, base.blade, base.solid}) {
       glUseProgram(p);
       glUniform1i(glGetUniformLocation(p, "u_shadows"), 0);
-      glUniform1i(glGetUniformLocation(p, "u_caster"), 0);
       glUniform1i(glGetUniformLocation(p, "u_plain_light"), 1);
       glUniformMatrix4fv(glGetUniformLocation(p, "u_view_proj"), 1, GL_FALSE, view_proj.data());
     }
-    DrawSolidBatches();
-    glUseProgram(blade_program);
-    glUniform1f(glGetUniformLocation(blade_program, "u_width_scale"), 1.0f);
+    int caster_draws = 0;
+    DrawSolidBatches(caster_draws);
+    glUseProgram(base.blade);
+    glUniform1f(glGetUniformLocation(base.blade, "u_width_scale"), 1.0f);
     glBindVertexArray(blade_vao);
     for (const VegetationTile& t : vegetation.tiles) {
       glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 5, static_cast<GLsizei>(t.count), t.first);
     }
-    glUseProgram(terrain_program);
+    glUseProgram(base.terrain);
     DrawFinestTerrain();
     glUseProgram(0);
     glDisable(GL_POLYGON_OFFSET_FILL);
@@ -483,7 +540,8 @@ struct Renderer::Gpu {
     glDisable(GL_DEPTH_TEST);
     glUseProgram(ground_vis_program);
     SetShadowUniforms(ground_vis_program, true);
-    for (GLuint p : {ground_vis_program, terrain_program}) {
+    for (GLuint p : {ground_vis_program, lit[static_cast<int>(ShadowCode::kMap)].terrain,
+                     lit[static_cast<int>(ShadowCode::kMapAndCaster)].terrain}) {
       glUseProgram(p);
       glUniform2fv(glGetUniformLocation(p, "u_ground_vis_min"), 1, lo.data());
       glUniform2fv(glGetUniformLocation(p, "u_ground_vis_scale"), 1, scale.data());
@@ -537,18 +595,18 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   const auto gl = LockGl();
   context_->MakeCurrent();
 
-  for (const bool shadows : {false, true}) {
-    Gpu::LitPrograms& l = g.lit[shadows];
-    l.terrain = CompileProgram(kTerrainShader, shadows);
-    l.blade = CompileProgram(kBladeShader, shadows);
-    l.solid = CompileProgram(kSolidShader, shadows);
+  for (int code = 0; code < kShadowCodeCount; ++code) {
+    Gpu::LitPrograms& l = g.lit[code];
+    l.terrain = CompileProgram(kTerrainShader, static_cast<ShadowCode>(code));
+    l.blade = CompileProgram(kBladeShader, static_cast<ShadowCode>(code));
+    l.solid = CompileProgram(kSolidShader, static_cast<ShadowCode>(code));
   }
-  const Gpu::LitPrograms& shadowed = g.lit[true];
-  g.caster_uniforms = {{{shadowed.terrain, CasterUniforms::Of(shadowed.terrain)},
-                        {shadowed.blade, CasterUniforms::Of(shadowed.blade)},
-                        {shadowed.solid, CasterUniforms::Of(shadowed.solid)}}};
-  g.sky_program = CompileProgram(kSkyShader, false);
-  g.ground_vis_program = CompileProgram(kGroundVisibilityShader, true);
+  const Gpu::LitPrograms& with_caster = g.lit[static_cast<int>(ShadowCode::kMapAndCaster)];
+  g.caster_uniforms = {{{with_caster.terrain, CasterUniforms::Of(with_caster.terrain)},
+                        {with_caster.blade, CasterUniforms::Of(with_caster.blade)},
+                        {with_caster.solid, CasterUniforms::Of(with_caster.solid)}}};
+  g.sky_program = CompileProgram(kSkyShader, ShadowCode::kNone);
+  g.ground_vis_program = CompileProgram(kGroundVisibilityShader, ShadowCode::kMap);
 
   // Textures: one layer per material, then the canopy layer.
   const int n_materials = static_cast<int>(world.materials.size());
@@ -692,12 +750,7 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   for (const TerrainMesh::Chunk& c : g.terrain.chunks) g.terrain_box.extend(c.box);
   g.scene_box = g.terrain_box;
   for (const VegetationTile& t : g.vegetation.tiles) g.scene_box.extend(t.box);
-  for (const SolidInstance& i : g.solids.instances) {
-    const float r = 0.5f * std::hypot(i.size_layer[0], i.size_layer[1]);
-    const Eigen::Vector3f base(i.center_yaw[0], i.center_yaw[1], i.center_yaw[2]);
-    g.scene_box.extend(base - Eigen::Vector3f(r, r, 0.0f));
-    g.scene_box.extend(base + Eigen::Vector3f(r, r, i.size_layer[2]));
-  }
+  for (const SolidInstance& i : g.solids.instances) g.scene_box.extend(g.SolidBox(i));
 
   // Constant uniforms.
   auto common = [&](GLuint p) {
@@ -706,23 +759,22 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
     glUniform1i(glGetUniformLocation(p, "u_textures"), 0);
     glUniform1i(glGetUniformLocation(p, "u_shadow_map"), kShadowUnit);
   };
-  for (const bool shadows : {false, true}) {
-    g.UseLitPrograms(shadows);
-    common(g.terrain_program);
-    glUniform1i(glGetUniformLocation(g.terrain_program, "u_ground_ids"), 1);
-    glUniform1i(glGetUniformLocation(g.terrain_program, "u_jitter_field"), 3);
-    glUniform2fv(glGetUniformLocation(g.terrain_program, "u_grid_min"), 1, g.grid_min.data());
-    glUniform1f(glGetUniformLocation(g.terrain_program, "u_grid_res"), g.grid_res);
-    glUniform1i(glGetUniformLocation(g.terrain_program, "u_true_classes"), 4);
-    glUniform1i(glGetUniformLocation(g.terrain_program, "u_ground_vis"), kGroundVisUnit);
-    glUniform2fv(glGetUniformLocation(g.terrain_program, "u_true_min"), 1, g.true_min.data());
-    glUniform1f(glGetUniformLocation(g.terrain_program, "u_true_cell"), g.true_cell);
-    glUniform1f(glGetUniformLocation(g.terrain_program, "u_tex_scale"), static_cast<float>(1.0 / options_.ground_texture_m));
-    glUniform1f(glGetUniformLocation(g.terrain_program, "u_jitter_scale"),
+  for (const Gpu::LitPrograms& l : g.lit) {
+    common(l.terrain);
+    glUniform1i(glGetUniformLocation(l.terrain, "u_ground_ids"), 1);
+    glUniform1i(glGetUniformLocation(l.terrain, "u_jitter_field"), 3);
+    glUniform2fv(glGetUniformLocation(l.terrain, "u_grid_min"), 1, g.grid_min.data());
+    glUniform1f(glGetUniformLocation(l.terrain, "u_grid_res"), g.grid_res);
+    glUniform1i(glGetUniformLocation(l.terrain, "u_true_classes"), 4);
+    glUniform1i(glGetUniformLocation(l.terrain, "u_ground_vis"), kGroundVisUnit);
+    glUniform2fv(glGetUniformLocation(l.terrain, "u_true_min"), 1, g.true_min.data());
+    glUniform1f(glGetUniformLocation(l.terrain, "u_true_cell"), g.true_cell);
+    glUniform1f(glGetUniformLocation(l.terrain, "u_tex_scale"), static_cast<float>(1.0 / options_.ground_texture_m));
+    glUniform1f(glGetUniformLocation(l.terrain, "u_jitter_scale"),
                 static_cast<float>(1.0 / (4.0 * options_.ground_jitter_wavelength_m)));
-    common(g.blade_program);
-    common(g.solid_program);
-    glUniform1f(glGetUniformLocation(g.solid_program, "u_tex_scale"), static_cast<float>(1.0 / options_.solid_texture_m));
+    common(l.blade);
+    common(l.solid);
+    glUniform1f(glGetUniformLocation(l.solid, "u_tex_scale"), static_cast<float>(1.0 / options_.solid_texture_m));
   }
   glUseProgram(g.ground_vis_program);
   glUniform1i(glGetUniformLocation(g.ground_vis_program, "u_shadow_map"), kShadowUnit);
@@ -846,20 +898,25 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
   g.BindSceneTextures(g.lighting.shadows);
   g.ApplyCaster(g.lighting.shadows ? caster : std::nullopt, options_);
 
+  // Each kind of geometry is drawn with `base`'s program and, where the
+  // caster's shadow may fall, `near_caster`'s: both get the view.
+  auto set_view = [&](GLuint base_program, GLuint near_program) {
+    for (GLuint p : {base_program, near_program}) {
+      glUseProgram(p);
+      glUniformMatrix4fv(glGetUniformLocation(p, "u_view_proj"), 1, GL_FALSE, view_proj.data());
+    }
+  };
+  const bool caster_programs_differ = g.near_caster.terrain != g.base.terrain;
+
   // Solids first: they occlude the most, and early depth rejects what is behind.
   if (!g.solids.batches.empty()) {
-    glUseProgram(g.solid_program);
-    glUniformMatrix4fv(glGetUniformLocation(g.solid_program, "u_view_proj"), 1, GL_FALSE, view_proj.data());
-    stats_.solid_instances += g.DrawSolidBatches();
+    set_view(g.base.solid, g.near_caster.solid);
+    stats_.solid_instances += g.DrawSolidBatches(stats_.caster_draws);
   }
 
   // Vegetation tiles: culled, thinned with distance.
   if (!g.vegetation.tiles.empty()) {
-    glUseProgram(g.blade_program);
-    glUniformMatrix4fv(glGetUniformLocation(g.blade_program, "u_view_proj"), 1, GL_FALSE, view_proj.data());
-    const GLint loc_width = glGetUniformLocation(g.blade_program, "u_width_scale");
-    const GLint loc_layer = glGetUniformLocation(g.blade_program, "u_layer");
-    const GLint loc_label = glGetUniformLocation(g.blade_program, "u_label");
+    set_view(g.base.blade, g.near_caster.blade);
     glBindVertexArray(g.blade_vao);
     // Near to far (ties by index, so the order is deterministic).
     g.draw_order.clear();
@@ -868,8 +925,19 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
       if (BoxVisible(planes, t.box)) g.draw_order.emplace_back(HorizontalDistance(t.box, eye), k);
     }
     std::sort(g.draw_order.begin(), g.draw_order.end());
+    GLuint in_use = 0;
+    GLint loc_width = -1, loc_layer = -1, loc_label = -1;
     for (const auto& [d, k] : g.draw_order) {
       const VegetationTile& t = g.vegetation.tiles[k];
+      const bool near = g.NearCaster(t.box);
+      const GLuint p = g.ProgramsFor(near).blade;
+      if (p != in_use) {
+        glUseProgram(in_use = p);
+        loc_width = glGetUniformLocation(p, "u_width_scale");
+        loc_layer = glGetUniformLocation(p, "u_layer");
+        loc_label = glGetUniformLocation(p, "u_label");
+      }
+      stats_.caster_draws += near && caster_programs_differ;
       const double full_m = t.cored ? options_.cored_full_detail_m : options_.grass_full_detail_m;
       const double ratio = full_m / std::max(d, 1e-3);
       const double fraction = std::clamp(ratio * ratio, options_.grass_min_fraction, 1.0);
@@ -884,8 +952,7 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
   }
 
   // Terrain chunks: culled, level of detail from the distance.
-  glUseProgram(g.terrain_program);
-  glUniformMatrix4fv(glGetUniformLocation(g.terrain_program, "u_view_proj"), 1, GL_FALSE, view_proj.data());
+  set_view(g.base.terrain, g.near_caster.terrain);
   glBindVertexArray(g.terrain_vao);
   // Near to far, so early depth rejection spares shading what is hidden.
   g.draw_order.clear();
@@ -894,11 +961,16 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
     if (BoxVisible(planes, c.box)) g.draw_order.emplace_back(HorizontalDistance(c.box, eye), k);
   }
   std::sort(g.draw_order.begin(), g.draw_order.end());
+  GLuint in_use = 0;
   for (const auto& [d, k] : g.draw_order) {
     const TerrainMesh::Chunk& c = g.terrain.chunks[k];
     const double edge_m = d * options_.terrain_lod_pixel_edge / K.fx_px;
     int lod = 0;
     while (lod + 1 < g.terrain.lod_count && (1 << (lod + 1)) * g.grid_res <= edge_m) ++lod;
+    const bool near = caster_programs_differ && g.NearCaster(c.box);
+    const GLuint p = g.ProgramsFor(near).terrain;
+    if (p != in_use) glUseProgram(in_use = p);
+    stats_.caster_draws += near;
     glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(c.count[lod]), GL_UNSIGNED_INT,
                              Offset(c.first[lod] * sizeof(uint32_t)), c.base_vertex[lod]);
     ++stats_.terrain_chunks_drawn;

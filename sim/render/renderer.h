@@ -122,6 +122,7 @@ struct RenderStats {
   int vegetation_tiles_drawn = 0;
   int64_t blades_drawn = 0;
   int solid_instances = 0;  // drawn instances incl. vegetation core boxes
+  int caster_draws = 0;     // draw calls with the shadow caster's test (where its shadow may fall)
 };
 
 class Renderer {

@@ -131,6 +131,46 @@ class VehicleShadowTest : public ::testing::Test {
     if (std::abs(p_W.z()) > 0.02) return std::nullopt;
     return p_W.head<2>();
   }
+  // The ground pixels well inside the predicted shadow must be darkened by
+  // the expected ratio, and those well outside it not changed at all.
+  static void ExpectTheChassisShadowAhead(const RenderedView& lit, const RenderedView& shadowed) {
+    const ShadowFootprint f = ChassisFootprint();
+    // The soft edge: a few cm square to the sun, stretched by 1 / sin(elevation)
+    // along it on the ground; and a pixel's footprint.
+    const double soft = RendererOptions().shadow_softness_m;
+    const double margin_x = soft / std::sin(kElevationRad) + 0.05, margin_y = soft + 0.03;
+    int inside = 0, outside = 0, outside_changed = 0;
+    double ratio_sum = 0, ratio_min = 1e9, ratio_max = 0;
+    const PinholeIntrinsics K = Intrinsics();
+    for (int v = 0; v < K.height; ++v) {
+      for (int u = 0; u < K.width; ++u) {
+        const std::optional<Eigen::Vector2d> g = GroundAt(lit, u, v);
+        if (!g) continue;
+        const std::size_t i = static_cast<std::size_t>(v) * K.width + u;
+        const double x = g->x(), y = std::abs(g->y());
+        if (x > f.x_min_m + margin_x && x < f.x_max_m - margin_x && y < f.half_width_m - margin_y) {
+          const double r = Grey(shadowed, i) / Grey(lit, i);
+          ratio_sum += r;
+          ratio_min = std::min(ratio_min, r);
+          ratio_max = std::max(ratio_max, r);
+          ++inside;
+        } else if (x > f.x_max_m + margin_x || y > f.half_width_m + margin_y) {
+          ++outside;
+          for (int c = 0; c < 3; ++c) outside_changed += shadowed.rgb.data[i * 3 + c] != lit.rgb.data[i * 3 + c];
+        }
+      }
+    }
+    ASSERT_GT(inside, 1000) << "too few ground pixels in the predicted shadow";
+    ASSERT_GT(outside, 10000);
+    const double ratio = ratio_sum / inside;
+    fmt::print("vehicle shadow: {} pixels inside (ratio mean {:.3f}, min {:.3f}, max {:.3f}; expected {:.3f}), "
+               "{} outside with {} bytes changed\n",
+               inside, ratio, ratio_min, ratio_max, ExpectedShadowRatio(0), outside, outside_changed);
+    EXPECT_NEAR(ratio, ExpectedShadowRatio(0), 0.03);
+    EXPECT_GT(ratio_min, ExpectedShadowRatio(0) - 0.1);
+    EXPECT_LT(ratio_max, ExpectedShadowRatio(0) + 0.1);
+    EXPECT_EQ(outside_changed, 0);
+  }
   static std::unique_ptr<testing::RenderedWorld> scene_;
 };
 std::unique_ptr<testing::RenderedWorld> VehicleShadowTest::scene_;
@@ -152,42 +192,8 @@ TEST(ShadowCasterTest, TheChassisBoxIsThePhysicsMainBoxAtTheVehiclePose) {
 
 TEST_F(VehicleShadowTest, WithTheSunBehindTheChassisShadowLiesAheadWhereTheGeometrySays) {
   const RenderedView lit = View(Light(true), false), shadowed = View(Light(true), true);
+  ExpectTheChassisShadowAhead(lit, shadowed);
   const ShadowFootprint f = ChassisFootprint();
-  // The soft edge: a few cm square to the sun, stretched by 1 / sin(elevation)
-  // along it on the ground; and a pixel's footprint.
-  const double soft = RendererOptions().shadow_softness_m;
-  const double margin_x = soft / std::sin(kElevationRad) + 0.05, margin_y = soft + 0.03;
-  int inside = 0, outside = 0, outside_changed = 0;
-  double ratio_sum = 0, ratio_min = 1e9, ratio_max = 0;
-  const PinholeIntrinsics K = Intrinsics();
-  for (int v = 0; v < K.height; ++v) {
-    for (int u = 0; u < K.width; ++u) {
-      const std::optional<Eigen::Vector2d> g = GroundAt(lit, u, v);
-      if (!g) continue;
-      const std::size_t i = static_cast<std::size_t>(v) * K.width + u;
-      const double x = g->x(), y = std::abs(g->y());
-      if (x > f.x_min_m + margin_x && x < f.x_max_m - margin_x && y < f.half_width_m - margin_y) {
-        const double r = Grey(shadowed, i) / Grey(lit, i);
-        ratio_sum += r;
-        ratio_min = std::min(ratio_min, r);
-        ratio_max = std::max(ratio_max, r);
-        ++inside;
-      } else if (x > f.x_max_m + margin_x || y > f.half_width_m + margin_y) {
-        ++outside;
-        for (int c = 0; c < 3; ++c) outside_changed += shadowed.rgb.data[i * 3 + c] != lit.rgb.data[i * 3 + c];
-      }
-    }
-  }
-  ASSERT_GT(inside, 1000) << "too few ground pixels in the predicted shadow";
-  ASSERT_GT(outside, 10000);
-  const double ratio = ratio_sum / inside;
-  fmt::print("vehicle shadow: {} pixels inside (ratio mean {:.3f}, min {:.3f}, max {:.3f}; expected {:.3f}), "
-             "{} outside with {} bytes changed\n",
-             inside, ratio, ratio_min, ratio_max, ExpectedShadowRatio(0), outside, outside_changed);
-  EXPECT_NEAR(ratio, ExpectedShadowRatio(0), 0.03);
-  EXPECT_GT(ratio_min, ExpectedShadowRatio(0) - 0.1);
-  EXPECT_LT(ratio_max, ExpectedShadowRatio(0) + 0.1);
-  EXPECT_EQ(outside_changed, 0);
 
   // The same ratio as the post's static shadow in this view: the post's
   // shadowed ground over the same ground lit by a sun as high in the east.
@@ -210,6 +216,29 @@ TEST_F(VehicleShadowTest, WithTheSunBehindTheChassisShadowLiesAheadWhereTheGeome
   }
   fmt::print("far edge at x = {:.2f} m (geometry: {:.2f} m)\n", edge_m, f.x_max_m);
   EXPECT_NEAR(edge_m, f.x_max_m, 0.06);
+}
+
+// The caster is tested only in the draw calls its shadow may reach
+// (Renderer::Draw); with terrain chunks 0.4 m a side the shadow spans many,
+// and must still be whole and nowhere else.
+TEST_F(VehicleShadowTest, OnlyTheDrawsItsShadowMayReachTestTheCasterAndTheShadowIsWholeAcrossThem) {
+  RendererOptions options;
+  options.terrain_chunk_cells = 2;
+  Renderer fine(scene_->world, scene_->heightfield, options);
+  fine.SetLighting(Light(true));
+  const RenderedView lit = fine.Render(CameraPose(), Intrinsics());
+  EXPECT_EQ(fine.last_stats().caster_draws, 0);
+  const RenderedView shadowed = fine.Render(CameraPose(), Intrinsics(), std::nullopt, {}, Chassis());
+  const RenderStats stats = fine.last_stats();
+  fmt::print("{} terrain chunks drawn, {} draws test the caster\n", stats.terrain_chunks_drawn, stats.caster_draws);
+  // The shadow, about 2 m by 0.7 m, covers at least 5 by 2 chunks; the
+  // region tested is its box grown and swept, some tens of chunks at most.
+  EXPECT_GE(stats.caster_draws, 10);
+  EXPECT_LT(stats.caster_draws, stats.terrain_chunks_drawn / 4);
+  ExpectTheChassisShadowAhead(lit, shadowed);
+  fine.SetLighting(Light(false));
+  fine.Render(CameraPose(), Intrinsics(), std::nullopt, {}, Chassis());
+  EXPECT_EQ(fine.last_stats().caster_draws, 0) << "a light without shadows tests no caster";
 }
 
 TEST_F(VehicleShadowTest, ASunAheadCastsNoVehicleShadowIntoTheForwardView) {

@@ -21,7 +21,11 @@
 //    alternately; shadows_cost_ratio_median is the median per-frame ratio,
 //    shadow_map_ms the cost of drawing the shadow map for a sun;
 //    vehicle_shadow_cost_ratio_median the same frame with the caster over
-//    without it (static shadow only), drawn right after.
+//    without it (static shadow only), drawn right after;
+//    vehicle_shadow_caster_draws_mean the draw calls per frame that test the
+//    caster (those its shadow may reach, RenderStats::caster_draws), against
+//    vehicle_shadow_terrain_and_tile_draws_mean terrain chunks and blade
+//    tiles drawn.
 //  - auto_exposure_meter_us_median: metering one camera's frame for auto
 //    exposure (sim/render/auto_exposure.h: MeterGrey, every 4th pixel of every
 //    4th row), on a tick's four frames; auto_exposure_tick_us_median: what auto
@@ -287,6 +291,7 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
   renderer.SetLighting(shadowed);
   const double shadow_map_ms = MsSince(t0);
   std::vector<double> plain_ms, shadow_ms, shadow_ratio, plain_cpu_ms, shadow_cpu_ms, static_ms, caster_ratio;
+  int64_t caster_draws = 0, shadow_draws = 0;
   const int shadow_frames = std::max(8, frames / 2);
   for (int i = 0; i < shadow_frames; ++i) {
     const Eigen::Isometry3d X_WC = camera_pose(i / 4, i % 4);
@@ -303,6 +308,8 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
     renderer.Render(X_WC, K, std::nullopt, {}, caster);
     shadow_ms.push_back(MsSince(t0));
     shadow_cpu_ms.push_back(CpuMsSince(cpu0));
+    caster_draws += renderer.last_stats().caster_draws;
+    shadow_draws += renderer.last_stats().terrain_chunks_drawn + renderer.last_stats().vegetation_tiles_drawn;
     shadow_ratio.push_back(shadow_ms.back() / plain_ms.back());
     // The vehicle's shadow alone: the same frame with the static shadow only.
     t0 = Clock::now();
@@ -396,6 +403,8 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
           {"shadows_cost_ratio_median", Median(shadow_ratio)},
           {"shadows_static_only_frame_ms_median", Median(static_ms)},
           {"vehicle_shadow_cost_ratio_median", Median(caster_ratio)},
+          {"vehicle_shadow_caster_draws_mean", static_cast<double>(caster_draws) / shadow_frames},
+          {"vehicle_shadow_terrain_and_tile_draws_mean", static_cast<double>(shadow_draws) / shadow_frames},
           {"shadows_off_frame_cpu_ms_median", Median(plain_cpu_ms)},
           {"shadows_on_frame_cpu_ms_median", Median(shadow_cpu_ms)},
           {"shadows_cpu_cost_ratio", Median(shadow_cpu_ms) / Median(plain_cpu_ms)},
