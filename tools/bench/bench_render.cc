@@ -52,6 +52,11 @@
 //    shared by two renderers, two each (--render-threads 2). Until session 6
 //    the course drew one eye at a time on two renderers
 //    (barrier_parallel_tick_ms_median, no longer measured).
+//    barrier_course_tick_shadows_ms_median: those course ticks with shadows
+//    on (the world's sun, the chassis as the caster), each pose also drawn
+//    without them right before; barrier_shadows_cost_ratio_median the median
+//    per-pose ratio of with over without, the shadows' cost where blades and
+//    bush cores fill the views.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -119,7 +124,7 @@ std::vector<BarrierPose> BarrierPoses(bool quick) {
   return poses;
 }
 
-nlohmann::json BarrierFigures(const vehicle::CameraRigConfig& rig, const BenchOptions& options) {
+nlohmann::json BarrierFigures(const vehicle::CameraRigConfig& rig, const RobotBody& body, const BenchOptions& options) {
   const std::string world_path = sim::ResolveWorldPath("barrier");
   const sim::World world = sim::LoadWorld(world_path);
   const sim::Heightfield heightfield = sim::Heightfield::Build(world);
@@ -189,6 +194,40 @@ nlohmann::json BarrierFigures(const vehicle::CameraRigConfig& rig, const BenchOp
   };
   const std::vector<double> course = course_ticks(1);
   const std::vector<double> course_2 = course_ticks(2);
+
+  // The same course ticks with shadows (the world's sun, the chassis as the
+  // caster) and without, one after the other at each pose, so load falls on
+  // both alike; the ratio is the median over poses of with / without.
+  std::vector<double> shadowed_ms, shadow_ratio;
+  {
+    sim::ParallelStereoRenderer course_renderer(world, heightfield, 1);
+    const std::array<StereoPairModel, 2> models = {rig.PairModel(0), rig.PairModel(1)};
+    const sim::CameraNoise pair_noise{rig.noise_sigma, rig.exposure_gain};
+    const std::array<sim::CameraNoise, 2> noise = {pair_noise, pair_noise};
+    sim::Lighting shadowed = world.course.lighting;
+    shadowed.shadows = true;
+    course_renderer.SetLighting(shadowed);  // draws the shadow map, kept for the same sun
+    uint64_t frame = 0;
+    auto course_tick = [&](const BarrierPose& p, bool shadows) {
+      const Eigen::Isometry3d X_WV = sim::StandingPose(heightfield, p.x, p.y, p.yaw);
+      const std::array<uint64_t, 2> seeds = {MixSeed(1, 2 * frame), MixSeed(1, 2 * frame + 1)};
+      ++frame;
+      course_renderer.SetLighting(shadows ? shadowed : world.course.lighting);
+      const auto t = Clock::now();
+      course_renderer.Render(X_WV, models, 0.0, noise, seeds, false, false,
+                             shadows ? std::optional<sim::ShadowCaster>(sim::ChassisShadowCaster(body, X_WV))
+                                     : std::nullopt);
+      return MsSince(t);
+    };
+    for (int i = 0; i < warmup; ++i) course_tick(poses[static_cast<size_t>(i) % poses.size()], i % 2 == 1);
+    for (int r = 0; r < reps; ++r) {
+      for (const BarrierPose& p : poses) {
+        const double plain = course_tick(p, false);
+        shadowed_ms.push_back(course_tick(p, true));
+        shadow_ratio.push_back(shadowed_ms.back() / plain);
+      }
+    }
+  }
   nlohmann::json j = {{"barrier_world", world_path},
                       {"barrier_setup_ms", setup_ms},
                       {"barrier_blades_in_world", renderer.blade_count()},
@@ -204,7 +243,9 @@ nlohmann::json BarrierFigures(const vehicle::CameraRigConfig& rig, const BenchOp
                       {"barrier_tick_ms_median_40x30", Median(small)},
                       {"barrier_course_tick_ms_median", Median(course)},
                       {"barrier_course_tick_ms_p90", Percentile(course, 0.9)},
-                      {"barrier_course_tick_ms_median_2_renderers", Median(course_2)}};
+                      {"barrier_course_tick_ms_median_2_renderers", Median(course_2)},
+                      {"barrier_course_tick_shadows_ms_median", Median(shadowed_ms)},
+                      {"barrier_shadows_cost_ratio_median", Median(shadow_ratio)}};
   for (const auto& [name, v] : by_stretch) j["barrier_tick_ms_median_" + name] = Median(v);
   return j;
 }
@@ -375,7 +416,7 @@ nlohmann::json RunRenderBench(const BenchOptions& options) {
     }
   }
 
-  nlohmann::json barrier = BarrierFigures(rig, options);
+  nlohmann::json barrier = BarrierFigures(rig, robot.body, options);
   nlohmann::json out = {{"world", world_path},
           {"width_px", K.width},
           {"height_px", K.height},
