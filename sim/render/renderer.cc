@@ -172,7 +172,9 @@ struct Renderer::Gpu {
   // compiled out of the others), set per view: looked up once.
   std::array<std::pair<GLuint, CasterUniforms>, 3> caster_uniforms;
   // Where the caster's shadow may fall in the views drawn next (ApplyCaster):
-  // a world box outside which the caster test gives exactly 1, or empty.
+  // a world box outside which the caster test gives exactly 1; empty without
+  // a caster or without shadows, so nothing is near it when `base` and
+  // `near_caster` are the same set.
   Eigen::AlignedBox3f caster_region;
   bool NearCaster(const Eigen::AlignedBox3f& box) const { return !caster_region.isEmpty() && caster_region.intersects(box); }
   // Geometry.
@@ -199,6 +201,7 @@ struct Renderer::Gpu {
   VegetationScene vegetation;
   UnitMeshes unit_meshes;
   SolidScene solids;
+  std::vector<Eigen::AlignedBox3f> solid_boxes;  // per instance, SolidBox
   std::vector<uint32_t> patch_layer;     // texture layer per vegetation patch
   std::vector<uint32_t> patch_material;  // material id per vegetation patch
   std::vector<uint32_t> patch_class;     // TrueClass per vegetation patch
@@ -264,15 +267,15 @@ struct Renderer::Gpu {
     for (const SolidBatch& b : solids.batches) {
       const UnitMeshes::Range& r = unit_meshes.ranges[static_cast<int>(b.mesh)];
       for (uint32_t first = b.first, end = b.first + b.count; first < end;) {
-        const bool near = NearCaster(SolidBox(solids.instances[first]));
+        const bool near = NearCaster(solid_boxes[first]);
         uint32_t last = first + 1;
-        while (last < end && NearCaster(SolidBox(solids.instances[last])) == near) ++last;
+        while (last < end && NearCaster(solid_boxes[last]) == near) ++last;
         const GLuint p = ProgramsFor(near).solid;
         if (p != in_use) glUseProgram(in_use = p);
         glDrawElementsInstancedBaseVertexBaseInstance(GL_TRIANGLES, static_cast<GLsizei>(r.index_count),
                                                       GL_UNSIGNED_INT, Offset(r.first_index * sizeof(uint32_t)),
                                                       static_cast<GLsizei>(last - first), r.base_vertex, first);
-        caster_draws += near && near_caster.solid != base.solid;
+        caster_draws += near;
         first = last;
       }
       drawn += static_cast<int>(b.count);
@@ -333,7 +336,7 @@ struct Renderer::Gpu {
   // so views in flight keep theirs.
   void ApplyCaster(const std::optional<ShadowCaster>& caster, const RendererOptions& options) {
     caster_region.setEmpty();
-    if (!caster) {
+    if (!caster || !lighting.shadows) {
       for (const auto& [p, u] : caster_uniforms) {
         glUseProgram(p);
         glUniform1i(u.enabled, 0);
@@ -393,6 +396,7 @@ struct Renderer::Gpu {
   // tile's box allows (distant tiles, thinned). A sun at or below the
   // horizon gets the whole scene.
   Eigen::AlignedBox3f CasterRegion(const ShadowCaster& caster, const Eigen::Vector3d& sun_W, float soft) const {
+    if (sun_W.z() < 1e-3) return scene_box;
     const Eigen::Vector3d grown_half = caster.half_extents_m + Eigen::Vector3d::Constant(2.0 * soft + 0.3);
     Eigen::AlignedBox3d grown;
     for (int corner = 0; corner < 8; ++corner) {
@@ -401,7 +405,6 @@ struct Renderer::Gpu {
                                 (corner & 4) ? grown_half.z() : -grown_half.z());
       grown.extend(caster.X_WB * c_B);
     }
-    if (sun_W.z() < 1e-3) return scene_box;
     const double sweep_m = (grown.max().z() - static_cast<double>(scene_box.min().z())) / sun_W.z() + 0.3;
     Eigen::AlignedBox3d region = grown;
     region.extend(grown.min() - sweep_m * sun_W);
@@ -750,7 +753,8 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   for (const TerrainMesh::Chunk& c : g.terrain.chunks) g.terrain_box.extend(c.box);
   g.scene_box = g.terrain_box;
   for (const VegetationTile& t : g.vegetation.tiles) g.scene_box.extend(t.box);
-  for (const SolidInstance& i : g.solids.instances) g.scene_box.extend(g.SolidBox(i));
+  for (const SolidInstance& i : g.solids.instances) g.solid_boxes.push_back(g.SolidBox(i));
+  for (const Eigen::AlignedBox3f& b : g.solid_boxes) g.scene_box.extend(b);
 
   // Constant uniforms.
   auto common = [&](GLuint p) {
@@ -896,7 +900,7 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
   glClearBufferfv(GL_DEPTH, 0, &clear_depth);
 
   g.BindSceneTextures(g.lighting.shadows);
-  g.ApplyCaster(g.lighting.shadows ? caster : std::nullopt, options_);
+  g.ApplyCaster(caster, options_);
 
   // Each kind of geometry is drawn with `base`'s program and, where the
   // caster's shadow may fall, `near_caster`'s: both get the view.
@@ -906,7 +910,6 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
       glUniformMatrix4fv(glGetUniformLocation(p, "u_view_proj"), 1, GL_FALSE, view_proj.data());
     }
   };
-  const bool caster_programs_differ = g.near_caster.terrain != g.base.terrain;
 
   // Solids first: they occlude the most, and early depth rejects what is behind.
   if (!g.solids.batches.empty()) {
@@ -937,7 +940,7 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
         loc_layer = glGetUniformLocation(p, "u_layer");
         loc_label = glGetUniformLocation(p, "u_label");
       }
-      stats_.caster_draws += near && caster_programs_differ;
+      stats_.caster_draws += near;
       const double full_m = t.cored ? options_.cored_full_detail_m : options_.grass_full_detail_m;
       const double ratio = full_m / std::max(d, 1e-3);
       const double fraction = std::clamp(ratio * ratio, options_.grass_min_fraction, 1.0);
@@ -967,7 +970,7 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
     const double edge_m = d * options_.terrain_lod_pixel_edge / K.fx_px;
     int lod = 0;
     while (lod + 1 < g.terrain.lod_count && (1 << (lod + 1)) * g.grid_res <= edge_m) ++lod;
-    const bool near = caster_programs_differ && g.NearCaster(c.box);
+    const bool near = g.NearCaster(c.box);
     const GLuint p = g.ProgramsFor(near).terrain;
     if (p != in_use) glUseProgram(in_use = p);
     stats_.caster_draws += near;

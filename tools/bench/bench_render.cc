@@ -172,12 +172,12 @@ nlohmann::json BarrierFigures(const vehicle::CameraRigConfig& rig, const RobotBo
   for (const BarrierPose& p : poses) small.push_back(tick(p, K_small));
 
   // The same ticks as `lagr course` draws them: colour only, camera noise.
+  const std::array<StereoPairModel, 2> models = {rig.PairModel(0), rig.PairModel(1)};
+  const sim::CameraNoise pair_noise{rig.noise_sigma, rig.exposure_gain};
+  const std::array<sim::CameraNoise, 2> noise = {pair_noise, pair_noise};
   const auto course_ticks = [&](int renderers) {
     std::vector<double> ms;
     sim::ParallelStereoRenderer course_renderer(world, heightfield, renderers);
-    const std::array<StereoPairModel, 2> models = {rig.PairModel(0), rig.PairModel(1)};
-    const sim::CameraNoise pair_noise{rig.noise_sigma, rig.exposure_gain};
-    const std::array<sim::CameraNoise, 2> noise = {pair_noise, pair_noise};
     uint64_t frame = 0;
     auto course_tick = [&](const BarrierPose& p) {
       const Eigen::Isometry3d X_WV = sim::StandingPose(heightfield, p.x, p.y, p.yaw);
@@ -201,9 +201,6 @@ nlohmann::json BarrierFigures(const vehicle::CameraRigConfig& rig, const RobotBo
   std::vector<double> shadowed_ms, shadow_ratio;
   {
     sim::ParallelStereoRenderer course_renderer(world, heightfield, 1);
-    const std::array<StereoPairModel, 2> models = {rig.PairModel(0), rig.PairModel(1)};
-    const sim::CameraNoise pair_noise{rig.noise_sigma, rig.exposure_gain};
-    const std::array<sim::CameraNoise, 2> noise = {pair_noise, pair_noise};
     sim::Lighting shadowed = world.course.lighting;
     shadowed.shadows = true;
     course_renderer.SetLighting(shadowed);  // draws the shadow map, kept for the same sun
