@@ -59,6 +59,12 @@ struct NavigatorOutput {
   ReflexEvent reflex_event = ReflexEvent::kNone;
   std::vector<CellEvidence> learner_feedback;  // bumper/stall cells to tell the learner
   ReplanStatus replan;
+  // What the reflexes saw and allowed this step, for traces: the nearer IR
+  // range that returned (none when neither did) and the speed cap the IR's
+  // slowing set (the follower's top speed when nothing slows it; 0 when the
+  // run has ended).
+  std::optional<double> ir_range_m;
+  double speed_limit_mps = 0.0;
 };
 
 class Navigator {

@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "planner/planner_options.h"
 #include "sim/world/world_loader.h"
 #include "tools/course/course_runner.h"
 #include "tools/replay/replay.h"
@@ -134,7 +135,7 @@ TEST_F(QuickCourseTest, TraceHasOneRowPerControlTickOfEveryRun) {
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
   EXPECT_EQ(line.rfind("run,t_s,x_m,y_m,", 0), 0u) << line;
-  EXPECT_TRUE(line.ends_with(",sensed_passable_p,remainder_cost,plan_cost")) << line;
+  EXPECT_TRUE(line.ends_with(",sensed_passable_p,remainder_cost,plan_cost,ir_m,speed_limit_mps")) << line;
   const std::vector<std::string> header = SplitCsvLine(line);
   const auto column = [&](const std::string& name) {
     const auto it = std::find(header.begin(), header.end(), name);
@@ -145,6 +146,13 @@ TEST_F(QuickCourseTest, TraceHasOneRowPerControlTickOfEveryRun) {
   const size_t est_roll = column("est_roll_deg"), est_pitch = column("est_pitch_deg");
   const size_t passable = column("sensed_passable_p"), reason = column("reason");
   const size_t remainder_cost = column("remainder_cost"), plan_cost = column("plan_cost");
+  const size_t status = column("status"), reflex = column("reflex");
+  const size_t ir = column("ir_m"), speed_limit = column("speed_limit_mps");
+  // While driving, the speed cap follows the nearer IR range as the reflexes
+  // scale it (planner/planner.yaml: full speed beyond ir_slow_m, 0 within
+  // ir_stop_m, linear between); the top speed is the cap with nothing seen.
+  const planner::ReflexOptions reflexes;
+  std::vector<std::pair<double, double>> ir_and_limit;  // ir_m (-1: none), speed_limit_mps
   int plans = 0, periodic_plans = 0;
   double worst_tilt_deg = 0.0, worst_attitude_error_deg = 0.0;
   std::map<int, int> rows;
@@ -158,6 +166,8 @@ TEST_F(QuickCourseTest, TraceHasOneRowPerControlTickOfEveryRun) {
     const std::vector<std::string> cells = SplitCsvLine(line);
     ASSERT_EQ(cells.size(), header.size()) << line;
     passable_p.push_back(std::stod(cells[passable]));
+    if (cells[status] == "driving" && cells[reflex].empty())
+      ir_and_limit.emplace_back(cells[ir].empty() ? -1.0 : std::stod(cells[ir]), std::stod(cells[speed_limit]));
     // A plan's costs appear on its row only; a periodic plan always had a
     // path to compare with, and a cost is the path's length at least.
     if (cells[reason].empty()) {
@@ -168,7 +178,9 @@ TEST_F(QuickCourseTest, TraceHasOneRowPerControlTickOfEveryRun) {
         ++periodic_plans;
         ASSERT_FALSE(cells[remainder_cost].empty()) << line;
       }
-      if (!cells[plan_cost].empty()) ASSERT_GT(std::stod(cells[plan_cost]), 0.0) << line;
+      if (!cells[plan_cost].empty()) {
+        ASSERT_GT(std::stod(cells[plan_cost]), 0.0) << line;
+      }
     }
     worst_tilt_deg = std::max({worst_tilt_deg, std::abs(std::stod(cells[roll])), std::abs(std::stod(cells[pitch]))});
     worst_attitude_error_deg =
@@ -179,6 +191,20 @@ TEST_F(QuickCourseTest, TraceHasOneRowPerControlTickOfEveryRun) {
     ++rows[run];
   }
   ASSERT_FALSE(passable_p.empty());
+  double top_mps = 0.0;
+  int slowed = 0;
+  for (const auto& [ir_m, limit_mps] : ir_and_limit) top_mps = std::max(top_mps, limit_mps);
+  EXPECT_GT(top_mps, 0.5);
+  EXPECT_LE(top_mps, 1.3 + 1e-9) << "vehicle/lagr.yaml's top speed";
+  for (const auto& [ir_m, limit_mps] : ir_and_limit) {
+    const double expected = ir_m < 0.0 || ir_m >= reflexes.ir_slow_m ? top_mps
+                            : ir_m < reflexes.ir_stop_m
+                                ? 0.0
+                                : top_mps * (ir_m - reflexes.ir_stop_m) / (reflexes.ir_slow_m - reflexes.ir_stop_m);
+    slowed += expected < top_mps;
+    ASSERT_NEAR(limit_mps, expected, 3e-3) << "ir_m " << ir_m << " (-1: none)";
+  }
+  std::printf("%zu driving rows, %d slowed by the IR\n", ir_and_limit.size(), slowed);
   EXPECT_GT(periodic_plans, 0) << plans << " plans, none periodic";
   // quick is nearly flat (relief of about 0.1 m): a few degrees of tilt, and
   // the INS attitude within a few degrees of the truth (it levels toward the

@@ -212,6 +212,35 @@ TEST_F(NavigatorLoop, IrRaysStartAtTheRobotsMountsAndTurnOutward) {
   EXPECT_LT(*p_free, 0.5f);
 }
 
+// The output says what the reflexes saw and allowed (for traces): the nearer
+// IR range that returned, and the IR's speed cap, linear from the top speed
+// at ir_slow_m down to 0 at ir_stop_m.
+TEST_F(NavigatorLoop, OutputCarriesTheNearerIrRangeAndTheSpeedCapItSets) {
+  const PlannerOptions options;
+  const double top_mps = RobotDescription{}.drive.max_speed_mps;
+  Navigator nav(options, RobotDescription{}, &wm_, {25, 10}, 42, 0.0);
+  NavigatorInput in;
+  in.pose = car_.Pose();
+  in.ir = {car_.t, 1.5, 2.0, 2.0};  // the left ranger 1.5 m off, beyond ir_slow_m; the right nothing
+  NavigatorOutput out = nav.Step(in);
+  ASSERT_TRUE(out.ir_range_m.has_value());
+  EXPECT_DOUBLE_EQ(*out.ir_range_m, 1.5);
+  EXPECT_DOUBLE_EQ(out.speed_limit_mps, top_mps);
+  const double mid_m = 0.5 * (options.reflexes.ir_slow_m + options.reflexes.ir_stop_m);
+  in.pose.t_s = in.ir.t_s = 0.05;
+  in.ir.left_range_m = 1.2;
+  in.ir.right_range_m = mid_m;
+  out = nav.Step(in);
+  ASSERT_TRUE(out.ir_range_m.has_value());
+  EXPECT_DOUBLE_EQ(*out.ir_range_m, mid_m);
+  EXPECT_NEAR(out.speed_limit_mps, 0.5 * top_mps, 1e-9);
+  in.pose.t_s = in.ir.t_s = 0.10;
+  in.ir.left_range_m = in.ir.right_range_m = 2.0;  // at max_range_m: nothing returned
+  out = nav.Step(in);
+  EXPECT_FALSE(out.ir_range_m.has_value()) << *out.ir_range_m;
+  EXPECT_DOUBLE_EQ(out.speed_limit_mps, top_mps);
+}
+
 // Arrival is declared only where the referee would agree: inside the goal
 // tolerance by more than the margin for the estimate's error. A pose estimate
 // 1.0 m from the goal (inside the 1.5 m tolerance) with a 0.1 m sigma lies

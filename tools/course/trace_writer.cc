@@ -18,7 +18,7 @@ std::string CostField(double cost) { return std::isfinite(cost) ? fmt::format("{
 
 TraceWriter::TraceWriter(std::string path)
     : path_(std::move(path)),
-      csv_("run,t_s,x_m,y_m,yaw_deg,est_x_m,est_y_m,est_yaw_deg,roll_deg,pitch_deg,est_roll_deg,est_pitch_deg,left_mps,right_mps,status,reflex,replanned,reason,sensed_passable_p,remainder_cost,plan_cost\n") {}
+      csv_("run,t_s,x_m,y_m,yaw_deg,est_x_m,est_y_m,est_yaw_deg,roll_deg,pitch_deg,est_roll_deg,est_pitch_deg,left_mps,right_mps,status,reflex,replanned,reason,sensed_passable_p,remainder_cost,plan_cost,ir_m,speed_limit_mps\n") {}
 
 void TraceWriter::OnControlTick(const ControlTickView& v) {
   static constexpr const char* kReflex[] = {"", "bumper", "stall", "stuck"};
@@ -32,14 +32,15 @@ void TraceWriter::OnControlTick(const ControlTickView& v) {
   const EulerAnglesZyx est_attitude = EulerAnglesZyxOf(estimate.X_WV.linear());
   std::string reason = out.replan.planned ? out.replan.reason : "";
   std::replace(reason.begin(), reason.end(), ',', ';');
-  csv_ += fmt::format("{},{:.3f},{:.3f},{:.3f},{:.1f},{:.3f},{:.3f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.3f},{:.3f},{},{},{},{},{:.4f},{},{}\n", v.run, v.t_run_s,
+  csv_ += fmt::format("{},{:.3f},{:.3f},{:.3f},{:.1f},{:.3f},{:.3f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.3f},{:.3f},{},{},{},{},{:.4f},{},{},{},{:.3f}\n", v.run, v.t_run_s,
                       p.x(), p.y(), yaw_deg, e.x(), e.y(), estimate.yaw_rad * 180.0 / M_PI, attitude.roll_rad * kDeg,
                       attitude.pitch_rad * kDeg, est_attitude.roll_rad * kDeg, est_attitude.pitch_rad * kDeg,
                       out.command.left_mps,
                       out.command.right_mps, planner::ToString(out.status),
                       kReflex[static_cast<int>(out.reflex_event)], out.replan.path_changed ? 1 : 0, reason,
                       v.stack->navigator() ? v.stack->navigator()->sensed_passable_p() : 0.5,
-                      CostField(out.replan.remainder_cost), CostField(out.replan.plan_cost));
+                      CostField(out.replan.remainder_cost), CostField(out.replan.plan_cost),
+                      out.ir_range_m ? fmt::format("{:.3f}", *out.ir_range_m) : std::string(), out.speed_limit_mps);
 }
 
 void TraceWriter::OnRunEnd(const RunResult& /*result*/, const onboard::OnboardStack& /*stack*/) {
