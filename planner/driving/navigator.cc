@@ -110,10 +110,7 @@ NavigatorOutput Navigator::Step(const NavigatorInput& in) {
   ReflexOutput reflex = reflexes_.Update(in.pose, in.bumper, in.ir, in.motor, intent_);
   out.reflex_event = reflex.event;
   out.speed_limit_mps = reflex.speed_limit_mps;
-  if (in.ir.max_range_m > 0.0) {
-    for (const double range_m : {in.ir.left_range_m, in.ir.right_range_m})
-      if (range_m < in.ir.max_range_m) out.ir_range_m = std::min(out.ir_range_m.value_or(range_m), range_m);
-  }
+  out.ir_range_m = reflex.ir_range_m;
   if (reflex.event != ReflexEvent::kNone) {
     ++hit_count_;
     for (const CellEvidence& c : reflex.hit_cells) {

@@ -37,6 +37,10 @@ ReflexOutput Reflexes::Update(const PoseEstimate& pose, const BumperState& bumpe
   const bool driving_forward = intent == DriveIntent::kForward;
   ReflexOutput out;
   out.speed_limit_mps = max_speed_mps_;
+  if (ir.max_range_m > 0.0) {
+    for (const double range_m : {ir.left_range_m, ir.right_range_m})
+      if (range_m < ir.max_range_m) out.ir_range_m = std::min(out.ir_range_m.value_or(range_m), range_m);
+  }
   const Eigen::Vector2d p = pose.X_WV.translation().head<2>();
   const double dt_s = last_t_s_ ? std::max(0.0, pose.t_s - *last_t_s_) : 0.0;
   last_t_s_ = pose.t_s;
@@ -81,11 +85,7 @@ ReflexOutput Reflexes::Update(const PoseEstimate& pose, const BumperState& bumpe
     return out;
   }
   // IR: the nearer of the two ranges, when it saw something.
-  double ir_m = std::numeric_limits<double>::infinity();
-  if (ir.max_range_m > 0.0) {
-    if (ir.left_range_m < ir.max_range_m) ir_m = std::min(ir_m, ir.left_range_m);
-    if (ir.right_range_m < ir.max_range_m) ir_m = std::min(ir_m, ir.right_range_m);
-  }
+  const double ir_m = out.ir_range_m.value_or(std::numeric_limits<double>::infinity());
   if (ir_m < options_.ir_slow_m) {
     const double f = options_.ir_slow_m > options_.ir_stop_m
                          ? std::clamp((ir_m - options_.ir_stop_m) / (options_.ir_slow_m - options_.ir_stop_m), 0.0, 1.0)

@@ -48,6 +48,7 @@ struct ReflexOutput {
   bool backing_up = false;
   std::optional<WheelCommand> override_command;  // set while the reflex drives
   double speed_limit_mps = 0.0;                   // forward speed cap (IR), set by Update
+  std::optional<double> ir_range_m;               // the nearer IR range that returned, if either did
   ReflexEvent event = ReflexEvent::kNone;         // a new hit this step
   std::vector<CellEvidence> hit_cells;            // obstacle evidence of that hit
   bool backup_finished = false;                   // the backup ended this step: replan
