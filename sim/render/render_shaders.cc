@@ -50,7 +50,9 @@ namespace lagr::sim {
 // ShadowCode): with LAGR_SHADOWS 0 the look-ups and the caster test are
 // compiled out, returning what u_shadows and u_caster false give, so a light
 // without shadows pays nothing for them; with LAGR_CASTER_TEST 0 the caster
-// test alone, for draws its shadow cannot reach (Renderer::Draw).
+// test alone, for draws its shadow cannot reach (Renderer::Draw). The
+// terrain's are compiled twice over, for its two ways of reading the ground's
+// baked visibility (GroundShadowRead).
 #define LAGR_SHADOW                                                     \
   "uniform bool u_shadows;\n"                                           \
   "uniform sampler2DShadow u_shadow_map;\n"                             \
@@ -114,14 +116,33 @@ layout(location = 1) in vec3 a_normal;
 uniform mat4 u_view_proj;
 uniform sampler2D u_jitter_field;
 uniform float u_jitter_scale;
+// The ground's static sun visibility, baked once per sun from the shadow map
+// (Renderer::SetLighting) over the world's x, y and mipmapped. Read per
+// vertex, at the level whose texels are the chunk's triangle size (set per
+// draw with the chunk's level of detail), so a vertex reads the average over
+// the ground its triangles span and the fragments interpolate it; chunks near
+// the eye (LAGR_GROUND_VIS_PER_FRAGMENT) read it per fragment instead, sharp
+// to the map's texel. Per fragment everywhere, it was about half of a
+// shadowed frame's extra cost.
+uniform sampler2D u_ground_vis;
+uniform vec2 u_ground_vis_min;
+uniform vec2 u_ground_vis_scale;
+uniform float u_ground_vis_level;
 out vec3 v_pos;
 out vec3 v_normal;
 out vec3 v_jitter;
+out float v_ground_vis;
 void main() {
   v_pos = a_pos;
   v_normal = a_normal;
   // The colour variation is metres-long: sampled per vertex, not per pixel.
   v_jitter = textureLod(u_jitter_field, a_pos.xy * u_jitter_scale, 0.0).rgb * 2.0 - 1.0;
+  v_ground_vis = 1.0;
+#if LAGR_SHADOWS && !LAGR_GROUND_VIS_PER_FRAGMENT
+  if (u_shadows) {
+    v_ground_vis = textureLod(u_ground_vis, (a_pos.xy - u_ground_vis_min) * u_ground_vis_scale, u_ground_vis_level).r;
+  }
+#endif
   gl_Position = u_view_proj * vec4(a_pos, 1.0);
 }
 )",
@@ -129,6 +150,10 @@ void main() {
 in vec3 v_pos;
 in vec3 v_normal;
 in vec3 v_jitter;
+in float v_ground_vis;
+uniform sampler2D u_ground_vis;
+uniform vec2 u_ground_vis_min;
+uniform vec2 u_ground_vis_scale;
 uniform usampler2D u_ground_ids;   // per heightfield vertex: material id, 0, jitter x 1000
 uniform vec2 u_grid_min;
 uniform float u_grid_res;
@@ -137,19 +162,16 @@ uniform vec2 u_true_min;
 uniform float u_true_cell;
 uniform sampler2DArray u_textures;
 uniform float u_tex_scale;
-// The ground's static sun visibility, baked once per sun from the shadow map
-// (Renderer::SetLighting) over the world's x, y and mipmapped: a distant
-// fragment reads a coarse level, the average over its footprint, where a
-// shadow map look-up would jump across a large texture.
-uniform sampler2D u_ground_vis;
-uniform vec2 u_ground_vis_min;
-uniform vec2 u_ground_vis_scale;
 void main() {
+#if LAGR_SHADOWS && LAGR_GROUND_VIS_PER_FRAGMENT
   // Looked up in uniform control flow (u_shadows is a uniform), where the
   // mip level's derivatives are defined.
   float ground_vis = 1.0;
-#if LAGR_SHADOWS
   if (u_shadows) ground_vis = texture(u_ground_vis, (v_pos.xy - u_ground_vis_min) * u_ground_vis_scale).r;
+#elif LAGR_SHADOWS
+  float ground_vis = v_ground_vis;
+#else
+  float ground_vis = 1.0;
 #endif
   ivec2 size = textureSize(u_ground_ids, 0);
   // Nearest vertex, exactly as Heightfield::MaterialAt.
@@ -361,7 +383,7 @@ void main() {
 
 namespace {
 
-GLuint CompileStage(GLenum stage, const char* text, const char* name, ShadowCode code) {
+GLuint CompileStage(GLenum stage, const char* text, const char* name, ShadowCode code, GroundShadowRead ground) {
   // The #defines go after the #version line, which must come first.
   const std::string source(text);
   const std::size_t eol = source.find('\n');
@@ -369,7 +391,9 @@ GLuint CompileStage(GLenum stage, const char* text, const char* name, ShadowCode
     throw std::logic_error(std::string("shader '") + name + "' does not start with its #version line");
   const bool shadows = code != ShadowCode::kNone, caster = code == ShadowCode::kMapAndCaster;
   const std::string full = source.substr(0, eol + 1) + "#define LAGR_SHADOWS " + (shadows ? "1" : "0") + "\n" +
-                           "#define LAGR_CASTER_TEST " + (caster ? "1" : "0") + "\n" + source.substr(eol + 1);
+                           "#define LAGR_CASTER_TEST " + (caster ? "1" : "0") + "\n" +
+                           "#define LAGR_GROUND_VIS_PER_FRAGMENT " +
+                           (ground == GroundShadowRead::kPerFragment ? "1" : "0") + "\n" + source.substr(eol + 1);
   const char* full_text = full.c_str();
   GLuint s = glCreateShader(stage);
   glShaderSource(s, 1, &full_text, nullptr);
@@ -387,9 +411,9 @@ GLuint CompileStage(GLenum stage, const char* text, const char* name, ShadowCode
 
 }  // namespace
 
-unsigned int CompileProgram(const ShaderSource& source, ShadowCode code) {
-  GLuint vs = CompileStage(GL_VERTEX_SHADER, source.vertex, source.name, code);
-  GLuint fs = CompileStage(GL_FRAGMENT_SHADER, source.fragment, source.name, code);
+unsigned int CompileProgram(const ShaderSource& source, ShadowCode code, GroundShadowRead ground) {
+  GLuint vs = CompileStage(GL_VERTEX_SHADER, source.vertex, source.name, code, ground);
+  GLuint fs = CompileStage(GL_FRAGMENT_SHADER, source.fragment, source.name, code, ground);
   GLuint p = glCreateProgram();
   glAttachShader(p, vs);
   glAttachShader(p, fs);

@@ -29,9 +29,16 @@ extern const ShaderSource kGroundVisibilityShader;
 enum class ShadowCode { kNone = 0, kMap = 1, kMapAndCaster = 2 };
 inline constexpr int kShadowCodeCount = 3;
 
-// Compiles and links with LAGR_SHADOWS and LAGR_CASTER_TEST defined 1 or 0
-// as `code` says; throws std::runtime_error with the GL info log. Returns
-// the program name. Needs a current context.
-unsigned int CompileProgram(const ShaderSource& source, ShadowCode code);
+// Where the terrain reads the ground's baked sun visibility (with shadows):
+// per vertex, averaged over the triangles (far chunks), or per fragment
+// (chunks near the eye). Compiled in, for the same reason as ShadowCode.
+enum class GroundShadowRead { kPerVertex = 0, kPerFragment = 1 };
+
+// Compiles and links with LAGR_SHADOWS, LAGR_CASTER_TEST and
+// LAGR_GROUND_VIS_PER_FRAGMENT defined 1 or 0 as `code` and `ground` say;
+// throws std::runtime_error with the GL info log. Returns the program name.
+// Needs a current context.
+unsigned int CompileProgram(const ShaderSource& source, ShadowCode code,
+                            GroundShadowRead ground = GroundShadowRead::kPerVertex);
 
 }  // namespace lagr::sim

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -141,6 +142,9 @@ const Settings<RendererOptions>& RendererOptions::Declaration() {
     s.Field("shadow_softness_m", &O::shadow_softness_m, Range::Closed(0, 1), "m",
             "width of a shadow's soft edge on the ground");
     s.Field("shadow_bias_m", &O::shadow_bias_m, Range::Closed(0, 1), "m", "depth bias against self-shadowing");
+    s.Field("ground_shadow_fragment_m", &O::ground_shadow_fragment_m, Range::Closed(0, 1000), "m",
+            "terrain chunks nearer the eye than this read the ground's static shadow per pixel; farther ones per "
+            "vertex, averaged over their triangles");
     s.Rules([](const O& o, const SettingsRules& r) {
       r.Require(o.far_m > o.near_m, fmt::format("far_m ({}) must exceed near_m ({})", o.far_m, o.near_m));
     });
@@ -156,8 +160,12 @@ struct Renderer::Gpu {
   // per ShadowCode (render_shaders.h), indexed by it; `base` is the set a
   // light uses where the caster's shadow cannot fall, `near_caster` where it
   // may (the same set when the light has no shadows).
+  // The terrain comes twice (GroundShadowRead): `terrain` reads the ground's
+  // baked visibility per vertex, `terrain_near_eye` per fragment.
   struct LitPrograms {
-    GLuint terrain = 0, blade = 0, solid = 0;
+    GLuint terrain = 0, terrain_near_eye = 0, blade = 0, solid = 0;
+    GLint terrain_vis_level = -1;  // terrain's u_ground_vis_level, set per chunk; -1 where compiled out
+    std::array<GLuint, 4> All() const { return {terrain, terrain_near_eye, blade, solid}; }
   };
   std::array<LitPrograms, kShadowCodeCount> lit;
   LitPrograms base, near_caster;
@@ -170,7 +178,7 @@ struct Renderer::Gpu {
   const LitPrograms& ProgramsFor(bool near) const { return near ? near_caster : base; }
   // The caster's uniforms in each lit program with the caster test (it is
   // compiled out of the others), set per view: looked up once.
-  std::array<std::pair<GLuint, CasterUniforms>, 3> caster_uniforms;
+  std::array<std::pair<GLuint, CasterUniforms>, 4> caster_uniforms;
   // Where the caster's shadow may fall in the views drawn next (ApplyCaster):
   // a world box outside which the caster test gives exactly 1; empty without
   // a caster or without shadows, so nothing is near it when `base` and
@@ -224,6 +232,12 @@ struct Renderer::Gpu {
   // (square texels, as fine as the map's) and mipmapped, which the terrain
   // shader samples instead of the map.
   GLuint ground_vis_fbo = 0, ground_vis = 0;
+  float ground_vis_texel_m = 1.0f;  // its level 0's texel side
+  // The ground visibility's level whose texels match a terrain level of
+  // detail's triangles (its vertex spacing), for the per-vertex read.
+  float GroundVisLevel(int lod) const {
+    return std::max(0.0f, std::log2(static_cast<float>(1 << lod) * grid_res / ground_vis_texel_m));
+  }
   bool shadow_map_valid = false;
   Eigen::Vector3d shadow_sun_dir_W = Eigen::Vector3d::Zero();  // the sun the map was drawn for
   Eigen::Matrix4f light_view_proj = Eigen::Matrix4f::Identity();
@@ -315,7 +329,7 @@ struct Renderer::Gpu {
     const Eigen::Vector3f sun = Eigen::Vector3f::Constant(static_cast<float>((1.0 - l.overcast) * (1.0 - a)));
     const Eigen::Vector3f sun_dir = sun_W.cast<float>();
     for (const LitPrograms& set : lit) {
-      for (GLuint p : {set.terrain, set.blade, set.solid}) {
+      for (GLuint p : set.All()) {
         glUseProgram(p);
         glUniform3fv(glGetUniformLocation(p, "u_sun_dir"), 1, sun_dir.data());
         glUniform1i(glGetUniformLocation(p, "u_plain_light"), plain ? 1 : 0);
@@ -481,7 +495,7 @@ struct Renderer::Gpu {
     glClearBufferfv(GL_DEPTH, 0, &clear_depth);
     // Depth alone, with the programs without the caster.
     caster_region.setEmpty();
-    for (GLuint p : {base.terrain, base.blade, base.solid}) {
+    for (GLuint p : {base.terrain_near_eye, base.blade, base.solid}) {
       glUseProgram(p);
       glUniform1i(glGetUniformLocation(p, "u_shadows"), 0);
       glUniform1i(glGetUniformLocation(p, "u_plain_light"), 1);
@@ -495,7 +509,7 @@ struct Renderer::Gpu {
     for (const VegetationTile& t : vegetation.tiles) {
       glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 5, static_cast<GLsizei>(t.count), t.first);
     }
-    glUseProgram(base.terrain);
+    glUseProgram(base.terrain_near_eye);
     DrawFinestTerrain();
     glUseProgram(0);
     glDisable(GL_POLYGON_OFFSET_FILL);
@@ -515,6 +529,7 @@ struct Renderer::Gpu {
   void BakeGroundVisibility(int n) {
     const Eigen::Vector2f lo = terrain_box.min().head<2>(), extent = terrain_box.sizes().head<2>();
     const float texel_m = extent.maxCoeff() / static_cast<float>(n);
+    ground_vis_texel_m = texel_m;
     const int w = std::max(1, static_cast<int>(std::ceil(extent.x() / texel_m)));
     const int h = std::max(1, static_cast<int>(std::ceil(extent.y() / texel_m)));
     const Eigen::Vector2f scale(1.0f / (static_cast<float>(w) * texel_m), 1.0f / (static_cast<float>(h) * texel_m));
@@ -543,8 +558,10 @@ struct Renderer::Gpu {
     glDisable(GL_DEPTH_TEST);
     glUseProgram(ground_vis_program);
     SetShadowUniforms(ground_vis_program, true);
-    for (GLuint p : {ground_vis_program, lit[static_cast<int>(ShadowCode::kMap)].terrain,
-                     lit[static_cast<int>(ShadowCode::kMapAndCaster)].terrain}) {
+    const LitPrograms& map = lit[static_cast<int>(ShadowCode::kMap)];
+    const LitPrograms& map_caster = lit[static_cast<int>(ShadowCode::kMapAndCaster)];
+    for (GLuint p : {ground_vis_program, map.terrain, map.terrain_near_eye, map_caster.terrain,
+                     map_caster.terrain_near_eye}) {
       glUseProgram(p);
       glUniform2fv(glGetUniformLocation(p, "u_ground_vis_min"), 1, lo.data());
       glUniform2fv(glGetUniformLocation(p, "u_ground_vis_scale"), 1, scale.data());
@@ -600,12 +617,15 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
 
   for (int code = 0; code < kShadowCodeCount; ++code) {
     Gpu::LitPrograms& l = g.lit[code];
-    l.terrain = CompileProgram(kTerrainShader, static_cast<ShadowCode>(code));
+    l.terrain = CompileProgram(kTerrainShader, static_cast<ShadowCode>(code), GroundShadowRead::kPerVertex);
+    l.terrain_near_eye = CompileProgram(kTerrainShader, static_cast<ShadowCode>(code), GroundShadowRead::kPerFragment);
+    l.terrain_vis_level = glGetUniformLocation(l.terrain, "u_ground_vis_level");
     l.blade = CompileProgram(kBladeShader, static_cast<ShadowCode>(code));
     l.solid = CompileProgram(kSolidShader, static_cast<ShadowCode>(code));
   }
   const Gpu::LitPrograms& with_caster = g.lit[static_cast<int>(ShadowCode::kMapAndCaster)];
   g.caster_uniforms = {{{with_caster.terrain, CasterUniforms::Of(with_caster.terrain)},
+                        {with_caster.terrain_near_eye, CasterUniforms::Of(with_caster.terrain_near_eye)},
                         {with_caster.blade, CasterUniforms::Of(with_caster.blade)},
                         {with_caster.solid, CasterUniforms::Of(with_caster.solid)}}};
   g.sky_program = CompileProgram(kSkyShader, ShadowCode::kNone);
@@ -764,18 +784,20 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
     glUniform1i(glGetUniformLocation(p, "u_shadow_map"), kShadowUnit);
   };
   for (const Gpu::LitPrograms& l : g.lit) {
-    common(l.terrain);
-    glUniform1i(glGetUniformLocation(l.terrain, "u_ground_ids"), 1);
-    glUniform1i(glGetUniformLocation(l.terrain, "u_jitter_field"), 3);
-    glUniform2fv(glGetUniformLocation(l.terrain, "u_grid_min"), 1, g.grid_min.data());
-    glUniform1f(glGetUniformLocation(l.terrain, "u_grid_res"), g.grid_res);
-    glUniform1i(glGetUniformLocation(l.terrain, "u_true_classes"), 4);
-    glUniform1i(glGetUniformLocation(l.terrain, "u_ground_vis"), kGroundVisUnit);
-    glUniform2fv(glGetUniformLocation(l.terrain, "u_true_min"), 1, g.true_min.data());
-    glUniform1f(glGetUniformLocation(l.terrain, "u_true_cell"), g.true_cell);
-    glUniform1f(glGetUniformLocation(l.terrain, "u_tex_scale"), static_cast<float>(1.0 / options_.ground_texture_m));
-    glUniform1f(glGetUniformLocation(l.terrain, "u_jitter_scale"),
-                static_cast<float>(1.0 / (4.0 * options_.ground_jitter_wavelength_m)));
+    for (GLuint t : {l.terrain, l.terrain_near_eye}) {
+      common(t);
+      glUniform1i(glGetUniformLocation(t, "u_ground_ids"), 1);
+      glUniform1i(glGetUniformLocation(t, "u_jitter_field"), 3);
+      glUniform2fv(glGetUniformLocation(t, "u_grid_min"), 1, g.grid_min.data());
+      glUniform1f(glGetUniformLocation(t, "u_grid_res"), g.grid_res);
+      glUniform1i(glGetUniformLocation(t, "u_true_classes"), 4);
+      glUniform1i(glGetUniformLocation(t, "u_ground_vis"), kGroundVisUnit);
+      glUniform2fv(glGetUniformLocation(t, "u_true_min"), 1, g.true_min.data());
+      glUniform1f(glGetUniformLocation(t, "u_true_cell"), g.true_cell);
+      glUniform1f(glGetUniformLocation(t, "u_tex_scale"), static_cast<float>(1.0 / options_.ground_texture_m));
+      glUniform1f(glGetUniformLocation(t, "u_jitter_scale"),
+                  static_cast<float>(1.0 / (4.0 * options_.ground_jitter_wavelength_m)));
+    }
     common(l.blade);
     common(l.solid);
     glUniform1f(glGetUniformLocation(l.solid, "u_tex_scale"), static_cast<float>(1.0 / options_.solid_texture_m));
@@ -804,7 +826,7 @@ Renderer::~Renderer() {
   context_->MakeCurrent();
   Gpu& g = *gpu_;
   for (const Gpu::LitPrograms& l : g.lit) {
-    for (GLuint p : {l.terrain, l.blade, l.solid}) glDeleteProgram(p);
+    for (GLuint p : l.All()) glDeleteProgram(p);
   }
   for (GLuint p : {g.sky_program, g.ground_vis_program}) glDeleteProgram(p);
   GLuint vaos[] = {g.terrain_vao, g.blade_vao, g.solid_vao, g.sky_vao};
@@ -904,8 +926,8 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
 
   // Each kind of geometry is drawn with `base`'s program and, where the
   // caster's shadow may fall, `near_caster`'s: both get the view.
-  auto set_view = [&](GLuint base_program, GLuint near_program) {
-    for (GLuint p : {base_program, near_program}) {
+  auto set_view = [&](std::initializer_list<GLuint> programs) {
+    for (GLuint p : programs) {
       glUseProgram(p);
       glUniformMatrix4fv(glGetUniformLocation(p, "u_view_proj"), 1, GL_FALSE, view_proj.data());
     }
@@ -913,13 +935,13 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
 
   // Solids first: they occlude the most, and early depth rejects what is behind.
   if (!g.solids.batches.empty()) {
-    set_view(g.base.solid, g.near_caster.solid);
+    set_view({g.base.solid, g.near_caster.solid});
     stats_.solid_instances += g.DrawSolidBatches(stats_.caster_draws);
   }
 
   // Vegetation tiles: culled, thinned with distance.
   if (!g.vegetation.tiles.empty()) {
-    set_view(g.base.blade, g.near_caster.blade);
+    set_view({g.base.blade, g.near_caster.blade});
     glBindVertexArray(g.blade_vao);
     // Near to far (ties by index, so the order is deterministic).
     g.draw_order.clear();
@@ -955,7 +977,7 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
   }
 
   // Terrain chunks: culled, level of detail from the distance.
-  set_view(g.base.terrain, g.near_caster.terrain);
+  set_view({g.base.terrain, g.base.terrain_near_eye, g.near_caster.terrain, g.near_caster.terrain_near_eye});
   glBindVertexArray(g.terrain_vao);
   // Near to far, so early depth rejection spares shading what is hidden.
   g.draw_order.clear();
@@ -971,8 +993,12 @@ void Renderer::Draw(int slot, const Eigen::Isometry3d& X_WC, const PinholeIntrin
     int lod = 0;
     while (lod + 1 < g.terrain.lod_count && (1 << (lod + 1)) * g.grid_res <= edge_m) ++lod;
     const bool near = g.NearCaster(c.box);
-    const GLuint p = g.ProgramsFor(near).terrain;
+    const Gpu::LitPrograms& programs = g.ProgramsFor(near);
+    const bool near_eye = d < options_.ground_shadow_fragment_m;
+    const GLuint p = near_eye ? programs.terrain_near_eye : programs.terrain;
     if (p != in_use) glUseProgram(in_use = p);
+    // Compiled out (location -1) without shadows.
+    if (!near_eye && programs.terrain_vis_level >= 0) glUniform1f(programs.terrain_vis_level, g.GroundVisLevel(lod));
     stats_.caster_draws += near;
     glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(c.count[lod]), GL_UNSIGNED_INT,
                              Offset(c.first[lod] * sizeof(uint32_t)), c.base_vertex[lod]);

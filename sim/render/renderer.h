@@ -83,6 +83,7 @@ struct RendererOptions {
   int shadow_map_px = 2048;             // shadow map side (and the ground visibility's), with shadows
   double shadow_softness_m = 0.06;      // width of a shadow's soft edge on the ground
   double shadow_bias_m = 0.04;          // depth bias against self-shadowing
+  double ground_shadow_fragment_m = 0.0;  // terrain nearer: static shadow per pixel; farther: per vertex
 
   // Throws ConfigError naming the key and value.
   void Validate() const;

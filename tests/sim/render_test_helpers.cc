@@ -51,9 +51,10 @@ PinholeIntrinsics Intrinsics(int width, int height, double hfov_deg) {
   return K;
 }
 
-RenderedWorld::RenderedWorld(World w) : world(std::move(w)), heightfield(Heightfield::Build(world)) {
+RenderedWorld::RenderedWorld(World w, const RendererOptions& options)
+    : world(std::move(w)), heightfield(Heightfield::Build(world)) {
   unsetenv("DISPLAY");
-  renderer = std::make_unique<Renderer>(world, heightfield);
+  renderer = std::make_unique<Renderer>(world, heightfield, options);
 }
 
 }  // namespace lagr::sim::testing

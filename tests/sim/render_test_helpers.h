@@ -33,7 +33,7 @@ PinholeIntrinsics Intrinsics(int width, int height, double hfov_deg = 65);
 // A world, its heightfield and a renderer of it (off-screen: DISPLAY is
 // unset first), built once for a test suite's fixture.
 struct RenderedWorld {
-  explicit RenderedWorld(World w);
+  explicit RenderedWorld(World w, const RendererOptions& options = {});
   World world;
   Heightfield heightfield;
   std::unique_ptr<Renderer> renderer;

@@ -3,11 +3,14 @@
 // side away from the sun and reach 2 m from the wall (height / tan 45 deg);
 // shadowed ground gets the sky's light only, so its brightness over lit
 // ground is ambient / (ambient + (1 - ambient) sin 45 deg); an overcast sky
-// removes the shadow; labels never change.
+// removes the shadow; labels never change. Each holds with the terrain
+// reading the ground's baked visibility per pixel and per vertex.
 #include <cmath>
+#include <map>
 #include <memory>
 #include <cstdlib>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
@@ -49,15 +52,35 @@ Eigen::Isometry3d CameraAbove() {
   return X;
 }
 
-class ShadowTest : public ::testing::Test {
+// Where the terrain reads the ground's static shadow: `ground_shadow_fragment_m`
+// 1000 reads it per pixel everywhere, 0 per vertex everywhere.
+struct GroundRead {
+  const char* name;
+  double fragment_m;
+};
+
+RendererOptions OptionsFor(const GroundRead& read) {
+  RendererOptions o;
+  o.ground_shadow_fragment_m = read.fragment_m;
+  return o;
+}
+
+class ShadowTest : public ::testing::TestWithParam<GroundRead> {
  protected:
   static void SetUpTestSuite() {
     scene_ = std::make_unique<testing::RenderedWorld>(WallWorld());
     world_ = &scene_->world;
     heightfield_ = &scene_->heightfield;
-    renderer_ = scene_->renderer.get();
   }
-  static void TearDownTestSuite() { scene_.reset(); }
+  static void TearDownTestSuite() {
+    renderers_.clear();
+    scene_.reset();
+  }
+  void SetUp() override {
+    std::unique_ptr<Renderer>& r = renderers_[GetParam().name];
+    if (!r) r = std::make_unique<Renderer>(*world_, *heightfield_, OptionsFor(GetParam()));
+    renderer_ = r.get();
+  }
   static Lighting Light(bool shadows, double overcast = 0.0, double sun_azimuth_deg = 180) {
     Lighting l = world_->course.lighting;
     l.shadows = shadows;
@@ -65,7 +88,7 @@ class ShadowTest : public ::testing::Test {
     l.sun_azimuth_rad = sun_azimuth_deg * kDeg;
     return l;
   }
-  static RenderedView View(const Lighting& l) {
+  RenderedView View(const Lighting& l) const {
     renderer_->SetLighting(l);
     return renderer_->Render(CameraAbove(), Intrinsics());
   }
@@ -89,12 +112,13 @@ class ShadowTest : public ::testing::Test {
   static std::unique_ptr<testing::RenderedWorld> scene_;
   static World* world_;
   static Heightfield* heightfield_;
-  static Renderer* renderer_;
+  static std::map<std::string, std::unique_ptr<Renderer>> renderers_;
+  Renderer* renderer_ = nullptr;
 };
 std::unique_ptr<testing::RenderedWorld> ShadowTest::scene_;
 World* ShadowTest::world_ = nullptr;
 Heightfield* ShadowTest::heightfield_ = nullptr;
-Renderer* ShadowTest::renderer_ = nullptr;
+std::map<std::string, std::unique_ptr<Renderer>> ShadowTest::renderers_;
 
 // Shadowed over lit brightness of level ground: sky light over sky plus sun.
 double ExpectedShadowRatio() {
@@ -102,7 +126,7 @@ double ExpectedShadowRatio() {
   return a / (a + (1 - a) * std::sin(45 * kDeg));
 }
 
-TEST_F(ShadowTest, TheWallsShadowLiesAwayFromTheSunAndReachesHeightOverTanElevation) {
+TEST_P(ShadowTest, TheWallsShadowLiesAwayFromTheSunAndReachesHeightOverTanElevation) {
   const RenderedView v = View(Light(true));
   const double lit_west = GreyAt(v, -1.5, 0), lit_east = GreyAt(v, 3.0, 0);
   const double shadow = GreyAt(v, 1.1, 0);
@@ -125,19 +149,19 @@ TEST_F(ShadowTest, TheWallsShadowLiesAwayFromTheSunAndReachesHeightOverTanElevat
   EXPECT_NEAR(GreyAt(v, 1.1, 2.6) / lit_east, 1.0, 0.08);
 }
 
-TEST_F(ShadowTest, ASunInTheEastCastsTheShadowWest) {
+TEST_P(ShadowTest, ASunInTheEastCastsTheShadowWest) {
   const double shadowed = GreyAt(View(Light(true, 0.0, 0)), -1.1, 0);
   const double lit = GreyAt(View(Light(true, 0.0, 180)), -1.1, 0);
   EXPECT_NEAR(shadowed / lit, ExpectedShadowRatio(), 0.04) << "east sun " << shadowed << ", west sun " << lit;
 }
 
-TEST_F(ShadowTest, AnOvercastSkyRemovesTheShadow) {
+TEST_P(ShadowTest, AnOvercastSkyRemovesTheShadow) {
   const RenderedView v = View(Light(true, 1.0));
   const double shadow_place = GreyAt(v, 1.1, 0), lit_place = GreyAt(v, 3.0, 0);
   EXPECT_NEAR(shadow_place / lit_place, 1.0, 0.06) << shadow_place << " vs " << lit_place;
 }
 
-TEST_F(ShadowTest, ShadowsNeverChangeLabelsOrDepth) {
+TEST_P(ShadowTest, ShadowsNeverChangeLabelsOrDepth) {
   const RenderedView plain = View(Light(false)), shadowed = View(Light(true));
   EXPECT_EQ(plain.labels.true_class, shadowed.labels.true_class);
   EXPECT_EQ(plain.labels.material_id, shadowed.labels.material_id);
@@ -145,10 +169,10 @@ TEST_F(ShadowTest, ShadowsNeverChangeLabelsOrDepth) {
   EXPECT_NE(plain.rgb.data, shadowed.rgb.data);
 }
 
-TEST_F(ShadowTest, SameWorldAndLightGiveTheSameBytesAndTurningShadowsOffRestoresTheImage) {
+TEST_P(ShadowTest, SameWorldAndLightGiveTheSameBytesAndTurningShadowsOffRestoresTheImage) {
   const RenderedView before = View(Light(false));
   const RenderedView a = View(Light(true));
-  Renderer other(*world_, *heightfield_);
+  Renderer other(*world_, *heightfield_, OptionsFor(GetParam()));
   other.SetLighting(Light(true));
   const RenderedView b = other.Render(CameraAbove(), Intrinsics());
   EXPECT_EQ(a.rgb.data, b.rgb.data);
@@ -156,13 +180,17 @@ TEST_F(ShadowTest, SameWorldAndLightGiveTheSameBytesAndTurningShadowsOffRestores
   EXPECT_EQ(before.rgb.data, after.rgb.data);
 }
 
-TEST_F(ShadowTest, ASunFromTheOtherSideRedrawsTheShadowMap) {
+TEST_P(ShadowTest, ASunFromTheOtherSideRedrawsTheShadowMap) {
   const RenderedView west_sun = View(Light(true, 0.0, 180));
   const RenderedView east_sun = View(Light(true, 0.0, 0));
   const RenderedView west_again = View(Light(true, 0.0, 180));
   EXPECT_NE(west_sun.rgb.data, east_sun.rgb.data);
   EXPECT_EQ(west_sun.rgb.data, west_again.rgb.data);
 }
+
+INSTANTIATE_TEST_SUITE_P(GroundReads, ShadowTest,
+                         ::testing::Values(GroundRead{"PerPixel", 1000.0}, GroundRead{"PerVertex", 0.0}),
+                         [](const ::testing::TestParamInfo<GroundRead>& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace lagr::sim

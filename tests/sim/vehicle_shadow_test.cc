@@ -83,9 +83,20 @@ double ExpectedShadowRatio(double overcast) {
   return sky / (sky + sun);
 }
 
+// The ground reads the static shadow per pixel here: the post's shadow, 0.3 m
+// wide, is the reference for the vehicle's, and per vertex (the default) the
+// terrain's 0.2 m vertices average it with the lit ground beside it.
+RendererOptions PerPixelGroundShadow() {
+  RendererOptions o;
+  o.ground_shadow_fragment_m = 1000;
+  return o;
+}
+
 class VehicleShadowTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { scene_ = std::make_unique<testing::RenderedWorld>(PostWorld()); }
+  static void SetUpTestSuite() {
+    scene_ = std::make_unique<testing::RenderedWorld>(PostWorld(), PerPixelGroundShadow());
+  }
   static void TearDownTestSuite() { scene_.reset(); }
   static Lighting Light(bool shadows, double sun_azimuth_deg = 180, double overcast = 0.0) {
     Lighting l = scene_->world.course.lighting;
@@ -222,7 +233,7 @@ TEST_F(VehicleShadowTest, WithTheSunBehindTheChassisShadowLiesAheadWhereTheGeome
 // (Renderer::Draw); with terrain chunks 0.4 m a side the shadow spans many,
 // and must still be whole and nowhere else.
 TEST_F(VehicleShadowTest, OnlyTheDrawsItsShadowMayReachTestTheCasterAndTheShadowIsWholeAcrossThem) {
-  RendererOptions options;
+  RendererOptions options = PerPixelGroundShadow();
   options.terrain_chunk_cells = 2;
   Renderer fine(scene_->world, scene_->heightfield, options);
   fine.SetLighting(Light(true));
@@ -276,7 +287,7 @@ TEST_F(VehicleShadowTest, TheCasterNeverChangesLabelsOrDepthAndTheSameInputGives
   EXPECT_NE(a.rgb.data, without.rgb.data);
   const RenderedView b = View(Light(true), true);
   EXPECT_EQ(a.rgb.data, b.rgb.data);
-  Renderer other(scene_->world, scene_->heightfield);
+  Renderer other(scene_->world, scene_->heightfield, PerPixelGroundShadow());
   other.SetLighting(Light(true));
   const RenderedView c = other.Render(CameraPose(), Intrinsics(), std::nullopt, {}, Chassis());
   EXPECT_EQ(a.rgb.data, c.rgb.data);
