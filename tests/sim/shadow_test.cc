@@ -10,6 +10,7 @@
 #include <memory>
 #include <cstdlib>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -186,6 +187,60 @@ TEST_P(ShadowTest, ASunFromTheOtherSideRedrawsTheShadowMap) {
   const RenderedView west_again = View(Light(true, 0.0, 180));
   EXPECT_NE(west_sun.rgb.data, east_sun.rgb.data);
   EXPECT_EQ(west_sun.rgb.data, west_again.rgb.data);
+}
+
+// Seen from far away the terrain's chunks are coarse (here 0.8 m triangles)
+// and the per-vertex read takes a coarse mip level, matched to them: the
+// wall's shadow must stay a shadow, and the ground around it must get the
+// same light on average as read per pixel.
+TEST(ShadowFarTest, FarAwayThePerVertexReadKeepsTheShadowAndTheLightTheGroundGetsOnAverage) {
+  const World w = WallWorld();
+  const Heightfield hf = Heightfield::Build(w);
+  testing::RenderedWorld per_vertex(w, OptionsFor({"PerVertex", 0.0}));
+  Renderer per_pixel(w, hf, OptionsFor({"PerPixel", 1000.0}));
+  Lighting light = w.course.lighting;
+  light.shadows = true;
+  // 20 m east of the wall, 8 m up, looking at the shadow's middle.
+  const Eigen::Vector3d eye(20, 0, 8), target(1.1, 0, 0);
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d z = (target - eye).normalized(), x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  X_WC.linear() << x, z.cross(x), z;
+  X_WC.translation() = eye;
+  const PinholeIntrinsics K = Intrinsics();
+  auto grey_at = [&](const RenderedView& v, double x_m, double y_m) -> std::optional<double> {
+    const Eigen::Vector3d p_C = X_WC.inverse() * Eigen::Vector3d(x_m, y_m, 0);
+    const long u = std::lround(K.fx_px * p_C.x() / p_C.z() + K.cx_px), row = std::lround(K.fy_px * p_C.y() / p_C.z() + K.cy_px);
+    if (u < 0 || row < 0 || u >= K.width || row >= K.height) return std::nullopt;
+    const std::size_t i = (static_cast<std::size_t>(row) * v.rgb.width + static_cast<std::size_t>(u)) * 3;
+    return (v.rgb.data[i] + v.rgb.data[i + 1] + v.rgb.data[i + 2]) / 3.0;
+  };
+  // Mean grey over the ground from the wall's face to 1 m past the shadow's
+  // end, and 0.6 m past the wall's ends.
+  auto region_mean = [&](const RenderedView& v) {
+    double sum = 0;
+    int n = 0;
+    for (double x_m = 0.3; x_m <= 3.1; x_m += 0.1) {
+      for (double y_m = -2.6; y_m <= 2.6; y_m += 0.1) {
+        if (const auto g = grey_at(v, x_m, y_m)) {
+          sum += *g;
+          ++n;
+        }
+      }
+    }
+    EXPECT_GT(n, 1000);
+    return sum / n;
+  };
+  per_vertex.renderer->SetLighting(light);
+  per_pixel.SetLighting(light);
+  const RenderedView vertex_view = per_vertex.renderer->Render(X_WC, K);
+  const RenderedView pixel_view = per_pixel.Render(X_WC, K);
+  EXPECT_GE(per_vertex.renderer->last_stats().terrain_chunks_drawn, 1);
+  const double vertex_mean = region_mean(vertex_view), pixel_mean = region_mean(pixel_view);
+  const double vertex_shadow = *grey_at(vertex_view, 1.1, 0), vertex_lit = *grey_at(vertex_view, 3.5, 0);
+  fmt::print("from 20 m: region mean per vertex {:.1f}, per pixel {:.1f}; shadow's middle {:.1f} against lit {:.1f}\n",
+             vertex_mean, pixel_mean, vertex_shadow, vertex_lit);
+  EXPECT_NEAR(vertex_mean / pixel_mean, 1.0, 0.03);
+  EXPECT_LT(vertex_shadow / vertex_lit, 0.7);
 }
 
 INSTANTIATE_TEST_SUITE_P(GroundReads, ShadowTest,
