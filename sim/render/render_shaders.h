@@ -30,8 +30,9 @@ enum class ShadowCode { kNone = 0, kMap = 1, kMapAndCaster = 2 };
 inline constexpr int kShadowCodeCount = 3;
 
 // Where the terrain reads the ground's baked sun visibility (with shadows):
-// per vertex, averaged over the triangles (far chunks), or per fragment
-// (chunks near the eye). Compiled in, for the same reason as ShadowCode.
+// per vertex, averaged over the triangles (the default), or per fragment
+// (chunks nearer the eye than RendererOptions::ground_shadow_fragment_m).
+// Compiled in, for the same reason as ShadowCode.
 enum class GroundShadowRead { kPerVertex = 0, kPerFragment = 1 };
 
 // Compiles and links with LAGR_SHADOWS, LAGR_CASTER_TEST and
