@@ -196,12 +196,25 @@ void main() {
 }
 )"};
 
+// Where a blade's centre line is at height fraction t (0 at its base, 1 at
+// its tip), from its base: it leans and bends along its yaw. Shared by the
+// blade and its baked visibility.
+#define LAGR_BLADE_POINT                                                \
+  "vec3 BladeRise(vec4 base, vec4 shape, float t) {\n"                  \
+  "  vec2 dir = vec2(cos(shape.x), sin(shape.x));\n"                    \
+  "  float h = base.w, lean = shape.y;\n"                               \
+  "  return vec3(dir * (lean * h * t * t), h * t * (1.0 - 0.3 * lean * lean * t));\n" \
+  "}\n"
+
 const ShaderSource kBladeShader = {
     "blade",
-    "#version 330 core\n" LAGR_SHADOW R"(
+    "#version 330 core\n" LAGR_SHADOW LAGR_BLADE_POINT R"(
 layout(location = 0) in vec4 i_base;   // x, y, ground z, height
 layout(location = 1) in vec4 i_shape;  // yaw, lean, width, first t drawn
 layout(location = 2) in vec4 i_color;
+// The static sun visibility at the blade's three levels, baked per sun
+// (kBladeVisibilityShader); read only with shadows.
+layout(location = 3) in vec3 i_sun_visibility;
 uniform mat4 u_view_proj;
 uniform float u_width_scale;
 out vec3 v_color;
@@ -218,19 +231,24 @@ void main() {
   t = mix(i_shape.w, 1.0, t);  // interior blades over a core: only their top
   float side = id >= 4 ? 0.0 : ((id % 2) == 0 ? -1.0 : 1.0);
   float h = i_base.w;
-  float lean = i_shape.y;
   vec2 dir = vec2(cos(i_shape.x), sin(i_shape.x));
   vec3 across = vec3(-dir.y, dir.x, 0.0);
   float half_width = 0.5 * i_shape.z * u_width_scale * (1.0 - 0.85 * t);
-  vec3 p = i_base.xyz + across * side * half_width +
-           vec3(dir * (lean * h * t * t), h * t * (1.0 - 0.3 * lean * lean * t));
+  vec3 p = i_base.xyz + across * side * half_width + BladeRise(i_base, i_shape, t);
   v_color = i_color.rgb;
   v_uv = vec2(0.5 + 0.5 * side + 7.0 * fract(i_shape.x), t * h);
   v_t = t;
   v_normal = vec3(dir * 0.5, 1.0);
-  // Blades are thin: the sun's visibility per vertex is fine enough, and
-  // spares a look-up per fragment of the densest geometry.
-  v_visibility = SunVisibility(p, ShadowCoord(p));
+  // Blades are thin: the sun's visibility per vertex is fine enough. The
+  // static part is baked per sun at the centre line of the vertex's level,
+  // which spares every blade vertex of every frame two shadow-map look-ups;
+  // the vehicle's shadow is tested here.
+#if LAGR_SHADOWS
+  float sun = id >= 4 ? i_sun_visibility.z : (id >= 2 ? i_sun_visibility.y : i_sun_visibility.x);
+  v_visibility = (u_shadows ? sun : 1.0) * CasterVisibility(p);
+#else
+  v_visibility = 1.0;
+#endif
   gl_Position = u_view_proj * vec4(p, 1.0);
 }
 )",
@@ -347,6 +365,27 @@ void main() {
 }
 )"};
 
+const ShaderSource kBladeVisibilityShader = {
+    "blade_visibility",
+    "#version 330 core\n" LAGR_SHADOW LAGR_BLADE_POINT R"(
+layout(location = 0) in vec4 i_base;
+layout(location = 1) in vec4 i_shape;
+out vec3 v_sun_visibility;  // captured by transform feedback, one per blade
+void main() {
+  // The blade's levels as kBladeShader draws them: its first t drawn, halfway
+  // to the tip, the tip.
+  float t0 = i_shape.w;
+  v_sun_visibility = vec3(SunVisibilityAt(ShadowCoord(i_base.xyz + BladeRise(i_base, i_shape, t0))),
+                          SunVisibilityAt(ShadowCoord(i_base.xyz + BladeRise(i_base, i_shape, mix(t0, 1.0, 0.5)))),
+                          SunVisibilityAt(ShadowCoord(i_base.xyz + BladeRise(i_base, i_shape, 1.0))));
+  gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+}
+)",
+    "#version 330 core\n" R"(
+layout(location = 0) out vec4 o_color;
+void main() { o_color = vec4(1.0); }
+)"};
+
 const ShaderSource kSkyShader = {
     "sky",
     R"(#version 330 core
@@ -411,12 +450,14 @@ GLuint CompileStage(GLenum stage, const char* text, const char* name, ShadowCode
 
 }  // namespace
 
-unsigned int CompileProgram(const ShaderSource& source, ShadowCode code, GroundShadowRead ground) {
+unsigned int CompileProgram(const ShaderSource& source, ShadowCode code, GroundShadowRead ground,
+                            const char* feedback_varying) {
   GLuint vs = CompileStage(GL_VERTEX_SHADER, source.vertex, source.name, code, ground);
   GLuint fs = CompileStage(GL_FRAGMENT_SHADER, source.fragment, source.name, code, ground);
   GLuint p = glCreateProgram();
   glAttachShader(p, vs);
   glAttachShader(p, fs);
+  if (feedback_varying != nullptr) glTransformFeedbackVaryings(p, 1, &feedback_varying, GL_INTERLEAVED_ATTRIBS);
   glLinkProgram(p);
   glDeleteShader(vs);
   glDeleteShader(fs);

@@ -20,6 +20,9 @@ extern const ShaderSource kSolidShader;
 extern const ShaderSource kSkyShader;
 // Bakes the ground's sun visibility from the shadow map into an x, y texture.
 extern const ShaderSource kGroundVisibilityShader;
+// Bakes each blade's static sun visibility at its three levels (transform
+// feedback, one vec3 per blade instance).
+extern const ShaderSource kBladeVisibilityShader;
 
 // How much of the shadow code a program is compiled with. llvmpipe runs the
 // code under a uniform branch whether it is taken or not, so code a draw
@@ -39,7 +42,10 @@ enum class GroundShadowRead { kPerVertex = 0, kPerFragment = 1 };
 // LAGR_GROUND_VIS_PER_FRAGMENT defined 1 or 0 as `code` and `ground` say;
 // throws std::runtime_error with the GL info log. Returns the program name.
 // Needs a current context.
+// `feedback_varying`, when given, is the vertex output a transform feedback
+// pass captures.
 unsigned int CompileProgram(const ShaderSource& source, ShadowCode code,
-                            GroundShadowRead ground = GroundShadowRead::kPerVertex);
+                            GroundShadowRead ground = GroundShadowRead::kPerVertex,
+                            const char* feedback_varying = nullptr);
 
 }  // namespace lagr::sim

@@ -171,6 +171,7 @@ struct Renderer::Gpu {
   LitPrograms base, near_caster;
   GLuint sky_program = 0;
   GLuint ground_vis_program = 0;
+  GLuint blade_vis_program = 0;
   void UseLitPrograms(bool shadows) {
     base = lit[static_cast<int>(shadows ? ShadowCode::kMap : ShadowCode::kNone)];
     near_caster = lit[static_cast<int>(shadows ? ShadowCode::kMapAndCaster : ShadowCode::kNone)];
@@ -188,6 +189,11 @@ struct Renderer::Gpu {
   // Geometry.
   GLuint terrain_vao = 0, terrain_vbo = 0, terrain_ibo = 0;
   GLuint blade_vao = 0, blade_vbo = 0;
+  // Each blade's static sun visibility at its three levels, baked per sun
+  // (BakeBladeVisibility) into blade_visibility, which blade_vao reads as an
+  // instance attribute; blade_bake_vao has the blades without it.
+  GLuint blade_visibility = 0, blade_bake_vao = 0;
+  GLsizei blade_count = 0;
   GLuint solid_vao = 0, solid_vbo = 0, solid_ibo = 0, solid_instances = 0;
   GLuint sky_vao = 0;
   // Textures.
@@ -515,6 +521,7 @@ struct Renderer::Gpu {
     glDisable(GL_POLYGON_OFFSET_FILL);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     BakeGroundVisibility(n);
+    BakeBladeVisibility();
     glFinish();
     const GLenum err = glGetError();
     if (err != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x} while drawing the shadow map", err));
@@ -580,6 +587,31 @@ struct Renderer::Gpu {
     glBindTexture(GL_TEXTURE_2D, 0);
   }
 
+  // Each blade's sun visibility at its three levels, as the blade shader
+  // would look it up in the shadow map: one point per blade instance through
+  // transform feedback, nothing rasterized. Needs the shadow map drawn.
+  void BakeBladeVisibility() {
+    if (blade_count == 0) return;
+    glUseProgram(blade_vis_program);
+    SetShadowUniforms(blade_vis_program, true);
+    glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+    glBindTexture(GL_TEXTURE_2D, shadow_map);
+    glActiveTexture(GL_TEXTURE0);
+    glBindVertexArray(blade_bake_vao);
+    glEnable(GL_RASTERIZER_DISCARD);
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, blade_visibility);
+    glBeginTransformFeedback(GL_POINTS);
+    glDrawArraysInstanced(GL_POINTS, 0, 1, blade_count);
+    glEndTransformFeedback();
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
+    glDisable(GL_RASTERIZER_DISCARD);
+    glBindVertexArray(0);
+    glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glUseProgram(0);
+  }
+
   Target& EnsureTarget(int slot, int w, int h) {
     if (slot >= static_cast<int>(targets.size())) targets.resize(static_cast<std::size_t>(slot) + 1);
     Target& t = targets[static_cast<std::size_t>(slot)];
@@ -630,6 +662,8 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
                         {with_caster.solid, CasterUniforms::Of(with_caster.solid)}}};
   g.sky_program = CompileProgram(kSkyShader, ShadowCode::kNone);
   g.ground_vis_program = CompileProgram(kGroundVisibilityShader, ShadowCode::kMap);
+  g.blade_vis_program =
+      CompileProgram(kBladeVisibilityShader, ShadowCode::kMap, GroundShadowRead::kPerVertex, "v_sun_visibility");
 
   // Textures: one layer per material, then the canopy layer.
   const int n_materials = static_cast<int>(world.materials.size());
@@ -733,6 +767,25 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
     glVertexAttribPointer(a, 4, GL_FLOAT, GL_FALSE, sizeof(BladeInstance), Offset(a * 4 * sizeof(float)));
     glVertexAttribDivisor(a, 1);
   }
+  g.blade_count = static_cast<GLsizei>(g.vegetation.blades.size());
+  glGenBuffers(1, &g.blade_visibility);
+  glBindBuffer(GL_ARRAY_BUFFER, g.blade_visibility);
+  {
+    const std::vector<float> lit(static_cast<std::size_t>(g.blade_count) * 3, 1.0f);  // until the first bake
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lit.size() * sizeof(float)), lit.empty() ? nullptr : lit.data(),
+                 GL_STATIC_DRAW);
+  }
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), Offset(0));
+  glVertexAttribDivisor(3, 1);
+  glGenVertexArrays(1, &g.blade_bake_vao);
+  glBindVertexArray(g.blade_bake_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, g.blade_vbo);
+  for (GLuint a = 0; a < 2; ++a) {
+    glEnableVertexAttribArray(a);
+    glVertexAttribPointer(a, 4, GL_FLOAT, GL_FALSE, sizeof(BladeInstance), Offset(a * 4 * sizeof(float)));
+    glVertexAttribDivisor(a, 1);
+  }
   g.vegetation.blades = {};
 
   // Solids.
@@ -802,8 +855,10 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
     common(l.solid);
     glUniform1f(glGetUniformLocation(l.solid, "u_tex_scale"), static_cast<float>(1.0 / options_.solid_texture_m));
   }
-  glUseProgram(g.ground_vis_program);
-  glUniform1i(glGetUniformLocation(g.ground_vis_program, "u_shadow_map"), kShadowUnit);
+  for (GLuint p : {g.ground_vis_program, g.blade_vis_program}) {
+    glUseProgram(p);
+    glUniform1i(glGetUniformLocation(p, "u_shadow_map"), kShadowUnit);
+  }
   glUseProgram(0);
   g.ApplyLighting(world.course.lighting, options_);
 
@@ -828,10 +883,10 @@ Renderer::~Renderer() {
   for (const Gpu::LitPrograms& l : g.lit) {
     for (GLuint p : l.All()) glDeleteProgram(p);
   }
-  for (GLuint p : {g.sky_program, g.ground_vis_program}) glDeleteProgram(p);
-  GLuint vaos[] = {g.terrain_vao, g.blade_vao, g.solid_vao, g.sky_vao};
+  for (GLuint p : {g.sky_program, g.ground_vis_program, g.blade_vis_program}) glDeleteProgram(p);
+  GLuint vaos[] = {g.terrain_vao, g.blade_vao, g.blade_bake_vao, g.solid_vao, g.sky_vao};
   glDeleteVertexArrays(4, vaos);
-  GLuint buffers[] = {g.terrain_vbo, g.terrain_ibo, g.blade_vbo, g.solid_vbo, g.solid_ibo, g.solid_instances};
+  GLuint buffers[] = {g.terrain_vbo, g.terrain_ibo, g.blade_vbo, g.blade_visibility, g.solid_vbo, g.solid_ibo, g.solid_instances};
   glDeleteBuffers(6, buffers);
   GLuint textures[] = {g.texture_array, g.ground_ids, g.jitter_field, g.true_classes, g.shadow_map, g.ground_vis};
   glDeleteTextures(6, textures);

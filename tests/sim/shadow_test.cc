@@ -243,6 +243,59 @@ TEST(ShadowFarTest, FarAwayThePerVertexReadKeepsTheShadowAndTheLightTheGroundGet
   EXPECT_LT(vertex_shadow / vertex_lit, 0.7);
 }
 
+// Grass blades take the static shadow from their per-sun bake: blades in the
+// wall's shadow (sun in the west) are darker than the same blades lit (sun
+// as high in the east) and than the blades beyond the shadow under the same
+// sun.
+TEST(ShadowGrassTest, BladesInTheWallsShadowAreDarkAndBladesBeyondItAreLit) {
+  World w = WallWorld();
+  const uint16_t grass = testing::AddMaterial(w, "grass", "field_grass", {0.35, 0.5, 0.2}, TrueClass::kGround);
+  VegetationPatch p;
+  p.name = "grass";
+  p.material = "grass";
+  p.material_id = grass;
+  p.blade_height_m = 0.3;
+  p.density_per_m2 = 300;
+  p.polygon.vertices_m = {{0.2, -1.5}, {4.5, -1.5}, {4.5, 1.5}, {0.2, 1.5}};
+  w.vegetation.push_back(p);
+  testing::RenderedWorld scene(w);
+  const PinholeIntrinsics K = Intrinsics();
+  // Mean grey of the grass pixels over the ground from x0 to x1, |y| < 1.2 m.
+  auto grass_grey = [&](const RenderedView& v, double x0_m, double x1_m) {
+    double sum = 0;
+    int n = 0;
+    for (int row = 0; row < K.height; ++row) {
+      for (int u = 0; u < K.width; ++u) {
+        const std::size_t i = static_cast<std::size_t>(row) * K.width + u;
+        if (v.labels.material_id[i] != grass) continue;
+        // The ray through the pixel, met at the blades' mid-height.
+        const Eigen::Vector3d ray_C((u - K.cx_px) / K.fx_px, (row - K.cy_px) / K.fy_px, 1.0);
+        const Eigen::Vector3d ray_W = CameraAbove().linear() * ray_C;
+        const Eigen::Vector3d at = CameraAbove().translation() + ray_W * ((0.15 - CameraAbove().translation().z()) / ray_W.z());
+        if (at.x() < x0_m || at.x() > x1_m || std::abs(at.y()) > 1.2) continue;
+        sum += (v.rgb.data[3 * i] + v.rgb.data[3 * i + 1] + v.rgb.data[3 * i + 2]) / 3.0;
+        ++n;
+      }
+    }
+    EXPECT_GT(n, 300) << "grass pixels from x = " << x0_m << " to " << x1_m;
+    return sum / std::max(n, 1);
+  };
+  Lighting west = w.course.lighting, east = w.course.lighting;
+  west.shadows = east.shadows = true;
+  east.sun_azimuth_rad = 0;
+  scene.renderer->SetLighting(west);
+  const RenderedView west_view = scene.renderer->Render(CameraAbove(), K);
+  scene.renderer->SetLighting(east);
+  const RenderedView east_view = scene.renderer->Render(CameraAbove(), K);
+  const double shadowed = grass_grey(west_view, 0.4, 1.4), lit_here = grass_grey(east_view, 0.4, 1.4);
+  const double beyond = grass_grey(west_view, 2.8, 4.2);
+  fmt::print("grass by the wall: {:.1f} in its shadow, {:.1f} lit by a sun in the east; {:.1f} beyond the shadow\n",
+             shadowed, lit_here, beyond);
+  EXPECT_LT(shadowed / lit_here, 0.75);
+  EXPECT_GT(shadowed / lit_here, 0.3);
+  EXPECT_LT(shadowed / beyond, 0.75);
+}
+
 INSTANTIATE_TEST_SUITE_P(GroundReads, ShadowTest,
                          ::testing::Values(GroundRead{"PerPixel", 1000.0}, GroundRead{"PerVertex", 0.0}),
                          [](const ::testing::TestParamInfo<GroundRead>& info) { return std::string(info.param.name); });
