@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <initializer_list>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -762,30 +763,30 @@ Renderer::Renderer(const World& world, const Heightfield& hf, const RendererOpti
   glBindBuffer(GL_ARRAY_BUFFER, g.blade_vbo);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.vegetation.blades.size() * sizeof(BladeInstance)),
                g.vegetation.blades.empty() ? nullptr : g.vegetation.blades.data(), GL_STATIC_DRAW);
-  for (GLuint a = 0; a < 3; ++a) {
-    glEnableVertexAttribArray(a);
-    glVertexAttribPointer(a, 4, GL_FLOAT, GL_FALSE, sizeof(BladeInstance), Offset(a * 4 * sizeof(float)));
-    glVertexAttribDivisor(a, 1);
-  }
+  // The first `count` vec4 attributes of BladeInstance, one per instance, on
+  // the VAO bound.
+  auto blade_instance_attributes = [&](GLuint count) {
+    glBindBuffer(GL_ARRAY_BUFFER, g.blade_vbo);
+    for (GLuint a = 0; a < count; ++a) {
+      glEnableVertexAttribArray(a);
+      glVertexAttribPointer(a, 4, GL_FLOAT, GL_FALSE, sizeof(BladeInstance), Offset(a * 4 * sizeof(float)));
+      glVertexAttribDivisor(a, 1);
+    }
+  };
+  blade_instance_attributes(3);
   g.blade_count = static_cast<GLsizei>(g.vegetation.blades.size());
+  // Left unset: each bake writes it before any view with shadows reads it
+  // (the shadow map's depth pass reads it and ignores what it gives).
   glGenBuffers(1, &g.blade_visibility);
   glBindBuffer(GL_ARRAY_BUFFER, g.blade_visibility);
-  {
-    const std::vector<float> lit(static_cast<std::size_t>(g.blade_count) * 3, 1.0f);  // until the first bake
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lit.size() * sizeof(float)), lit.empty() ? nullptr : lit.data(),
-                 GL_STATIC_DRAW);
-  }
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.blade_count) * 3 * static_cast<GLsizeiptr>(sizeof(float)),
+               nullptr, GL_STATIC_DRAW);
   glEnableVertexAttribArray(3);
   glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), Offset(0));
   glVertexAttribDivisor(3, 1);
   glGenVertexArrays(1, &g.blade_bake_vao);
   glBindVertexArray(g.blade_bake_vao);
-  glBindBuffer(GL_ARRAY_BUFFER, g.blade_vbo);
-  for (GLuint a = 0; a < 2; ++a) {
-    glEnableVertexAttribArray(a);
-    glVertexAttribPointer(a, 4, GL_FLOAT, GL_FALSE, sizeof(BladeInstance), Offset(a * 4 * sizeof(float)));
-    glVertexAttribDivisor(a, 1);
-  }
+  blade_instance_attributes(2);  // base and shape: all the bake reads
   g.vegetation.blades = {};
 
   // Solids.
@@ -885,11 +886,12 @@ Renderer::~Renderer() {
   }
   for (GLuint p : {g.sky_program, g.ground_vis_program, g.blade_vis_program}) glDeleteProgram(p);
   GLuint vaos[] = {g.terrain_vao, g.blade_vao, g.blade_bake_vao, g.solid_vao, g.sky_vao};
-  glDeleteVertexArrays(4, vaos);
-  GLuint buffers[] = {g.terrain_vbo, g.terrain_ibo, g.blade_vbo, g.blade_visibility, g.solid_vbo, g.solid_ibo, g.solid_instances};
-  glDeleteBuffers(6, buffers);
+  glDeleteVertexArrays(static_cast<GLsizei>(std::size(vaos)), vaos);
+  GLuint buffers[] = {g.terrain_vbo,      g.terrain_ibo, g.blade_vbo,      g.blade_visibility,
+                      g.solid_vbo,        g.solid_ibo,   g.solid_instances};
+  glDeleteBuffers(static_cast<GLsizei>(std::size(buffers)), buffers);
   GLuint textures[] = {g.texture_array, g.ground_ids, g.jitter_field, g.true_classes, g.shadow_map, g.ground_vis};
-  glDeleteTextures(6, textures);
+  glDeleteTextures(static_cast<GLsizei>(std::size(textures)), textures);
   for (GLuint fbo : {g.shadow_fbo, g.ground_vis_fbo}) {
     if (fbo != 0) glDeleteFramebuffers(1, &fbo);
   }
